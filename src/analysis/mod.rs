@@ -1,0 +1,1 @@
+//! Bifurcation analysis (see the analysis issue).

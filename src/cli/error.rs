@@ -1,0 +1,41 @@
+use thiserror::Error;
+
+use crate::model::ModelError;
+use crate::sim::SimError;
+
+/// Why a command failed; [`CliError::exit_code`] maps it to the process status.
+#[derive(Debug, Error)]
+pub enum CliError {
+    /// Bad flags or values (exit code 2).
+    #[error("{0}")]
+    Usage(String),
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error("{0}")]
+    Sim(#[from] SimError),
+    #[error("{context}: {source}")]
+    Io {
+        context: String,
+        source: std::io::Error,
+    },
+    /// Anything else that stopped a run (exit code 1).
+    #[error("{0}")]
+    Failed(String),
+}
+
+impl CliError {
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            CliError::Usage(_) | CliError::Model(_) => 2,
+            CliError::Sim(SimError::Model(_) | SimError::Setting { .. }) => 2,
+            _ => 1,
+        }
+    }
+
+    pub fn io(context: impl Into<String>, source: std::io::Error) -> Self {
+        CliError::Io {
+            context: context.into(),
+            source,
+        }
+    }
+}

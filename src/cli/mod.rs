@@ -1,0 +1,76 @@
+//! The command line: `stickslip [--scene S] [SUBCOMMAND]`.
+//!
+//! Every subcommand that takes physical parameters flattens [`ParamArgs`],
+//! so `--v`, `--mu`, `--beta`, `--gamma`, `--m1`, ... mean the same
+//! everywhere. Bad flags or values exit with code 2 and a message.
+
+mod analysis;
+#[cfg(feature = "app")]
+mod app;
+mod error;
+mod params;
+mod simulate;
+
+pub use analysis::AnalysisCommand;
+#[cfg(feature = "app")]
+pub use app::AppCommand;
+pub use error::CliError;
+pub use params::{parse_range, ParamArgs, Range};
+pub use simulate::SimulateArgs;
+
+use clap::{Parser, Subcommand};
+
+/// Explore friction-driven stick-slip oscillators (Batako, Lalor & Piiroinen 2007).
+#[derive(Debug, Parser)]
+#[command(name = "stickslip", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// Without a subcommand: the scene the visualiser opens (a name from
+    /// assets/scenes or a path to a .toml file).
+    #[arg(long, global = false)]
+    pub scene: Option<String>,
+    /// Without a subcommand: close the window after this many seconds.
+    #[arg(long)]
+    pub exit_after: Option<f64>,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Simulate the model and write samples, events and a summary.
+    Simulate(SimulateArgs),
+    #[command(flatten)]
+    Analysis(AnalysisCommand),
+    #[cfg(feature = "app")]
+    #[command(flatten)]
+    App(AppCommand),
+}
+
+/// Runs a parsed command line; `Ok(())` or an error whose exit code says
+/// whether the input (2) or the run (1) failed.
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Analysis(cmd)) => analysis::run(cmd),
+        #[cfg(feature = "app")]
+        Some(Command::App(cmd)) => app::run(cmd),
+        None => open_default(cli.scene, cli.exit_after),
+    }
+}
+
+#[cfg(feature = "app")]
+fn open_default(scene: Option<String>, exit_after: Option<f64>) -> Result<(), CliError> {
+    app::open_window(scene, exit_after)
+}
+
+#[cfg(not(feature = "app"))]
+fn open_default(_scene: Option<String>, _exit_after: Option<f64>) -> Result<(), CliError> {
+    // Without the visualiser: simulate the default case and print a summary.
+    match Cli::try_parse_from(["stickslip", "simulate", "--json"]) {
+        Ok(Cli {
+            command: Some(Command::Simulate(args)),
+            ..
+        }) => simulate::run(&args),
+        _ => Err(CliError::Failed("cannot build the default simulation".into())),
+    }
+}

@@ -1,0 +1,124 @@
+//! The physical-parameter flags shared by every subcommand.
+
+use clap::Args;
+
+use crate::model::Params;
+
+use super::CliError;
+
+/// Physical parameters; unset flags keep the paper's values.
+#[derive(Debug, Clone, Default, Args)]
+pub struct ParamArgs {
+    /// Belt speed v (m/s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub v: Option<f64>,
+    /// Friction coefficient mu.
+    #[arg(long, allow_hyphen_values = true)]
+    pub mu: Option<f64>,
+    /// Mass ratio beta = m2/m1 (sets m2, keeps m1).
+    #[arg(long, conflicts_with = "m2", allow_hyphen_values = true)]
+    pub beta: Option<f64>,
+    /// Frequency ratio gamma = omega2/omega1 (sets k2, keeps m1 and k1).
+    #[arg(long, conflicts_with = "k2", allow_hyphen_values = true)]
+    pub gamma: Option<f64>,
+    /// Body mass m1 (kg).
+    #[arg(long, allow_hyphen_values = true)]
+    pub m1: Option<f64>,
+    /// Striker mass m2 (kg).
+    #[arg(long, allow_hyphen_values = true)]
+    pub m2: Option<f64>,
+    /// Main spring k1 (N/m).
+    #[arg(long, allow_hyphen_values = true)]
+    pub k1: Option<f64>,
+    /// Secondary spring k2 (N/m).
+    #[arg(long, allow_hyphen_values = true)]
+    pub k2: Option<f64>,
+    /// Dashpot c2 (N s/m).
+    #[arg(long, allow_hyphen_values = true)]
+    pub c2: Option<f64>,
+    /// Critical relative velocity vcr (m/s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub vcr: Option<f64>,
+    /// Gravitational acceleration g (m/s^2).
+    #[arg(long, allow_hyphen_values = true)]
+    pub g: Option<f64>,
+}
+
+impl ParamArgs {
+    /// The parameters these flags describe, validated.
+    pub fn params(&self) -> Result<Params, CliError> {
+        let mut p = Params::default();
+        let set = |slot: &mut f64, v: Option<f64>| {
+            if let Some(v) = v {
+                *slot = v;
+            }
+        };
+        set(&mut p.v, self.v);
+        set(&mut p.mu, self.mu);
+        set(&mut p.m1, self.m1);
+        set(&mut p.m2, self.m2);
+        set(&mut p.k1, self.k1);
+        set(&mut p.k2, self.k2);
+        set(&mut p.c2, self.c2);
+        set(&mut p.vcr, self.vcr);
+        set(&mut p.g, self.g);
+        p.validate()?;
+        if self.beta.is_some() || self.gamma.is_some() {
+            let beta = self.beta.unwrap_or(p.beta());
+            let gamma = self.gamma.unwrap_or(p.gamma());
+            for (name, value) in [("beta", beta), ("gamma", gamma)] {
+                if !value.is_finite() || value <= 0.0 {
+                    return Err(CliError::Usage(format!("--{name} must be a positive number, got {value}")));
+                }
+            }
+            p.set_ratios(beta, gamma);
+            p.validate()?;
+        }
+        Ok(p)
+    }
+}
+
+/// A sweep `A:B:N`: N values from A to B inclusive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub start: f64,
+    pub end: f64,
+    pub count: usize,
+}
+
+impl Range {
+    pub fn values(&self) -> impl Iterator<Item = f64> + '_ {
+        let n = self.count;
+        (0..n).map(move |i| {
+            if n == 1 {
+                self.start
+            } else {
+                self.start + (self.end - self.start) * i as f64 / (n - 1) as f64
+            }
+        })
+    }
+}
+
+/// Parses `A:B:N` (clap value parser).
+pub fn parse_range(s: &str) -> Result<Range, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let [a, b, n] = parts.as_slice() else {
+        return Err(format!("expected A:B:N, got `{s}`"));
+    };
+    let num = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("`{t}` is not a finite number"))
+    };
+    let (start, end) = (num(a)?, num(b)?);
+    let count: usize = n
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{n}` is not a whole number of points"))?;
+    if count == 0 || count > 1_000_000 {
+        return Err(format!("the number of points must be in 1..=1000000, got {count}"));
+    }
+    Ok(Range { start, end, count })
+}

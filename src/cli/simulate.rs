@@ -1,0 +1,203 @@
+//! `stickslip simulate`: one run to CSV files and a JSON summary.
+
+use std::io::Write;
+
+use clap::Args;
+use serde::Serialize;
+
+use crate::model::State;
+use crate::sim::effects::Effects;
+use crate::sim::{default_initial_state, Event, Method, Observer, Sample, SceneSimulator, SimConfig, Stats, Tolerance};
+
+use super::{CliError, ParamArgs};
+
+#[derive(Debug, Clone, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
+    /// Initial state x1,dx1,x2,dx2 (default: x1 = x2 = 0, striker at rest,
+    /// body stuck to the belt).
+    #[arg(long, value_parser = parse_state, allow_hyphen_values = true)]
+    pub x0: Option<State>,
+    /// End time (s).
+    #[arg(long, default_value_t = 10.0)]
+    pub t_end: f64,
+    /// Output step of the samples (s), by dense output.
+    #[arg(long, default_value_t = 1e-3)]
+    pub dt: f64,
+    /// Relative tolerance (atol = rtol * 1e-3 unless --atol).
+    #[arg(long, default_value_t = 1e-9)]
+    pub rtol: f64,
+    /// Absolute tolerance.
+    #[arg(long)]
+    pub atol: Option<f64>,
+    /// Runge-Kutta pair: dp5 (DOPRI5) or dp8 (DOP853).
+    #[arg(long, default_value = "dp8")]
+    pub method: Method,
+    /// Simulate the body alone (the striker effect off).
+    #[arg(long)]
+    pub no_striker: bool,
+    /// Samples CSV: t,x1,dx1,x2,dx2,mode.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+    /// Events CSV: t,kind,x1,dx1,x2,dx2.
+    #[arg(long)]
+    pub events: Option<std::path::PathBuf>,
+    /// Print a JSON summary (statistics, final state, events count).
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn parse_state(s: &str) -> Result<State, String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|t| t.trim().parse::<f64>().map_err(|_| format!("`{t}` is not a number")))
+        .collect::<Result<_, _>>()?;
+    let [a, b, c, d] = v.as_slice() else {
+        return Err(format!("expected 4 comma-separated numbers x1,dx1,x2,dx2, got {}", v.len()));
+    };
+    let x = [*a, *b, *c, *d];
+    if x.iter().any(|v| !v.is_finite()) {
+        return Err("every component must be finite".into());
+    }
+    Ok(x)
+}
+
+/// Streams samples and events to CSV writers as they come.
+struct CsvSink {
+    samples: Option<std::io::BufWriter<std::fs::File>>,
+    events: Option<std::io::BufWriter<std::fs::File>>,
+    event_count: usize,
+    error: Option<std::io::Error>,
+}
+
+impl Observer for CsvSink {
+    fn sample(&mut self, s: &Sample) {
+        if let Some(w) = self.samples.as_mut() {
+            let [a, b, c, d] = s.x;
+            if let Err(e) = writeln!(w, "{},{a},{b},{c},{d},{}", s.t, s.mode.name()) {
+                self.error.get_or_insert(e);
+            }
+        }
+    }
+    fn event(&mut self, e: &Event) {
+        self.event_count += 1;
+        if let Some(w) = self.events.as_mut() {
+            let [a, b, c, d] = e.x;
+            if let Err(err) = writeln!(w, "{},{},{a},{b},{c},{d}", e.t, e.kind.name()) {
+                self.error.get_or_insert(err);
+            }
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct Summary {
+    t_end: f64,
+    method: &'static str,
+    rtol: f64,
+    atol: f64,
+    effects: Effects,
+    final_state: State,
+    final_mode: &'static str,
+    events: usize,
+    stats: Stats,
+    wall_seconds: f64,
+}
+
+fn create(path: &std::path::Path, header: &str) -> Result<std::io::BufWriter<std::fs::File>, CliError> {
+    let f = std::fs::File::create(path).map_err(|e| CliError::io(format!("cannot create {}", path.display()), e))?;
+    let mut w = std::io::BufWriter::new(f);
+    writeln!(w, "{header}").map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))?;
+    Ok(w)
+}
+
+pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
+    let p = args.params.params()?;
+    if !args.t_end.is_finite() || args.t_end < 0.0 {
+        return Err(CliError::Usage(format!("--t-end must be a finite number >= 0, got {}", args.t_end)));
+    }
+    if !args.dt.is_finite() || args.dt <= 0.0 {
+        return Err(CliError::Usage(format!("--dt must be a positive number, got {}", args.dt)));
+    }
+    if args.t_end / args.dt > 5e8 {
+        return Err(CliError::Usage("--t-end / --dt asks for more than 5e8 samples".into()));
+    }
+    let mut tol = Tolerance::new(args.rtol);
+    if let Some(atol) = args.atol {
+        tol.atol = atol;
+    }
+    let cfg = SimConfig {
+        tol,
+        method: args.method,
+        output_dt: args.out.as_ref().map(|_| args.dt),
+        ..SimConfig::default()
+    };
+    let effects = Effects {
+        striker: !args.no_striker,
+        ..Effects::default()
+    };
+    let x0 = args.x0.unwrap_or_else(|| default_initial_state(p.v));
+    let mut sim = SceneSimulator::new(p, effects, x0, cfg)?;
+    let mut sink = CsvSink {
+        samples: match &args.out {
+            Some(path) => Some(create(path, "t,x1,dx1,x2,dx2,mode")?),
+            None => None,
+        },
+        events: match &args.events {
+            Some(path) => Some(create(path, "t,kind,x1,dx1,x2,dx2")?),
+            None => None,
+        },
+        event_count: 0,
+        error: None,
+    };
+    let start = std::time::Instant::now();
+    let result = sim.advance_to(args.t_end, &mut sink);
+    let wall = start.elapsed().as_secs_f64();
+    for w in [sink.samples.as_mut(), sink.events.as_mut()].into_iter().flatten() {
+        if let Err(e) = w.flush() {
+            sink.error.get_or_insert(e);
+        }
+    }
+    if let Some(e) = sink.error.take() {
+        return Err(CliError::io("cannot write output", e));
+    }
+    result?;
+    let summary = Summary {
+        t_end: sim.t(),
+        method: args.method.name(),
+        rtol: tol.rtol,
+        atol: tol.atol,
+        effects,
+        final_state: sim.state(),
+        final_mode: sim.mode().name(),
+        events: sink.event_count,
+        stats: sim.stats(),
+        wall_seconds: wall,
+    };
+    if args.json {
+        let text = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Failed(e.to_string()))?;
+        println!("{text}");
+    } else {
+        let s = &summary.stats;
+        println!(
+            "t = {:.6} s, mode {}, state [{:.6e}, {:.6e}, {:.6e}, {:.6e}]",
+            summary.t_end,
+            summary.final_mode,
+            summary.final_state[0],
+            summary.final_state[1],
+            summary.final_state[2],
+            summary.final_state[3]
+        );
+        println!(
+            "{} events; {} steps accepted, {} rejected, {} RHS evaluations; {:.3} s wall ({:.0}x real time)",
+            summary.events,
+            s.accepted_steps,
+            s.rejected_steps,
+            s.rhs_evals,
+            wall,
+            summary.t_end / wall.max(1e-12)
+        );
+    }
+    Ok(())
+}

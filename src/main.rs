@@ -1,0 +1,11 @@
+//! The `stickslip` binary: parses the command line and reports errors.
+
+use clap::Parser;
+
+fn main() {
+    let cli = stickslip::cli::Cli::parse();
+    if let Err(err) = stickslip::cli::run(cli) {
+        eprintln!("error: {err}");
+        std::process::exit(err.exit_code());
+    }
+}

@@ -1,0 +1,20 @@
+use thiserror::Error;
+
+/// Why a parameter set or an initial state was refused.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ModelError {
+    #[error("parameter `{name}` must be a finite number, got {value}")]
+    NotFinite { name: &'static str, value: f64 },
+    #[error("parameter `{name}` must be > 0, got {value}")]
+    NotPositive { name: &'static str, value: f64 },
+    #[error("parameter `{name}` must be >= 0, got {value}")]
+    Negative { name: &'static str, value: f64 },
+    #[error("parameter `{name}` = {value} is out of range: {why}")]
+    OutOfRange {
+        name: &'static str,
+        value: f64,
+        why: &'static str,
+    },
+    #[error("initial state component `{name}` must be finite, got {value}")]
+    StateNotFinite { name: &'static str, value: f64 },
+}

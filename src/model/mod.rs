@@ -1,0 +1,15 @@
+//! The physics of the paper's 2-DOF friction oscillator (Eq. (1)-(3)).
+//!
+//! Pure Rust, no GUI: parameters with their validation, the friction laws,
+//! and the right-hand sides of the body (mass `m1` on the belt) and the
+//! striker subsystem (mass `m2`, spring `k2`, dashpot `c2`).
+
+mod error;
+mod friction;
+mod mechanics;
+mod params;
+
+pub use error::ModelError;
+pub use friction::{Friction, FrictionLaw, FrictionKind};
+pub use mechanics::{energy, spring_force, State, DIM};
+pub use params::{Params, PAPER_K1, PAPER_K2, PAPER_M1, PAPER_M2, PAPER_C2, PAPER_VCR, PAPER_G};

@@ -1,0 +1,204 @@
+use serde::{Deserialize, Serialize};
+
+use super::{FrictionKind, ModelError};
+
+/// The paper's Section 5 values.
+pub const PAPER_K1: f64 = 156_250.0;
+pub const PAPER_K2: f64 = 35_156.0;
+pub const PAPER_M1: f64 = 250.0;
+pub const PAPER_M2: f64 = 100.0;
+pub const PAPER_C2: f64 = 250.0;
+pub const PAPER_VCR: f64 = 2.8;
+pub const PAPER_G: f64 = 9.81;
+
+/// Physical parameters of Eq. (1)-(2), SI units.
+///
+/// `v` (belt speed) and `mu` (friction coefficient) are the user's; the rest
+/// default to the paper's values. The Section 6 form uses the mass ratio
+/// `beta = m2/m1` and frequency ratio `gamma = omega2/omega1` with
+/// `omega1 = sqrt(k1/m1)`, `omega2 = sqrt(k2/m2)`, keeping `m1` and `k1`.
+///
+/// Special values: `v = 0` is a belt at rest, so the body can only ring down
+/// and stick (no drive, no self-excitation). For `v >= vcr` the friction
+/// characteristic has a non-negative slope at `y = v`, so friction damps and
+/// the slipping equilibrium is stable (no stick-slip): both are valid inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Params {
+    /// Body mass (kg).
+    pub m1: f64,
+    /// Striker mass (kg).
+    pub m2: f64,
+    /// Main spring, body to frame (N/m).
+    pub k1: f64,
+    /// Secondary spring, body to lever (N/m).
+    pub k2: f64,
+    /// Dashpot of the lever (N s/m).
+    pub c2: f64,
+    /// Critical relative velocity of the friction law (m/s).
+    pub vcr: f64,
+    /// Gravitational acceleration (m/s^2).
+    pub g: f64,
+    /// Belt speed (m/s).
+    pub v: f64,
+    /// Friction coefficient.
+    pub mu: f64,
+    /// Which friction characteristic replaces sgn-weighted Eq. (2).
+    pub friction: FrictionKind,
+}
+
+impl Default for Params {
+    /// The paper's parameters at a stick-slip point (v = 1 m/s, mu = 0.3).
+    fn default() -> Self {
+        Self {
+            m1: PAPER_M1,
+            m2: PAPER_M2,
+            k1: PAPER_K1,
+            k2: PAPER_K2,
+            c2: PAPER_C2,
+            vcr: PAPER_VCR,
+            g: PAPER_G,
+            v: 1.0,
+            mu: 0.3,
+            friction: FrictionKind::Cubic,
+        }
+    }
+}
+
+impl Params {
+    /// The paper's parameters with the given belt speed and friction coefficient.
+    pub fn paper(v: f64, mu: f64) -> Self {
+        Self {
+            v,
+            mu,
+            ..Self::default()
+        }
+    }
+
+    /// Natural frequency of the body on its main spring, sqrt(k1/m1) (rad/s).
+    pub fn omega1(&self) -> f64 {
+        (self.k1 / self.m1).sqrt()
+    }
+
+    /// Natural frequency of the striker on its spring, sqrt(k2/m2) (rad/s).
+    pub fn omega2(&self) -> f64 {
+        (self.k2 / self.m2).sqrt()
+    }
+
+    /// Mass ratio m2/m1.
+    pub fn beta(&self) -> f64 {
+        self.m2 / self.m1
+    }
+
+    /// Frequency ratio omega2/omega1.
+    pub fn gamma(&self) -> f64 {
+        self.omega2() / self.omega1()
+    }
+
+    /// Sets m2 and k2 from the Section 6 ratios, keeping m1 and k1.
+    pub fn set_ratios(&mut self, beta: f64, gamma: f64) {
+        let omega1 = self.omega1();
+        self.m2 = beta * self.m1;
+        self.k2 = self.m2 * (gamma * omega1).powi(2);
+    }
+
+    /// Returns a copy with m2 and k2 set from the Section 6 ratios.
+    pub fn with_ratios(mut self, beta: f64, gamma: f64) -> Self {
+        self.set_ratios(beta, gamma);
+        self
+    }
+
+    /// Normal-force scale of the friction law, mu m1 g (N): the largest
+    /// static friction force.
+    pub fn static_friction(&self) -> f64 {
+        self.mu * self.m1 * self.g
+    }
+
+    /// The friction law these parameters select.
+    pub fn friction_law(&self) -> super::Friction {
+        super::Friction::from_params(self)
+    }
+
+    /// Checks every value; the error names the first bad parameter.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let all = [
+            ("m1", self.m1),
+            ("m2", self.m2),
+            ("k1", self.k1),
+            ("k2", self.k2),
+            ("c2", self.c2),
+            ("vcr", self.vcr),
+            ("g", self.g),
+            ("v", self.v),
+            ("mu", self.mu),
+        ];
+        for (name, value) in all {
+            if !value.is_finite() {
+                return Err(ModelError::NotFinite { name, value });
+            }
+        }
+        for (name, value) in [
+            ("m1", self.m1),
+            ("m2", self.m2),
+            ("k1", self.k1),
+            ("k2", self.k2),
+            ("vcr", self.vcr),
+            ("g", self.g),
+        ] {
+            if value <= 0.0 {
+                return Err(ModelError::NotPositive { name, value });
+            }
+        }
+        for (name, value) in [("c2", self.c2), ("mu", self.mu), ("v", self.v)] {
+            if value < 0.0 {
+                return Err(ModelError::Negative { name, value });
+            }
+        }
+        self.friction.validate()?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The paper's defaults give beta = 0.4 and gamma = 0.75 (omega1 = 25 rad/s).
+    #[test]
+    fn paper_ratios() {
+        let p = Params::default();
+        assert!((p.omega1() - 25.0).abs() < 1e-12);
+        assert!((p.beta() - 0.4).abs() < 1e-15);
+        assert!((p.gamma() - (35_156.0f64 / 100.0).sqrt() / 25.0).abs() < 1e-15);
+    }
+
+    /// Setting the ratios and reading them back round-trips.
+    #[test]
+    fn ratios_round_trip() {
+        let p = Params::default().with_ratios(0.3, 1.2);
+        assert!((p.beta() - 0.3).abs() < 1e-14);
+        assert!((p.gamma() - 1.2).abs() < 1e-14);
+        assert_eq!(p.m1, PAPER_M1);
+        assert_eq!(p.k1, PAPER_K1);
+    }
+
+    /// Each class of bad value is refused with the parameter's name.
+    #[test]
+    fn validation_names_the_parameter() {
+        let bad = |f: fn(&mut Params)| {
+            let mut p = Params::default();
+            f(&mut p);
+            p.validate().unwrap_err()
+        };
+        assert!(matches!(bad(|p| p.m1 = 0.0), ModelError::NotPositive { name: "m1", .. }));
+        assert!(matches!(bad(|p| p.k2 = -1.0), ModelError::NotPositive { name: "k2", .. }));
+        assert!(matches!(bad(|p| p.c2 = -1.0), ModelError::Negative { name: "c2", .. }));
+        assert!(matches!(bad(|p| p.vcr = 0.0), ModelError::NotPositive { name: "vcr", .. }));
+        assert!(matches!(bad(|p| p.mu = -0.1), ModelError::Negative { name: "mu", .. }));
+        assert!(matches!(bad(|p| p.v = -1.0), ModelError::Negative { name: "v", .. }));
+        assert!(matches!(bad(|p| p.v = f64::NAN), ModelError::NotFinite { name: "v", .. }));
+        assert!(matches!(bad(|p| p.k1 = f64::INFINITY), ModelError::NotFinite { name: "k1", .. }));
+        assert!(Params::paper(0.0, 0.0).validate().is_ok());
+        assert!(Params::paper(5.0, 0.3).validate().is_ok());
+    }
+}

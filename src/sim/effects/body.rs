@@ -1,0 +1,171 @@
+//! The mechanical vector fields of Eq. (1), per mode.
+
+use crate::model::{Friction, Params, State};
+use crate::sim::{Flow, Mode};
+
+/// Friction force Fr in a slip mode at relative velocity y (the mode's
+/// smooth branch, extended past y = 0).
+pub fn slip_force(p: &Params, mode: Mode, y: f64) -> f64 {
+    slip_friction(&p.friction_law(), p, mode, y)
+}
+
+/// Friction force Fr of the smooth field of a slip mode, extended past y = 0.
+#[inline]
+pub(crate) fn slip_friction(law: &Friction, p: &Params, mode: Mode, y: f64) -> f64 {
+    let n = p.mu * p.m1 * p.g;
+    match mode {
+        Mode::SlipPos => n * law.magnitude(y),
+        Mode::SlipNeg => -n * law.magnitude(-y),
+        Mode::Stick => 0.0,
+    }
+}
+
+/// Eq. (1) with the striker: state `[x1, x1', x2, x2']`.
+#[derive(Debug, Clone)]
+pub struct BodyStriker {
+    p: Params,
+    law: Friction,
+}
+
+impl BodyStriker {
+    pub fn new(p: Params) -> Self {
+        Self {
+            law: p.friction_law(),
+            p,
+        }
+    }
+
+    /// The friction force acting in `mode` (the balancing force in stick).
+    #[inline]
+    pub fn friction(&self, mode: Mode, x: &State) -> f64 {
+        match mode {
+            Mode::Stick => -crate::model::spring_force(&self.p, x),
+            _ => slip_friction(&self.law, &self.p, mode, x[1] + self.p.v),
+        }
+    }
+
+    #[inline]
+    pub(crate) fn mech_rhs(&self, mode: Mode, x: &State, dx: &mut State) {
+        let p = &self.p;
+        let stretch = x[0] - x[2];
+        let fs = crate::model::spring_force(p, x);
+        match mode {
+            Mode::Stick => {
+                dx[0] = -p.v;
+                dx[1] = 0.0;
+            }
+            _ => {
+                let fr = slip_friction(&self.law, p, mode, x[1] + p.v);
+                dx[0] = x[1];
+                dx[1] = (-fs - fr) / p.m1;
+            }
+        }
+        dx[2] = x[3];
+        dx[3] = (-p.c2 * x[3] + p.k2 * stretch) / p.m2;
+    }
+}
+
+impl Flow<4> for BodyStriker {
+    const NAME: &'static str = "body+striker";
+
+    fn params(&self) -> &Params {
+        &self.p
+    }
+
+    fn set_params(&mut self, p: Params) {
+        *self = Self::new(p);
+    }
+
+    #[inline]
+    fn rhs(&self, mode: Mode, y: &[f64; 4], dy: &mut [f64; 4]) {
+        self.mech_rhs(mode, y, dy);
+    }
+
+    #[inline]
+    fn mechanical(&self, y: &[f64; 4]) -> State {
+        *y
+    }
+
+    fn lift(&self, x: &State) -> [f64; 4] {
+        *x
+    }
+
+    fn has_striker(&self) -> bool {
+        true
+    }
+
+    #[inline]
+    fn spring_force(&self, x: &State) -> f64 {
+        crate::model::spring_force(&self.p, x)
+    }
+
+    fn spring_gradient(&self) -> State {
+        [self.p.k1 + self.p.k2, 0.0, -self.p.k2, 0.0]
+    }
+}
+
+/// The body alone on its main spring (striker off): state `[x1, x1']`.
+#[derive(Debug, Clone)]
+pub struct BodyAlone {
+    p: Params,
+    law: Friction,
+}
+
+impl BodyAlone {
+    pub fn new(p: Params) -> Self {
+        Self {
+            law: p.friction_law(),
+            p,
+        }
+    }
+}
+
+impl Flow<2> for BodyAlone {
+    const NAME: &'static str = "body";
+
+    fn params(&self) -> &Params {
+        &self.p
+    }
+
+    fn set_params(&mut self, p: Params) {
+        *self = Self::new(p);
+    }
+
+    #[inline]
+    fn rhs(&self, mode: Mode, y: &[f64; 2], dy: &mut [f64; 2]) {
+        let p = &self.p;
+        match mode {
+            Mode::Stick => {
+                dy[0] = -p.v;
+                dy[1] = 0.0;
+            }
+            _ => {
+                let fr = slip_friction(&self.law, p, mode, y[1] + p.v);
+                dy[0] = y[1];
+                dy[1] = (-p.k1 * y[0] - fr) / p.m1;
+            }
+        }
+    }
+
+    #[inline]
+    fn mechanical(&self, y: &[f64; 2]) -> State {
+        [y[0], y[1], 0.0, 0.0]
+    }
+
+    fn lift(&self, x: &State) -> [f64; 2] {
+        [x[0], x[1]]
+    }
+
+    fn has_striker(&self) -> bool {
+        false
+    }
+
+    #[inline]
+    fn spring_force(&self, x: &State) -> f64 {
+        self.p.k1 * x[0]
+    }
+
+    fn spring_gradient(&self) -> State {
+        [self.p.k1, 0.0, 0.0, 0.0]
+    }
+}

@@ -1,0 +1,526 @@
+//! The event-driven Filippov driver (after Piiroinen & Kuznetsov).
+//!
+//! Each [`Mode`] has its own smooth vector field, integrated by an embedded
+//! RK pair. After every accepted step the mode's switching functions are
+//! checked at both ends of the step and, when their slopes say a dip is
+//! possible, inside it; a crossing is located on the dense output and the
+//! driver restarts at the state just past the switching point:
+//!
+//! * slip, y -> 0: sticks when |F_s| <= mu m1 g (Filippov sliding), crosses
+//!   into the other slip mode when |F_s| > mu m1 g;
+//! * stick, |F_s| -> mu m1 g: slips in the direction of the net force.
+
+use crate::model::{Params, State};
+
+use super::roots::{bracket_root, min_or_negative};
+use super::rk::Rhs;
+use super::stepper::{StepFailure, Stepper};
+use super::{Event, EventKind, Flow, Mode, Observer, Sample, Section, SimConfig, SimError, Stats, Switch};
+
+/// One mode's vector field as an ODE right-hand side.
+struct ModeRhs<'a, F> {
+    flow: &'a F,
+    mode: Mode,
+}
+
+impl<const N: usize, F: Flow<N>> Rhs<N> for ModeRhs<'_, F> {
+    #[inline]
+    fn eval(&mut self, _t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        self.flow.rhs(self.mode, y, dy);
+    }
+}
+
+/// A switching function g (>= 0 inside the current mode) and where its
+/// zero leads.
+#[derive(Clone, Copy)]
+enum Guard {
+    /// y = x1' + v times the mode's sign.
+    SlipVelocity(f64),
+    /// mu m1 g - F_s (exit into slip-) or mu m1 g + F_s (exit into slip+).
+    StickLimit(f64),
+    Section(Section),
+}
+
+/// A located crossing: the time just past it and the state there.
+struct Crossing<const N: usize> {
+    t: f64,
+    y: [f64; N],
+}
+
+/// Simulates a [`Flow`] through its mode switches.
+#[derive(Clone)]
+pub struct Simulator<F: Flow<N>, const N: usize> {
+    flow: F,
+    cfg: SimConfig,
+    stepper: Stepper<N>,
+    mode: Mode,
+    /// Sample grid: t_k = origin + k dt.
+    sample_origin: f64,
+    next_sample: u64,
+    switch_times: [f64; 64],
+    switch_count: u64,
+    switches: u64,
+    sections: u64,
+    /// Component work of the steppers replaced by set_config.
+    retired: (u64, u64, u64, u64),
+}
+
+/// Largest step: a tenth of the fastest natural period, so that no pair
+/// steps over a whole oscillation at loose tolerances.
+fn h_max_for(p: &Params) -> f64 {
+    let w2 = (p.k1 + p.k2) / p.m1 + p.k2 / p.m2;
+    let w = w2.sqrt() + p.c2 / p.m2;
+    (std::f64::consts::TAU / w) / 10.0
+}
+
+impl<F: Flow<N>, const N: usize> Simulator<F, N> {
+    /// Starts at t = 0 from the mechanical state `x0`. On y = 0 the
+    /// Filippov conditions pick the mode; in stick x1' = -v is imposed.
+    pub fn new(flow: F, x0: State, cfg: SimConfig) -> Result<Self, SimError> {
+        flow.params().validate()?;
+        cfg.validate()?;
+        let p = *flow.params();
+        let stepper = Stepper::new(cfg.method, cfg.tol, h_max_for(&p));
+        let mut sim = Self {
+            flow,
+            cfg,
+            stepper,
+            mode: Mode::SlipPos,
+            sample_origin: 0.0,
+            next_sample: 0,
+            switch_times: [f64::NEG_INFINITY; 64],
+            switch_count: 0,
+            switches: 0,
+            sections: 0,
+            retired: (0, 0, 0, 0),
+        };
+        sim.reset(0.0, x0)?;
+        Ok(sim)
+    }
+
+    /// Restarts at (t, x) with the sample grid anchored at t.
+    pub fn reset(&mut self, t: f64, x: State) -> Result<(), SimError> {
+        for (name, value) in ["x1", "dx1", "x2", "dx2"].into_iter().zip(x) {
+            if !value.is_finite() {
+                return Err(crate::model::ModelError::StateNotFinite { name, value }.into());
+            }
+        }
+        if !t.is_finite() {
+            return Err(SimError::Setting {
+                name: "t",
+                why: "the start time must be finite".into(),
+            });
+        }
+        let mut y = self.flow.lift(&x);
+        self.mode = self.classify(&mut y);
+        self.sample_origin = t;
+        self.next_sample = 0;
+        self.switch_times = [f64::NEG_INFINITY; 64];
+        self.switch_count = 0;
+        self.restart(t, y);
+        Ok(())
+    }
+
+    /// Picks the mode of a state (imposing x1' = -v when it sticks).
+    fn classify(&self, y: &mut [f64; N]) -> Mode {
+        let v = self.flow.params().v;
+        let rel = y[1] + v;
+        if rel > 0.0 {
+            Mode::SlipPos
+        } else if rel < 0.0 {
+            Mode::SlipNeg
+        } else {
+            let to = self.decide_on_surface(y);
+            if to == Mode::Stick {
+                y[1] = -v;
+            }
+            to
+        }
+    }
+
+    /// The Filippov decision on y = 0: stick inside |F_s| <= mu m1 g (on its
+    /// edge only while the force is not moving out), otherwise slip in the
+    /// direction of the net force.
+    fn decide_on_surface(&self, y: &[f64; N]) -> Mode {
+        let p = self.flow.params();
+        let x = self.flow.mechanical(y);
+        let fs = self.flow.spring_force(&x);
+        let bound = p.static_friction();
+        if fs > bound {
+            return Mode::SlipNeg;
+        }
+        if fs < -bound {
+            return Mode::SlipPos;
+        }
+        if fs.abs() < bound {
+            return Mode::Stick;
+        }
+        // On the edge: look at dF_s/dt along the stick field.
+        let mut ys = *y;
+        ys[1] = -p.v;
+        let mut dy = [0.0; N];
+        self.flow.rhs(Mode::Stick, &ys, &mut dy);
+        let dfs = dot(&self.flow.spring_gradient(), &self.flow.mechanical(&dy));
+        if fs >= bound && dfs > 0.0 {
+            Mode::SlipNeg
+        } else if fs <= -bound && dfs < 0.0 {
+            Mode::SlipPos
+        } else {
+            Mode::Stick
+        }
+    }
+
+    fn restart(&mut self, t: f64, y: [f64; N]) {
+        let mut rhs = ModeRhs {
+            flow: &self.flow,
+            mode: self.mode,
+        };
+        self.stepper.reset(&mut rhs, t, y);
+    }
+
+    pub fn t(&self) -> f64 {
+        self.stepper.t()
+    }
+
+    /// The full composed state (mechanical part first).
+    pub fn full_state(&self) -> &[f64; N] {
+        self.stepper.y()
+    }
+
+    pub fn state(&self) -> State {
+        self.flow.mechanical(self.stepper.y())
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    pub fn params(&self) -> &Params {
+        self.flow.params()
+    }
+
+    pub fn flow(&self) -> &F {
+        &self.flow
+    }
+
+    pub fn config(&self) -> &SimConfig {
+        &self.cfg
+    }
+
+    pub fn stats(&self) -> Stats {
+        let (a, r, e, d) = self.stepper.counters();
+        let (ra, rr, re, rd) = self.retired;
+        Stats {
+            accepted_steps: a + ra,
+            rejected_steps: r + rr,
+            rhs_evals: e + re,
+            component_evals: (e + re) * N as u64,
+            dense_preparations: d + rd,
+            switches: self.switches,
+            section_crossings: self.sections,
+        }
+    }
+
+    /// Applies new parameters at the current time without losing the state:
+    /// a stuck body moves on with the new belt speed; the mode is re-decided.
+    pub fn set_params(&mut self, p: Params) -> Result<(), SimError> {
+        p.validate()?;
+        let t = self.t();
+        let mut y = *self.stepper.y();
+        self.flow.set_params(p);
+        self.stepper.set_h_max(h_max_for(&p));
+        if self.mode == Mode::Stick {
+            y[1] = -p.v;
+        }
+        self.mode = self.classify(&mut y);
+        self.stepper.forget_step_size();
+        self.restart(t, y);
+        Ok(())
+    }
+
+    /// Changes tolerance, pair, outputs or guards, keeping the state.
+    pub fn set_config(&mut self, cfg: SimConfig) -> Result<(), SimError> {
+        cfg.validate()?;
+        let t = self.t();
+        let y = *self.stepper.y();
+        let (a, r, e, d) = self.stepper.counters();
+        self.retired = (self.retired.0 + a, self.retired.1 + r, self.retired.2 + e, self.retired.3 + d);
+        if cfg.output_dt != self.cfg.output_dt {
+            self.sample_origin = t;
+            self.next_sample = 0;
+        }
+        self.cfg = cfg;
+        self.stepper = Stepper::new(cfg.method, cfg.tol, h_max_for(self.flow.params()));
+        self.restart(t, y);
+        Ok(())
+    }
+
+    /// Simulates until `t_end`, reporting samples and events as they come.
+    pub fn advance_to(&mut self, t_end: f64, obs: &mut impl Observer) -> Result<(), SimError> {
+        if !t_end.is_finite() {
+            return Err(SimError::Setting {
+                name: "t_end",
+                why: "must be finite".into(),
+            });
+        }
+        if t_end <= self.t() {
+            self.emit_samples(self.t(), obs);
+            return Ok(());
+        }
+        while self.t() < t_end {
+            self.step_once(t_end, obs)?;
+        }
+        self.emit_samples(self.t(), obs);
+        Ok(())
+    }
+
+    /// Simulates a further `duration` seconds (the real-time thread's call).
+    pub fn advance(&mut self, duration: f64, obs: &mut impl Observer) -> Result<(), SimError> {
+        let t_end = self.t() + duration.max(0.0);
+        self.advance_to(t_end, obs)
+    }
+
+    fn step_once(&mut self, t_end: f64, obs: &mut impl Observer) -> Result<(), SimError> {
+        let mut rhs = ModeRhs {
+            flow: &self.flow,
+            mode: self.mode,
+        };
+        self.stepper.step(&mut rhs, t_end).map_err(|e| match e {
+            StepFailure::StepTooSmall { t, h } => SimError::StepTooSmall { t, h },
+            StepFailure::NotFinite { t } => SimError::NotFinite { t },
+        })?;
+
+        // The mode's switching functions; keep the earliest crossing.
+        let bound = self.flow.params().static_friction();
+        let (g1, g2) = match self.mode {
+            Mode::SlipPos => (Guard::SlipVelocity(1.0), None),
+            Mode::SlipNeg => (Guard::SlipVelocity(-1.0), None),
+            Mode::Stick => (Guard::StickLimit(-1.0), Some(Guard::StickLimit(1.0))),
+        };
+        let mut hit = self.locate(g1, bound, true).map(|c| (c, g1));
+        if let Some(g2) = g2 {
+            if let Some(c2) = self.locate(g2, bound, true) {
+                if hit.as_ref().is_none_or(|(c1, _)| c2.t < c1.t) {
+                    hit = Some((c2, g2));
+                }
+            }
+        }
+        let seg_end = hit.as_ref().map_or(self.t(), |(c, _)| c.t);
+
+        if let Some(section) = self.cfg.section {
+            self.report_sections(section, bound, seg_end, obs);
+        }
+        self.emit_samples(seg_end, obs);
+
+        if let Some((crossing, guard)) = hit {
+            self.switch(crossing, guard, obs)?;
+        }
+        Ok(())
+    }
+
+    /// Value of a guard at a full state.
+    #[inline]
+    fn guard_value(&self, guard: Guard, bound: f64, y: &[f64; N]) -> f64 {
+        let x = self.flow.mechanical(y);
+        match guard {
+            Guard::SlipVelocity(sign) => sign * (x[1] + self.flow.params().v),
+            Guard::StickLimit(sign) => bound + sign * self.flow.spring_force(&x),
+            Guard::Section(s) => s.value(&x),
+        }
+    }
+
+    /// Slope of a guard along a derivative.
+    #[inline]
+    fn guard_slope(&self, guard: Guard, dy: &[f64; N]) -> f64 {
+        let dx = self.flow.mechanical(dy);
+        match guard {
+            Guard::SlipVelocity(sign) => sign * dx[1],
+            Guard::StickLimit(sign) => sign * dot(&self.flow.spring_gradient(), &dx),
+            Guard::Section(s) => s.value(&dx) - s.offset * f64::from(s.direction),
+        }
+    }
+
+    /// Finds the first point in the last step where the guard goes from
+    /// >= 0 to < 0. `mode_guard`: a guard already negative at the start of
+    /// the step fires at once (a section already past does not).
+    fn locate(&mut self, guard: Guard, bound: f64, mode_guard: bool) -> Option<Crossing<N>> {
+        let (t0, t1) = (self.stepper.t_prev(), self.stepper.t());
+        let y0 = *self.stepper.y_prev();
+        let y1 = *self.stepper.y();
+        let g0 = self.guard_value(guard, bound, &y0);
+        let g1 = self.guard_value(guard, bound, &y1);
+        if g0 < 0.0 {
+            return mode_guard.then_some(Crossing { t: t0, y: y0 });
+        }
+        let d1 = self.guard_slope(guard, self.stepper.f());
+        if g1 == 0.0 && d1 < 0.0 {
+            return Some(Crossing { t: t1, y: y1 });
+        }
+        // Search interval [t0, tr] with g(tr) < 0, or none.
+        let right = if g1 < 0.0 {
+            Some((t1, g1))
+        } else {
+            let d0 = self.guard_slope(guard, self.stepper.f_prev());
+            if d0 < 0.0 && d1 > 0.0 {
+                // A dip inside the step: grazing or a double crossing.
+                let (tm, gm) = min_or_negative(|t| self.guard_at(guard, bound, t), t0, t1);
+                (gm < 0.0).then_some((tm, gm))
+            } else {
+                None
+            }
+        }?;
+        // First sign change on a fine grid, then refine.
+        let (mut ta, mut ga) = (t0, g0);
+        let (mut tb, mut gb) = right;
+        const GRID: usize = 8;
+        for j in 1..GRID {
+            let t = t0 + (right.0 - t0) * j as f64 / GRID as f64;
+            let g = self.guard_at(guard, bound, t);
+            if g < 0.0 {
+                (tb, gb) = (t, g);
+                break;
+            }
+            (ta, ga) = (t, g);
+        }
+        let tol = 4.0 * f64::EPSILON * tb.abs().max(1.0);
+        let (_, t_right) = bracket_root(|t| self.guard_at(guard, bound, t), ta, ga, tb, gb, tol);
+        let mut y = [0.0; N];
+        let mut rhs = ModeRhs {
+            flow: &self.flow,
+            mode: self.mode,
+        };
+        self.stepper.dense(&mut rhs, t_right, &mut y);
+        Some(Crossing { t: t_right, y })
+    }
+
+    /// The guard on the dense output of the last step.
+    fn guard_at(&mut self, guard: Guard, bound: f64, t: f64) -> f64 {
+        let mut y = [0.0; N];
+        let mut rhs = ModeRhs {
+            flow: &self.flow,
+            mode: self.mode,
+        };
+        self.stepper.dense(&mut rhs, t, &mut y);
+        self.guard_value(guard, bound, &y)
+    }
+
+    /// Reports the section crossings inside [t_prev, seg_end].
+    fn report_sections(&mut self, section: Section, bound: f64, seg_end: f64, obs: &mut impl Observer) {
+        let guard = Guard::Section(Section {
+            direction: -section.direction,
+            ..section
+        });
+        if let Some(c) = self.locate(guard, bound, false) {
+            if c.t <= seg_end {
+                self.sections += 1;
+                obs.event(&Event {
+                    t: c.t,
+                    kind: EventKind::Section,
+                    x: self.flow.mechanical(&c.y),
+                });
+            }
+        }
+    }
+
+    /// Emits the samples of the grid up to t_hi from the last step.
+    fn emit_samples(&mut self, t_hi: f64, obs: &mut impl Observer) {
+        let Some(dt) = self.cfg.output_dt else {
+            return;
+        };
+        loop {
+            let tk = self.sample_origin + self.next_sample as f64 * dt;
+            if tk > t_hi * (1.0 + 1e-15) + 1e-300 {
+                break;
+            }
+            let mut y = [0.0; N];
+            let mut rhs = ModeRhs {
+                flow: &self.flow,
+                mode: self.mode,
+            };
+            if tk >= self.stepper.t_prev() {
+                self.stepper.dense(&mut rhs, tk.min(self.stepper.t()), &mut y);
+            } else {
+                y = *self.stepper.y_prev();
+            }
+            let x = self.flow.mechanical(&y);
+            obs.sample(&Sample {
+                t: tk,
+                x,
+                mode: self.mode,
+                friction: self.friction(self.mode, &x),
+            });
+            self.next_sample += 1;
+        }
+    }
+
+    /// Friction force on the body in a mode (the balancing force in stick).
+    pub fn friction(&self, mode: Mode, x: &State) -> f64 {
+        let p = self.flow.params();
+        match mode {
+            Mode::Stick => -self.flow.spring_force(x),
+            _ => crate::sim::effects::slip_force(p, mode, x[1] + p.v),
+        }
+    }
+
+    fn switch(&mut self, c: Crossing<N>, guard: Guard, obs: &mut impl Observer) -> Result<(), SimError> {
+        let from = self.mode;
+        let mut y = c.y;
+        let (to, kind, normal) = match guard {
+            Guard::SlipVelocity(_) => {
+                let to = match self.decide_on_surface(&y) {
+                    // Field pushes back into the same side: a touch at the
+                    // edge of the sticking region; stick and let the stick
+                    // guards decide at once.
+                    m if m == from => Mode::Stick,
+                    m => m,
+                };
+                let kind = if to == Mode::Stick {
+                    EventKind::Stick
+                } else {
+                    EventKind::Cross { to }
+                };
+                (to, kind, [0.0, 1.0, 0.0, 0.0])
+            }
+            Guard::StickLimit(sign) => {
+                let to = if sign < 0.0 { Mode::SlipNeg } else { Mode::SlipPos };
+                (to, EventKind::Unstick { to }, self.flow.spring_gradient())
+            }
+            Guard::Section(_) => unreachable!("sections do not switch modes"),
+        };
+        if to == Mode::Stick {
+            y[1] = -self.flow.params().v;
+        }
+        self.flow.on_switch(&Switch { from, to, normal }, &mut y);
+        self.mode = to;
+        self.switches += 1;
+        obs.event(&Event {
+            t: c.t,
+            kind,
+            x: self.flow.mechanical(&y),
+        });
+        self.zeno_guard(c.t)?;
+        self.restart(c.t, y);
+        Ok(())
+    }
+
+    fn zeno_guard(&mut self, t: f64) -> Result<(), SimError> {
+        let ring = self.switch_times.len();
+        let k = self.cfg.zeno_count.min(ring);
+        let idx = (self.switch_count as usize) % ring;
+        self.switch_times[idx] = t;
+        self.switch_count += 1;
+        if self.switch_count as usize >= k {
+            let oldest = self.switch_times[(self.switch_count as usize - k) % ring];
+            let span = t - oldest;
+            if span < self.cfg.zeno_span {
+                return Err(SimError::Zeno { t, count: k, span });
+            }
+        }
+        Ok(())
+    }
+}
+
+#[inline]
+fn dot(a: &State, b: &State) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+}

@@ -1,0 +1,63 @@
+//! The event-driven Filippov simulator.
+//!
+//! # The system
+//!
+//! With state x = (x1, x1', x2, x2') and relative velocity y = x1' + v,
+//! Eq. (1) of the paper reads
+//!
+//! ```text
+//! m1 x1'' = -k1 x1 - k2 (x1 - x2) - Fr(y)
+//! m2 x2'' = -c2 x2' - k2 (x2 - x1)
+//! ```
+//!
+//! and is a Filippov system with switching surface Σ = {y = 0}. Off Σ,
+//! Fr(y) = mu m1 g phi(y) (Eq. (2); phi is the [`FrictionLaw`](crate::model::FrictionLaw)).
+//! On Σ, with F_s = k1 x1 + k2 (x1 - x2), Eq. (3) makes the friction
+//! set-valued: the body *sticks* (x1' = -v exactly, x1'' = 0, Fr = -F_s)
+//! while |F_s| <= mu m1 g, and the striker moves on under its own equation.
+//! The three smooth fields, one per [`Mode`], are
+//!
+//! * slip+ (y > 0): Fr = mu m1 g phi+(y), phi+ the law's y > 0 branch;
+//! * slip- (y < 0): Fr = -mu m1 g phi+(-y);
+//! * stick (y = 0): x1' = -v, x1'' = 0.
+//!
+//! Each is integrated on its own (extended smoothly past Σ, so that RK
+//! stages never see the jump); the switching functions are
+//! h_slip = ±y and h_stick = mu m1 g ∓ F_s, located by root finding on the
+//! dense output. At y = 0 the Filippov conditions decide: the slip+ field
+//! points into Σ iff F_s > -mu m1 g, the slip- field iff F_s < mu m1 g, so
+//! the body sticks iff |F_s| <= mu m1 g and otherwise crosses Σ.
+//!
+//! # Composition
+//!
+//! A [`Flow`] is one composition of [`effects`]; the driver
+//! [`Simulator`] is generic over it, so an effect that is off is not in the
+//! code that runs. [`SceneSimulator`] picks the composition a scene asks for.
+
+mod config;
+pub mod effects;
+mod error;
+mod filippov;
+mod flow;
+mod mode;
+mod output;
+pub mod rk;
+mod roots;
+mod scene_sim;
+pub mod smoothed;
+mod stepper;
+
+pub use config::{Section, SimConfig};
+pub use error::SimError;
+pub use filippov::Simulator;
+pub use flow::{Flow, Switch};
+pub use mode::Mode;
+pub use output::{Event, EventKind, EventLog, Observer, Recorder, Sample, Stats};
+pub use rk::{Method, Tolerance};
+pub use scene_sim::SceneSimulator;
+
+/// The default initial state: x1 = x2 = 0, the striker at rest and the body
+/// stuck to the belt (x1' = -v), as the paper's machine starts.
+pub fn default_initial_state(v: f64) -> crate::model::State {
+    [0.0, -v, 0.0, 0.0]
+}

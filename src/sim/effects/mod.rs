@@ -13,6 +13,7 @@
 
 mod body;
 mod energy;
+pub mod variational;
 
 pub use body::{slip_force, BodyAlone, BodyStriker};
 pub use energy::EnergyAudit;

@@ -1,0 +1,1 @@
+//! The first variational equations as an effect (for monodromy matrices).

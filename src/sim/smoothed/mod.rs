@@ -3,6 +3,10 @@
 //! Kept for the work-precision comparison; the event-driven simulator is the
 //! tool's answer.
 
+mod rosenbrock;
+
+pub use rosenbrock::{Rodas4, StiffRhs};
+
 use crate::model::{Friction, Params, State};
 
 /// Right-hand side of Eq. (1) with Fr = mu m1 g phi(|y|) tanh(y / eps).

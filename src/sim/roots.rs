@@ -2,8 +2,8 @@
 
 /// Finds the first crossing of g from >= 0 to < 0 in [ta, tb] given
 /// g(ta) >= 0 > g(tb). Returns (left, right) bracketing the root with
-/// g(left) >= 0 > g(right) and right - left <= tol (Illinois method,
-/// falling back to bisection when it stalls).
+/// g(left) >= 0 > g(right) and right - left <= tol (Illinois method;
+/// bisection only where the secant point is not finite).
 pub fn bracket_root(
     mut g: impl FnMut(f64) -> f64,
     mut ta: f64,
@@ -17,12 +17,16 @@ pub fn bracket_root(
         if tb - ta <= tol {
             break;
         }
-        // Regula falsi point, kept away from the ends.
+        // Regula falsi point, at least tol/2 inside the bracket: once the
+        // estimate is within tol of the root the next point lands across it
+        // and closes the bracket. (Keeping it a fixed fraction of the width
+        // away from the ends instead turns every late iteration into a
+        // bisection, ~45 evaluations per root instead of ~10.)
         let mut t = (ta * gb - tb * ga) / (gb - ga);
-        let w = tb - ta;
-        if !(t > ta + 0.01 * w && t < tb - 0.01 * w) || !t.is_finite() {
+        if !t.is_finite() {
             t = 0.5 * (ta + tb);
         }
+        t = t.clamp(ta + 0.5 * tol, tb - 0.5 * tol);
         if t <= ta || t >= tb {
             break;
         }
@@ -96,6 +100,31 @@ mod tests {
         let (a, b) = bracket_root(g, 0.0, 1.0, 2.0, -7.0, 1e-14);
         assert!(b - a <= 1e-14 && a <= 1.0 && b >= 1.0 - 1e-14, "{a} {b}");
         assert!(g(a) >= 0.0 && g(b) < 0.0);
+    }
+
+    /// The Illinois iteration keeps its superlinear convergence: a smooth
+    /// simple root in a step-sized bracket is closed to 4 ulp in far fewer
+    /// evaluations than bisection's ~45 (event location runs this per event).
+    #[test]
+    fn converges_superlinearly() {
+        // Brackets as event location makes them: one cell (1/8) of a step,
+        // the guard a smooth curve (here an oscillation at 25 rad/s).
+        for (root, cell) in [(0.3, 6e-3), (37.004_1, 2e-3), (5.000_000_1, 1e-4)] {
+            let f = |t: f64| -(25.0 * (t - root)).sin() - 0.5 * (25.0 * (t - root)).powi(2);
+            let (t0, t1) = (root - 0.6 * cell, root + 0.4 * cell);
+            let mut n = 0;
+            let g = |t: f64| {
+                n += 1;
+                f(t)
+            };
+            let tol = 4.0 * f64::EPSILON * t1.abs().max(1.0);
+            let (a, b) = bracket_root(g, t0, f(t0), t1, f(t1), tol);
+            assert!(b - a <= tol && f(a) >= 0.0 && f(b) < 0.0, "{a} {b}");
+            assert!(n <= 12, "{n} evaluations for root {root}");
+        }
+        // A root exactly at the left end closes at once.
+        let (a, b) = bracket_root(|t| -t, 0.0, 0.0, 1e-3, -1e-3, 1e-15);
+        assert!(a == 0.0 && b - a <= 1e-15, "{a} {b}");
     }
 
     /// A dip below zero between two positive ends is found.

@@ -71,6 +71,8 @@ fn open_default(_scene: Option<String>, _exit_after: Option<f64>) -> Result<(), 
             command: Some(Command::Simulate(args)),
             ..
         }) => simulate::run(&args),
-        _ => Err(CliError::Failed("cannot build the default simulation".into())),
+        _ => Err(CliError::Failed(
+            "cannot build the default simulation".into(),
+        )),
     }
 }

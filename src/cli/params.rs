@@ -68,7 +68,9 @@ impl ParamArgs {
             let gamma = self.gamma.unwrap_or(p.gamma());
             for (name, value) in [("beta", beta), ("gamma", gamma)] {
                 if !value.is_finite() || value <= 0.0 {
-                    return Err(CliError::Usage(format!("--{name} must be a positive number, got {value}")));
+                    return Err(CliError::Usage(format!(
+                        "--{name} must be a positive number, got {value}"
+                    )));
                 }
             }
             p.set_ratios(beta, gamma);
@@ -118,7 +120,9 @@ pub fn parse_range(s: &str) -> Result<Range, String> {
         .parse()
         .map_err(|_| format!("`{n}` is not a whole number of points"))?;
     if count == 0 || count > 1_000_000 {
-        return Err(format!("the number of points must be in 1..=1000000, got {count}"));
+        return Err(format!(
+            "the number of points must be in 1..=1000000, got {count}"
+        ));
     }
     Ok(Range { start, end, count })
 }

@@ -7,7 +7,10 @@ use serde::Serialize;
 
 use crate::model::State;
 use crate::sim::effects::Effects;
-use crate::sim::{default_initial_state, Event, Method, Observer, Sample, SceneSimulator, SimConfig, Stats, Tolerance};
+use crate::sim::{
+    default_initial_state, Event, Method, Observer, Sample, SceneSimulator, SimConfig, Stats,
+    Tolerance,
+};
 
 use super::{CliError, ParamArgs};
 
@@ -51,10 +54,17 @@ pub struct SimulateArgs {
 fn parse_state(s: &str) -> Result<State, String> {
     let v: Vec<f64> = s
         .split(',')
-        .map(|t| t.trim().parse::<f64>().map_err(|_| format!("`{t}` is not a number")))
+        .map(|t| {
+            t.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("`{t}` is not a number"))
+        })
         .collect::<Result<_, _>>()?;
     let [a, b, c, d] = v.as_slice() else {
-        return Err(format!("expected 4 comma-separated numbers x1,dx1,x2,dx2, got {}", v.len()));
+        return Err(format!(
+            "expected 4 comma-separated numbers x1,dx1,x2,dx2, got {}",
+            v.len()
+        ));
     };
     let x = [*a, *b, *c, *d];
     if x.iter().any(|v| !v.is_finite()) {
@@ -105,23 +115,36 @@ struct Summary {
     wall_seconds: f64,
 }
 
-fn create(path: &std::path::Path, header: &str) -> Result<std::io::BufWriter<std::fs::File>, CliError> {
-    let f = std::fs::File::create(path).map_err(|e| CliError::io(format!("cannot create {}", path.display()), e))?;
+fn create(
+    path: &std::path::Path,
+    header: &str,
+) -> Result<std::io::BufWriter<std::fs::File>, CliError> {
+    let f = std::fs::File::create(path)
+        .map_err(|e| CliError::io(format!("cannot create {}", path.display()), e))?;
     let mut w = std::io::BufWriter::new(f);
-    writeln!(w, "{header}").map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))?;
+    writeln!(w, "{header}")
+        .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))?;
     Ok(w)
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let p = args.params.params()?;
     if !args.t_end.is_finite() || args.t_end < 0.0 {
-        return Err(CliError::Usage(format!("--t-end must be a finite number >= 0, got {}", args.t_end)));
+        return Err(CliError::Usage(format!(
+            "--t-end must be a finite number >= 0, got {}",
+            args.t_end
+        )));
     }
     if !args.dt.is_finite() || args.dt <= 0.0 {
-        return Err(CliError::Usage(format!("--dt must be a positive number, got {}", args.dt)));
+        return Err(CliError::Usage(format!(
+            "--dt must be a positive number, got {}",
+            args.dt
+        )));
     }
     if args.t_end / args.dt > 5e8 {
-        return Err(CliError::Usage("--t-end / --dt asks for more than 5e8 samples".into()));
+        return Err(CliError::Usage(
+            "--t-end / --dt asks for more than 5e8 samples".into(),
+        ));
     }
     let mut tol = Tolerance::new(args.rtol);
     if let Some(atol) = args.atol {
@@ -154,7 +177,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let start = std::time::Instant::now();
     let result = sim.advance_to(args.t_end, &mut sink);
     let wall = start.elapsed().as_secs_f64();
-    for w in [sink.samples.as_mut(), sink.events.as_mut()].into_iter().flatten() {
+    for w in [sink.samples.as_mut(), sink.events.as_mut()]
+        .into_iter()
+        .flatten()
+    {
         if let Err(e) = w.flush() {
             sink.error.get_or_insert(e);
         }
@@ -176,7 +202,8 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         wall_seconds: wall,
     };
     if args.json {
-        let text = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Failed(e.to_string()))?;
+        let text =
+            serde_json::to_string_pretty(&summary).map_err(|e| CliError::Failed(e.to_string()))?;
         println!("{text}");
     } else {
         let s = &summary.stats;

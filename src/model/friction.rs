@@ -26,7 +26,10 @@ pub enum FrictionKind {
     /// Constant dry friction sgn(y).
     Coulomb,
     /// Stribeck: (r + (1 - r) exp(-|y|/vs)) sgn(y), kinetic/static ratio r.
-    Stribeck { kinetic_ratio: f64, stribeck_velocity: f64 },
+    Stribeck {
+        kinetic_ratio: f64,
+        stribeck_velocity: f64,
+    },
 }
 
 impl FrictionKind {

@@ -18,8 +18,5 @@ pub fn spring_force(p: &Params, x: &State) -> f64 {
 /// Kinetic plus potential energy (J).
 pub fn energy(p: &Params, x: &State) -> f64 {
     let stretch = x[0] - x[2];
-    0.5 * (p.m1 * x[1] * x[1]
-        + p.m2 * x[3] * x[3]
-        + p.k1 * x[0] * x[0]
-        + p.k2 * stretch * stretch)
+    0.5 * (p.m1 * x[1] * x[1] + p.m2 * x[3] * x[3] + p.k1 * x[0] * x[0] + p.k2 * stretch * stretch)
 }

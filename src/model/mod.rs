@@ -10,6 +10,6 @@ mod mechanics;
 mod params;
 
 pub use error::ModelError;
-pub use friction::{Friction, FrictionLaw, FrictionKind};
+pub use friction::{Friction, FrictionKind, FrictionLaw};
 pub use mechanics::{energy, spring_force, State, DIM};
-pub use params::{Params, PAPER_K1, PAPER_K2, PAPER_M1, PAPER_M2, PAPER_C2, PAPER_VCR, PAPER_G};
+pub use params::{Params, PAPER_C2, PAPER_G, PAPER_K1, PAPER_K2, PAPER_M1, PAPER_M2, PAPER_VCR};

@@ -190,14 +190,38 @@ mod tests {
             f(&mut p);
             p.validate().unwrap_err()
         };
-        assert!(matches!(bad(|p| p.m1 = 0.0), ModelError::NotPositive { name: "m1", .. }));
-        assert!(matches!(bad(|p| p.k2 = -1.0), ModelError::NotPositive { name: "k2", .. }));
-        assert!(matches!(bad(|p| p.c2 = -1.0), ModelError::Negative { name: "c2", .. }));
-        assert!(matches!(bad(|p| p.vcr = 0.0), ModelError::NotPositive { name: "vcr", .. }));
-        assert!(matches!(bad(|p| p.mu = -0.1), ModelError::Negative { name: "mu", .. }));
-        assert!(matches!(bad(|p| p.v = -1.0), ModelError::Negative { name: "v", .. }));
-        assert!(matches!(bad(|p| p.v = f64::NAN), ModelError::NotFinite { name: "v", .. }));
-        assert!(matches!(bad(|p| p.k1 = f64::INFINITY), ModelError::NotFinite { name: "k1", .. }));
+        assert!(matches!(
+            bad(|p| p.m1 = 0.0),
+            ModelError::NotPositive { name: "m1", .. }
+        ));
+        assert!(matches!(
+            bad(|p| p.k2 = -1.0),
+            ModelError::NotPositive { name: "k2", .. }
+        ));
+        assert!(matches!(
+            bad(|p| p.c2 = -1.0),
+            ModelError::Negative { name: "c2", .. }
+        ));
+        assert!(matches!(
+            bad(|p| p.vcr = 0.0),
+            ModelError::NotPositive { name: "vcr", .. }
+        ));
+        assert!(matches!(
+            bad(|p| p.mu = -0.1),
+            ModelError::Negative { name: "mu", .. }
+        ));
+        assert!(matches!(
+            bad(|p| p.v = -1.0),
+            ModelError::Negative { name: "v", .. }
+        ));
+        assert!(matches!(
+            bad(|p| p.v = f64::NAN),
+            ModelError::NotFinite { name: "v", .. }
+        ));
+        assert!(matches!(
+            bad(|p| p.k1 = f64::INFINITY),
+            ModelError::NotFinite { name: "k1", .. }
+        ));
         assert!(Params::paper(0.0, 0.0).validate().is_ok());
         assert!(Params::paper(5.0, 0.3).validate().is_ok());
     }

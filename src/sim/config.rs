@@ -89,7 +89,10 @@ impl SimConfig {
                 || s.normal.iter().all(|v| *v == 0.0)
                 || !(s.direction == 1 || s.direction == -1)
             {
-                return bad("section", "needs a finite non-zero normal and direction +1 or -1");
+                return bad(
+                    "section",
+                    "needs a finite non-zero normal and direction +1 or -1",
+                );
             }
         }
         if self.zeno_count < 2 || !(self.zeno_span > 0.0) {

@@ -9,7 +9,9 @@ pub enum SimError {
     Model(#[from] ModelError),
     #[error("invalid setting `{name}`: {why}")]
     Setting { name: &'static str, why: String },
-    #[error("step size underflow at t = {t} (h = {h:e}): the problem is too stiff for the tolerance")]
+    #[error(
+        "step size underflow at t = {t} (h = {h:e}): the problem is too stiff for the tolerance"
+    )]
     StepTooSmall { t: f64, h: f64 },
     #[error("the state became non-finite at t = {t}")]
     NotFinite { t: f64 },

@@ -12,10 +12,12 @@
 
 use crate::model::{Params, State};
 
-use super::roots::{bracket_root, min_or_negative};
 use super::rk::Rhs;
+use super::roots::{bracket_root, min_or_negative};
 use super::stepper::{StepFailure, Stepper};
-use super::{Event, EventKind, Flow, Mode, Observer, Sample, Section, SimConfig, SimError, Stats, Switch};
+use super::{
+    Event, EventKind, Flow, Mode, Observer, Sample, Section, SimConfig, SimError, Stats, Switch,
+};
 
 /// One mode's vector field as an ODE right-hand side.
 struct ModeRhs<'a, F> {
@@ -42,6 +44,7 @@ enum Guard {
 }
 
 /// A located crossing: the time just past it and the state there.
+#[derive(Clone, Copy)]
 struct Crossing<const N: usize> {
     t: f64,
     y: [f64; N],
@@ -63,6 +66,15 @@ pub struct Simulator<F: Flow<N>, const N: usize> {
     sections: u64,
     /// Component work of the steppers replaced by set_config.
     retired: (u64, u64, u64, u64),
+    /// The caller's time and state. The integrator may be ahead of it (its
+    /// last step reaches past `t_now`): output is taken from the dense
+    /// output, so how a run is cut into slices does not change its steps.
+    t_now: f64,
+    y_now: [f64; N],
+    /// A mode switch located in the last step, applied when time reaches it.
+    pending: Option<(Crossing<N>, Guard)>,
+    /// A section crossing located in the last step, reported when time reaches it.
+    pending_section: Option<Event>,
 }
 
 /// Largest step: a tenth of the fastest natural period, so that no pair
@@ -93,6 +105,10 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             switches: 0,
             sections: 0,
             retired: (0, 0, 0, 0),
+            t_now: 0.0,
+            y_now: [0.0; N],
+            pending: None,
+            pending_section: None,
         };
         sim.reset(0.0, x0)?;
         Ok(sim)
@@ -176,19 +192,23 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             mode: self.mode,
         };
         self.stepper.reset(&mut rhs, t, y);
+        self.t_now = t;
+        self.y_now = y;
+        self.pending = None;
+        self.pending_section = None;
     }
 
     pub fn t(&self) -> f64 {
-        self.stepper.t()
+        self.t_now
     }
 
     /// The full composed state (mechanical part first).
     pub fn full_state(&self) -> &[f64; N] {
-        self.stepper.y()
+        &self.y_now
     }
 
     pub fn state(&self) -> State {
-        self.flow.mechanical(self.stepper.y())
+        self.flow.mechanical(&self.y_now)
     }
 
     pub fn mode(&self) -> Mode {
@@ -225,8 +245,8 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
     /// a stuck body moves on with the new belt speed; the mode is re-decided.
     pub fn set_params(&mut self, p: Params) -> Result<(), SimError> {
         p.validate()?;
-        let t = self.t();
-        let mut y = *self.stepper.y();
+        let t = self.t_now;
+        let mut y = self.y_now;
         self.flow.set_params(p);
         self.stepper.set_h_max(h_max_for(&p));
         if self.mode == Mode::Stick {
@@ -241,10 +261,15 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
     /// Changes tolerance, pair, outputs or guards, keeping the state.
     pub fn set_config(&mut self, cfg: SimConfig) -> Result<(), SimError> {
         cfg.validate()?;
-        let t = self.t();
-        let y = *self.stepper.y();
+        let t = self.t_now;
+        let y = self.y_now;
         let (a, r, e, d) = self.stepper.counters();
-        self.retired = (self.retired.0 + a, self.retired.1 + r, self.retired.2 + e, self.retired.3 + d);
+        self.retired = (
+            self.retired.0 + a,
+            self.retired.1 + r,
+            self.retired.2 + e,
+            self.retired.3 + d,
+        );
         if cfg.output_dt != self.cfg.output_dt {
             self.sample_origin = t;
             self.next_sample = 0;
@@ -255,7 +280,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         Ok(())
     }
 
-    /// Simulates until `t_end`, reporting samples and events as they come.
+    /// Simulates until `t_end`, reporting samples and events in time order.
     pub fn advance_to(&mut self, t_end: f64, obs: &mut impl Observer) -> Result<(), SimError> {
         if !t_end.is_finite() {
             return Err(SimError::Setting {
@@ -263,15 +288,36 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 why: "must be finite".into(),
             });
         }
-        if t_end <= self.t() {
-            self.emit_samples(self.t(), obs);
-            return Ok(());
+        let t_end = t_end.max(self.t_now);
+        loop {
+            let seg_end = self.pending.as_ref().map_or(self.stepper.t(), |(c, _)| c.t);
+            let reach = t_end.min(seg_end);
+            if let Some(e) = self.pending_section {
+                if e.t <= reach {
+                    self.sections += 1;
+                    obs.event(&e);
+                    self.pending_section = None;
+                }
+            }
+            self.emit_samples(reach, obs);
+            if t_end <= seg_end {
+                self.t_now = t_end;
+                if t_end == self.stepper.t() {
+                    self.y_now = *self.stepper.y();
+                } else {
+                    let mut rhs = ModeRhs {
+                        flow: &self.flow,
+                        mode: self.mode,
+                    };
+                    self.stepper.dense(&mut rhs, t_end, &mut self.y_now);
+                }
+                return Ok(());
+            }
+            if let Some((crossing, guard)) = self.pending.take() {
+                self.switch(crossing, guard, obs)?;
+            }
+            self.take_step()?;
         }
-        while self.t() < t_end {
-            self.step_once(t_end, obs)?;
-        }
-        self.emit_samples(self.t(), obs);
-        Ok(())
     }
 
     /// Simulates a further `duration` seconds (the real-time thread's call).
@@ -280,15 +326,19 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         self.advance_to(t_end, obs)
     }
 
-    fn step_once(&mut self, t_end: f64, obs: &mut impl Observer) -> Result<(), SimError> {
+    /// One accepted step, unbounded in time, and the switch and section
+    /// crossings in it.
+    fn take_step(&mut self) -> Result<(), SimError> {
         let mut rhs = ModeRhs {
             flow: &self.flow,
             mode: self.mode,
         };
-        self.stepper.step(&mut rhs, t_end).map_err(|e| match e {
-            StepFailure::StepTooSmall { t, h } => SimError::StepTooSmall { t, h },
-            StepFailure::NotFinite { t } => SimError::NotFinite { t },
-        })?;
+        self.stepper
+            .step(&mut rhs, f64::INFINITY)
+            .map_err(|e| match e {
+                StepFailure::StepTooSmall { t, h } => SimError::StepTooSmall { t, h },
+                StepFailure::NotFinite { t } => SimError::NotFinite { t },
+            })?;
 
         // The mode's switching functions; keep the earliest crossing.
         let bound = self.flow.params().static_friction();
@@ -305,16 +355,23 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 }
             }
         }
-        let seg_end = hit.as_ref().map_or(self.t(), |(c, _)| c.t);
-
+        let seg_end = hit.as_ref().map_or(self.stepper.t(), |(c, _)| c.t);
         if let Some(section) = self.cfg.section {
-            self.report_sections(section, bound, seg_end, obs);
+            let guard = Guard::Section(Section {
+                direction: -section.direction,
+                ..section
+            });
+            if let Some(c) = self.locate(guard, bound, false) {
+                if c.t <= seg_end {
+                    self.pending_section = Some(Event {
+                        t: c.t,
+                        kind: EventKind::Section,
+                        x: self.flow.mechanical(&c.y),
+                    });
+                }
+            }
         }
-        self.emit_samples(seg_end, obs);
-
-        if let Some((crossing, guard)) = hit {
-            self.switch(crossing, guard, obs)?;
-        }
+        self.pending = hit;
         Ok(())
     }
 
@@ -404,24 +461,6 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         self.guard_value(guard, bound, &y)
     }
 
-    /// Reports the section crossings inside [t_prev, seg_end].
-    fn report_sections(&mut self, section: Section, bound: f64, seg_end: f64, obs: &mut impl Observer) {
-        let guard = Guard::Section(Section {
-            direction: -section.direction,
-            ..section
-        });
-        if let Some(c) = self.locate(guard, bound, false) {
-            if c.t <= seg_end {
-                self.sections += 1;
-                obs.event(&Event {
-                    t: c.t,
-                    kind: EventKind::Section,
-                    x: self.flow.mechanical(&c.y),
-                });
-            }
-        }
-    }
-
     /// Emits the samples of the grid up to t_hi from the last step.
     fn emit_samples(&mut self, t_hi: f64, obs: &mut impl Observer) {
         let Some(dt) = self.cfg.output_dt else {
@@ -438,7 +477,8 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 mode: self.mode,
             };
             if tk >= self.stepper.t_prev() {
-                self.stepper.dense(&mut rhs, tk.min(self.stepper.t()), &mut y);
+                self.stepper
+                    .dense(&mut rhs, tk.min(self.stepper.t()), &mut y);
             } else {
                 y = *self.stepper.y_prev();
             }
@@ -462,7 +502,12 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         }
     }
 
-    fn switch(&mut self, c: Crossing<N>, guard: Guard, obs: &mut impl Observer) -> Result<(), SimError> {
+    fn switch(
+        &mut self,
+        c: Crossing<N>,
+        guard: Guard,
+        obs: &mut impl Observer,
+    ) -> Result<(), SimError> {
         let from = self.mode;
         let mut y = c.y;
         let (to, kind, normal) = match guard {
@@ -482,7 +527,11 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 (to, kind, [0.0, 1.0, 0.0, 0.0])
             }
             Guard::StickLimit(sign) => {
-                let to = if sign < 0.0 { Mode::SlipNeg } else { Mode::SlipPos };
+                let to = if sign < 0.0 {
+                    Mode::SlipNeg
+                } else {
+                    Mode::SlipPos
+                };
                 (to, EventKind::Unstick { to }, self.flow.spring_gradient())
             }
             Guard::Section(_) => unreachable!("sections do not switch modes"),

@@ -62,7 +62,11 @@ impl<const N: usize> Stepper<N> {
         each!(self, i => i.forget_step_size())
     }
     #[inline]
-    pub fn step<R: Rhs<N>>(&mut self, rhs: &mut R, t_limit: f64) -> Result<StepOutcome, StepFailure> {
+    pub fn step<R: Rhs<N>>(
+        &mut self,
+        rhs: &mut R,
+        t_limit: f64,
+    ) -> Result<StepOutcome, StepFailure> {
         each!(self, i => i.step(rhs, t_limit))
     }
     #[inline]

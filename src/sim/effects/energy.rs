@@ -41,7 +41,11 @@ impl Flow<6> for EnergyAudit {
         let mut dx = [0.0; 4];
         self.inner.mech_rhs(mode, &x, &mut dx);
         dy[..4].copy_from_slice(&dx);
-        let x1dot = if mode == Mode::Stick { -self.params().v } else { x[1] };
+        let x1dot = if mode == Mode::Stick {
+            -self.params().v
+        } else {
+            x[1]
+        };
         dy[4] = self.inner.friction(mode, &x) * x1dot;
         dy[5] = self.params().c2 * x[3] * x[3];
     }

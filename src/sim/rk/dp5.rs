@@ -94,8 +94,8 @@ impl<const N: usize> Pair<N> for Dp5<N> {
         }
         rhs.eval(t + C4 * h, &yt, &mut self.k4);
         for i in 0..N {
-            yt[i] = y0[i]
-                + h * (A51 * k1[i] + A52 * self.k2[i] + A53 * self.k3[i] + A54 * self.k4[i]);
+            yt[i] =
+                y0[i] + h * (A51 * k1[i] + A52 * self.k2[i] + A53 * self.k3[i] + A54 * self.k4[i]);
         }
         rhs.eval(t + C5 * h, &yt, &mut self.k5);
         for i in 0..N {
@@ -130,7 +130,13 @@ impl<const N: usize> Pair<N> for Dp5<N> {
     }
 
     #[inline]
-    fn end_derivative<R: Rhs<N>>(&mut self, _: &mut R, _: f64, _: &[f64; N], f1: &mut [f64; N]) -> u64 {
+    fn end_derivative<R: Rhs<N>>(
+        &mut self,
+        _: &mut R,
+        _: f64,
+        _: &[f64; N],
+        f1: &mut [f64; N],
+    ) -> u64 {
         *f1 = self.k7;
         0
     }

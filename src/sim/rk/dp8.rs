@@ -307,7 +307,13 @@ impl<const N: usize> Pair<N> for Dp8<N> {
     }
 
     #[inline]
-    fn end_derivative<R: Rhs<N>>(&mut self, rhs: &mut R, t1: f64, y1: &[f64; N], f1: &mut [f64; N]) -> u64 {
+    fn end_derivative<R: Rhs<N>>(
+        &mut self,
+        rhs: &mut R,
+        t1: f64,
+        y1: &[f64; N],
+        f1: &mut [f64; N],
+    ) -> u64 {
         rhs.eval(t1, y1, f1);
         1
     }
@@ -404,10 +410,14 @@ impl<const N: usize> Pair<N> for Dp8<N> {
         }
         rhs.eval(t + C16 * h, &yt, &mut k[2]);
         for i in 0..N {
-            r[4][i] = h * (r[4][i] + D413 * f1[i] + D414 * k[12][i] + D415 * k[1][i] + D416 * k[2][i]);
-            r[5][i] = h * (r[5][i] + D513 * f1[i] + D514 * k[12][i] + D515 * k[1][i] + D516 * k[2][i]);
-            r[6][i] = h * (r[6][i] + D613 * f1[i] + D614 * k[12][i] + D615 * k[1][i] + D616 * k[2][i]);
-            r[7][i] = h * (r[7][i] + D713 * f1[i] + D714 * k[12][i] + D715 * k[1][i] + D716 * k[2][i]);
+            r[4][i] =
+                h * (r[4][i] + D413 * f1[i] + D414 * k[12][i] + D415 * k[1][i] + D416 * k[2][i]);
+            r[5][i] =
+                h * (r[5][i] + D513 * f1[i] + D514 * k[12][i] + D515 * k[1][i] + D516 * k[2][i]);
+            r[6][i] =
+                h * (r[6][i] + D613 * f1[i] + D614 * k[12][i] + D615 * k[1][i] + D616 * k[2][i]);
+            r[7][i] =
+                h * (r[7][i] + D713 * f1[i] + D714 * k[12][i] + D715 * k[1][i] + D716 * k[2][i]);
         }
         3
     }
@@ -420,7 +430,8 @@ impl<const N: usize> Pair<N> for Dp8<N> {
             out[i] = r[0][i]
                 + s * (r[1][i]
                     + s1 * (r[2][i]
-                        + s * (r[3][i] + s1 * (r[4][i] + s * (r[5][i] + s1 * (r[6][i] + s * r[7][i]))))));
+                        + s * (r[3][i]
+                            + s1 * (r[4][i] + s * (r[5][i] + s1 * (r[6][i] + s * r[7][i]))))));
         }
     }
 }

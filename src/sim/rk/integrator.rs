@@ -153,7 +153,11 @@ impl<const N: usize, P: Pair<N>> Integrator<N, P> {
     }
 
     /// Takes one accepted step, not beyond `t_limit`.
-    pub fn step<R: Rhs<N>>(&mut self, rhs: &mut R, t_limit: f64) -> Result<StepOutcome, StepFailure> {
+    pub fn step<R: Rhs<N>>(
+        &mut self,
+        rhs: &mut R,
+        t_limit: f64,
+    ) -> Result<StepOutcome, StepFailure> {
         let mut rejected = 0u32;
         let mut y1 = [0.0; N];
         loop {
@@ -167,7 +171,9 @@ impl<const N: usize, P: Pair<N>> Integrator<N, P> {
             if !(h > f64::EPSILON * 4.0 * self.t.abs().max(1e-300)) {
                 return Err(StepFailure::StepTooSmall { t: self.t, h });
             }
-            let (err, evals) = self.pair.attempt(rhs, self.t, &self.y, &self.f, h, &self.tol, &mut y1);
+            let (err, evals) = self
+                .pair
+                .attempt(rhs, self.t, &self.y, &self.f, h, &self.tol, &mut y1);
             self.evals += evals;
             if !err.is_finite() {
                 if y1.iter().any(|v| !v.is_finite()) && h < 1e-300 {
@@ -272,7 +278,10 @@ mod tests {
     /// Both pairs meet a harmonic oscillator's closed form, better as rtol tightens.
     #[test]
     fn harmonic_oscillator_converges() {
-        for (e1, e2) in [(run::<Dp5<2>>(1e-6), run::<Dp5<2>>(1e-9)), (run::<Dp8<2>>(1e-6), run::<Dp8<2>>(1e-11))] {
+        for (e1, e2) in [
+            (run::<Dp5<2>>(1e-6), run::<Dp5<2>>(1e-9)),
+            (run::<Dp8<2>>(1e-6), run::<Dp8<2>>(1e-11)),
+        ] {
             assert!(e1.0 < 1e-4 && e2.0 < 1e-7, "{e1:?} {e2:?}");
             assert!(e2.0 < e1.0);
         }
@@ -292,7 +301,9 @@ mod tests {
                     let t = it.t_prev() + (it.t() - it.t_prev()) * j as f64 / 8.0;
                     let mut y = [0.0; 2];
                     it.dense(&mut rhs, t, &mut y);
-                    worst = worst.max((y[0] - t.cos()).abs()).max((y[1] + t.sin()).abs());
+                    worst = worst
+                        .max((y[0] - t.cos()).abs())
+                        .max((y[1] + t.sin()).abs());
                 }
             }
             assert!(worst < bound, "dense error {worst}");

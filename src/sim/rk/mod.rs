@@ -119,8 +119,13 @@ pub trait Pair<const N: usize>: Default + Clone {
     ) -> (f64, u64);
 
     /// After acceptance: f1 = f(t + h, y1); returns the evaluations it made.
-    fn end_derivative<R: Rhs<N>>(&mut self, rhs: &mut R, t1: f64, y1: &[f64; N], f1: &mut [f64; N])
-        -> u64;
+    fn end_derivative<R: Rhs<N>>(
+        &mut self,
+        rhs: &mut R,
+        t1: f64,
+        y1: &[f64; N],
+        f1: &mut [f64; N],
+    ) -> u64;
 
     /// Builds the continuous extension of the accepted step; returns the
     /// evaluations it made.

@@ -1,1 +1,619 @@
-fn main() {}
+//! What accuracy costs in time: a work-precision benchmark of the
+//! event-driven Filippov simulator against the smoothed-friction
+//! alternative, plus per-step cost against ode_solvers' Dop853 and the cost
+//! of each effect. Prints tables, writes `target/bench/work_precision.csv`
+//! (copied to `assets/figures/`) and `assets/figures/work_precision.png`.
+//!
+//! Run: `cargo bench --no-default-features --bench work_precision`.
+
+#[path = "work_precision/event_driven.rs"]
+mod event_driven;
+#[path = "work_precision/extras.rs"]
+mod extras;
+#[path = "work_precision/plot.rs"]
+mod plot;
+#[path = "work_precision/smooth.rs"]
+mod smooth;
+#[path = "work_precision/timing.rs"]
+mod timing;
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use plotters::style::RGBColor;
+use stickslip::sim::Method;
+
+use event_driven::{Measured, T_END};
+use smooth::{SmoothMethod, T_MEASURE, T_SETTLE};
+
+const TARGET_ERROR: f64 = 1e-8;
+const EPS: [f64; 4] = [1e-2, 1e-3, 1e-4, 1e-5];
+const SMOOTH_RTOLS: [f64; 5] = [1e-3, 1e-5, 1e-7, 1e-9, 1e-11];
+/// Beyond the issue's range: where does smoothing reach 1e-8?
+const EPS_EXTENDED: [f64; 3] = [1e-6, 1e-7, 1e-8];
+
+/// One row of the work-precision table.
+#[derive(Debug, Clone)]
+struct Row {
+    family: &'static str,
+    method: &'static str,
+    eps: Option<f64>,
+    rtol: f64,
+    period_err: f64,
+    stick_err: f64,
+    event_err: f64,
+    section_err: f64,
+    /// Wall time per simulated second (s/s): median and fastest of the repeats.
+    cost: f64,
+    cost_min: f64,
+    accepted: u64,
+    rejected: u64,
+    evals: u64,
+    jacobians: u64,
+    note: String,
+}
+
+impl Row {
+    fn label(&self) -> String {
+        match self.eps {
+            None => format!("event-driven {}", self.method),
+            Some(e) => format!("tanh eps={e:.0e} {}", self.method),
+        }
+    }
+}
+
+fn main() {
+    let started = Instant::now();
+    if let Err(e) = run() {
+        eprintln!("work_precision: {e}");
+        std::process::exit(1);
+    }
+    println!(
+        "\nwhole benchmark: {:.1} s",
+        started.elapsed().as_secs_f64()
+    );
+}
+
+fn load() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map_or_else(|_| "unknown".into(), |l| l.trim().to_string())
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
+    println!(
+        "machine: {} logical cores, load average at start: {}",
+        std::thread::available_parallelism().map_or(0, |n| n.get()),
+        load()
+    );
+    let reference = event_driven::run(Method::Dp8, 1e-13)?;
+    print_reference(&reference);
+
+    let mut rows = event_driven_rows(&reference)?;
+    print_event_table(&rows);
+
+    let smooth_rows = smoothed_rows(&reference);
+    print_smooth_table(&smooth_rows);
+    rows.extend(smooth_rows);
+
+    let targets = print_targets(&rows);
+    print_dop853();
+    print_effects();
+
+    write_outputs(&rows)?;
+    println!("\n{targets}");
+    println!("load average at end: {}", load());
+    Ok(())
+}
+
+fn print_reference(r: &Measured) {
+    println!("== Reference: event-driven DP8, rtol 1e-13, atol 1e-16, t in [0, {T_END}] s, from rest stuck to the belt ==");
+    println!(
+        "cycles measured in [{}, {T_END}] s (between section crossings x1' = 0 rising): {}",
+        event_driven::WINDOW_START,
+        r.sections.len().saturating_sub(1)
+    );
+    println!(
+        "period T = {:.15} s   stick time per cycle S = {:.15} s   ({} steps, {} RHS evals)",
+        r.period, r.stick, r.stats.accepted_steps, r.stats.rhs_evals
+    );
+}
+
+fn event_driven_rows(reference: &Measured) -> Result<Vec<Row>, Box<dyn std::error::Error>> {
+    let mut rows = Vec::new();
+    for method in [Method::Dp5, Method::Dp8] {
+        for k in 3..=12 {
+            let rtol = 10f64.powi(-k);
+            let m = event_driven::run(method, rtol)?;
+            let e = event_driven::errors(&m, reference);
+            let wall = event_driven::time_run(method, rtol);
+            rows.push(Row {
+                family: "event",
+                method: method.name(),
+                eps: None,
+                rtol,
+                period_err: e.period,
+                stick_err: e.stick,
+                event_err: e.events,
+                section_err: e.section,
+                cost: wall.median / T_END,
+                cost_min: wall.min / T_END,
+                accepted: m.stats.accepted_steps,
+                rejected: m.stats.rejected_steps,
+                evals: m.stats.rhs_evals,
+                jacobians: 0,
+                note: String::new(),
+            });
+        }
+    }
+    Ok(rows)
+}
+
+fn print_event_table(rows: &[Row]) {
+    println!("\n== 1. Event-driven simulator: errors against the reference, cost over t in [0, {T_END}] s (median of repeats) ==");
+    println!("   period/stick: relative error of the means over the cycles in [20, 40] s; events: max |dt| (s) over the first 20 switches;");
+    println!("   section: max relative error of the state at the crossings of x1' = 0 (rising) in [20, 40] s");
+    println!(
+        "{:<6} {:>7} {:>10} {:>10} {:>10} {:>10} {:>11} {:>9} {:>9} {:>8} {:>6} {:>9}",
+        "method",
+        "rtol",
+        "period",
+        "stick",
+        "events(s)",
+        "section",
+        "wall/sim-s",
+        "x RT med",
+        "x RT best",
+        "steps",
+        "rej",
+        "RHS"
+    );
+    for r in rows {
+        println!(
+            "{:<6} {:>7.0e} {:>10.2e} {:>10.2e} {:>10.2e} {:>10.2e} {:>11.3e} {:>9.0} {:>9.0} {:>8} {:>6} {:>9}",
+            r.method,
+            r.rtol,
+            r.period_err,
+            r.stick_err,
+            r.event_err,
+            r.section_err,
+            r.cost,
+            1.0 / r.cost,
+            1.0 / r.cost_min,
+            r.accepted,
+            r.rejected,
+            r.evals
+        );
+    }
+}
+
+/// The smoothed runs: the issue's grid (every eps with every method), then
+/// smaller eps with the stiff method (and DP8) to find where smoothing
+/// itself gets down to a period error of 1e-8.
+fn smoothed_grid() -> Vec<(f64, SmoothMethod, f64)> {
+    let mut grid = Vec::new();
+    for eps in EPS {
+        for method in [SmoothMethod::Dp5, SmoothMethod::Dp8, SmoothMethod::Rodas4] {
+            for rtol in SMOOTH_RTOLS {
+                grid.push((eps, method, rtol));
+            }
+        }
+    }
+    for eps in EPS_EXTENDED {
+        for rtol in [1e-7, 1e-9, 1e-11] {
+            grid.push((eps, SmoothMethod::Rodas4, rtol));
+        }
+        if eps >= 1e-7 {
+            for rtol in [1e-9, 1e-11] {
+                grid.push((eps, SmoothMethod::Dp8, rtol));
+            }
+        }
+    }
+    grid
+}
+
+fn smoothed_rows(reference: &Measured) -> Vec<Row> {
+    let p = event_driven::params();
+    // Start on the reference cycle (its first section crossing in the window).
+    let x0 = reference
+        .sections
+        .first()
+        .map_or([0.0, 0.0, 0.0, 0.0], |s| s.1);
+    let span = T_SETTLE + T_MEASURE;
+    let mut rows = Vec::new();
+    for (eps, method, rtol) in smoothed_grid() {
+        let first = Instant::now();
+        let result = smooth::run(method, &p, eps, rtol, x0);
+        let once = first.elapsed().as_secs_f64();
+        let (wall, note) = match &result {
+            Ok(_) if once < 0.1 => {
+                let t = timing::median_time(3, 15, 0.3, || {
+                    smooth::run(method, &p, eps, rtol, x0).map(|r| r.accepted)
+                })
+                .0;
+                ((t.median, t.min), String::new())
+            }
+            Ok(_) => ((once, once), "single run".to_string()),
+            Err(e) => ((f64::NAN, f64::NAN), e.clone()),
+        };
+        let r = result.unwrap_or(smooth::SmoothRun {
+            period: f64::NAN,
+            accepted: 0,
+            rejected: 0,
+            evals: 0,
+            jacobians: 0,
+        });
+        rows.push(Row {
+            family: "smoothed",
+            method: method.name(),
+            eps: Some(eps),
+            rtol,
+            period_err: ((r.period - reference.period) / reference.period).abs(),
+            stick_err: f64::NAN,
+            event_err: f64::NAN,
+            section_err: f64::NAN,
+            cost: wall.0 / span,
+            cost_min: wall.1 / span,
+            accepted: r.accepted,
+            rejected: r.rejected,
+            evals: r.evals,
+            jacobians: r.jacobians,
+            note,
+        });
+    }
+    rows
+}
+
+fn print_smooth_table(rows: &[Row]) {
+    println!(
+        "\n== 2. Smoothed friction tanh(y/eps): period error against the event-driven reference ==\n   \
+         start on the reference cycle, {T_SETTLE} s settling, period = mean over the upward crossings of x1' = 0 in the next {T_MEASURE} s;\n   \
+         cost over all {} s",
+        T_SETTLE + T_MEASURE
+    );
+    println!(
+        "{:>7} {:<7} {:>7} {:>10} {:>11} {:>9} {:>9} {:>9} {:>7} {:>10} {:>8}  note",
+        "eps",
+        "method",
+        "rtol",
+        "period",
+        "wall/sim-s",
+        "x RT med",
+        "x RT best",
+        "steps",
+        "rej",
+        "RHS",
+        "jac"
+    );
+    for r in rows {
+        println!(
+            "{:>7.0e} {:<7} {:>7.0e} {:>10.2e} {:>11.3e} {:>9.0} {:>9.0} {:>9} {:>7} {:>10} {:>8}  {}",
+            r.eps.unwrap_or(f64::NAN),
+            r.method,
+            r.rtol,
+            r.period_err,
+            r.cost,
+            1.0 / r.cost,
+            1.0 / r.cost_min,
+            r.accepted,
+            r.rejected,
+            r.evals,
+            r.jacobians,
+            r.note
+        );
+    }
+}
+
+/// Cost to reach `target` along a work-precision curve: the cheapest run
+/// with error <= target, interpolated in log-log with the next cheaper run
+/// (whose error is above it). None if no run reaches the target.
+fn cost_at(points: &[(f64, f64)], target: f64) -> Option<f64> {
+    let mut pts: Vec<(f64, f64)> = points
+        .iter()
+        .copied()
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .collect();
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let i = pts.iter().position(|p| p.1 <= target)?;
+    if i == 0 {
+        return Some(pts[0].0);
+    }
+    let ((c0, e0), (c1, e1)) = (pts[i - 1], pts[i]);
+    let e1 = e1.max(1e-300);
+    let s = (target.ln() - e0.ln()) / (e1.ln() - e0.ln());
+    Some((c0.ln() + s * (c1.ln() - c0.ln())).exp())
+}
+
+fn curves(rows: &[Row], cost: impl Fn(&Row) -> f64) -> Vec<(String, Vec<(f64, f64)>)> {
+    let mut out: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    for r in rows {
+        let label = r.label();
+        let point = (cost(r), r.period_err);
+        match out.iter_mut().find(|c| c.0 == label) {
+            Some(c) => c.1.push(point),
+            None => out.push((label, vec![point])),
+        }
+    }
+    out
+}
+
+/// The cheapest curve of a family that reaches `err`, and its cost there.
+fn cheapest_at(curves: &[&(String, Vec<(f64, f64)>)], err: f64) -> Option<(f64, String)> {
+    curves
+        .iter()
+        .filter_map(|c| cost_at(&c.1, err).map(|v| (v, c.0.clone())))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+}
+
+/// The equal-error comparison for one timing basis (median or fastest).
+fn compare(rows: &[Row], basis: &str, cost: impl Fn(&Row) -> f64, s: &mut String) {
+    let all = curves(rows, cost);
+    let (event, smoothed): (Vec<_>, Vec<_>) = all.iter().partition(|c| c.0.starts_with("event"));
+    let _ = writeln!(s, "-- timing basis: {basis} --");
+    for c in event.iter().chain(&smoothed) {
+        let at = cost_at(&c.1, TARGET_ERROR);
+        let min =
+            c.1.iter()
+                .filter(|p| p.0.is_finite())
+                .fold((f64::INFINITY, f64::NAN), |m, p| {
+                    if p.1 < m.0 {
+                        (p.1, p.0)
+                    } else {
+                        m
+                    }
+                });
+        let _ = writeln!(
+            s,
+            "{:<26} cost at period error 1e-8: {:<13} best error {:.2e} (at {:.3e} s/s)",
+            c.0,
+            at.map_or("not reached".into(), |v| format!("{v:.3e} s/s")),
+            min.0,
+            min.1
+        );
+    }
+    let in_range = |c: &&&(String, Vec<(f64, f64)>)| {
+        rows.iter()
+            .any(|r| r.label() == c.0 && r.eps.is_some_and(|e| EPS.contains(&e)))
+    };
+    let issue: Vec<_> = smoothed.iter().filter(in_range).copied().collect();
+    let Some((ce, ne)) = cheapest_at(&event, TARGET_ERROR) else {
+        let _ = writeln!(
+            s,
+            "the event-driven simulator does not reach 1e-8 on this run: see the table"
+        );
+        return;
+    };
+    match cheapest_at(&issue, TARGET_ERROR) {
+        Some((cs, ns)) => {
+            let _ = writeln!(
+                s,
+                "at period error 1e-8: best smoothed ({ns}) costs {:.0}x the best event-driven ({ne}) (target >= 50x)",
+                cs / ce
+            );
+        }
+        None => {
+            let best = issue
+                .iter()
+                .flat_map(|c| c.1.iter().map(move |p| (p.1, p.0, c.0.clone())))
+                .filter(|p| p.1.is_finite())
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            let _ = writeln!(s, "no smoothed variant with eps in 1e-2..1e-5 reaches a period error of 1e-8 (smoothing error ~ eps^0.9).");
+            if let Some((err, cost, name)) = best {
+                if let Some((ce2, ne2)) = cheapest_at(&event, err) {
+                    let _ = writeln!(
+                        s,
+                        "at the best error they reach, {err:.2e} ({name}, {cost:.3e} s/s), the event-driven simulator \
+                         ({ne2}) needs {ce2:.3e} s/s: ratio {:.1}x; at 1e-8 the event-driven cost is {ce:.3e} s/s ({ne})",
+                        cost / ce2
+                    );
+                }
+            }
+        }
+    }
+    let ext: Vec<_> = smoothed.iter().filter(|c| !in_range(c)).copied().collect();
+    match cheapest_at(&ext, TARGET_ERROR) {
+        Some((cs, ns)) => {
+            let _ = writeln!(
+                s,
+                "beyond the issue's range: {ns} reaches 1e-8 at {cs:.3e} s/s = {:.1}x the event-driven cost",
+                cs / ce
+            );
+        }
+        None => {
+            let _ = writeln!(
+                s,
+                "beyond the issue's range (eps 1e-6..1e-8): no run reaches 1e-8 either"
+            );
+        }
+    }
+}
+
+fn print_targets(rows: &[Row]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "== 3. Targets ==");
+    for r in rows
+        .iter()
+        .filter(|r| r.family == "event" && (r.rtol / 1e-9 - 1.0).abs() < 1e-6)
+    {
+        let _ = writeln!(
+            s,
+            "real-time factor at rtol 1e-9, {}: median {:.0}x, fastest run {:.0}x  (target >= 10,000x on one core)",
+            r.method,
+            1.0 / r.cost,
+            1.0 / r.cost_min
+        );
+    }
+    compare(rows, "median of repeats", |r| r.cost, &mut s);
+    compare(rows, "fastest of repeats", |r| r.cost_min, &mut s);
+    print!("\n{s}");
+    s
+}
+
+fn print_dop853() {
+    let p = event_driven::params();
+    let ours = extras::ours(&p);
+    let theirs = extras::theirs(&p);
+    println!(
+        "\n== 4. Per-step cost on a smooth segment: {} s of the slip+ field of Eq. (1), rtol {:.0e}, atol {:.0e} (median of repeats) ==",
+        extras::SEGMENT,
+        extras::SEGMENT_RTOL,
+        extras::SEGMENT_RTOL * 1e-3
+    );
+    println!(
+        "{:<20} {:>6} {:>6} {:>10} {:>9} {:>9} {:>10} {:>9}  end state x1, x2",
+        "integrator", "steps", "RHS", "wall (us)", "ns/step", "ns/RHS", "best ns/st", "best ns/f"
+    );
+    for (name, c) in [("stickslip rk::Dp8", ours), ("ode_solvers Dop853", theirs)] {
+        println!(
+            "{:<20} {:>6} {:>6} {:>10.2} {:>9.1} {:>9.1} {:>10.1} {:>9.1}  {:.10}, {:.10}",
+            name,
+            c.steps,
+            c.evals,
+            c.wall * 1e6,
+            c.wall * 1e9 / c.steps.max(1) as f64,
+            c.wall * 1e9 / c.evals.max(1) as f64,
+            c.wall_min * 1e9 / c.steps.max(1) as f64,
+            c.wall_min * 1e9 / c.evals.max(1) as f64,
+            c.end[0],
+            c.end[2]
+        );
+    }
+    let per = |w: f64, n: u64| w / n.max(1) as f64;
+    println!(
+        "ratio Dop853 / ours: {:.2}x per step, {:.2}x per RHS evaluation (median); {:.2}x, {:.2}x (fastest)",
+        per(theirs.wall, theirs.steps) / per(ours.wall, ours.steps),
+        per(theirs.wall, theirs.evals) / per(ours.wall, ours.evals),
+        per(theirs.wall_min, theirs.steps) / per(ours.wall_min, ours.steps),
+        per(theirs.wall_min, theirs.evals) / per(ours.wall_min, ours.evals)
+    );
+}
+
+fn print_effects() {
+    let rows = extras::effects();
+    let (scene, direct) = extras::scene_vs_direct();
+    println!(
+        "\n== 5. What each effect costs: event-driven DP8, rtol 1e-9, t in [0, {T_END}] s, same scene (median of repeats) =="
+    );
+    println!(
+        "{:<26} {:>3} {:>8} {:>6} {:>9} {:>11} {:>8} {:>12} {:>12}",
+        "composition",
+        "N",
+        "steps",
+        "rej",
+        "RHS",
+        "components",
+        "switches",
+        "ns/sim-s",
+        "best ns/s"
+    );
+    for c in rows.iter().chain([&scene, &direct]) {
+        println!(
+            "{:<26} {:>3} {:>8} {:>6} {:>9} {:>11} {:>8} {:>12.0} {:>12.0}",
+            c.name,
+            c.dim,
+            c.stats.accepted_steps,
+            c.stats.rejected_steps,
+            c.stats.rhs_evals,
+            c.stats.component_evals,
+            c.stats.switches,
+            c.wall * 1e9 / T_END,
+            c.wall_min * 1e9 / T_END
+        );
+    }
+    println!(
+        "SceneSimulator vs direct Simulator<BodyStriker,4>: counters {}; time ratio {:.3} median, {:.3} fastest (interleaved runs)",
+        if scene.stats == direct.stats { "identical" } else { "DIFFER" },
+        scene.wall / direct.wall,
+        scene.wall_min / direct.wall_min
+    );
+}
+
+fn write_outputs(rows: &[Row]) -> Result<(), Box<dyn std::error::Error>> {
+    let mut csv = String::from(
+        "family,method,eps,rtol,period_err,stick_err,event_err,section_err,wall_per_sim_s,wall_per_sim_s_fastest,realtime_factor,accepted,rejected,rhs_evals,jacobians,note\n",
+    );
+    let num = |v: f64| {
+        if v.is_nan() {
+            String::new()
+        } else {
+            format!("{v:.6e}")
+        }
+    };
+    for r in rows {
+        let _ = writeln!(
+            csv,
+            "{},{},{},{:.0e},{},{},{},{},{},{},{},{},{},{},{},{}",
+            r.family,
+            r.method,
+            r.eps.map_or(String::new(), |e| format!("{e:.0e}")),
+            r.rtol,
+            num(r.period_err),
+            num(r.stick_err),
+            num(r.event_err),
+            num(r.section_err),
+            num(r.cost),
+            num(r.cost_min),
+            num(1.0 / r.cost),
+            r.accepted,
+            r.rejected,
+            r.evals,
+            r.jacobians,
+            r.note.replace(',', ";")
+        );
+    }
+    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let target =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| manifest.join("target"), PathBuf::from);
+    let bench_dir = target.join("bench");
+    std::fs::create_dir_all(&bench_dir)?;
+    let figures = manifest.join("assets").join("figures");
+    std::fs::create_dir_all(&figures)?;
+    std::fs::write(bench_dir.join("work_precision.csv"), &csv)?;
+    std::fs::write(figures.join("work_precision.csv"), &csv)?;
+
+    // One colour per eps (log10 eps = -2 ... -8), black/grey for event-driven.
+    let palette = |eps: Option<f64>| match eps.map(|e| (-e.log10()).round() as i32) {
+        None => RGBColor(0, 0, 0),
+        Some(2) => RGBColor(230, 120, 0),
+        Some(3) => RGBColor(0, 150, 60),
+        Some(4) => RGBColor(30, 90, 220),
+        Some(5) => RGBColor(200, 0, 120),
+        Some(6) => RGBColor(140, 80, 20),
+        Some(7) => RGBColor(0, 170, 190),
+        _ => RGBColor(220, 30, 30),
+    };
+    let plot_curves: Vec<plot::Curve> = curves(rows, |r| r.cost)
+        .into_iter()
+        .map(|(label, points)| {
+            let row = rows.iter().find(|r| r.label() == label);
+            let eps = row.and_then(|r| r.eps);
+            let method = row.map_or("", |r| r.method);
+            let marker = match (eps, method) {
+                (None, _) => 0,
+                (_, "dp5") => 1,
+                (_, "dp8") => 2,
+                _ => 3,
+            };
+            let color = match (eps, method) {
+                (None, "dp5") => RGBColor(120, 120, 120),
+                _ => palette(eps),
+            };
+            plot::Curve {
+                label,
+                color,
+                marker,
+                width: if eps.is_none() { 3 } else { 1 },
+                points,
+            }
+        })
+        .collect();
+    let png = figures.join("work_precision.png");
+    plot::draw(&png, &plot_curves, TARGET_ERROR)?;
+    println!(
+        "\nwrote {}, {} and {}",
+        bench_dir.join("work_precision.csv").display(),
+        figures.join("work_precision.csv").display(),
+        png.display()
+    );
+    Ok(())
+}

@@ -55,3 +55,40 @@ impl SmoothedRhs {
         ]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The analytic Jacobian RODAS4 relies on matches central differences,
+    /// inside the tanh layer (|y| ~ eps) and outside it, on both sides.
+    #[test]
+    fn jacobian_matches_finite_differences() {
+        let p = Params::paper(1.0, 0.3);
+        for eps in [1e-2, 1e-5] {
+            let r = SmoothedRhs::new(p, eps);
+            for y in [-0.5, -0.3 * eps, 0.0, 0.7 * eps, 0.4] {
+                let x: State = [1e-3, y - p.v, -2e-3, 0.05];
+                let jac = r.jacobian(&x);
+                for j in 0..4 {
+                    let h = if j == 1 { 1e-3 * eps } else { 1e-7 };
+                    let (mut a, mut b) = (x, x);
+                    a[j] += h;
+                    b[j] -= h;
+                    let (mut fa, mut fb) = ([0.0; 4], [0.0; 4]);
+                    r.eval(&a, &mut fa);
+                    r.eval(&b, &mut fb);
+                    for i in 0..4 {
+                        let fd = (fa[i] - fb[i]) / (2.0 * h);
+                        let scale = jac[i][j].abs().max(1.0);
+                        assert!(
+                            (fd - jac[i][j]).abs() <= 1e-5 * scale,
+                            "eps {eps} y {y} J[{i}][{j}] {} vs {fd}",
+                            jac[i][j]
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

@@ -13,6 +13,9 @@
 //! Jacobian and one LU decomposition per step and no Newton iteration, which
 //! for a 4-dimensional system is cheaper than an implicit Runge-Kutta method.
 
+// Small dense linear algebra reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use crate::sim::rk::{StepFailure, Tolerance};
 
 /// A right-hand side with its Jacobian, autonomous: y' = f(y).
@@ -181,7 +184,9 @@ impl<const N: usize> Rodas4<N> {
                 }
                 other => {
                     let fac = match other {
-                        Some(tr) if tr.err.is_finite() => (0.9 * tr.err.powf(-0.25)).clamp(0.2, 1.0),
+                        Some(tr) if tr.err.is_finite() => {
+                            (0.9 * tr.err.powf(-0.25)).clamp(0.2, 1.0)
+                        }
                         _ => 0.1,
                     };
                     self.h = h * fac;
@@ -222,7 +227,13 @@ impl<const N: usize> Rodas4<N> {
         }
     }
 
-    fn attempt<R: StiffRhs<N>>(&mut self, rhs: &R, jac: &[[f64; N]; N], f0: &[f64; N], h: f64) -> Option<Trial<N>> {
+    fn attempt<R: StiffRhs<N>>(
+        &mut self,
+        rhs: &R,
+        jac: &[[f64; N]; N],
+        f0: &[f64; N],
+        h: f64,
+    ) -> Option<Trial<N>> {
         let y0 = self.y;
         self.attempt_from(rhs, jac, &y0, f0, h)
     }
@@ -309,8 +320,10 @@ impl<const N: usize> Rodas4<N> {
         let err = (sum / N as f64).sqrt();
         let mut dense = [[0.0; N]; 2];
         for i in 0..N {
-            dense[0][i] = H21 * k[0][i] + H22 * k[1][i] + H23 * k[2][i] + H24 * k[3][i] + H25 * k[4][i];
-            dense[1][i] = H31 * k[0][i] + H32 * k[1][i] + H33 * k[2][i] + H34 * k[3][i] + H35 * k[4][i];
+            dense[0][i] =
+                H21 * k[0][i] + H22 * k[1][i] + H23 * k[2][i] + H24 * k[3][i] + H25 * k[4][i];
+            dense[1][i] =
+                H31 * k[0][i] + H32 * k[1][i] + H33 * k[2][i] + H34 * k[3][i] + H35 * k[4][i];
         }
         if !err.is_finite() || y1.iter().any(|v| !v.is_finite()) {
             return None;
@@ -385,7 +398,11 @@ mod tests {
             dy[2] = -1e6 * (y[2] - y[0].sin());
         }
         fn jacobian(&self, y: &[f64; 3]) -> [[f64; 3]; 3] {
-            [[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [1e6 * y[0].cos(), 0.0, -1e6]]
+            [
+                [0.0, 1.0, 0.0],
+                [-1.0, 0.0, 0.0],
+                [1e6 * y[0].cos(), 0.0, -1e6],
+            ]
         }
     }
 

@@ -101,7 +101,14 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     print_effects();
 
     write_outputs(&rows)?;
-    println!("\n{targets}");
+    println!("\n== Summary ==");
+    for line in targets
+        .lines()
+        .skip(1)
+        .filter(|l| !l.starts_with("event-driven") && !l.starts_with("tanh"))
+    {
+        println!("{line}");
+    }
     println!("load average at end: {}", load());
     Ok(())
 }
@@ -227,7 +234,7 @@ fn smoothed_rows(reference: &Measured) -> Vec<Row> {
         let once = first.elapsed().as_secs_f64();
         let (wall, note) = match &result {
             Ok(_) if once < 0.1 => {
-                let t = timing::median_time(3, 15, 0.3, || {
+                let t = timing::median_time(3, 25, 0.5, || {
                     smooth::run(method, &p, eps, rtol, x0).map(|r| r.accepted)
                 })
                 .0;
@@ -345,6 +352,25 @@ fn cheapest_at(curves: &[&(String, Vec<(f64, f64)>)], err: f64) -> Option<(f64, 
         .min_by(|a, b| a.0.total_cmp(&b.0))
 }
 
+/// Slope of log(period error) over log(eps) at the tightest tolerance of
+/// RODAS4 (the smoothing error floor, where the integration error is gone).
+fn floor_exponent(rows: &[Row]) -> f64 {
+    let tight = SMOOTH_RTOLS[SMOOTH_RTOLS.len() - 1];
+    let pts: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|r| r.method == "rodas4" && r.rtol == tight && r.period_err > 0.0)
+        .filter_map(|r| r.eps.map(|e| (e.log10(), r.period_err.log10())))
+        .collect();
+    let n = pts.len() as f64;
+    let (mx, my) = (
+        pts.iter().map(|p| p.0).sum::<f64>() / n,
+        pts.iter().map(|p| p.1).sum::<f64>() / n,
+    );
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    sxy / sxx
+}
+
 /// The equal-error comparison for one timing basis (median or fastest).
 fn compare(rows: &[Row], basis: &str, cost: impl Fn(&Row) -> f64, s: &mut String) {
     let all = curves(rows, cost);
@@ -397,7 +423,11 @@ fn compare(rows: &[Row], basis: &str, cost: impl Fn(&Row) -> f64, s: &mut String
                 .flat_map(|c| c.1.iter().map(move |p| (p.1, p.0, c.0.clone())))
                 .filter(|p| p.1.is_finite())
                 .min_by(|a, b| a.0.total_cmp(&b.0));
-            let _ = writeln!(s, "no smoothed variant with eps in 1e-2..1e-5 reaches a period error of 1e-8 (smoothing error ~ eps^0.9).");
+            let _ = writeln!(
+                s,
+                "no smoothed variant with eps in 1e-2..1e-5 reaches a period error of 1e-8 (error floor ~ eps^{:.2}, fitted).",
+                floor_exponent(rows)
+            );
             if let Some((err, cost, name)) = best {
                 if let Some((ce2, ne2)) = cheapest_at(&event, err) {
                     let _ = writeln!(

@@ -158,7 +158,7 @@ pub fn errors(m: &Measured, r: &Measured) -> Errors {
 
 /// Wall times (s) of a whole run of T_END simulated seconds.
 pub fn time_run(method: Method, rtol: f64) -> Timing {
-    median_time(5, 41, 0.3, || {
+    median_time(5, 61, 0.6, || {
         run(method, rtol).map(|m| m.stats.accepted_steps)
     })
     .0

@@ -46,7 +46,7 @@ struct Row {
     section_err: f64,
     /// Wall time per simulated second (s/s): median and fastest of the repeats.
     cost: f64,
-    cost_min: f64,
+    cost_cpu: f64,
     accepted: u64,
     rejected: u64,
     evals: u64,
@@ -144,7 +144,7 @@ fn event_driven_rows(reference: &Measured) -> Result<Vec<Row>, Box<dyn std::erro
                 event_err: e.events,
                 section_err: e.section,
                 cost: wall.median / T_END,
-                cost_min: wall.min / T_END,
+                cost_cpu: wall.cpu / T_END,
                 accepted: m.stats.accepted_steps,
                 rejected: m.stats.rejected_steps,
                 evals: m.stats.rhs_evals,
@@ -170,7 +170,7 @@ fn print_event_table(rows: &[Row]) {
         "section",
         "wall/sim-s",
         "x RT med",
-        "x RT best",
+        "x RT cpu",
         "steps",
         "rej",
         "RHS"
@@ -186,7 +186,7 @@ fn print_event_table(rows: &[Row]) {
             r.section_err,
             r.cost,
             1.0 / r.cost,
-            1.0 / r.cost_min,
+            1.0 / r.cost_cpu,
             r.accepted,
             r.rejected,
             r.evals
@@ -229,18 +229,17 @@ fn smoothed_rows(reference: &Measured) -> Vec<Row> {
     let span = T_SETTLE + T_MEASURE;
     let mut rows = Vec::new();
     for (eps, method, rtol) in smoothed_grid() {
-        let first = Instant::now();
-        let result = smooth::run(method, &p, eps, rtol, x0);
-        let once = first.elapsed().as_secs_f64();
+        let (first, result) =
+            timing::median_time(1, 1, 0.0, || smooth::run(method, &p, eps, rtol, x0));
         let (wall, note) = match &result {
-            Ok(_) if once < 0.1 => {
+            Ok(_) if first.median < 0.1 => {
                 let t = timing::median_time(3, 25, 0.5, || {
                     smooth::run(method, &p, eps, rtol, x0).map(|r| r.accepted)
                 })
                 .0;
-                ((t.median, t.min), String::new())
+                ((t.median, t.cpu), String::new())
             }
-            Ok(_) => ((once, once), "single run".to_string()),
+            Ok(_) => ((first.median, first.cpu), "single run".to_string()),
             Err(e) => ((f64::NAN, f64::NAN), e.clone()),
         };
         let r = result.unwrap_or(smooth::SmoothRun {
@@ -260,7 +259,7 @@ fn smoothed_rows(reference: &Measured) -> Vec<Row> {
             event_err: f64::NAN,
             section_err: f64::NAN,
             cost: wall.0 / span,
-            cost_min: wall.1 / span,
+            cost_cpu: wall.1 / span,
             accepted: r.accepted,
             rejected: r.rejected,
             evals: r.evals,
@@ -286,7 +285,7 @@ fn print_smooth_table(rows: &[Row]) {
         "period",
         "wall/sim-s",
         "x RT med",
-        "x RT best",
+        "x RT cpu",
         "steps",
         "rej",
         "RHS",
@@ -301,7 +300,7 @@ fn print_smooth_table(rows: &[Row]) {
             r.period_err,
             r.cost,
             1.0 / r.cost,
-            1.0 / r.cost_min,
+            1.0 / r.cost_cpu,
             r.accepted,
             r.rejected,
             r.evals,
@@ -467,14 +466,14 @@ fn print_targets(rows: &[Row]) -> String {
     {
         let _ = writeln!(
             s,
-            "real-time factor at rtol 1e-9, {}: median {:.0}x, fastest run {:.0}x  (target >= 10,000x on one core)",
+            "real-time factor at rtol 1e-9, {}: wall median {:.0}x, CPU-time median {:.0}x  (target >= 10,000x on one core)",
             r.method,
             1.0 / r.cost,
-            1.0 / r.cost_min
+            1.0 / r.cost_cpu
         );
     }
-    compare(rows, "median of repeats", |r| r.cost, &mut s);
-    compare(rows, "fastest of repeats", |r| r.cost_min, &mut s);
+    compare(rows, "median wall time", |r| r.cost, &mut s);
+    compare(rows, "median thread CPU time", |r| r.cost_cpu, &mut s);
     print!("\n{s}");
     s
 }
@@ -491,7 +490,7 @@ fn print_dop853() {
     );
     println!(
         "{:<20} {:>6} {:>6} {:>10} {:>9} {:>9} {:>10} {:>9}  end state x1, x2",
-        "integrator", "steps", "RHS", "wall (us)", "ns/step", "ns/RHS", "best ns/st", "best ns/f"
+        "integrator", "steps", "RHS", "wall (us)", "ns/step", "ns/RHS", "cpu ns/st", "cpu ns/f"
     );
     for (name, c) in [("stickslip rk::Dp8", ours), ("ode_solvers Dop853", theirs)] {
         println!(
@@ -502,19 +501,19 @@ fn print_dop853() {
             c.wall * 1e6,
             c.wall * 1e9 / c.steps.max(1) as f64,
             c.wall * 1e9 / c.evals.max(1) as f64,
-            c.wall_min * 1e9 / c.steps.max(1) as f64,
-            c.wall_min * 1e9 / c.evals.max(1) as f64,
+            c.cpu * 1e9 / c.steps.max(1) as f64,
+            c.cpu * 1e9 / c.evals.max(1) as f64,
             c.end[0],
             c.end[2]
         );
     }
     let per = |w: f64, n: u64| w / n.max(1) as f64;
     println!(
-        "ratio Dop853 / ours: {:.2}x per step, {:.2}x per RHS evaluation (median); {:.2}x, {:.2}x (fastest)",
+        "ratio Dop853 / ours: {:.2}x per step, {:.2}x per RHS evaluation (wall median); {:.2}x, {:.2}x (CPU time)",
         per(theirs.wall, theirs.steps) / per(ours.wall, ours.steps),
         per(theirs.wall, theirs.evals) / per(ours.wall, ours.evals),
-        per(theirs.wall_min, theirs.steps) / per(ours.wall_min, ours.steps),
-        per(theirs.wall_min, theirs.evals) / per(ours.wall_min, ours.evals)
+        per(theirs.cpu, theirs.steps) / per(ours.cpu, ours.steps),
+        per(theirs.cpu, theirs.evals) / per(ours.cpu, ours.evals)
     );
 }
 
@@ -526,15 +525,7 @@ fn print_effects() {
     );
     println!(
         "{:<26} {:>3} {:>8} {:>6} {:>9} {:>11} {:>8} {:>12} {:>12}",
-        "composition",
-        "N",
-        "steps",
-        "rej",
-        "RHS",
-        "components",
-        "switches",
-        "ns/sim-s",
-        "best ns/s"
+        "composition", "N", "steps", "rej", "RHS", "components", "switches", "ns/sim-s", "cpu ns/s"
     );
     for c in rows.iter().chain([&scene, &direct]) {
         println!(
@@ -547,20 +538,20 @@ fn print_effects() {
             c.stats.component_evals,
             c.stats.switches,
             c.wall * 1e9 / T_END,
-            c.wall_min * 1e9 / T_END
+            c.cpu * 1e9 / T_END
         );
     }
     println!(
-        "SceneSimulator vs direct Simulator<BodyStriker,4>: counters {}; time ratio {:.3} median, {:.3} fastest (interleaved runs)",
+        "SceneSimulator vs direct Simulator<BodyStriker,4>: counters {}; time ratio {:.3} wall, {:.3} CPU (medians of interleaved runs)",
         if scene.stats == direct.stats { "identical" } else { "DIFFER" },
         scene.wall / direct.wall,
-        scene.wall_min / direct.wall_min
+        scene.cpu / direct.cpu
     );
 }
 
 fn write_outputs(rows: &[Row]) -> Result<(), Box<dyn std::error::Error>> {
     let mut csv = String::from(
-        "family,method,eps,rtol,period_err,stick_err,event_err,section_err,wall_per_sim_s,wall_per_sim_s_fastest,realtime_factor,accepted,rejected,rhs_evals,jacobians,note\n",
+        "family,method,eps,rtol,period_err,stick_err,event_err,section_err,wall_per_sim_s,cpu_per_sim_s,realtime_factor,accepted,rejected,rhs_evals,jacobians,note\n",
     );
     let num = |v: f64| {
         if v.is_nan() {
@@ -582,7 +573,7 @@ fn write_outputs(rows: &[Row]) -> Result<(), Box<dyn std::error::Error>> {
             num(r.event_err),
             num(r.section_err),
             num(r.cost),
-            num(r.cost_min),
+            num(r.cost_cpu),
             num(1.0 / r.cost),
             r.accepted,
             r.rejected,
@@ -612,7 +603,7 @@ fn write_outputs(rows: &[Row]) -> Result<(), Box<dyn std::error::Error>> {
         Some(7) => RGBColor(0, 170, 190),
         _ => RGBColor(220, 30, 30),
     };
-    let plot_curves: Vec<plot::Curve> = curves(rows, |r| r.cost)
+    let plot_curves: Vec<plot::Curve> = curves(rows, |r| r.cost_cpu)
         .into_iter()
         .map(|(label, points)| {
             let row = rows.iter().find(|r| r.label() == label);

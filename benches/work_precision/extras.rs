@@ -33,9 +33,9 @@ impl System<f64, Vector4<f64>> for SlipField {
 pub struct SegmentCost {
     pub steps: u64,
     pub evals: u64,
-    /// Median and fastest wall time of the segment (s).
+    /// Median wall and median thread CPU time of the segment (s).
     pub wall: f64,
-    pub wall_min: f64,
+    pub cpu: f64,
     pub end: [f64; 4],
 }
 
@@ -64,7 +64,7 @@ pub fn ours(p: &Params) -> SegmentCost {
         steps,
         evals,
         wall: timing.median,
-        wall_min: timing.min,
+        cpu: timing.cpu,
         end,
     }
 }
@@ -93,7 +93,7 @@ pub fn theirs(p: &Params) -> SegmentCost {
         steps,
         evals,
         wall: timing.median,
-        wall_min: timing.min,
+        cpu: timing.cpu,
         end,
     }
 }
@@ -104,9 +104,9 @@ pub struct EffectCost {
     pub name: &'static str,
     pub dim: usize,
     pub stats: Stats,
-    /// Median and fastest wall time of the run (s).
+    /// Median wall and median thread CPU time of the run (s).
     pub wall: f64,
-    pub wall_min: f64,
+    pub cpu: f64,
 }
 
 fn run_flow<F: Flow<N>, const N: usize>(flow: F) -> Stats {
@@ -148,7 +148,7 @@ pub fn effects() -> Vec<EffectCost> {
             dim,
             stats,
             wall: t.median,
-            wall_min: t.min,
+            cpu: t.cpu,
         }
     };
     vec![
@@ -166,30 +166,30 @@ pub fn scene_vs_direct() -> (EffectCost, EffectCost) {
         striker: true,
         energy_audit: false,
     };
-    let (mut ts, mut td) = (Vec::new(), Vec::new());
+    let (mut ts, mut td, mut cs, mut cd) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let (mut ss, mut sd) = (Stats::default(), Stats::default());
     let start = std::time::Instant::now();
     while ts.len() < 7 || (start.elapsed().as_secs_f64() < 1.0 && ts.len() < 61) {
-        let t0 = std::time::Instant::now();
-        sd = run_flow(BodyStriker::new(p));
-        td.push(t0.elapsed().as_secs_f64());
-        let t0 = std::time::Instant::now();
-        ss = run_scene(effects);
-        ts.push(t0.elapsed().as_secs_f64());
+        let (t, stats) = median_time(1, 1, 0.0, || run_flow(BodyStriker::new(p)));
+        (sd, _) = (stats, td.push(t.median));
+        cd.push(t.cpu);
+        let (t, stats) = median_time(1, 1, 0.0, || run_scene(effects));
+        (ss, _) = (stats, ts.push(t.median));
+        cs.push(t.cpu);
     }
     (
         EffectCost {
             name: "SceneSimulator{striker}",
             dim: 4,
             stats: ss,
-            wall_min: ts.iter().copied().fold(f64::INFINITY, f64::min),
+            cpu: median(&mut cs),
             wall: median(&mut ts),
         },
         EffectCost {
             name: "Simulator<BodyStriker,4>",
             dim: 4,
             stats: sd,
-            wall_min: td.iter().copied().fold(f64::INFINITY, f64::min),
+            cpu: median(&mut cd),
             wall: median(&mut td),
         },
     )

@@ -1,11 +1,13 @@
-//! The work-precision figure: period error against wall time per simulated
-//! second, log-log, one line per method and variant.
+//! The work-precision figure: period error against the time one simulated
+//! second costs (thread CPU time, which on a shared machine is the stable
+//! estimate of wall time on an idle core), log-log, one line per method and
+//! variant.
 
 use std::path::Path;
 
 use plotters::prelude::*;
 
-/// One curve: its label, colour index, marker kind and (cost, error) points.
+/// One curve: its label, colour, marker kind and (cost, error) points.
 pub struct Curve {
     pub label: String,
     pub color: RGBColor,
@@ -57,7 +59,7 @@ pub fn draw(
         .build_cartesian_2d((xr.0..xr.1).log_scale(), (yr.0..yr.1).log_scale())?;
     chart
         .configure_mesh()
-        .x_desc("wall time per simulated second (s/s, median of repeats, one core; left = faster)")
+        .x_desc("CPU time per simulated second (s/s, one thread, median of repeats; = wall time on an idle core)")
         .y_desc("relative error of the period")
         .x_label_formatter(&|v| format!("{v:.0e}"))
         .y_label_formatter(&|v| format!("{v:.0e}"))
@@ -133,6 +135,7 @@ pub fn draw(
     for (k, line) in [
         "red dashed, horizontal: period error 1e-8",
         "red dashed, vertical: 1e-4 s/s = 10,000x real time",
+        "left = faster",
         "each line: rtol 1e-3 ... 1e-12 (event-driven),",
         "  1e-3 ... 1e-11 (smoothed), in that order",
         "eps < 1e-5: beyond the issue's range",

@@ -33,7 +33,7 @@ fn thread_cpu_time() -> Option<f64> {
     // SAFETY: clock_gettime from the C library std links against writes one
     // timespec (two 64-bit fields on 64-bit Linux) through a valid pointer.
     let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    (rc == 0).then(|| ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
+    (rc == 0).then_some(ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
 }
 
 #[cfg(not(target_os = "linux"))]

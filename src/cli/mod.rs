@@ -38,7 +38,7 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Simulate the model and write samples, events and a summary.
-    Simulate(SimulateArgs),
+    Simulate(Box<SimulateArgs>),
     #[command(flatten)]
     Analysis(AnalysisCommand),
     #[cfg(feature = "app")]

@@ -95,7 +95,7 @@ impl SimConfig {
                 );
             }
         }
-        if self.zeno_count < 2 || !(self.zeno_span > 0.0) {
+        if self.zeno_count < 2 || self.zeno_span.is_nan() || self.zeno_span <= 0.0 {
             return bad("zeno", "needs a count >= 2 and a positive span");
         }
         Ok(())

@@ -397,8 +397,8 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         }
     }
 
-    /// Finds the first point in the last step where the guard goes from
-    /// >= 0 to < 0. `mode_guard`: a guard already negative at the start of
+    /// Finds the first point in the last step where the guard turns
+    /// negative. With `mode_guard`, a guard already negative at the start of
     /// the step fires at once (a section already past does not).
     fn locate(&mut self, guard: Guard, bound: f64, mode_guard: bool) -> Option<Crossing<N>> {
         let (t0, t1) = (self.stepper.t_prev(), self.stepper.t());

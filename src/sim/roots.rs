@@ -20,7 +20,7 @@ pub fn bracket_root(
         // Regula falsi point, kept away from the ends.
         let mut t = (ta * gb - tb * ga) / (gb - ga);
         let w = tb - ta;
-        if !(t > ta + 0.01 * w && t < tb - 0.01 * w) || !t.is_finite() {
+        if !(t > ta + 0.01 * w && t < tb - 0.01 * w && t.is_finite()) {
             t = 0.5 * (ta + tb);
         }
         if t <= ta || t >= tb {

@@ -1,3 +1,4 @@
+#![allow(clippy::excessive_precision)] // the published coefficients, digit for digit
 //! Dormand-Prince 8(5,3) (Hairer's DOP853) with its 7th-order continuous
 //! extension. Coefficients from Hairer, Norsett & Wanner, Solving ODEs I.
 

@@ -104,7 +104,7 @@ impl<const N: usize, P: Pair<N>> Integrator<N, P> {
         self.f_prev = self.f;
         self.evals += 1;
         self.dense_ready = false;
-        if !(self.h > 0.0) {
+        if self.h.is_nan() || self.h <= 0.0 {
             self.h = self.initial_step(rhs);
         }
     }
@@ -168,7 +168,7 @@ impl<const N: usize, P: Pair<N>> Integrator<N, P> {
             if last {
                 h = remaining;
             }
-            if !(h > f64::EPSILON * 4.0 * self.t.abs().max(1e-300)) {
+            if h.is_nan() || h <= f64::EPSILON * 4.0 * self.t.abs().max(1e-300) {
                 return Err(StepFailure::StepTooSmall { t: self.t, h });
             }
             let (err, evals) = self

@@ -20,6 +20,9 @@
 //! allocates nothing. `benches/work_precision.rs` shows the per-step cost
 //! against ode_solvers' Dop853 on the same smooth segment.
 
+// Stage combinations index several arrays at once; index loops say it plainest.
+#![allow(clippy::needless_range_loop)]
+
 mod dp5;
 mod dp8;
 mod integrator;

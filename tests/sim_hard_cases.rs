@@ -484,3 +484,47 @@ fn zeno_sequence_is_reported() {
     assert!(matches!(err, SimError::Zeno { .. }), "{err}");
     assert!(sim.t() < 1.0);
 }
+
+/// v = 0: the belt is at rest, nothing drives the body. From rest it stays
+/// stuck; from a displacement beyond the static limit it rings down and
+/// sticks for good with |F_s| <= mu m1 g.
+#[test]
+fn belt_at_rest() {
+    let p = PAPER(0.0, 0.3);
+    let mut rest = full(p, [0.0; 4], cfg(1e-10, Method::Dp8));
+    let mut rec = Recorder::default();
+    rest.advance_to(5.0, &mut rec).unwrap();
+    assert!(rec.events.is_empty() && rest.mode() == Mode::Stick);
+    assert_eq!(rest.state(), [0.0; 4]);
+    let x0 = 3.0 * p.static_friction() / p.k1;
+    let mut ring = full(p, [x0, 0.0, x0, 0.0], cfg(1e-10, Method::Dp8));
+    ring.advance_to(30.0, &mut ()).unwrap();
+    // The striker may still swing, but the body ends stuck inside the limit.
+    assert_eq!(ring.mode(), Mode::Stick);
+    assert!(spring_force(&p, &ring.state()).abs() <= p.static_friction());
+}
+
+/// Coulomb friction, body alone: after unsticking at F_s = -mu m1 g the body
+/// oscillates about x = -mu m1 g / k1 with y = v (1 - cos w t) >= 0, grazing
+/// y = 0 once per period (closed form). The run follows it through ten grazes.
+#[test]
+fn coulomb_grazing_orbit_follows_closed_form() {
+    let mut p = PAPER(0.5, 0.3);
+    p.friction = stickslip::model::FrictionKind::Coulomb;
+    let w = (p.k1 / p.m1).sqrt();
+    let n = p.static_friction();
+    let t_star = n / (p.k1 * p.v);
+    let mut sim = body(p, [0.0, -p.v, 0.0, 0.0], cfg(1e-11, Method::Dp8));
+    for k in 1..=10 {
+        let t = t_star + (k as f64 + 0.37) * std::f64::consts::TAU / w;
+        sim.advance_to(t, &mut ()).unwrap();
+        let s = w * (t - t_star);
+        let x = -n / p.k1 - p.v / w * s.sin();
+        let dx = -p.v * s.cos();
+        let got = sim.state();
+        assert!(
+            (got[0] - x).abs() < 1e-9 && (got[1] - dx).abs() < 1e-8,
+            "period {k}: {got:?} vs [{x}, {dx}]"
+        );
+    }
+}

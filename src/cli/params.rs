@@ -2,7 +2,7 @@
 
 use clap::Args;
 
-use crate::model::Params;
+use crate::model::{FrictionKind, Params};
 
 use super::CliError;
 
@@ -42,6 +42,15 @@ pub struct ParamArgs {
     /// Gravitational acceleration g (m/s^2).
     #[arg(long, allow_hyphen_values = true)]
     pub g: Option<f64>,
+    /// Friction law: cubic (the paper's Eq. (2)), coulomb, or stribeck.
+    #[arg(long, value_parser = ["cubic", "coulomb", "stribeck"])]
+    pub friction: Option<String>,
+    /// Stribeck law: kinetic/static friction ratio in [0, 1].
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
+    pub stribeck_ratio: f64,
+    /// Stribeck law: characteristic velocity (m/s).
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
+    pub stribeck_velocity: f64,
 }
 
 impl ParamArgs {
@@ -62,6 +71,14 @@ impl ParamArgs {
         set(&mut p.c2, self.c2);
         set(&mut p.vcr, self.vcr);
         set(&mut p.g, self.g);
+        p.friction = match self.friction.as_deref() {
+            None | Some("cubic") => FrictionKind::Cubic,
+            Some("coulomb") => FrictionKind::Coulomb,
+            Some(_) => FrictionKind::Stribeck {
+                kinetic_ratio: self.stribeck_ratio,
+                stribeck_velocity: self.stribeck_velocity,
+            },
+        };
         p.validate()?;
         if self.beta.is_some() || self.gamma.is_some() {
             let beta = self.beta.unwrap_or(p.beta());

@@ -139,7 +139,7 @@ impl<const N: usize> Rodas4<N> {
         self.t_prev = t;
         self.y_prev = y;
         self.dense = [[0.0; N]; 2];
-        if !(self.h > 0.0) {
+        if self.h.is_nan() || self.h <= 0.0 {
             self.h = (1e-3 * self.tol.rtol.powf(0.25)).min(self.h_max);
         }
     }
@@ -159,7 +159,7 @@ impl<const N: usize> Rodas4<N> {
             if last {
                 h = remaining;
             }
-            if !(h > f64::EPSILON * 4.0 * self.t.abs().max(1e-300)) {
+            if h.is_nan() || h <= f64::EPSILON * 4.0 * self.t.abs().max(1e-300) {
                 return Err(StepFailure::StepTooSmall { t: self.t, h });
             }
             let trial = self.attempt(rhs, &jac, &f0, h);
@@ -347,7 +347,8 @@ impl<const N: usize> Lu<N> {
         }
         for col in 0..N {
             let piv = (col..N).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
-            if !(a[piv][col].abs() > 0.0) {
+            let pivot = a[piv][col].abs();
+            if pivot.is_nan() || pivot == 0.0 {
                 return None;
             }
             a.swap(col, piv);

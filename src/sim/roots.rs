@@ -52,8 +52,14 @@ pub fn bracket_root(
 
 /// Golden-section search for the minimum of g on [a, b]; stops early and
 /// returns as soon as a negative value is seen. Returns (t, g(t)).
+///
+/// The search ends when the bracket is 1e-7 of the step: near a minimum g
+/// is flat, so the value found is within ~(1e-7 h)^2 g'' of the true
+/// minimum, far below anything a tolerance can resolve; a minimum closer
+/// to zero than that is a tangency either answer describes.
 pub fn min_or_negative(mut g: impl FnMut(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
     const R: f64 = 0.618_033_988_749_894_8;
+    let width = 1e-7 * (b - a).abs();
     let (mut a, mut b) = (a, b);
     let mut c = b - R * (b - a);
     let mut d = a + R * (b - a);
@@ -65,7 +71,7 @@ pub fn min_or_negative(mut g: impl FnMut(f64) -> f64, a: f64, b: f64) -> (f64, f
         if gd < 0.0 {
             return (d, gd);
         }
-        if (b - a).abs() <= 1e-14 * b.abs().max(1.0) {
+        if (b - a).abs() <= width {
             break;
         }
         if gc < gd {

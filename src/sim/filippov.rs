@@ -77,12 +77,12 @@ pub struct Simulator<F: Flow<N>, const N: usize> {
     pending_section: Option<Event>,
 }
 
-/// Largest step: a tenth of the fastest natural period, so that no pair
+/// Largest step: a fifth of the fastest natural period, so that no pair
 /// steps over a whole oscillation at loose tolerances.
 fn h_max_for(p: &Params) -> f64 {
     let w2 = (p.k1 + p.k2) / p.m1 + p.k2 / p.m2;
     let w = w2.sqrt() + p.c2 / p.m2;
-    (std::f64::consts::TAU / w) / 10.0
+    (std::f64::consts::TAU / w) / 5.0
 }
 
 impl<F: Flow<N>, const N: usize> Simulator<F, N> {
@@ -429,7 +429,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         // First sign change on a fine grid, then refine.
         let (mut ta, mut ga) = (t0, g0);
         let (mut tb, mut gb) = right;
-        const GRID: usize = 8;
+        const GRID: usize = 4;
         for j in 1..GRID {
             let t = t0 + (right.0 - t0) * j as f64 / GRID as f64;
             let g = self.guard_at(guard, bound, t);

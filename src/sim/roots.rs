@@ -50,49 +50,85 @@ pub fn bracket_root(
     (ta, tb)
 }
 
-/// Golden-section search for the minimum of g on [a, b]; stops early and
-/// returns as soon as a negative value is seen. Returns (t, g(t)).
+/// Brent's minimisation (golden sections with parabolic steps) of g on
+/// [a, b]; returns as soon as a negative value is seen. Returns (t, g(t)).
 ///
 /// The search ends when the bracket is 1e-7 of the step: near a minimum g
 /// is flat, so the value found is within ~(1e-7 h)^2 g'' of the true
 /// minimum, far below anything a tolerance can resolve; a minimum closer
-/// to zero than that is a tangency either answer describes.
+/// to zero than that is a tangency either answer describes. A smooth dip
+/// takes ~10 evaluations (golden sections alone took ~35).
 pub fn min_or_negative(mut g: impl FnMut(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
-    const R: f64 = 0.618_033_988_749_894_8;
-    let width = 1e-7 * (b - a).abs();
-    let (mut a, mut b) = (a, b);
-    let mut c = b - R * (b - a);
-    let mut d = a + R * (b - a);
-    let (mut gc, mut gd) = (g(c), g(d));
-    for _ in 0..80 {
-        if gc < 0.0 {
-            return (c, gc);
-        }
-        if gd < 0.0 {
-            return (d, gd);
-        }
-        if (b - a).abs() <= width {
+    const C: f64 = 0.381_966_011_250_105_1;
+    let tol = 1e-7 * (b - a).abs();
+    let (mut a, mut b) = (a.min(b), a.max(b));
+    let mut x = a + C * (b - a);
+    let (mut w, mut v) = (x, x);
+    let mut fx = g(x);
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e): (f64, f64) = (0.0, 0.0);
+    for _ in 0..100 {
+        if fx < 0.0 {
             break;
         }
-        if gc < gd {
-            b = d;
-            d = c;
-            gd = gc;
-            c = b - R * (b - a);
-            gc = g(c);
+        let m = 0.5 * (a + b);
+        let tol2 = 2.0 * tol;
+        if (x - m).abs() <= tol2 - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol {
+            // Parabola through (v, fv), (w, fw), (x, fx).
+            let r = (x - w) * (fx - fv);
+            let q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            let mut q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            if p.abs() < (0.5 * q * e).abs() && p > q * (a - x) && p < q * (b - x) {
+                e = d;
+                d = p / q;
+                let u = x + d;
+                if u - a < tol2 || b - u < tol2 {
+                    d = tol.copysign(m - x);
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x >= m { a - x } else { b - x };
+            d = C * e;
+        }
+        let u = if d.abs() >= tol {
+            x + d
         } else {
-            a = c;
-            c = d;
-            gc = gd;
-            d = a + R * (b - a);
-            gd = g(d);
+            x + tol.copysign(d)
+        };
+        let fu = g(u);
+        if fu <= fx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
         }
     }
-    if gc < gd {
-        (c, gc)
-    } else {
-        (d, gd)
-    }
+    (x, fx)
 }
 
 #[cfg(test)]
@@ -139,5 +175,25 @@ mod tests {
         let g = |t: f64| (t - 0.3).powi(2) - 1e-6;
         let (t, gt) = min_or_negative(g, 0.0, 1.0);
         assert!(gt < 0.0 && (t - 0.3).abs() < 1e-3);
+    }
+
+    /// A smooth positive minimum is located to the search's tolerance in
+    /// few evaluations (the dip test runs this once per cycle).
+    #[test]
+    fn locates_a_positive_minimum_cheaply() {
+        let mut n = 0;
+        let (t, gt) = min_or_negative(
+            |t: f64| {
+                n += 1;
+                1e-3 + (1.0 - (25.0 * (t - 0.0123)).cos())
+            },
+            0.0,
+            0.03,
+        );
+        assert!(
+            (t - 0.0123).abs() < 1e-6 && (gt - 1e-3).abs() < 1e-9,
+            "{t} {gt}"
+        );
+        assert!(n <= 20, "{n} evaluations");
     }
 }

@@ -88,7 +88,7 @@ impl Friction {
         match *self {
             Friction::Cubic { inv_vcr } => {
                 let r = a * inv_vcr;
-                1.0 - r + r * r * r / 3.0
+                1.0 - r + r * r * r * (1.0 / 3.0)
             }
             Friction::Coulomb => 1.0,
             Friction::Stribeck { ratio, inv_vs } => ratio + (1.0 - ratio) * (-a * inv_vs).exp(),

@@ -25,12 +25,20 @@ pub(crate) fn slip_friction(law: &Friction, p: &Params, mode: Mode, y: f64) -> f
 pub struct BodyStriker {
     p: Params,
     law: Friction,
+    /// mu m1 g, 1/m1, 1/m2: the right-hand side runs millions of times, so
+    /// it multiplies instead of dividing.
+    normal: f64,
+    inv_m1: f64,
+    inv_m2: f64,
 }
 
 impl BodyStriker {
     pub fn new(p: Params) -> Self {
         Self {
             law: p.friction_law(),
+            normal: p.static_friction(),
+            inv_m1: 1.0 / p.m1,
+            inv_m2: 1.0 / p.m2,
             p,
         }
     }
@@ -54,14 +62,19 @@ impl BodyStriker {
                 dx[0] = -p.v;
                 dx[1] = 0.0;
             }
-            _ => {
-                let fr = slip_friction(&self.law, p, mode, x[1] + p.v);
+            Mode::SlipPos => {
+                let fr = self.normal * self.law.magnitude(x[1] + p.v);
                 dx[0] = x[1];
-                dx[1] = (-fs - fr) / p.m1;
+                dx[1] = (-fs - fr) * self.inv_m1;
+            }
+            Mode::SlipNeg => {
+                let fr = -self.normal * self.law.magnitude(-(x[1] + p.v));
+                dx[0] = x[1];
+                dx[1] = (-fs - fr) * self.inv_m1;
             }
         }
         dx[2] = x[3];
-        dx[3] = (-p.c2 * x[3] + p.k2 * stretch) / p.m2;
+        dx[3] = (-p.c2 * x[3] + p.k2 * stretch) * self.inv_m2;
     }
 }
 

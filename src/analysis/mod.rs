@@ -1,1 +1,27 @@
-//! Bifurcation analysis (see the analysis issue).
+//! Bifurcation analysis of the paper's Section 5: equilibria and the Hopf
+//! curve, periodic orbits by shooting (with saltation-corrected monodromy
+//! matrices), continuation of the grazing-sliding (GS) and switching-sliding
+//! (SS) curves, the regime classification of Fig. 3 and brute-force maps.
+//!
+//! No GUI dependency; the app calls [`classify`], [`fig3_curves`],
+//! [`regime_map`] and [`hopf_mu`] live.
+
+mod classify;
+mod curves;
+mod equilibrium;
+mod error;
+mod hopf;
+mod map;
+mod options;
+mod shooting;
+mod types;
+
+pub use classify::classify;
+pub use curves::fig3_curves;
+pub use equilibrium::{equilibrium, Equilibrium};
+pub use error::AnalysisError;
+pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
+pub use map::{regime_map, MapCell, MapGrid, Progress};
+pub use options::AnalysisOptions;
+pub use shooting::{find_orbit, PeriodicOrbit};
+pub use types::{Classification, Curve, CurveKind, Regime};

@@ -1,0 +1,222 @@
+//! Which area of Fig. 3 a parameter point lies in.
+//!
+//! Simulation finds the attractor the machine reaches from its start (stuck
+//! to the belt, x = [0, -v, 0, 0]); shooting from the simulation's last
+//! section point then pins the cycle down and gives its multipliers. The
+//! equilibrium's eigenvalues decide area I; a stable cycle's segment
+//! sequence decides II (slip only), III (slip+, stick) and IV (a slip-
+//! excursion, y < 0, before it sticks).
+
+use crate::model::{Params, State};
+use crate::sim::effects::BodyStriker;
+use crate::sim::{
+    default_initial_state, Event, EventKind, Mode, Observer, Sample, Section, SimConfig, Simulator,
+    Tolerance,
+};
+
+use super::equilibrium::{equilibrium, Equilibrium};
+use super::shooting::{fast_period, find_orbit, PeriodicOrbit};
+use super::{AnalysisError, AnalysisOptions, Classification, Regime};
+
+/// What the simulation saw after the transient.
+#[derive(Default)]
+struct Attractor {
+    v: f64,
+    sections: Vec<(f64, State)>,
+    min_y: f64,
+    stick_since: Option<f64>,
+    stick_time: f64,
+}
+
+impl Observer for Attractor {
+    fn sample(&mut self, s: &Sample) {
+        self.min_y = self.min_y.min(s.x[1] + self.v);
+    }
+    fn event(&mut self, e: &Event) {
+        match e.kind {
+            EventKind::Section => self.sections.push((e.t, e.x)),
+            EventKind::Stick => {
+                self.min_y = self.min_y.min(0.0);
+                self.stick_since = Some(e.t);
+            }
+            EventKind::Unstick { .. } => {
+                if let Some(t0) = self.stick_since.take() {
+                    self.stick_time += e.t - t0;
+                }
+            }
+            EventKind::Cross { .. } => {}
+        }
+    }
+}
+
+/// Distance of a section point from the equilibrium (m; x2' scaled by 1/omega1).
+fn distance(p: &Params, eq: &Equilibrium, x: &State) -> f64 {
+    let w = p.omega1();
+    (x[0] - eq.x[0])
+        .abs()
+        .max((x[2] - eq.x[2]).abs())
+        .max(x[3].abs() / w)
+}
+
+/// Classifies the long-time behaviour at `p` (see the module docs).
+pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, AnalysisError> {
+    p.validate()?;
+    if p.v <= 0.0 {
+        return Ok(Classification {
+            regime: Regime::Other,
+            detail: "stuck (belt at rest)".into(),
+            period: None,
+            min_y: 0.0,
+            stick_fraction: 1.0,
+            multipliers: vec![],
+            segments: vec!["stick".into()],
+        });
+    }
+    let eq = equilibrium(p)?;
+    let att = simulate_attractor(p, opts)?;
+    let scale = eq.x[0].abs().max(1e-9);
+    let amp = |x: &State| distance(p, &eq, x);
+    let equilibrium_result = || Classification {
+        regime: Regime::I,
+        detail: "equilibrium".into(),
+        period: None,
+        min_y: p.v,
+        stick_fraction: 0.0,
+        multipliers: vec![],
+        segments: vec!["slip+".into()],
+    };
+    let Some(&(t_last, x_last)) = att.sections.last() else {
+        return Ok(if eq.stable {
+            equilibrium_result()
+        } else {
+            other(&att, "no oscillation through x1' = 0")
+        });
+    };
+    if eq.stable && amp(&x_last) < 1e-3 * scale {
+        return Ok(equilibrium_result());
+    }
+    let t_guess = match att.sections.len() {
+        n if n >= 2 => t_last - att.sections[n - 2].0,
+        _ => fast_period(p) * 3.0,
+    };
+    let orbit = find_orbit(p, x_last, t_guess, opts).ok();
+    match orbit {
+        Some(o) if o.stable && distance(p, &eq, &o.x0) > 1e-3 * scale => {
+            let (regime, detail) = cycle_regime(&o);
+            if eq.stable {
+                let mut c = from_orbit(
+                    &o,
+                    Regime::Other,
+                    format!("coexisting: stable equilibrium and {detail}"),
+                );
+                c.detail = format!("coexisting: stable equilibrium and {detail}");
+                return Ok(c);
+            }
+            Ok(from_orbit(&o, regime, detail.into()))
+        }
+        _ if eq.stable => Ok(equilibrium_result()),
+        _ => Ok(other(&att, &period_k(&att, p, &eq))),
+    }
+}
+
+/// The regime of a stable cycle from its segments.
+pub(crate) fn cycle_regime(o: &PeriodicOrbit) -> (Regime, &'static str) {
+    let sticks = o.segments.contains(&Mode::Stick);
+    let crosses = o.segments.contains(&Mode::SlipNeg);
+    match (sticks, crosses) {
+        (false, false) => (Regime::II, "slip cycle"),
+        (true, false) => (Regime::III, "stick-slip cycle"),
+        (true, true) => (Regime::IV, "stick-slip cycle crossing y = 0"),
+        (false, true) => (Regime::Other, "slip cycle crossing y = 0 without sticking"),
+    }
+}
+
+pub(crate) fn from_orbit(o: &PeriodicOrbit, regime: Regime, detail: String) -> Classification {
+    Classification {
+        regime,
+        detail,
+        period: Some(o.period),
+        min_y: o.min_y,
+        stick_fraction: o.stick_fraction,
+        multipliers: o.multipliers.clone(),
+        segments: o.segments.iter().map(|m| m.name().to_string()).collect(),
+    }
+}
+
+fn other(att: &Attractor, detail: &str) -> Classification {
+    let span = match (att.sections.first(), att.sections.last()) {
+        (Some(a), Some(b)) if b.0 > a.0 => b.0 - a.0,
+        _ => f64::NAN,
+    };
+    Classification {
+        regime: Regime::Other,
+        detail: detail.into(),
+        period: None,
+        min_y: att.min_y,
+        stick_fraction: if span.is_finite() {
+            (att.stick_time / span).min(1.0)
+        } else {
+            0.0
+        },
+        multipliers: vec![],
+        segments: vec![],
+    }
+}
+
+/// "period-k" if the section points repeat after k returns, else quasi-periodic/chaotic.
+fn period_k(att: &Attractor, p: &Params, eq: &Equilibrium) -> String {
+    let pts: Vec<State> = att.sections.iter().map(|s| s.1).collect();
+    let n = pts.len();
+    let size = pts
+        .iter()
+        .map(|x| distance(p, eq, x))
+        .fold(0.0, f64::max)
+        .max(1e-12);
+    for k in 2..=6 {
+        if n < 2 * k + 1 {
+            break;
+        }
+        let close = (n - k..n).all(|i| {
+            let (a, b) = (&pts[i], &pts[i - k]);
+            let d = (a[0] - b[0])
+                .abs()
+                .max((a[2] - b[2]).abs())
+                .max((a[3] - b[3]).abs() / p.omega1());
+            d < 1e-4 * size
+        });
+        if close {
+            return format!("period-{k}");
+        }
+    }
+    "quasi-periodic or chaotic".into()
+}
+
+/// Simulates the transient from the stuck start, then records returns.
+fn simulate_attractor(p: &Params, opts: &AnalysisOptions) -> Result<Attractor, AnalysisError> {
+    let cfg = SimConfig {
+        tol: Tolerance::new(opts.sim_rtol),
+        section: Some(Section::body_velocity_rising()),
+        ..SimConfig::default()
+    };
+    let mut sim = Simulator::new(BodyStriker::new(*p), default_initial_state(p.v), cfg)?;
+    sim.advance_to(opts.transient, &mut ())?;
+    let dt = fast_period(p) / 40.0;
+    sim.set_config(SimConfig {
+        output_dt: Some(dt),
+        ..cfg
+    })?;
+    let mut att = Attractor {
+        v: p.v,
+        min_y: f64::INFINITY,
+        ..Attractor::default()
+    };
+    let t_stop = opts.transient + 40.0 * fast_period(p) * opts.returns as f64 + 5.0;
+    while att.sections.len() < opts.returns && sim.t() < t_stop {
+        let t = sim.t() + 10.0 * fast_period(p);
+        sim.advance_to(t, &mut att)?;
+    }
+    if !att.min_y.is_finite() {
+        att.min_y = p.v;
+    }
+    Ok(att)
+}

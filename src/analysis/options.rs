@@ -1,0 +1,34 @@
+/// Tolerances and budgets of the analyses; the defaults suit the paper's
+/// parameters (periods of a fraction of a second).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalysisOptions {
+    /// Relative tolerance of the integrations in shooting and continuation.
+    pub rtol: f64,
+    /// Relative tolerance of the transient simulations of [`classify`](super::classify)
+    /// and the maps (only the attractor's kind is read from them).
+    pub sim_rtol: f64,
+    /// Transient simulated before looking at the attractor (s).
+    pub transient: f64,
+    /// Section returns examined after the transient.
+    pub returns: usize,
+    /// Newton's stopping tolerance on the return-map residual (m, m/s).
+    pub newton_tol: f64,
+    /// Newton iterations allowed.
+    pub newton_max: usize,
+    /// Points per curve of Fig. 3.
+    pub curve_points: usize,
+}
+
+impl Default for AnalysisOptions {
+    fn default() -> Self {
+        Self {
+            rtol: 1e-10,
+            sim_rtol: 1e-7,
+            transient: 30.0,
+            returns: 12,
+            newton_tol: 1e-11,
+            newton_max: 30,
+            curve_points: 40,
+        }
+    }
+}

@@ -119,6 +119,19 @@ pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, An
     }
 }
 
+/// The cycle the simulation from the stuck start settles on, pinned down by shooting.
+pub(crate) fn attractor_orbit(p: &Params, opts: &AnalysisOptions) -> Option<PeriodicOrbit> {
+    let att = simulate_attractor(p, opts).ok()?;
+    let n = att.sections.len();
+    let &(t_last, x_last) = att.sections.last()?;
+    let t_guess = if n >= 2 {
+        t_last - att.sections[n - 2].0
+    } else {
+        fast_period(p) * 3.0
+    };
+    find_orbit(p, x_last, t_guess, opts).ok()
+}
+
 /// The regime of a stable cycle from its segments.
 pub(crate) fn cycle_regime(o: &PeriodicOrbit) -> (Regime, &'static str) {
     let sticks = o.segments.contains(&Mode::Stick);

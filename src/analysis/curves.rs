@@ -1,10 +1,27 @@
 //! The curve set of Fig. 3: Hopf (H), grazing-sliding (GS), switching-sliding (SS).
+//!
+//! H is the analytic-structure curve of [`hopf_mu`]. GS starts at small v
+//! from the Hopf normal form (the cycle whose x1' amplitude equals v) and is
+//! continued in (v, mu) by pseudo-arclength on the augmented shooting
+//! system of the extended slip+ field. SS starts where a scan in v at fixed
+//! mu sees F_s / (mu m1 g) - 1 at the first arrival on y = 0 change sign,
+//! and is continued both ways (it is U-shaped: it turns at its lowest mu).
+
+use std::cell::Cell;
+
+use nalgebra::DVector;
 
 use crate::model::Params;
 
+use super::classify::attractor_orbit;
+use super::continuation::{trace, GsProblem, SsProblem};
+use super::hopf::hopf_cycle_guess;
 use super::{hopf_mu, AnalysisError, AnalysisOptions, Curve, CurveKind};
 
-/// The curves of Fig. 3 over the v range where they exist.
+/// Largest mu the curves are followed to.
+const MU_MAX: f64 = 1.2;
+
+/// The curves of Fig. 3 over the v range where they exist (mu <= 1.2).
 pub fn fig3_curves(p: &Params, opts: &AnalysisOptions) -> Result<Vec<Curve>, AnalysisError> {
     p.validate()?;
     let n = opts.curve_points.max(2);
@@ -12,11 +29,142 @@ pub fn fig3_curves(p: &Params, opts: &AnalysisOptions) -> Result<Vec<Curve>, Ana
     let h: Vec<[f64; 2]> = (0..n)
         .filter_map(|i| {
             let v = v_hi * (i as f64 + 0.5) / n as f64;
-            hopf_mu(p, v).map(|mu| [v, mu])
+            hopf_mu(p, v).filter(|mu| *mu <= MU_MAX).map(|mu| [v, mu])
         })
         .collect();
-    Ok(vec![Curve {
+    let mut curves = vec![Curve {
         kind: CurveKind::H,
         points: h,
-    }])
+    }];
+    curves.push(Curve {
+        kind: CurveKind::GS,
+        points: gs_curve(p, opts)?,
+    });
+    curves.push(Curve {
+        kind: CurveKind::SS,
+        points: ss_curve(p, opts).unwrap_or_default(),
+    });
+    Ok(curves)
+}
+
+fn in_window(p: &Params, z: &DVector<f64>) -> bool {
+    z[3] > 0.01 && z[3] < 0.99 * p.vcr && z[4] > 0.0 && z[4] <= MU_MAX
+}
+
+/// The GS curve as (v, mu) points, v increasing.
+pub fn gs_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, AnalysisError> {
+    let v0 = 0.02 * p.vcr;
+    let (x, period, mu) = hopf_cycle_guess(p, v0, v0).ok_or_else(|| {
+        AnalysisError::NotFound("no Hopf point to start the GS curve from".into())
+    })?;
+    let prob = GsProblem {
+        p: *p,
+        rtol: opts.rtol,
+        t_guess: Cell::new(period),
+    };
+    let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v0, mu]);
+    let w = DVector::from_vec(vec![
+        x[0].abs().max(1e-4),
+        x[0].abs().max(1e-4),
+        x[3].abs().max(1e-3),
+        0.1,
+        0.05,
+    ]);
+    let fix = DVector::from_vec(vec![0.0, 0.0, 0.0, 1.0, 0.0]);
+    let zs = trace(
+        &prob,
+        z0,
+        fix.clone(),
+        fix,
+        &w,
+        0.5,
+        4 * opts.curve_points,
+        &mut |z| in_window(p, z),
+    );
+    if zs.is_empty() {
+        return Err(AnalysisError::NoConvergence {
+            what: "grazing-sliding continuation",
+            why: "no grazing cycle near the Hopf point".into(),
+        });
+    }
+    Ok(zs
+        .iter()
+        .filter(|z| in_window(p, z))
+        .map(|z| [z[3], z[4]])
+        .collect())
+}
+
+/// The SS curve as (v, mu) points along the curve.
+pub fn ss_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, AnalysisError> {
+    let mu_s = 0.5 * MU_MAX;
+    let mut prev: Option<(f64, f64, super::PeriodicOrbit)> = None;
+    let mut start = None;
+    for k in 1..40 {
+        let v = p.vcr * k as f64 / 40.0;
+        let q = Params { v, mu: mu_s, ..*p };
+        let Some(o) = attractor_orbit(&q, opts) else {
+            continue;
+        };
+        let Some(td) = o.touchdown else { continue };
+        let g = crate::model::spring_force(&q, &td) / q.static_friction() - 1.0;
+        if let Some((_, gp, ref op)) = prev {
+            if gp < 0.0 && g >= 0.0 {
+                start = Some((op.clone(), v - p.vcr / 40.0));
+                break;
+            }
+        }
+        prev = Some((v, g, o));
+    }
+    let (o, v) =
+        start.ok_or_else(|| AnalysisError::NotFound("no switching-sliding point found".into()))?;
+    let x = o.x0;
+    let prob = SsProblem {
+        p: *p,
+        rtol: opts.rtol,
+        t_guess: Cell::new(o.period),
+    };
+    let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v, mu_s]);
+    let w = DVector::from_vec(vec![
+        x[0].abs().max(1e-4),
+        x[0].abs().max(1e-4),
+        x[3].abs().max(1e-3),
+        0.1,
+        0.05,
+    ]);
+    let fix = DVector::from_vec(vec![0.0, 0.0, 0.0, 0.0, 1.0]);
+    let steps = 4 * opts.curve_points;
+    let up = trace(
+        &prob,
+        z0.clone(),
+        fix.clone(),
+        fix.clone(),
+        &w,
+        0.5,
+        steps,
+        &mut |z| in_window(p, z),
+    );
+    let down = trace(&prob, z0, fix.clone(), -fix, &w, 0.5, steps, &mut |z| {
+        in_window(p, z)
+    });
+    let mut pts: Vec<[f64; 2]> = up
+        .iter()
+        .rev()
+        .filter(|z| in_window(p, z))
+        .map(|z| [z[3], z[4]])
+        .collect();
+    pts.extend(
+        down.iter()
+            .skip(1)
+            .filter(|z| in_window(p, z))
+            .map(|z| [z[3], z[4]]),
+    );
+    Ok(pts)
+}
+
+/// mu on the GS curve at belt speed v, interpolated on the continued curve.
+pub fn gs_mu(curve: &[[f64; 2]], v: f64) -> Option<f64> {
+    curve.windows(2).find_map(|w| {
+        let ([v0, m0], [v1, m1]) = (w[0], w[1]);
+        ((v0 - v) * (v1 - v) <= 0.0 && v0 != v1).then(|| m0 + (m1 - m0) * (v - v0) / (v1 - v0))
+    })
 }

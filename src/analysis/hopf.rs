@@ -266,3 +266,36 @@ mod tests {
         assert!(!equilibrium(&Params::paper(1.2, 1.01 * mu)).unwrap().stable);
     }
 }
+
+/// A first guess of the small cycle born at the Hopf point at belt speed v
+/// whose x1' amplitude is `amp` (normal form: |w|^2 = -l1^-1 dRe(lambda)/dmu dmu):
+/// the section point (x1' = 0 rising), the period and mu.
+pub(crate) fn hopf_cycle_guess(
+    p: &Params,
+    v: f64,
+    amp: f64,
+) -> Option<(crate::model::State, f64, f64)> {
+    let h = hopf_point(p, v)?;
+    let q0 = Params { v, mu: h.mu, ..*p };
+    let eq = equilibrium(&q0).ok()?;
+    let a = Matrix4::from_fn(|r, c| C::new(eq.jacobian[r][c], 0.0));
+    let q = null_vector(&a, C::new(0.0, h.omega))?;
+    // Phase so that x1' = 0 and rising: multiply by -i |q1| / q1.
+    let rot = C::new(0.0, -1.0) * (q[1].norm() / q[1]);
+    let qr = q.map(|x| x * rot);
+    let wmod = amp / (2.0 * q[1].norm());
+    let dmu = 1e-6 * h.mu;
+    let re = |mu: f64| {
+        equilibrium(&Params { mu, ..q0 })
+            .map(|e| e.eigenvalues[0][0])
+            .unwrap_or(f64::NAN)
+    };
+    let slope = (re(h.mu + dmu) - re(h.mu - dmu)) / (2.0 * dmu);
+    let mu = h.mu - h.lyapunov * wmod * wmod / slope;
+    let mut x = eq.x;
+    for k in 0..4 {
+        x[k] += 2.0 * wmod * qr[k].re;
+    }
+    x[1] = 0.0;
+    (mu.is_finite() && mu > 0.0).then_some((x, std::f64::consts::TAU / h.omega, mu))
+}

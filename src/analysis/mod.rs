@@ -7,6 +7,7 @@
 //! [`regime_map`] and [`hopf_mu`] live.
 
 mod classify;
+mod continuation;
 mod curves;
 mod equilibrium;
 mod error;
@@ -14,14 +15,17 @@ mod hopf;
 mod map;
 mod options;
 mod shooting;
+mod smooth;
 mod types;
 
 pub use classify::classify;
-pub use curves::fig3_curves;
+pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
+pub use curves::{fig3_curves, gs_curve, gs_mu, ss_curve};
 pub use equilibrium::{equilibrium, Equilibrium};
 pub use error::AnalysisError;
 pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
 pub use map::{regime_map, MapCell, MapGrid, Progress};
 pub use options::AnalysisOptions;
 pub use shooting::{find_orbit, PeriodicOrbit};
+pub use smooth::{slip_cycle, SlipCycle};
 pub use types::{Classification, Curve, CurveKind, Regime};

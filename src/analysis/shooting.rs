@@ -29,6 +29,7 @@ use serde::Serialize;
 
 use crate::model::{Params, State};
 use crate::sim::effects::variational::{Mat4, Variational};
+use crate::sim::SimError;
 use crate::sim::{
     Event, EventKind, Mode, Observer, Sample, Section, SimConfig, Simulator, Tolerance,
 };
@@ -131,7 +132,7 @@ pub(crate) fn return_map(
 ) -> Result<Return, AnalysisError> {
     let cfg = SimConfig {
         tol: Tolerance::new(rtol),
-        output_dt: Some(t_guess / 400.0),
+        output_dt: Some(t_guess.max(0.5 * fast_period(p)) / 400.0),
         section: Some(Section::body_velocity_rising()),
         ..SimConfig::default()
     };
@@ -145,8 +146,9 @@ pub(crate) fn return_map(
         min_y: x[1] + p.v,
         touchdown: None,
     };
+    let t_guess = t_guess.max(0.5 * fast_period(p));
     let chunk = t_guess / 8.0;
-    let t_max = 20.0 * t_guess + 10.0;
+    let t_max = 20.0 * t_guess + 2.0;
     loop {
         let (saved_sim, saved_obs) = (sim.clone(), obs.clone());
         let t_end = sim.t() + chunk;
@@ -154,7 +156,13 @@ pub(crate) fn return_map(
         if let Some(ts) = obs.section_at {
             sim = saved_sim;
             obs = saved_obs;
-            sim.advance_to(ts, &mut obs)?;
+            match sim.advance_to(ts, &mut obs) {
+                // A switch a rounding error before ts leaves a step too
+                // small to take: the state is already at ts.
+                Err(SimError::StepTooSmall { t, .. })
+                    if (ts - t).abs() <= 1e-12 * ts.abs().max(1.0) => {}
+                other => other?,
+            }
             break;
         }
         if sim.t() > t_max {

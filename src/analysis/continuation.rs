@@ -1,0 +1,446 @@
+//! Keller's pseudo-arclength continuation of shooting problems.
+//!
+//! A problem is F(z) = 0 with z in R^n and F in R^(n-1): z holds the
+//! orbit's section point (x1, x2, x2') and one or two parameters. The
+//! corrector solves [F(z); tau . (z - z_k) - ds] = 0 by Newton's method, tau
+//! the unit tangent (null vector of DF) in scaled coordinates z / w.
+//! Three problems use it:
+//!
+//! * [`CycleProblem`]: limit cycles in one parameter (v or mu), orbit block
+//!   of DF from the saltation-corrected monodromy; folds and
+//!   period-doublings are read off the return-map multipliers;
+//! * GS (two parameters): slip cycles of the extended slip+ field with the
+//!   defining condition min y = 0 added;
+//! * SS (two parameters): stick-slip cycles with F_s = mu m1 g added at the
+//!   first arrival on y = 0.
+
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+use crate::model::{Params, State};
+
+use super::shooting::{map_jacobian, return_map};
+use super::smooth::smooth_return;
+use super::{AnalysisError, AnalysisOptions};
+
+/// F and DF at z.
+pub(crate) trait Problem {
+    fn dim(&self) -> usize;
+    fn eval(&self, z: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), AnalysisError>;
+}
+
+/// Which parameter a one-parameter continuation varies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum ContinuationParam {
+    V,
+    Mu,
+}
+
+fn params_at(p: &Params, v: f64, mu: f64) -> Result<Params, AnalysisError> {
+    let q = Params { v, mu, ..*p };
+    q.validate()?;
+    if v <= 0.0 {
+        return Err(AnalysisError::NotFound("v must stay positive".into()));
+    }
+    Ok(q)
+}
+
+fn section_state(z: &DVector<f64>) -> State {
+    [z[0], 0.0, z[1], z[2]]
+}
+
+/// Newton's corrector plus tangent predictor along F(z) = 0.
+pub(crate) fn trace(
+    prob: &dyn Problem,
+    z0: DVector<f64>,
+    fix: DVector<f64>,
+    dir: DVector<f64>,
+    w: &DVector<f64>,
+    ds0: f64,
+    steps: usize,
+    keep_going: &mut dyn FnMut(&DVector<f64>) -> bool,
+) -> Vec<DVector<f64>> {
+    let n = prob.dim();
+    let scaled = |z: &DVector<f64>| z.component_div(w);
+    let unscaled = |s: &DVector<f64>| s.component_mul(w);
+    let mut out = Vec::new();
+    // Correct the start with the constraint "stay at fix . z = fix . z0",
+    // then take the tangent oriented along `dir`.
+    let fix = scaled(&fix).normalize();
+    let Some(mut z) = correct(prob, &scaled(&z0), &fix, &scaled(&z0), 0.0, w) else {
+        return out;
+    };
+    let Some(mut tau) = tangent(prob, &z, &fix, w) else {
+        return out;
+    };
+    if tau.dot(&scaled(&dir)) < 0.0 {
+        tau = -tau;
+    }
+    out.push(unscaled(&z));
+    let mut ds = ds0;
+    let mut fails = 0;
+    while out.len() < steps && fails < 6 {
+        let pred = &z + &tau * ds;
+        match correct(prob, &pred, &tau, &z, ds, w) {
+            Some(zn) => {
+                let secant = (&zn - &z).normalize();
+                tau = if secant.dot(&tau) < 0.0 {
+                    -secant
+                } else {
+                    secant
+                };
+                z = zn;
+                let zu = unscaled(&z);
+                let go = keep_going(&zu);
+                out.push(zu);
+                if !go {
+                    break;
+                }
+                fails = 0;
+                ds = (ds * 1.3).min(4.0 * ds0);
+            }
+            None => {
+                ds *= 0.5;
+                fails += 1;
+            }
+        }
+    }
+    let _ = n;
+    out
+}
+
+/// The unit null vector of DF (scaled), normalised with fix . t = 1 first.
+fn tangent(
+    prob: &dyn Problem,
+    s: &DVector<f64>,
+    fix: &DVector<f64>,
+    w: &DVector<f64>,
+) -> Option<DVector<f64>> {
+    let n = prob.dim();
+    let (_, j) = prob.eval(&s.component_mul(w)).ok()?;
+    let mut a = DMatrix::zeros(n, n);
+    for i in 0..n - 1 {
+        for k in 0..n {
+            a[(i, k)] = j[(i, k)] * w[k];
+        }
+    }
+    for k in 0..n {
+        a[(n - 1, k)] = fix[k];
+    }
+    let mut e = DVector::zeros(n);
+    e[n - 1] = 1.0;
+    let t = a.lu().solve(&e)?;
+    t.iter().all(|v| v.is_finite()).then(|| t.normalize())
+}
+
+/// Newton on [F(z); tau . (z - z_k) - ds] in scaled coordinates.
+fn correct(
+    prob: &dyn Problem,
+    start: &DVector<f64>,
+    tau: &DVector<f64>,
+    zk: &DVector<f64>,
+    ds: f64,
+    w: &DVector<f64>,
+) -> Option<DVector<f64>> {
+    let n = prob.dim();
+    let mut s = start.clone();
+    for _ in 0..16 {
+        let z = s.component_mul(w);
+        let (f, j) = prob.eval(&z).ok()?;
+        let mut a = DMatrix::zeros(n, n);
+        let mut r = DVector::zeros(n);
+        for i in 0..n - 1 {
+            for k in 0..n {
+                a[(i, k)] = j[(i, k)] * w[k];
+            }
+            r[i] = -f[i];
+        }
+        for k in 0..n {
+            a[(n - 1, k)] = tau[k];
+        }
+        r[n - 1] = -(tau.dot(&(&s - zk)) - ds);
+        let d = a.lu().solve(&r)?;
+        s += &d;
+        if !s.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        if d.amax() < 1e-8 {
+            return Some(s);
+        }
+    }
+    None
+}
+
+/// Limit cycles of the Filippov system in one parameter: z = (x1, x2, x2', lambda).
+pub struct CycleProblem {
+    pub p: Params,
+    pub param: ContinuationParam,
+    pub rtol: f64,
+    pub t_guess: std::cell::Cell<f64>,
+}
+
+impl CycleProblem {
+    fn params(&self, lambda: f64) -> Result<Params, AnalysisError> {
+        match self.param {
+            ContinuationParam::V => params_at(&self.p, lambda, self.p.mu),
+            ContinuationParam::Mu => params_at(&self.p, self.p.v, lambda),
+        }
+    }
+    fn residual(
+        &self,
+        z: &DVector<f64>,
+        lambda: f64,
+    ) -> Result<(State, super::shooting::Return, Params), AnalysisError> {
+        let q = self.params(lambda)?;
+        let r = return_map(&q, section_state(z), self.rtol, self.t_guess.get())?;
+        Ok((section_state(z), r, q))
+    }
+}
+
+impl Problem for CycleProblem {
+    fn dim(&self) -> usize {
+        4
+    }
+    fn eval(&self, z: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), AnalysisError> {
+        let (x, r, q) = self.residual(z, z[3])?;
+        self.t_guess.set(r.t);
+        let f = DVector::from_vec(vec![r.x[0] - x[0], r.x[2] - x[2], r.x[3] - x[3]]);
+        let dp = map_jacobian(&q, &r);
+        let mut j = DMatrix::zeros(3, 4);
+        for a in 0..3 {
+            for b in 0..3 {
+                j[(a, b)] = dp[(a, b)] - if a == b { 1.0 } else { 0.0 };
+            }
+        }
+        let h = 1e-6 * z[3].abs().max(1e-3);
+        let (_, rh, _) = self.residual(z, z[3] + h)?;
+        let fh = [rh.x[0] - x[0], rh.x[2] - x[2], rh.x[3] - x[3]];
+        for a in 0..3 {
+            j[(a, 3)] = (fh[a] - f[a]) / h;
+        }
+        Ok((f, j))
+    }
+}
+
+/// A point of a one-parameter branch of cycles.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BranchPoint {
+    pub lambda: f64,
+    pub x0: State,
+    pub period: f64,
+    pub map_multipliers: Vec<[f64; 2]>,
+    pub segments: Vec<String>,
+    pub min_y: f64,
+}
+
+/// Bifurcations detected along a branch.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum SpecialPoint {
+    /// A real multiplier crossed +1 (between the two branch indices).
+    Fold { index: usize },
+    /// A real multiplier crossed -1.
+    PeriodDoubling { index: usize },
+    /// The segment sequence changed (a sliding bifurcation: GS, SS, ...).
+    Sliding {
+        index: usize,
+        from: Vec<String>,
+        to: Vec<String>,
+    },
+}
+
+/// Continues a Filippov limit cycle from the orbit through `start` in
+/// `param` from `lambda0` in direction `dir` (+1 or -1); returns the
+/// branch and the special points found on it.
+pub fn continue_cycles(
+    p: &Params,
+    param: ContinuationParam,
+    start: State,
+    t_guess: f64,
+    dir: f64,
+    steps: usize,
+    opts: &AnalysisOptions,
+) -> Result<(Vec<BranchPoint>, Vec<SpecialPoint>), AnalysisError> {
+    p.validate()?;
+    let lambda0 = match param {
+        ContinuationParam::V => p.v,
+        ContinuationParam::Mu => p.mu,
+    };
+    let orbit = super::find_orbit(p, start, t_guess, opts)?;
+    let prob = CycleProblem {
+        p: *p,
+        param,
+        rtol: opts.rtol,
+        t_guess: std::cell::Cell::new(orbit.period),
+    };
+    let x = orbit.x0;
+    let z0 = DVector::from_vec(vec![x[0], x[2], x[3], lambda0]);
+    let scale_x = x[0].abs().max(x[2].abs()).max(1e-4);
+    let w = DVector::from_vec(vec![
+        scale_x,
+        scale_x,
+        x[3].abs().max(1e-3),
+        lambda0.abs().max(0.05),
+    ]);
+    let d = DVector::from_vec(vec![0.0, 0.0, 0.0, dir.signum()]);
+    let zs = trace(&prob, z0, d.clone(), d, &w, 0.02, steps, &mut |_| true);
+    if zs.is_empty() {
+        return Err(AnalysisError::NoConvergence {
+            what: "cycle continuation",
+            why: "the first point did not converge".into(),
+        });
+    }
+    let mut branch = Vec::new();
+    for z in &zs {
+        let q = prob.params(z[3])?;
+        let r = return_map(&q, section_state(z), opts.rtol, prob.t_guess.get())?;
+        let dp = map_jacobian(&q, &r);
+        let mut mm: Vec<[f64; 2]> = dp
+            .complex_eigenvalues()
+            .iter()
+            .map(|c| [c.re, c.im])
+            .collect();
+        super::shooting::sort_by_modulus(&mut mm);
+        branch.push(BranchPoint {
+            lambda: z[3],
+            x0: section_state(z),
+            period: r.t,
+            map_multipliers: mm,
+            segments: r.segments.iter().map(|m| m.name().to_string()).collect(),
+            min_y: r.min_y,
+        });
+    }
+    Ok((branch.clone(), special_points(&branch)))
+}
+
+fn special_points(branch: &[BranchPoint]) -> Vec<SpecialPoint> {
+    let mut out = Vec::new();
+    // Count real multipliers beyond +1 and below -1; a change is a crossing.
+    let count = |b: &BranchPoint, pos: bool| {
+        b.map_multipliers
+            .iter()
+            .filter(|m| m[1].abs() < 1e-9 && if pos { m[0] > 1.0 } else { m[0] < -1.0 })
+            .count()
+    };
+    for k in 1..branch.len() {
+        let (a, b) = (&branch[k - 1], &branch[k]);
+        if count(a, true) != count(b, true) {
+            out.push(SpecialPoint::Fold { index: k });
+        }
+        if count(a, false) != count(b, false) {
+            out.push(SpecialPoint::PeriodDoubling { index: k });
+        }
+        if a.segments != b.segments {
+            out.push(SpecialPoint::Sliding {
+                index: k,
+                from: a.segments.clone(),
+                to: b.segments.clone(),
+            });
+        }
+    }
+    out
+}
+
+/// GS: z = (x1, x2, x2', v, mu); F = (P(x) - x, min y / v) for the extended slip+ field.
+pub(crate) struct GsProblem {
+    pub p: Params,
+    pub rtol: f64,
+    pub t_guess: std::cell::Cell<f64>,
+}
+
+impl GsProblem {
+    fn f(
+        &self,
+        z: &DVector<f64>,
+    ) -> Result<(DVector<f64>, super::smooth::SmoothReturn), AnalysisError> {
+        let q = params_at(&self.p, z[3], z[4])?;
+        let x = section_state(z);
+        let r = smooth_return(&q, x, self.rtol, self.t_guess.get())?;
+        let f = DVector::from_vec(vec![
+            r.x[0] - x[0],
+            r.x[2] - x[2],
+            r.x[3] - x[3],
+            (r.min_x1dot + q.v) / q.v,
+        ]);
+        Ok((f, r))
+    }
+}
+
+impl Problem for GsProblem {
+    fn dim(&self) -> usize {
+        5
+    }
+    fn eval(&self, z: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), AnalysisError> {
+        let (f, r) = self.f(z)?;
+        self.t_guess.set(r.t);
+        let mut j = DMatrix::zeros(4, 5);
+        for a in 0..3 {
+            for b in 0..3 {
+                j[(a, b)] = r.jac[(a, b)] - if a == b { 1.0 } else { 0.0 };
+            }
+            j[(3, a)] = r.min_grad[a] / z[3];
+        }
+        for c in 3..5 {
+            let h = 1e-6 * z[c].abs().max(1e-3);
+            let mut zh = z.clone();
+            zh[c] += h;
+            let (fh, _) = self.f(&zh)?;
+            for a in 0..4 {
+                j[(a, c)] = (fh[a] - f[a]) / h;
+            }
+        }
+        Ok((f, j))
+    }
+}
+
+/// SS: z = (x1, x2, x2', v, mu); F = (P(x) - x, F_s / (mu m1 g) - 1 at the
+/// first arrival on y = 0) for the Filippov cycle.
+pub(crate) struct SsProblem {
+    pub p: Params,
+    pub rtol: f64,
+    pub t_guess: std::cell::Cell<f64>,
+}
+
+impl SsProblem {
+    fn f(
+        &self,
+        z: &DVector<f64>,
+    ) -> Result<(DVector<f64>, super::shooting::Return, Params), AnalysisError> {
+        let q = params_at(&self.p, z[3], z[4])?;
+        let x = section_state(z);
+        let r = return_map(&q, x, self.rtol, self.t_guess.get())?;
+        let td = r
+            .touchdown
+            .ok_or_else(|| AnalysisError::NotFound("the cycle does not reach y = 0".into()))?;
+        let g = crate::model::spring_force(&q, &td) / q.static_friction() - 1.0;
+        let f = DVector::from_vec(vec![r.x[0] - x[0], r.x[2] - x[2], r.x[3] - x[3], g]);
+        Ok((f, r, q))
+    }
+}
+
+impl Problem for SsProblem {
+    fn dim(&self) -> usize {
+        5
+    }
+    fn eval(&self, z: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), AnalysisError> {
+        let (f, r, q) = self.f(z)?;
+        self.t_guess.set(r.t);
+        let dp = map_jacobian(&q, &r);
+        let mut j = DMatrix::zeros(4, 5);
+        for a in 0..3 {
+            for b in 0..3 {
+                j[(a, b)] = dp[(a, b)] - if a == b { 1.0 } else { 0.0 };
+            }
+        }
+        for c in 0..5 {
+            let h = 1e-6 * z[c].abs().max(if c < 3 { 1e-4 } else { 1e-3 });
+            let mut zh = z.clone();
+            zh[c] += h;
+            let (fh, _, _) = self.f(&zh)?;
+            let rows = if c < 3 { 3..4 } else { 0..4 };
+            for a in rows {
+                j[(a, c)] = (fh[a] - f[a]) / h;
+            }
+        }
+        Ok((f, j))
+    }
+}

@@ -233,3 +233,24 @@ fn simulate_attractor(p: &Params, opts: &AnalysisOptions) -> Result<Attractor, A
     }
     Ok(att)
 }
+
+/// The attracting cycle reached from the stuck start, by simulation then shooting.
+pub fn attractor_orbit_for(
+    p: &Params,
+    opts: &AnalysisOptions,
+) -> Result<PeriodicOrbit, AnalysisError> {
+    p.validate()?;
+    if p.v <= 0.0 {
+        return Err(AnalysisError::NotFound(
+            "no cycles for a belt at rest".into(),
+        ));
+    }
+    attractor_orbit(p, opts).ok_or_else(|| {
+        AnalysisError::NotFound("no periodic attractor found (equilibrium, or not period-1)".into())
+    })
+}
+
+/// The regime and description of a cycle from its segment sequence.
+pub fn cycle_regime_of(o: &PeriodicOrbit) -> (Regime, &'static str) {
+    cycle_regime(o)
+}

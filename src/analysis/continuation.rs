@@ -147,6 +147,9 @@ fn correct(
     for _ in 0..16 {
         let z = s.component_mul(w);
         let (f, j) = prob.eval(&z).ok()?;
+        if f.iter().chain(j.iter()).any(|v| !v.is_finite()) {
+            return None;
+        }
         let mut a = DMatrix::zeros(n, n);
         let mut r = DVector::zeros(n);
         for i in 0..n - 1 {
@@ -294,6 +297,9 @@ pub fn continue_cycles(
         let q = prob.params(z[3])?;
         let r = return_map(&q, section_state(z), opts.rtol, prob.t_guess.get())?;
         let dp = map_jacobian(&q, &r);
+        if dp.iter().any(|v| !v.is_finite()) {
+            break;
+        }
         let mut mm: Vec<[f64; 2]> = dp
             .complex_eigenvalues()
             .iter()

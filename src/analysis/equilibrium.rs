@@ -44,7 +44,12 @@ pub fn equilibrium(p: &Params) -> Result<Equilibrium, AnalysisError> {
 }
 
 /// Eigenvalues of a 4x4 real matrix as [re, im], largest real part first.
+/// (NaN entries, e.g. from a grazing saltation, give NaN eigenvalues:
+/// nalgebra's Schur iteration would not terminate on them.)
 pub(crate) fn eigenvalues4(m: &Mat4) -> Vec<[f64; 2]> {
+    if m.iter().flatten().any(|v| !v.is_finite()) {
+        return vec![[f64::NAN; 2]; 4];
+    }
     let a = Matrix4::from_fn(|i, j| m[i][j]);
     let mut ev: Vec<[f64; 2]> = a
         .complex_eigenvalues()

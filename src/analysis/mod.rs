@@ -11,6 +11,7 @@ mod continuation;
 mod curves;
 mod equilibrium;
 mod error;
+pub mod figure;
 mod hopf;
 mod map;
 mod options;
@@ -18,7 +19,7 @@ mod shooting;
 mod smooth;
 mod types;
 
-pub use classify::classify;
+pub use classify::{attractor_orbit_for, classify, cycle_regime_of};
 pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
 pub use curves::{fig3_curves, gs_curve, gs_mu, ss_curve};
 pub use equilibrium::{equilibrium, Equilibrium};

@@ -243,6 +243,12 @@ pub fn find_orbit(
         let res = nalgebra::Vector3::new(r.x[0] - x[0], r.x[2] - x[2], r.x[3] - x[3]);
         let scale = 1e-3 + x.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
         let dp = map_jacobian(p, &r);
+        if dp.iter().any(|v| !v.is_finite()) {
+            return Err(AnalysisError::NoConvergence {
+                what: "shooting",
+                why: "non-finite monodromy (a grazing contact on the orbit)".into(),
+            });
+        }
         let a = dp - Matrix3::identity();
         let delta = a
             .lu()

@@ -144,6 +144,9 @@ pub fn slip_cycle(
         t_guess = r.t;
         let res = Vector3::new(r.x[0] - x[0], r.x[2] - x[2], r.x[3] - x[3]);
         let scale = 1e-3 + x.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+        if r.jac.iter().any(|v| !v.is_finite()) {
+            break;
+        }
         let delta = (r.jac - Matrix3::identity())
             .lu()
             .solve(&(-res))

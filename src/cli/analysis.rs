@@ -1,12 +1,358 @@
 //! The analysis subcommands (equilibrium, hopf, orbit, classify, curves, map).
 
-use clap::Subcommand;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::Ordering;
 
-use super::CliError;
+use clap::{Args, Subcommand};
+use serde_json::json;
+
+use crate::analysis::{self, AnalysisError, AnalysisOptions, MapGrid, Progress};
+use crate::model::Params;
+
+use super::{parse_range, CliError, ParamArgs, Range};
+
+/// The physical-parameter flags except v and mu (for commands that sweep them).
+#[derive(Debug, Clone, Default, Args)]
+pub struct ShapeArgs {
+    /// Mass ratio beta = m2/m1 (sets m2, keeps m1).
+    #[arg(long, conflicts_with = "m2", allow_hyphen_values = true)]
+    pub beta: Option<f64>,
+    /// Frequency ratio gamma = omega2/omega1 (sets k2, keeps m1 and k1).
+    #[arg(long, conflicts_with = "k2", allow_hyphen_values = true)]
+    pub gamma: Option<f64>,
+    /// Body mass m1 (kg).
+    #[arg(long, allow_hyphen_values = true)]
+    pub m1: Option<f64>,
+    /// Striker mass m2 (kg).
+    #[arg(long, allow_hyphen_values = true)]
+    pub m2: Option<f64>,
+    /// Main spring k1 (N/m).
+    #[arg(long, allow_hyphen_values = true)]
+    pub k1: Option<f64>,
+    /// Secondary spring k2 (N/m).
+    #[arg(long, allow_hyphen_values = true)]
+    pub k2: Option<f64>,
+    /// Dashpot c2 (N s/m).
+    #[arg(long, allow_hyphen_values = true)]
+    pub c2: Option<f64>,
+    /// Critical relative velocity vcr (m/s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub vcr: Option<f64>,
+    /// Gravitational acceleration g (m/s^2).
+    #[arg(long, allow_hyphen_values = true)]
+    pub g: Option<f64>,
+}
+
+impl ShapeArgs {
+    fn params(&self) -> Result<Params, CliError> {
+        ParamArgs {
+            v: None,
+            mu: None,
+            beta: self.beta,
+            gamma: self.gamma,
+            m1: self.m1,
+            m2: self.m2,
+            k1: self.k1,
+            k2: self.k2,
+            c2: self.c2,
+            vcr: self.vcr,
+            g: self.g,
+        }
+        .params()
+    }
+}
 
 #[derive(Debug, Subcommand)]
-pub enum AnalysisCommand {}
+pub enum AnalysisCommand {
+    /// The slipping equilibrium, its eigenvalues and stability.
+    Equilibrium {
+        #[command(flatten)]
+        params: ParamArgs,
+        #[arg(long)]
+        json: bool,
+    },
+    /// The Hopf curve mu_H(v): CSV columns v,mu_h,freq_hz,criticality.
+    Hopf {
+        /// Belt speeds A:B:N.
+        #[arg(long, value_parser = parse_range)]
+        v: Range,
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        shape: ShapeArgs,
+    },
+    /// The attracting periodic orbit by shooting: period, multipliers, regime.
+    Orbit {
+        #[command(flatten)]
+        params: ParamArgs,
+        #[arg(long)]
+        json: bool,
+    },
+    /// The regime (I, II, III, IV or other) at one (v, mu).
+    Classify {
+        #[command(flatten)]
+        params: ParamArgs,
+        #[arg(long)]
+        json: bool,
+    },
+    /// The curves of Fig. 3 (H, GS, SS): CSV columns curve,v,mu; PNG diagram.
+    Curves {
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[arg(long)]
+        png: Option<PathBuf>,
+        #[command(flatten)]
+        shape: ShapeArgs,
+    },
+    /// A brute-force regime map: CSV columns v,mu,regime,period,min_y,stick_fraction.
+    Map {
+        #[arg(long, value_parser = parse_range)]
+        v: Range,
+        #[arg(long, value_parser = parse_range)]
+        mu: Range,
+        #[arg(long)]
+        out: PathBuf,
+        #[arg(long)]
+        png: Option<PathBuf>,
+        /// Compute only slice I of N (I in 1..=N, slices of mu rows; only
+        /// slice 1 writes the CSV header, so the files concatenate).
+        #[arg(long, value_parser = parse_tile)]
+        tile: Option<(usize, usize)>,
+        #[command(flatten)]
+        shape: ShapeArgs,
+    },
+}
+
+fn parse_tile(s: &str) -> Result<(usize, usize), String> {
+    let (a, b) = s
+        .split_once('/')
+        .ok_or_else(|| format!("expected I/N, got `{s}`"))?;
+    let i: usize = a
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{a}` is not a whole number"))?;
+    let n: usize = b
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{b}` is not a whole number"))?;
+    if n == 0 || i == 0 || i > n {
+        return Err(format!("need 1 <= I <= N, got {i}/{n}"));
+    }
+    Ok((i, n))
+}
+
+fn cli_err(e: AnalysisError) -> CliError {
+    match e {
+        AnalysisError::Model(m) => CliError::Model(m),
+        AnalysisError::Setting { .. } => CliError::Usage(e.to_string()),
+        AnalysisError::Sim(s) => CliError::Sim(s),
+        other => CliError::Failed(other.to_string()),
+    }
+}
+
+fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
+    std::fs::write(path, text)
+        .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))
+}
+
+fn print_json(v: &serde_json::Value) -> Result<(), CliError> {
+    let s = serde_json::to_string_pretty(v).map_err(|e| CliError::Failed(e.to_string()))?;
+    let mut out = std::io::stdout().lock();
+    writeln!(out, "{s}").map_err(|e| CliError::io("stdout", e))
+}
+
+fn fmt_opt(x: Option<f64>) -> String {
+    x.map_or(String::new(), |v| format!("{v}"))
+}
+
+/// The points I-IV of Fig. 3 (see the analysis report) for labels.
+const LABELS: [(f64, f64, &str); 4] = [
+    (2.45, 0.2, "I"),
+    (2.12, 0.37, "II"),
+    (0.3, 0.5, "III"),
+    (1.2, 0.5, "IV"),
+];
 
 pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
-    match cmd {}
+    let opts = AnalysisOptions::default();
+    match cmd {
+        AnalysisCommand::Equilibrium { params, json } => {
+            let p = params.params()?;
+            let eq = analysis::equilibrium(&p).map_err(cli_err)?;
+            let v = json!({ "position": eq.x, "eigenvalues": eq.eigenvalues, "stable": eq.stable });
+            if json {
+                print_json(&v)
+            } else {
+                println!("equilibrium x = {:?}, stable = {}", eq.x, eq.stable);
+                for e in &eq.eigenvalues {
+                    println!("  eigenvalue {:+.6} {:+.6}i", e[0], e[1]);
+                }
+                Ok(())
+            }
+        }
+        AnalysisCommand::Hopf {
+            v,
+            out,
+            json,
+            shape,
+        } => {
+            let p = shape.params()?;
+            let mut rows = Vec::new();
+            let mut csv = String::from("v,mu_h,freq_hz,criticality\n");
+            for vi in v.values() {
+                match analysis::hopf_point(&p, vi) {
+                    Some(h) => {
+                        let f = h.omega / std::f64::consts::TAU;
+                        csv += &format!("{vi},{},{f},{}\n", h.mu, h.criticality.as_str());
+                        rows.push(json!({"v": vi, "mu_h": h.mu, "freq_hz": f, "criticality": h.criticality.as_str()}));
+                    }
+                    None => {
+                        csv += &format!("{vi},,,none\n");
+                        rows.push(
+                            json!({"v": vi, "mu_h": null, "freq_hz": null, "criticality": "none"}),
+                        );
+                    }
+                }
+            }
+            if let Some(path) = out {
+                write_file(&path, &csv)?;
+            }
+            if json {
+                print_json(&json!(rows))
+            } else {
+                print!("{csv}");
+                Ok(())
+            }
+        }
+        AnalysisCommand::Orbit { params, json } => {
+            let p = params.params()?;
+            let o = analysis::attractor_orbit_for(&p, &opts).map_err(cli_err)?;
+            let (regime, detail) = analysis::cycle_regime_of(&o);
+            let segs: Vec<&str> = o.segments.iter().map(|m| m.name()).collect();
+            let v = json!({
+                "period": o.period, "multipliers": o.multipliers, "map_multipliers": o.map_multipliers,
+                "stable": o.stable, "regime": regime.as_str(), "detail": detail, "min_y": o.min_y,
+                "stick_fraction": o.stick_fraction, "segments": segs, "x0": o.x0,
+            });
+            if json {
+                print_json(&v)
+            } else {
+                println!(
+                    "period {:.9} s, stable {}, regime {regime} ({detail})",
+                    o.period, o.stable
+                );
+                println!(
+                    "min_y {:.6}, stick fraction {:.4}, segments {}",
+                    o.min_y,
+                    o.stick_fraction,
+                    segs.join(" ")
+                );
+                for m in &o.multipliers {
+                    println!("  multiplier {:+.6} {:+.6}i", m[0], m[1]);
+                }
+                Ok(())
+            }
+        }
+        AnalysisCommand::Classify { params, json } => {
+            let p = params.params()?;
+            let c = analysis::classify(&p, &opts).map_err(cli_err)?;
+            if json {
+                let v = serde_json::to_value(&c).map_err(|e| CliError::Failed(e.to_string()))?;
+                print_json(&v)
+            } else {
+                println!("regime {} ({})", c.regime, c.detail);
+                println!(
+                    "period {} s, min_y {:.6}, stick fraction {:.4}, segments {}",
+                    fmt_opt(c.period),
+                    c.min_y,
+                    c.stick_fraction,
+                    c.segments.join(" ")
+                );
+                Ok(())
+            }
+        }
+        AnalysisCommand::Curves { out, png, shape } => {
+            let p = shape.params()?;
+            let curves = analysis::fig3_curves(&p, &opts).map_err(cli_err)?;
+            let mut csv = String::from("curve,v,mu\n");
+            for c in &curves {
+                for q in &c.points {
+                    csv += &format!("{},{},{}\n", c.kind.as_str(), q[0], q[1]);
+                }
+            }
+            if let Some(path) = &png {
+                analysis::figure::draw_diagram(path, &p, &curves, &[], &LABELS).map_err(cli_err)?;
+            }
+            match out {
+                Some(path) => write_file(&path, &csv),
+                None => {
+                    print!("{csv}");
+                    Ok(())
+                }
+            }
+        }
+        AnalysisCommand::Map {
+            v,
+            mu,
+            out,
+            png,
+            tile,
+            shape,
+        } => {
+            let p = shape.params()?;
+            let (i, n) = tile.unwrap_or((1, 1));
+            let rows = mu.count;
+            let (r0, r1) = ((i - 1) * rows / n, i * rows / n);
+            if r0 >= r1 {
+                return Err(CliError::Usage(format!(
+                    "tile {i}/{n} of {rows} mu rows is empty"
+                )));
+            }
+            let mu_vals: Vec<f64> = mu.values().collect();
+            let grid = MapGrid {
+                v: (v.start, v.end, v.count),
+                mu: (mu_vals[r0], mu_vals[r1 - 1], r1 - r0),
+            };
+            let progress = Progress::default();
+            let cells = std::thread::scope(|s| {
+                let job = s.spawn(|| analysis::regime_map(&p, &grid, &opts, &progress));
+                while !job.is_finished() {
+                    std::thread::sleep(std::time::Duration::from_millis(500));
+                    let (d, t) = (
+                        progress.done.load(Ordering::Relaxed),
+                        progress.total.load(Ordering::Relaxed),
+                    );
+                    eprint!("\rmap: {d}/{t} cells");
+                }
+                eprintln!();
+                job.join().unwrap_or(Err(AnalysisError::Cancelled))
+            })
+            .map_err(cli_err)?;
+            let mut csv = if i == 1 {
+                String::from("v,mu,regime,period,min_y,stick_fraction\n")
+            } else {
+                String::new()
+            };
+            for c in &cells {
+                csv += &format!(
+                    "{},{},{},{},{},{}\n",
+                    c.v,
+                    c.mu,
+                    c.regime,
+                    fmt_opt(c.period),
+                    c.min_y,
+                    c.stick_fraction
+                );
+            }
+            write_file(&out, &csv)?;
+            if let Some(path) = &png {
+                let curves = analysis::fig3_curves(&p, &opts).unwrap_or_default();
+                analysis::figure::draw_diagram(path, &p, &curves, &cells, &[]).map_err(cli_err)?;
+            }
+            Ok(())
+        }
+    }
 }

@@ -1,0 +1,135 @@
+//! PNG figures: the Fig. 3 diagram and regime maps (plotters, embedded font).
+
+use std::path::Path;
+
+use plotters::prelude::*;
+
+use crate::model::Params;
+
+use super::{AnalysisError, Curve, CurveKind, MapCell, Regime};
+
+fn fig_err(e: impl std::fmt::Display) -> AnalysisError {
+    AnalysisError::NotFound(format!("cannot draw the figure: {e}"))
+}
+
+fn curve_color(kind: CurveKind) -> RGBColor {
+    match kind {
+        CurveKind::H => RGBColor(200, 30, 30),
+        CurveKind::GS => RGBColor(20, 90, 200),
+        CurveKind::SS => RGBColor(20, 140, 40),
+    }
+}
+
+/// Colour of a regime in maps.
+pub fn regime_color(r: Regime) -> RGBColor {
+    match r {
+        Regime::I => RGBColor(235, 235, 235),
+        Regime::II => RGBColor(255, 214, 140),
+        Regime::III => RGBColor(150, 200, 255),
+        Regime::IV => RGBColor(170, 230, 160),
+        Regime::Other => RGBColor(230, 120, 200),
+    }
+}
+
+/// Draws the curves (and optionally map cells under them) in (v, mu), with
+/// the areas I-IV labelled at `labels` (v, mu, text).
+pub fn draw_diagram(
+    path: &Path,
+    p: &Params,
+    curves: &[Curve],
+    cells: &[MapCell],
+    labels: &[(f64, f64, &str)],
+) -> Result<(), AnalysisError> {
+    crate::plot::register_fonts();
+    let v_max = p.vcr;
+    let mu_max = curves
+        .iter()
+        .flat_map(|c| c.points.iter().map(|q| q[1]))
+        .chain(cells.iter().map(|c| c.mu))
+        .fold(0.0_f64, f64::max)
+        .max(0.1)
+        * 1.05;
+    let v_max = if cells.is_empty() {
+        v_max
+    } else {
+        cells.iter().map(|c| c.v).fold(0.0, f64::max) * 1.02
+    };
+    let root = BitMapBackend::new(path, (900, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(fig_err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "Two-parameter bifurcation diagram (Fig. 3)",
+            ("sans-serif", 26),
+        )
+        .margin(15)
+        .x_label_area_size(50)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..v_max, 0.0..mu_max)
+        .map_err(fig_err)?;
+    chart
+        .configure_mesh()
+        .x_desc("belt velocity v (m/s)")
+        .y_desc("friction coefficient mu")
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(fig_err)?;
+    if !cells.is_empty() {
+        let dv = cell_step(cells.iter().map(|c| c.v));
+        let dm = cell_step(cells.iter().map(|c| c.mu));
+        chart
+            .draw_series(cells.iter().map(|c| {
+                Rectangle::new(
+                    [
+                        (c.v - dv / 2.0, c.mu - dm / 2.0),
+                        (c.v + dv / 2.0, c.mu + dm / 2.0),
+                    ],
+                    regime_color(c.regime).filled(),
+                )
+            }))
+            .map_err(fig_err)?;
+    }
+    for c in curves {
+        let color = curve_color(c.kind);
+        chart
+            .draw_series(LineSeries::new(
+                c.points.iter().map(|q| (q[0], q[1])),
+                color.stroke_width(3),
+            ))
+            .map_err(fig_err)?
+            .label(c.kind.as_str())
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
+            });
+    }
+    for (v, mu, text) in labels {
+        chart
+            .draw_series(std::iter::once(Text::new(
+                text.to_string(),
+                (*v, *mu),
+                ("sans-serif", 30).into_font(),
+            )))
+            .map_err(fig_err)?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 18))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(fig_err)?;
+    root.present().map_err(fig_err)?;
+    Ok(())
+}
+
+/// The grid spacing of a set of axis values.
+fn cell_step(values: impl Iterator<Item = f64>) -> f64 {
+    let mut v: Vec<f64> = values.collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    if v.len() < 2 {
+        0.01
+    } else {
+        (v[v.len() - 1] - v[0]) / (v.len() - 1) as f64
+    }
+}

@@ -1,1 +1,32 @@
-//! Bifurcation analysis (see the analysis issue).
+//! Bifurcation analysis of the paper's Section 5: equilibria and the Hopf
+//! curve, periodic orbits by shooting (with saltation-corrected monodromy
+//! matrices), continuation of the grazing-sliding (GS) and switching-sliding
+//! (SS) curves, the regime classification of Fig. 3 and brute-force maps.
+//!
+//! No GUI dependency; the app calls [`classify`], [`fig3_curves`],
+//! [`regime_map`] and [`hopf_mu`] live.
+
+mod classify;
+mod continuation;
+mod curves;
+mod equilibrium;
+mod error;
+pub mod figure;
+mod hopf;
+mod map;
+mod options;
+mod shooting;
+mod smooth;
+mod types;
+
+pub use classify::{attractor_orbit_for, classify, cycle_regime_of};
+pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
+pub use curves::{fig3_curves, gs_curve, gs_mu, ss_curve};
+pub use equilibrium::{equilibrium, Equilibrium};
+pub use error::AnalysisError;
+pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
+pub use map::{regime_map, MapCell, MapGrid, Progress};
+pub use options::AnalysisOptions;
+pub use shooting::{find_orbit, PeriodicOrbit};
+pub use smooth::{slip_cycle, SlipCycle};
+pub use types::{Classification, Curve, CurveKind, Regime};

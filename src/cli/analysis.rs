@@ -58,6 +58,7 @@ impl ShapeArgs {
             c2: self.c2,
             vcr: self.vcr,
             g: self.g,
+            ..ParamArgs::default()
         }
         .params()
     }

@@ -1,1 +1,22 @@
-//! wgpu pipelines.
+//! Drawing the mechanism of the paper's Fig. 1 with wgpu, and rendering the
+//! whole window off screen.
+//!
+//! * [`shape`]: the one instanced primitive (a rotated rounded box);
+//! * [`mechanism`]: builds the shapes for one state (CPU only, no GPU);
+//! * [`view`]: the world-to-screen transform (glam);
+//! * [`pipeline`]: the wgpu pipeline and its buffers, created once;
+//! * [`callback`]: the egui paint callback that draws a copied frame;
+//! * [`headless`]: the same UI rendered into a texture and read back.
+
+pub mod callback;
+pub mod headless;
+pub mod mechanism;
+pub mod pipeline;
+pub mod shape;
+pub mod view;
+
+pub use callback::MechanismCallback;
+pub use mechanism::{MechanismFrame, MechanismInput};
+pub use pipeline::MechanismPipeline;
+pub use shape::Shape;
+pub use view::View;

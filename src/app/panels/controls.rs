@@ -1,0 +1,109 @@
+//! The controls: parameters (each a slider with a numeric field), the
+//! integrator's tolerance and method, magnification and trace window.
+
+use crate::app::App;
+use crate::model::Params;
+use crate::sim::{Method, Tolerance};
+
+/// Slider ranges (the numeric field accepts the same range).
+pub const V_RANGE: (f64, f64) = (0.0, 4.0);
+pub const MU_RANGE: (f64, f64) = (0.0, 1.5);
+
+pub fn show(app: &mut App, ui: &mut egui::Ui) {
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        ui.heading("Parameters");
+        let mut p = app.params;
+        let mut changed = false;
+        changed |= slider(ui, "v (m/s)", &mut p.v, V_RANGE, false);
+        changed |= slider(ui, "mu", &mut p.mu, MU_RANGE, false);
+        let (mut beta, mut gamma) = (p.beta(), p.gamma());
+        let b = slider(ui, "beta = m2/m1", &mut beta, (0.05, 2.0), false);
+        let g = slider(ui, "gamma = w2/w1", &mut gamma, (0.1, 10.0), false);
+        if b || g {
+            p.set_ratios(beta, gamma);
+            changed = true;
+        }
+        changed |= slider(ui, "c2 (N s/m)", &mut p.c2, (0.0, 2000.0), false);
+        changed |= slider(ui, "vcr (m/s)", &mut p.vcr, (0.1, 10.0), false);
+        egui::CollapsingHeader::new("Masses and stiffnesses")
+            .default_open(false)
+            .show(ui, |ui| {
+                changed |= slider(ui, "m1 (kg)", &mut p.m1, (1.0, 2000.0), true);
+                changed |= slider(ui, "m2 (kg)", &mut p.m2, (1.0, 2000.0), true);
+                changed |= slider(ui, "k1 (N/m)", &mut p.k1, (1e3, 1e7), true);
+                changed |= slider(ui, "k2 (N/m)", &mut p.k2, (1e2, 1e7), true);
+            });
+        if ui
+            .button("Paper values")
+            .on_hover_text("Section 5 parameters, keeping v and mu")
+            .clicked()
+        {
+            p = Params::paper(p.v, p.mu);
+            changed = true;
+        }
+        if changed && p != app.params {
+            app.apply_params(p);
+        }
+        ui.separator();
+        ui.heading("Integrator");
+        let mut cfg = app.config;
+        let mut rtol = cfg.tol.rtol;
+        let mut cfg_changed = ui
+            .add(
+                egui::Slider::new(&mut rtol, 1e-12..=1e-3)
+                    .logarithmic(true)
+                    .text("rtol"),
+            )
+            .on_hover_text("relative tolerance; atol = rtol * 1e-3")
+            .changed();
+        if cfg_changed {
+            cfg.tol = Tolerance::new(rtol);
+        }
+        ui.horizontal(|ui| {
+            for m in [Method::Dp5, Method::Dp8] {
+                cfg_changed |= ui.radio_value(&mut cfg.method, m, m.name()).changed();
+            }
+        });
+        if cfg_changed {
+            app.apply_config(cfg);
+        }
+        let effects = app.scene.effects;
+        ui.label(format!(
+            "effects: striker {}, energy audit {}",
+            on_off(effects.striker),
+            on_off(effects.energy_audit)
+        ));
+        ui.separator();
+        ui.heading("View");
+        ui.add(
+            egui::Slider::new(&mut app.magnification, 1.0..=1000.0)
+                .logarithmic(true)
+                .text("magnification"),
+        );
+        ui.add(
+            egui::Slider::new(&mut app.trace_window, 0.5..=60.0)
+                .logarithmic(true)
+                .text("trace window (s)"),
+        );
+    });
+}
+
+fn on_off(b: bool) -> &'static str {
+    if b {
+        "on"
+    } else {
+        "off"
+    }
+}
+
+/// A labelled slider with a numeric field; true when the value changed.
+fn slider(ui: &mut egui::Ui, label: &str, value: &mut f64, range: (f64, f64), log: bool) -> bool {
+    let before = *value;
+    let r = ui.add(
+        egui::Slider::new(value, range.0..=range.1)
+            .logarithmic(log)
+            .text(label)
+            .clamping(egui::SliderClamping::Always),
+    );
+    r.changed() && *value != before
+}

@@ -1,0 +1,240 @@
+//! The whole window rendered into an off-screen texture (no window, no
+//! display): the same egui UI and the same mechanism callback as the real
+//! window, read back as RGBA pixels.
+
+use std::iter;
+use std::sync::mpsc;
+use std::time::Duration;
+
+use egui_wgpu::{RenderState, RendererOptions, ScreenDescriptor, WgpuConfiguration, WgpuSetup};
+use thiserror::Error;
+
+use super::callback::MechanismCallback;
+
+/// Why an off-screen render failed.
+#[derive(Debug, Error)]
+pub enum RenderError {
+    #[error("no usable graphics adapter: {0}")]
+    Adapter(String),
+    #[error("the GPU did not finish: {0}")]
+    Poll(String),
+    #[error("cannot read the frame back: {0}")]
+    Readback(String),
+    #[error("image size {0}x{1} is out of range (1..=8192)")]
+    Size(u32, u32),
+}
+
+/// An RGBA8 image, rows top to bottom.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Image {
+    pub width: u32,
+    pub height: u32,
+    pub rgba: Vec<u8>,
+}
+
+/// A wgpu device and egui renderer without a surface.
+pub struct Headless {
+    pub state: RenderState,
+    pub ctx: egui::Context,
+}
+
+/// Creates a render state with the mechanism pipeline installed.
+pub fn create_render_state(
+    setup: WgpuSetup,
+    options: RendererOptions,
+) -> Result<RenderState, RenderError> {
+    let instance = pollster::block_on(setup.new_instance());
+    let config = WgpuConfiguration {
+        wgpu_setup: setup,
+        ..Default::default()
+    };
+    let state = pollster::block_on(RenderState::create(&config, &instance, None, options))
+        .map_err(|e| RenderError::Adapter(e.to_string()))?;
+    MechanismCallback::install(&state);
+    Ok(state)
+}
+
+impl Headless {
+    /// Any adapter wgpu offers (a software one on a machine without a GPU).
+    pub fn new() -> Result<Self, RenderError> {
+        let setup = WgpuSetup::CreateNew(egui_wgpu::WgpuSetupCreateNew::without_display_handle());
+        let state = create_render_state(setup, RendererOptions::PREDICTABLE)?;
+        Ok(Self {
+            state,
+            ctx: egui::Context::default(),
+        })
+    }
+
+    /// Runs the UI `passes` times at `size` points (1 pixel per point) and
+    /// renders the last pass.
+    pub fn render(
+        &mut self,
+        size: [u32; 2],
+        passes: usize,
+        mut ui_fn: impl FnMut(&mut egui::Ui),
+    ) -> Result<Image, RenderError> {
+        let [w, h] = size;
+        if !(1..=8192).contains(&w) || !(1..=8192).contains(&h) {
+            return Err(RenderError::Size(w, h));
+        }
+        let mut output = None;
+        for pass in 0..passes.max(1) {
+            let input = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(
+                    egui::Pos2::ZERO,
+                    egui::vec2(w as f32, h as f32),
+                )),
+                time: Some(pass as f64 / 60.0),
+                ..Default::default()
+            };
+            let mut out = self.ctx.run_ui(input, &mut ui_fn);
+            self.update_textures(&mut out.textures_delta);
+            output = Some(out);
+        }
+        let Some(output) = output else {
+            return Err(RenderError::Readback("no frame".into()));
+        };
+        self.draw(size, output)
+    }
+
+    fn update_textures(&mut self, delta: &mut egui::TexturesDelta) {
+        let mut renderer = self.state.renderer.write();
+        for (id, images) in delta.set.drain() {
+            for image in images {
+                renderer.update_texture(&self.state.device, &self.state.queue, id, &image);
+            }
+        }
+        for id in delta.free.drain() {
+            renderer.free_texture(&id);
+        }
+    }
+
+    fn draw(&mut self, size: [u32; 2], output: egui::FullOutput) -> Result<Image, RenderError> {
+        let device = &self.state.device;
+        let queue = &self.state.queue;
+        let screen = ScreenDescriptor {
+            size_in_pixels: size,
+            pixels_per_point: 1.0,
+        };
+        let primitives = self.ctx.tessellate(output.shapes, 1.0);
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("headless frame"),
+            size: wgpu::Extent3d {
+                width: size[0],
+                height: size[1],
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: self.state.target_format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        let mut encoder = device.create_command_encoder(&Default::default());
+        let mut renderer = self.state.renderer.write();
+        let user = renderer.update_buffers(device, queue, &mut encoder, &primitives, &screen);
+        {
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("headless egui"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &view,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                            store: wgpu::StoreOp::Store,
+                        },
+                        depth_slice: None,
+                    })],
+                    ..Default::default()
+                })
+                .forget_lifetime();
+            renderer.render(&mut pass, &primitives, &screen);
+        }
+        drop(renderer);
+        queue.submit(user.into_iter().chain(iter::once(encoder.finish())));
+        read_back(device, queue, &texture, self.state.target_format)
+    }
+}
+
+/// Copies a texture into memory as RGBA8 (swapping from BGRA if needed).
+pub fn read_back(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    format: wgpu::TextureFormat,
+) -> Result<Image, RenderError> {
+    let (w, h) = (texture.width(), texture.height());
+    let unpadded = 4 * w as usize;
+    let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT as usize;
+    let padded = unpadded.div_ceil(align) * align;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("read back"),
+        size: (padded * h as usize) as u64,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encoder.copy_texture_to_buffer(
+        texture.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded as u32),
+                rows_per_image: None,
+            },
+        },
+        texture.size(),
+    );
+    let index = queue.submit(iter::once(encoder.finish()));
+    let slice = buffer.slice(..);
+    let (tx, rx) = mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |r| drop(tx.send(r)));
+    device
+        .poll(wgpu::PollType::Wait {
+            submission_index: Some(index),
+            timeout: Some(Duration::from_secs(30)),
+        })
+        .map_err(|e| RenderError::Poll(e.to_string()))?;
+    rx.recv()
+        .map_err(|e| RenderError::Readback(e.to_string()))?
+        .map_err(|e| RenderError::Readback(e.to_string()))?;
+    let data = slice
+        .get_mapped_range()
+        .map_err(|e| RenderError::Readback(e.to_string()))?;
+    let mut rgba = Vec::with_capacity(unpadded * h as usize);
+    for row in data.chunks_exact(padded) {
+        rgba.extend_from_slice(&row[..unpadded]);
+    }
+    drop(data);
+    buffer.unmap();
+    if matches!(
+        format,
+        wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+    ) {
+        for px in rgba.chunks_exact_mut(4) {
+            px.swap(0, 2);
+        }
+    }
+    Ok(Image {
+        width: w,
+        height: h,
+        rgba,
+    })
+}
+
+/// Writes an image as PNG.
+pub fn write_png(image: &Image, path: &std::path::Path) -> std::io::Result<()> {
+    let file = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let mut enc = png::Encoder::new(file, image.width, image.height);
+    enc.set_color(png::ColorType::Rgba);
+    enc.set_depth(png::BitDepth::Eight);
+    let mut writer = enc.write_header().map_err(std::io::Error::other)?;
+    writer
+        .write_image_data(&image.rgba)
+        .map_err(std::io::Error::other)?;
+    writer.finish().map_err(std::io::Error::other)
+}

@@ -120,8 +120,8 @@ pub struct MapExtent {
 impl Default for MapExtent {
     fn default() -> Self {
         Self {
-            v: (0.1, 3.0, 16),
-            mu: (0.05, 1.0, 12),
+            v: (0.2, 2.8, 14),
+            mu: (0.05, 0.95, 10),
         }
     }
 }
@@ -205,7 +205,7 @@ impl Scene {
     pub fn parse(text: &str, origin: &str) -> Result<Self, SceneError> {
         let mut scene: Scene = toml::from_str(text).map_err(|e| SceneError::Syntax {
             origin: origin.to_string(),
-            message: e.message().to_string(),
+            message: e.to_string().split_whitespace().collect::<Vec<_>>().join(" "),
         })?;
         if let Some(r) = scene.ratios {
             for (name, value) in [("ratios.beta", r.beta), ("ratios.gamma", r.gamma)] {

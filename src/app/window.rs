@@ -148,7 +148,7 @@ impl Handler {
             format: state.target_format,
             width: size.width.max(1),
             height: size.height.max(1),
-            present_mode: wgpu::PresentMode::AutoVsync,
+            present_mode: present_mode(),
             desired_maximum_frame_latency: 2,
             alpha_mode: caps
                 .alpha_modes
@@ -233,7 +233,12 @@ impl Gfx {
             self.free(&mut delta);
             return Ok(false);
         }
-        let texture = match self.surface.get_current_texture() {
+        let t_ui = started.elapsed();
+        let acquired = self.surface.get_current_texture();
+        if std::env::var_os("STICKSLIP_WINDOW_DEBUG").is_some() {
+            eprintln!("ui {:?} acquire {:?}", t_ui, started.elapsed() - t_ui);
+        }
+        let texture = match acquired {
             wgpu::CurrentSurfaceTexture::Success(t) => t,
             wgpu::CurrentSurfaceTexture::Suboptimal(t) => {
                 // Draw this one, reconfigure for the next.
@@ -256,14 +261,22 @@ impl Gfx {
                 self.free(&mut delta);
                 return Ok(false);
             }
-            _ => {
+            other => {
                 // Timeout, occluded, validation: skip this frame.
+                if std::env::var_os("STICKSLIP_WINDOW_DEBUG").is_some() {
+                    eprintln!("frame skipped: {other:?}");
+                }
                 self.free(&mut delta);
                 return Ok(false);
             }
         };
+        let t0 = Instant::now();
         self.draw(ctx, output.shapes, output.pixels_per_point, &texture, stats)?;
+        let t1 = Instant::now();
         self.state.queue.present(texture);
+        if std::env::var_os("STICKSLIP_WINDOW_DEBUG").is_some() {
+            eprintln!("draw {:?} present {:?}", t1 - t0, t1.elapsed());
+        }
         self.free(&mut delta);
         stats.cpu_time += started.elapsed();
         Ok(true)
@@ -418,5 +431,14 @@ impl ApplicationHandler for Handler {
             }
         }
         event_loop.set_control_flow(ControlFlow::WaitUntil(self.next_frame));
+    }
+}
+
+/// Vsync unless `STICKSLIP_NO_VSYNC=1` (benchmarks).
+fn present_mode() -> wgpu::PresentMode {
+    if std::env::var("STICKSLIP_NO_VSYNC").is_ok_and(|v| v == "1") {
+        wgpu::PresentMode::AutoNoVsync
+    } else {
+        wgpu::PresentMode::AutoVsync
     }
 }

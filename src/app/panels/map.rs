@@ -3,7 +3,7 @@
 //! read the regime there. The map itself is computed in the background.
 
 use egui::Color32;
-use egui_plot::{Legend, Line, Plot, PlotPoint, PlotPoints, Points, Polygon};
+use egui_plot::{Line, Plot, PlotPoint, PlotPoints, Points, Polygon};
 
 use crate::analysis::{CurveKind, MapCell, Regime};
 use crate::app::App;
@@ -46,7 +46,6 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
     let here = [app.params.v, app.params.mu];
     let response = Plot::new("regime_map")
         .height(260.0)
-        .legend(Legend::default().position(egui_plot::Corner::RightTop))
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)

@@ -23,7 +23,7 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
                     ui.label(format!("stick fraction: {:.3}", k.stick_fraction));
                     ui.label(format!("min y: {:.4} m/s", k.min_y));
                     if !k.segments.is_empty() {
-                        ui.label(format!("cycle: {}", k.segments.join(" → ")));
+                        ui.label(format!("cycle: {}", k.segments.join(" -> ")));
                     }
                 }
                 Err(e) => {

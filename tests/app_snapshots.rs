@@ -1,0 +1,50 @@
+#![cfg(feature = "app")]
+//! Screenshot tests of the whole window, one per shipped scene.
+//!
+//! Each scene is advanced deterministically (headless drive: no clock) to
+//! t = 4 s, its background analysis is awaited, and the window (1280x800,
+//! panels and the wgpu mechanism callback) is rendered by egui_kittest's
+//! wgpu renderer on the software adapter and compared with
+//! `tests/snapshots/<scene>.png`.
+//!
+//! Tolerance: a pixel fails when its YIQ distance exceeds 0.6 (kittest's
+//! default, absorbs rounding differences between wgpu backends); at most
+//! 400 failing pixels (0.04 % of the frame: a few glyph edges) are allowed.
+//! Anything larger, a moved panel, a missing curve or a wrong colour
+//! fails. Update with `UPDATE_SNAPSHOTS=1 cargo test --test app_snapshots`.
+
+use std::time::Duration;
+
+use egui_kittest::{Harness, SnapshotOptions, SnapshotResults};
+use stickslip::app::{App, Drive, WINDOW_SIZE};
+use stickslip::render::headless::create_render_state;
+use stickslip::scene::{Scene, SHIPPED};
+
+/// Simulated time of every snapshot (s).
+const T: f64 = 4.0;
+
+fn harness(app: App) -> Harness<'static, App> {
+    let state = create_render_state(egui_kittest::wgpu::default_wgpu_setup(), egui_wgpu::RendererOptions::PREDICTABLE)
+        .expect("a wgpu adapter (Mesa lavapipe on CI)");
+    Harness::builder()
+        .with_size(WINDOW_SIZE)
+        .with_pixels_per_point(1.0)
+        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(state))
+        .build_ui_state(|ui, app: &mut App| app.ui(ui), app)
+}
+
+/// Every shipped scene renders the mechanism and all its panels as in its golden image.
+#[test]
+fn every_scene_matches_its_snapshot() {
+    let options = SnapshotOptions::new().threshold(0.6).max_failed_pixels(400);
+    let mut results = SnapshotResults::new();
+    for (name, _) in SHIPPED {
+        let scene = Scene::load(name).unwrap();
+        let mut app = App::new(scene, name, Drive::Headless);
+        assert!(app.run_to(T, Duration::from_secs(600)), "{name}: simulation/analysis timed out");
+        let mut h = harness(app);
+        h.run();
+        results.add(h.try_snapshot_options(*name, &options));
+    }
+    results.unwrap();
+}

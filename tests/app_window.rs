@@ -1,0 +1,67 @@
+#![cfg(feature = "app")]
+//! The real window under X (Xvfb on CI): it starts, presents non-blank
+//! frames (read back from the swapchain), survives a zero-size resize, a
+//! minimise/restore and a lost surface (the `STICKSLIP_WINDOW_SELFTEST`
+//! schedule), keeps presenting afterwards and exits cleanly on --exit-after.
+//!
+//! Needs a display: `DISPLAY` set, or `Xvfb` on the PATH (started here).
+
+use std::process::{Child, Command, Stdio};
+use std::time::Duration;
+
+struct Xvfb(Option<Child>, String);
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        if let Some(c) = self.0.as_mut() {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
+    }
+}
+
+fn display() -> Xvfb {
+    if let Ok(d) = std::env::var("DISPLAY") {
+        if !d.is_empty() {
+            return Xvfb(None, d);
+        }
+    }
+    let d = format!(":{}", 90 + std::process::id() % 500);
+    let child = Command::new("Xvfb")
+        .args([d.as_str(), "-screen", "0", "1600x1000x24", "-nolisten", "tcp"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("no DISPLAY and no Xvfb on the PATH (install xvfb)");
+    std::thread::sleep(Duration::from_millis(1500));
+    Xvfb(Some(child), d)
+}
+
+fn field(line: &str, key: &str) -> u64 {
+    line.split_whitespace()
+        .find_map(|kv| kv.strip_prefix(&format!("{key}=")))
+        .and_then(|v| v.parse::<f64>().ok())
+        .unwrap_or_else(|| panic!("no {key} in `{line}`")) as u64
+}
+
+/// The window runs, draws non-blank frames, survives the surface tests and exits with status 0.
+#[test]
+fn window_runs_survives_surface_events_and_exits() {
+    let x = display();
+    let out = Command::new(env!("CARGO_BIN_EXE_stickslip"))
+        .args(["--scene", "default", "--exit-after", "7"])
+        .env("DISPLAY", &x.1)
+        .env("STICKSLIP_WINDOW_SELFTEST", "1")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "exit {:?}\n{stderr}", out.status);
+    let closed = stderr.lines().find(|l| l.starts_with("window closed:")).expect("frame statistics");
+    let selftest = stderr.lines().find(|l| l.starts_with("selftest: steps=")).expect("selftest summary");
+    assert!(field(closed, "frames") >= 3, "{closed}");
+    assert!(field(closed, "distinct_colours") > 50, "blank frame? {closed}");
+    assert!(field(closed, "reconfigures") >= 3, "{closed}");
+    assert_eq!(field(selftest, "steps"), 5, "{selftest}");
+    assert!(field(selftest, "frames_after") >= 1, "no frame after the surface loss: {selftest}");
+}

@@ -233,12 +233,7 @@ impl Gfx {
             self.free(&mut delta);
             return Ok(false);
         }
-        let t_ui = started.elapsed();
-        let acquired = self.surface.get_current_texture();
-        if std::env::var_os("STICKSLIP_WINDOW_DEBUG").is_some() {
-            eprintln!("ui {:?} acquire {:?}", t_ui, started.elapsed() - t_ui);
-        }
-        let texture = match acquired {
+        let texture = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t) => t,
             wgpu::CurrentSurfaceTexture::Suboptimal(t) => {
                 // Draw this one, reconfigure for the next.
@@ -270,13 +265,8 @@ impl Gfx {
                 return Ok(false);
             }
         };
-        let t0 = Instant::now();
         self.draw(ctx, output.shapes, output.pixels_per_point, &texture, stats)?;
-        let t1 = Instant::now();
         self.state.queue.present(texture);
-        if std::env::var_os("STICKSLIP_WINDOW_DEBUG").is_some() {
-            eprintln!("draw {:?} present {:?}", t1 - t0, t1.elapsed());
-        }
         self.free(&mut delta);
         stats.cpu_time += started.elapsed();
         Ok(true)

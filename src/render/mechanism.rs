@@ -78,7 +78,7 @@ impl MechanismFrame {
         } else {
             1.0
         };
-        let d1 = finite((input.x[0] * mag) as f32).clamp(-1.2, 1.2);
+        let d1 = finite((input.x[0] * mag) as f32).clamp(-0.8, 0.8);
         let d2 = finite((input.x[2] * mag) as f32).clamp(-0.85 * ARM, 0.85 * ARM);
         self.frame_and_belt(input);
         let body_c = Vec2::new(BODY_REST_X + d1, BELT_TOP + 0.01 + BODY_SIZE.y * 0.5);

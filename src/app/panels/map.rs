@@ -114,6 +114,17 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
             .clone()
             .unwrap_or_else(|| "click or drag to set (v, mu)".into()),
     );
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 6.0;
+        for r in [Regime::I, Regime::II, Regime::III, Regime::IV, Regime::Other] {
+            let text = egui::RichText::new(format!(" {r} ")).background_color(regime_colour(r)).color(Color32::WHITE);
+            ui.label(text);
+        }
+        for k in [CurveKind::H, CurveKind::GS, CurveKind::SS] {
+            let (col, name) = curve_colour(k);
+            ui.colored_label(col, name);
+        }
+    });
     if let Some(note) = map.as_ref().and_then(|m| m.note.clone()) {
         ui.small(note);
     }

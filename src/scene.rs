@@ -205,7 +205,11 @@ impl Scene {
     pub fn parse(text: &str, origin: &str) -> Result<Self, SceneError> {
         let mut scene: Scene = toml::from_str(text).map_err(|e| SceneError::Syntax {
             origin: origin.to_string(),
-            message: e.to_string().split_whitespace().collect::<Vec<_>>().join(" "),
+            message: e
+                .to_string()
+                .split_whitespace()
+                .collect::<Vec<_>>()
+                .join(" "),
         })?;
         if let Some(r) = scene.ratios {
             for (name, value) in [("ratios.beta", r.beta), ("ratios.gamma", r.gamma)] {

@@ -39,11 +39,22 @@ fn click_on_map_sets_v_and_mu() {
     h.run_steps(2);
     let [dv, dmu] = transform.dvalue_dpos();
     let p = h.state().params;
-    assert!((p.v - 1.25).abs() <= dv.abs(), "v = {} (one pixel = {dv})", p.v);
-    assert!((p.mu - 0.45).abs() <= dmu.abs(), "mu = {} (one pixel = {dmu})", p.mu);
+    assert!(
+        (p.v - 1.25).abs() <= dv.abs(),
+        "v = {} (one pixel = {dv})",
+        p.v
+    );
+    assert!(
+        (p.mu - 0.45).abs() <= dmu.abs(),
+        "mu = {} (one pixel = {dmu})",
+        p.mu
+    );
     let (v, mu) = (p.v, p.mu);
     let app = h.state_mut();
-    assert!(app.wait_for(WAIT, |l| l.params.v == v && l.params.mu == mu), "the simulation did not take (v, mu)");
+    assert!(
+        app.wait_for(WAIT, |l| l.params.v == v && l.params.mu == mu),
+        "the simulation did not take (v, mu)"
+    );
 }
 
 /// Dragging the v slider to the right raises v, and the running simulation
@@ -67,9 +78,15 @@ fn dragging_the_v_slider_changes_the_simulation() {
     assert!(after > before + 0.5, "v went from {before} to {after}");
     let t_before = h.state().live.map_or(0.0, |l| l.t);
     let app = h.state_mut();
-    assert!(app.wait_for(WAIT, |l| l.params.v == after), "the simulation did not take v = {after}");
+    assert!(
+        app.wait_for(WAIT, |l| l.params.v == after),
+        "the simulation did not take v = {after}"
+    );
     // The thread kept running (not restarted): time went on from where it was.
-    assert!(app.wait_for(WAIT, |l| l.t > t_before), "the simulation stopped");
+    assert!(
+        app.wait_for(WAIT, |l| l.t > t_before),
+        "the simulation stopped"
+    );
     assert!(app.sim_alive());
 }
 
@@ -85,7 +102,10 @@ fn bad_scene_shows_an_error_and_keeps_running() {
     let before = h.state().params;
     h.state_mut().load_scene(path.to_str().unwrap());
     h.run_steps(2);
-    assert!(h.query_by_label_contains("Error:").is_some(), "no error on screen");
+    assert!(
+        h.query_by_label_contains("Error:").is_some(),
+        "no error on screen"
+    );
     let shown = h.state().error.clone().unwrap_or_default();
     assert!(shown.contains("speed"), "error shown: {shown}");
     assert_eq!(h.state().scene_name, "point-iii");
@@ -93,10 +113,15 @@ fn bad_scene_shows_an_error_and_keeps_running() {
     // Unknown names too, and the UI and the simulation still run.
     h.state_mut().load_scene("no-such-scene");
     h.run_steps(2);
-    assert!(h.query_by_label_contains("Error: no scene `no-such-scene`").is_some());
+    assert!(h
+        .query_by_label_contains("Error: no scene `no-such-scene`")
+        .is_some());
     let app = h.state_mut();
     let t0 = app.live.map_or(0.0, |l| l.t);
-    assert!(app.wait_for(WAIT, |l| l.t > t0 + 0.05), "the simulation stopped after a bad scene");
+    assert!(
+        app.wait_for(WAIT, |l| l.t > t0 + 0.05),
+        "the simulation stopped after a bad scene"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -26,7 +26,16 @@ fn render_is_deterministic() {
     for k in 0..2 {
         let out = dir.join(format!("r{k}.png"));
         let status = stickslip()
-            .args(["render", "--scene", "point-iii", "--t", "2.5", "--size", "960x600", "--out"])
+            .args([
+                "render",
+                "--scene",
+                "point-iii",
+                "--t",
+                "2.5",
+                "--size",
+                "960x600",
+                "--out",
+            ])
             .arg(&out)
             .status()
             .unwrap();
@@ -36,7 +45,11 @@ fn render_is_deterministic() {
     assert_eq!((images[0].0, images[0].1), (960, 600));
     assert!(images[0].2 == images[1].2, "two renders differ");
     let colours: std::collections::HashSet<&[u8]> = images[0].2.chunks(4).collect();
-    assert!(colours.len() > 100, "only {} colours: blank frame?", colours.len());
+    assert!(
+        colours.len() > 100,
+        "only {} colours: blank frame?",
+        colours.len()
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -44,9 +57,17 @@ fn render_is_deterministic() {
 #[test]
 fn render_refuses_bad_input() {
     let out = std::env::temp_dir().join("stickslip-never-written.png");
-    let o = stickslip().args(["render", "--scene", "nope", "--out"]).arg(&out).output().unwrap();
+    let o = stickslip()
+        .args(["render", "--scene", "nope", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("no scene `nope`"));
-    let o = stickslip().args(["render", "--size", "12x", "--out"]).arg(&out).output().unwrap();
+    let o = stickslip()
+        .args(["render", "--size", "12x", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(2));
 }

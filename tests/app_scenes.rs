@@ -21,7 +21,11 @@ struct Late {
 impl Observer for Late {
     fn sample(&mut self, s: &Sample) {
         if s.t >= self.t_from {
-            let y = if s.mode == Mode::Stick { 0.0 } else { s.x[1] + self.v };
+            let y = if s.mode == Mode::Stick {
+                0.0
+            } else {
+                s.x[1] + self.v
+            };
             self.min_y = self.min_y.min(y);
             self.min_x1 = self.min_x1.min(s.x[0]);
             self.max_x1 = self.max_x1.max(s.x[0]);
@@ -68,7 +72,11 @@ fn late_window(name: &str, t_from: f64, t_end: f64) -> Late {
 fn point_i_is_a_stable_equilibrium() {
     let l = late_window("point-i", 100.0, 120.0);
     assert_eq!(l.sticks + l.crossings, 0);
-    assert!(l.max_x1 - l.min_x1 < 1e-6, "x1 range {}", l.max_x1 - l.min_x1);
+    assert!(
+        l.max_x1 - l.min_x1 < 1e-6,
+        "x1 range {}",
+        l.max_x1 - l.min_x1
+    );
 }
 
 /// Point II: a sustained oscillation (x1 range > 10 mm) that never reaches y = 0.
@@ -76,7 +84,11 @@ fn point_i_is_a_stable_equilibrium() {
 fn point_ii_is_a_pure_slip_cycle() {
     let l = late("point-ii");
     assert_eq!(l.sticks + l.crossings, 0);
-    assert!(l.max_x1 - l.min_x1 > 0.01, "x1 range {}", l.max_x1 - l.min_x1);
+    assert!(
+        l.max_x1 - l.min_x1 > 0.01,
+        "x1 range {}",
+        l.max_x1 - l.min_x1
+    );
     assert!(l.min_y > 0.1, "min y {}", l.min_y);
 }
 
@@ -109,6 +121,9 @@ fn section_6_scenes_have_their_ratios() {
         ("gamma6", 0.3, 6.0),
     ] {
         let p = Scene::load(name).unwrap().params;
-        assert!((p.beta() - beta).abs() < 1e-12 && (p.gamma() - gamma).abs() < 1e-12, "{name}");
+        assert!(
+            (p.beta() - beta).abs() < 1e-12 && (p.gamma() - gamma).abs() < 1e-12,
+            "{name}"
+        );
     }
 }

@@ -24,12 +24,17 @@ use stickslip::scene::{Scene, SHIPPED};
 const T: f64 = 4.0;
 
 fn harness(app: App) -> Harness<'static, App> {
-    let state = create_render_state(egui_kittest::wgpu::default_wgpu_setup(), egui_wgpu::RendererOptions::PREDICTABLE)
-        .expect("a wgpu adapter (Mesa lavapipe on CI)");
+    let state = create_render_state(
+        egui_kittest::wgpu::default_wgpu_setup(),
+        egui_wgpu::RendererOptions::PREDICTABLE,
+    )
+    .expect("a wgpu adapter (Mesa lavapipe on CI)");
     Harness::builder()
         .with_size(WINDOW_SIZE)
         .with_pixels_per_point(1.0)
-        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(state))
+        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(
+            state,
+        ))
         .build_ui_state(|ui, app: &mut App| app.ui(ui), app)
 }
 
@@ -41,7 +46,10 @@ fn every_scene_matches_its_snapshot() {
     for (name, _) in SHIPPED {
         let scene = Scene::load(name).unwrap();
         let mut app = App::new(scene, name, Drive::Headless);
-        assert!(app.run_to(T, Duration::from_secs(600)), "{name}: simulation/analysis timed out");
+        assert!(
+            app.run_to(T, Duration::from_secs(600)),
+            "{name}: simulation/analysis timed out"
+        );
         let mut h = harness(app);
         h.run();
         results.add(h.try_snapshot_options(*name, &options));

@@ -28,7 +28,14 @@ fn display() -> Xvfb {
     }
     let d = format!(":{}", 90 + std::process::id() % 500);
     let child = Command::new("Xvfb")
-        .args([d.as_str(), "-screen", "0", "1600x1000x24", "-nolisten", "tcp"])
+        .args([
+            d.as_str(),
+            "-screen",
+            "0",
+            "1600x1000x24",
+            "-nolisten",
+            "tcp",
+        ])
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
@@ -57,11 +64,23 @@ fn window_runs_survives_surface_events_and_exits() {
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "exit {:?}\n{stderr}", out.status);
-    let closed = stderr.lines().find(|l| l.starts_with("window closed:")).expect("frame statistics");
-    let selftest = stderr.lines().find(|l| l.starts_with("selftest: steps=")).expect("selftest summary");
+    let closed = stderr
+        .lines()
+        .find(|l| l.starts_with("window closed:"))
+        .expect("frame statistics");
+    let selftest = stderr
+        .lines()
+        .find(|l| l.starts_with("selftest: steps="))
+        .expect("selftest summary");
     assert!(field(closed, "frames") >= 3, "{closed}");
-    assert!(field(closed, "distinct_colours") > 50, "blank frame? {closed}");
+    assert!(
+        field(closed, "distinct_colours") > 50,
+        "blank frame? {closed}"
+    );
     assert!(field(closed, "reconfigures") >= 3, "{closed}");
     assert_eq!(field(selftest, "steps"), 5, "{selftest}");
-    assert!(field(selftest, "frames_after") >= 1, "no frame after the surface loss: {selftest}");
+    assert!(
+        field(selftest, "frames_after") >= 1,
+        "no frame after the surface loss: {selftest}"
+    );
 }

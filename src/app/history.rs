@@ -48,6 +48,15 @@ impl History {
         self.samples.range(start..)
     }
 
+    /// Samples with t >= t_from, thinned to at most about `max` (plots
+    /// need no more points than they have pixels).
+    pub fn since_thinned(&self, t_from: f64, max: usize) -> impl Iterator<Item = &Sample> {
+        let start = self.samples.partition_point(|s| s.t < t_from);
+        let n = self.samples.len() - start;
+        let step = n.div_ceil(max.max(1)).max(1);
+        self.samples.range(start..).step_by(step)
+    }
+
     /// Mode switches (stick, unstick, cross) per simulated second over the
     /// last `span` seconds ending at `t_now`.
     pub fn switch_rate(&self, t_now: f64, span: f64) -> f64 {

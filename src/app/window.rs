@@ -12,7 +12,7 @@
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use egui_wgpu::{RenderState, RendererOptions, ScreenDescriptor, WgpuConfiguration, WgpuSetup};
+use egui_wgpu::{RenderState, ScreenDescriptor, WgpuConfiguration, WgpuSetup};
 use thiserror::Error;
 use winit::application::ApplicationHandler;
 use winit::event::WindowEvent;
@@ -125,10 +125,7 @@ impl Handler {
             wgpu_setup: setup,
             ..Default::default()
         };
-        let options = RendererOptions {
-            msaa_samples: 1,
-            ..Default::default()
-        };
+        let options = crate::render::headless::window_options();
         let state = pollster::block_on(RenderState::create(
             &config,
             &instance,

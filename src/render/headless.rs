@@ -36,6 +36,7 @@ pub struct Image {
 pub struct Headless {
     pub state: RenderState,
     pub ctx: egui::Context,
+    texture: Option<wgpu::Texture>,
 }
 
 /// Creates a render state with the mechanism pipeline installed.
@@ -55,13 +56,21 @@ pub fn create_render_state(
 }
 
 impl Headless {
-    /// Any adapter wgpu offers (a software one on a machine without a GPU).
+    /// Any adapter wgpu offers (a software one on a machine without a GPU),
+    /// with egui's predictable (software-filtered) texture sampling.
     pub fn new() -> Result<Self, RenderError> {
+        Self::with_options(RendererOptions::PREDICTABLE)
+    }
+
+    /// As [`Headless::new`] with the given renderer options (the window's
+    /// are [`window_options`]).
+    pub fn with_options(options: RendererOptions) -> Result<Self, RenderError> {
         let setup = WgpuSetup::CreateNew(egui_wgpu::WgpuSetupCreateNew::without_display_handle());
-        let state = create_render_state(setup, RendererOptions::PREDICTABLE)?;
+        let state = create_render_state(setup, options)?;
         Ok(Self {
             state,
             ctx: egui::Context::default(),
+            texture: None,
         })
     }
 
@@ -97,6 +106,37 @@ impl Headless {
         self.draw(size, output)
     }
 
+    /// One timed frame without read-back: (UI + tessellation, whole frame
+    /// including waiting for the GPU). For the frame-time benchmark.
+    pub fn timed_frame(
+        &mut self,
+        size: [u32; 2],
+        ui_fn: impl FnMut(&mut egui::Ui),
+    ) -> Result<(Duration, Duration), RenderError> {
+        let start = std::time::Instant::now();
+        let input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(
+                egui::Pos2::ZERO,
+                egui::vec2(size[0] as f32, size[1] as f32),
+            )),
+            ..Default::default()
+        };
+        let mut out = self.ctx.run_ui(input, ui_fn);
+        self.update_textures(&mut out.textures_delta);
+        let primitives = self.ctx.tessellate(std::mem::take(&mut out.shapes), 1.0);
+        let cpu = start.elapsed();
+        let texture = self.target(size);
+        self.submit(size, &primitives, &texture);
+        self.state
+            .device
+            .poll(wgpu::PollType::Wait {
+                submission_index: None,
+                timeout: Some(Duration::from_secs(30)),
+            })
+            .map_err(|e| RenderError::Poll(e.to_string()))?;
+        Ok((cpu, start.elapsed()))
+    }
+
     fn update_textures(&mut self, delta: &mut egui::TexturesDelta) {
         let mut renderer = self.state.renderer.write();
         for (id, images) in delta.set.drain() {
@@ -110,14 +150,25 @@ impl Headless {
     }
 
     fn draw(&mut self, size: [u32; 2], output: egui::FullOutput) -> Result<Image, RenderError> {
-        let device = &self.state.device;
-        let queue = &self.state.queue;
-        let screen = ScreenDescriptor {
-            size_in_pixels: size,
-            pixels_per_point: 1.0,
-        };
         let primitives = self.ctx.tessellate(output.shapes, 1.0);
-        let texture = device.create_texture(&wgpu::TextureDescriptor {
+        let texture = self.target(size);
+        self.submit(size, &primitives, &texture);
+        read_back(
+            &self.state.device,
+            &self.state.queue,
+            &texture,
+            self.state.target_format,
+        )
+    }
+
+    /// The off-screen colour target (kept while the size stays the same).
+    fn target(&mut self, size: [u32; 2]) -> wgpu::Texture {
+        if let Some(t) = &self.texture {
+            if [t.width(), t.height()] == size {
+                return t.clone();
+            }
+        }
+        let t = self.state.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("headless frame"),
             size: wgpu::Extent3d {
                 width: size[0],
@@ -131,10 +182,26 @@ impl Headless {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
         });
+        self.texture = Some(t.clone());
+        t
+    }
+
+    fn submit(
+        &mut self,
+        size: [u32; 2],
+        primitives: &[egui::ClippedPrimitive],
+        texture: &wgpu::Texture,
+    ) {
+        let device = &self.state.device;
+        let queue = &self.state.queue;
+        let screen = ScreenDescriptor {
+            size_in_pixels: size,
+            pixels_per_point: 1.0,
+        };
         let view = texture.create_view(&Default::default());
         let mut encoder = device.create_command_encoder(&Default::default());
         let mut renderer = self.state.renderer.write();
-        let user = renderer.update_buffers(device, queue, &mut encoder, &primitives, &screen);
+        let user = renderer.update_buffers(device, queue, &mut encoder, primitives, &screen);
         {
             let mut pass = encoder
                 .begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -151,11 +218,19 @@ impl Headless {
                     ..Default::default()
                 })
                 .forget_lifetime();
-            renderer.render(&mut pass, &primitives, &screen);
+            renderer.render(&mut pass, primitives, &screen);
         }
         drop(renderer);
         queue.submit(user.into_iter().chain(iter::once(encoder.finish())));
-        read_back(device, queue, &texture, self.state.target_format)
+    }
+}
+
+/// The renderer options of the real window: no MSAA (the mechanism
+/// shader anti-aliases itself), hardware texture filtering, dithering.
+pub fn window_options() -> RendererOptions {
+    RendererOptions {
+        msaa_samples: 1,
+        ..Default::default()
     }
 }
 

@@ -116,8 +116,16 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
     );
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 6.0;
-        for r in [Regime::I, Regime::II, Regime::III, Regime::IV, Regime::Other] {
-            let text = egui::RichText::new(format!(" {r} ")).background_color(regime_colour(r)).color(Color32::WHITE);
+        for r in [
+            Regime::I,
+            Regime::II,
+            Regime::III,
+            Regime::IV,
+            Regime::Other,
+        ] {
+            let text = egui::RichText::new(format!(" {r} "))
+                .background_color(regime_colour(r))
+                .color(Color32::WHITE);
             ui.label(text);
         }
         for k in [CurveKind::H, CurveKind::GS, CurveKind::SS] {

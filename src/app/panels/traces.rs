@@ -21,7 +21,10 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
     let t_now = app.live.map_or(0.0, |l| l.t);
     let t0 = t_now - app.trace_window;
     let series = |f: &dyn Fn(&crate::sim::Sample) -> f64| -> Vec<[f64; 2]> {
-        app.history.since(t0).map(|s| [s.t, f(s)]).collect()
+        app.history
+            .since_thinned(t0, 700)
+            .map(|s| [s.t, f(s)])
+            .collect()
     };
     let lines = [
         (

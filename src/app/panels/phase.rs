@@ -27,7 +27,7 @@ fn portrait(app: &App, ui: &mut egui::Ui, id: &str, k: usize, surface: Option<f6
     let t0 = t_now - TRAIL;
     let pts: Vec<(f64, [f64; 2], Mode)> = app
         .history
-        .since_thinned(t0, 800)
+        .since_thinned(t0, 4000)
         .map(|s| (s.t, [s.x[k] * 1e3, s.x[k + 1]], s.mode))
         .collect();
     Plot::new(id)

@@ -22,7 +22,7 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
     let t0 = t_now - app.trace_window;
     let series = |f: &dyn Fn(&crate::sim::Sample) -> f64| -> Vec<[f64; 2]> {
         app.history
-            .since_thinned(t0, 700)
+            .since_thinned(t0, 1000)
             .map(|s| [s.t, f(s)])
             .collect()
     };

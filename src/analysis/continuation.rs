@@ -285,7 +285,7 @@ pub fn continue_cycles(
         lambda0.abs().max(0.05),
     ]);
     let d = DVector::from_vec(vec![0.0, 0.0, 0.0, dir.signum()]);
-    let zs = trace(&prob, z0, d.clone(), d, &w, 0.02, steps, &mut |_| true);
+    let zs = trace(&prob, z0, d.clone(), d, &w, 0.05, steps, &mut |_| true);
     if zs.is_empty() {
         return Err(AnalysisError::NoConvergence {
             what: "cycle continuation",

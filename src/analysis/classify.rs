@@ -119,6 +119,19 @@ pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, An
     }
 }
 
+/// The cycle the simulation from the stuck start settles on, pinned down by shooting.
+pub(crate) fn attractor_orbit(p: &Params, opts: &AnalysisOptions) -> Option<PeriodicOrbit> {
+    let att = simulate_attractor(p, opts).ok()?;
+    let n = att.sections.len();
+    let &(t_last, x_last) = att.sections.last()?;
+    let t_guess = if n >= 2 {
+        t_last - att.sections[n - 2].0
+    } else {
+        fast_period(p) * 3.0
+    };
+    find_orbit(p, x_last, t_guess, opts).ok()
+}
+
 /// The regime of a stable cycle from its segments.
 pub(crate) fn cycle_regime(o: &PeriodicOrbit) -> (Regime, &'static str) {
     let sticks = o.segments.contains(&Mode::Stick);
@@ -219,4 +232,25 @@ fn simulate_attractor(p: &Params, opts: &AnalysisOptions) -> Result<Attractor, A
         att.min_y = p.v;
     }
     Ok(att)
+}
+
+/// The attracting cycle reached from the stuck start, by simulation then shooting.
+pub fn attractor_orbit_for(
+    p: &Params,
+    opts: &AnalysisOptions,
+) -> Result<PeriodicOrbit, AnalysisError> {
+    p.validate()?;
+    if p.v <= 0.0 {
+        return Err(AnalysisError::NotFound(
+            "no cycles for a belt at rest".into(),
+        ));
+    }
+    attractor_orbit(p, opts).ok_or_else(|| {
+        AnalysisError::NotFound("no periodic attractor found (equilibrium, or not period-1)".into())
+    })
+}
+
+/// The regime and description of a cycle from its segment sequence.
+pub fn cycle_regime_of(o: &PeriodicOrbit) -> (Regime, &'static str) {
+    cycle_regime(o)
 }

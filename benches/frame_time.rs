@@ -63,6 +63,23 @@ fn main() {
         cpu.push(c.as_secs_f64() * 1e3);
         total.push(f.as_secs_f64() * 1e3);
     }
+    // Breakdown: the same frame without the plots, and without the map/readout.
+    let mut breakdown = Vec::new();
+    for (label, phase, traces, map) in [
+        ("  without phase portraits and traces", false, false, true),
+        ("  without map and readout", true, true, false),
+    ] {
+        app.scene.panels.phase = phase;
+        app.scene.panels.traces = traces;
+        app.scene.panels.map = map;
+        app.scene.panels.readout = map;
+        let mut v = Vec::new();
+        for _ in 0..20 {
+            let (_, f) = headless.timed_frame(SIZE, |ui| app.ui(ui)).expect("frame");
+            v.push(f.as_secs_f64() * 1e3);
+        }
+        breakdown.push((label, v));
+    }
     drop(app);
     // Baseline: an egui frame with one empty panel (the adapter's fixed cost).
     let mut base = Vec::new();
@@ -106,6 +123,10 @@ fn main() {
         "{:<44} {:>7.2}ms {:>7.2}ms {:>7.2}ms",
         "full frame (UI + tessellate + GPU, waited)", m, med, p95
     );
+    for (label, v) in breakdown {
+        let (m, med, p95) = stats(v);
+        println!("{label:<44} {m:>7.2}ms {med:>7.2}ms {p95:>7.2}ms");
+    }
     let (m, med, p95) = stats(base);
     println!(
         "{:<44} {:>7.2}ms {:>7.2}ms {:>7.2}ms",

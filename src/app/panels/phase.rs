@@ -8,8 +8,8 @@ use crate::app::App;
 use crate::sim::Mode;
 
 /// Seconds of trail shown; older parts fade out in [`FADE_STEPS`] steps.
-const TRAIL: f64 = 6.0;
-const FADE_STEPS: usize = 6;
+const TRAIL: f64 = 2.0;
+const FADE_STEPS: usize = 4;
 
 pub fn show_body(app: &mut App, ui: &mut egui::Ui) {
     ui.label("body: x1' (m/s) vs x1 (mm)");

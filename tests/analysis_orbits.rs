@@ -28,23 +28,20 @@ fn monodromy_matches_finite_differences() {
         let o = attractor_orbit_for(&p, &opts()).unwrap();
         let t = o.period;
         for c in [0usize, 2, 3] {
-            // h large enough that the 1e-12 event/step noise (~1e-15 / h) stays below 1e-6.
-            for hs in [1e-5] {
-                let h = hs * o.x0[c].abs().max(1e-3);
-                let (mut a, mut b) = (o.x0, o.x0);
-                a[c] += h;
-                b[c] -= h;
-                let (fa, fb) = (flow(&p, a, t), flow(&p, b, t));
-                for r in 0..4 {
-                    let fd = (fa[r] - fb[r]) / (2.0 * h);
-                    let m = o.monodromy[r][c];
-                    {
-                        assert!(
-                            (fd - m).abs() < 1e-6 * (1.0 + m.abs()),
-                            "({v},{mu}) [{r}][{c}] fd {fd} vs {m}"
-                        );
-                    }
-                }
+            // h large enough that the 1e-12 event/step noise (~1e-15 / h)
+            // stays below 1e-6, small enough that O(h^2) truncation does too.
+            let h = 1e-5 * o.x0[c].abs().max(1e-3);
+            let (mut a, mut b) = (o.x0, o.x0);
+            a[c] += h;
+            b[c] -= h;
+            let (fa, fb) = (flow(&p, a, t), flow(&p, b, t));
+            for r in 0..4 {
+                let fd = (fa[r] - fb[r]) / (2.0 * h);
+                let m = o.monodromy[r][c];
+                assert!(
+                    (fd - m).abs() < 1e-6 * (1.0 + m.abs()),
+                    "({v},{mu}) [{r}][{c}] fd {fd} vs {m}"
+                );
             }
         }
     }

@@ -50,6 +50,7 @@ fn section_state(z: &DVector<f64>) -> State {
 }
 
 /// Newton's corrector plus tangent predictor along F(z) = 0.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn trace(
     prob: &dyn Problem,
     z0: DVector<f64>,
@@ -60,7 +61,6 @@ pub(crate) fn trace(
     steps: usize,
     keep_going: &mut dyn FnMut(&DVector<f64>) -> bool,
 ) -> Vec<DVector<f64>> {
-    let n = prob.dim();
     let scaled = |z: &DVector<f64>| z.component_div(w);
     let unscaled = |s: &DVector<f64>| s.component_mul(w);
     let mut out = Vec::new();
@@ -105,7 +105,6 @@ pub(crate) fn trace(
             }
         }
     }
-    let _ = n;
     out
 }
 

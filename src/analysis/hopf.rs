@@ -103,7 +103,7 @@ pub fn hopf_mu(p: &Params, v: f64) -> Option<f64> {
         return None;
     }
     let slope = q.friction_law().magnitude_slope(v);
-    if !(slope < 0.0) {
+    if slope.is_nan() || slope >= 0.0 {
         return None;
     }
     let d = critical_damping(&q)?;

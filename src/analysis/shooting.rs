@@ -206,9 +206,9 @@ pub(crate) fn map_jacobian(p: &Params, r: &Return) -> Matrix3<f64> {
     let f = Variational::new(*p).field(Mode::SlipPos, &r.x);
     let mut full = r.phi;
     // (I - f e2^T / f[1]) Phi: remove the time-of-flight component.
-    for i in 0..4 {
-        for j in 0..4 {
-            full[i][j] = r.phi[i][j] - f[i] * r.phi[1][j] / f[1];
+    for (i, row) in full.iter_mut().enumerate() {
+        for (j, e) in row.iter_mut().enumerate() {
+            *e = r.phi[i][j] - f[i] * r.phi[1][j] / f[1];
         }
     }
     const IDX: [usize; 3] = [0, 2, 3];
@@ -224,7 +224,7 @@ pub fn find_orbit(
     opts: &AnalysisOptions,
 ) -> Result<PeriodicOrbit, AnalysisError> {
     p.validate()?;
-    if !(p.v > 0.0) {
+    if p.v.is_nan() || p.v <= 0.0 {
         return Err(AnalysisError::NotFound(
             "no cycles for a belt at rest".into(),
         ));
@@ -280,7 +280,7 @@ pub fn find_orbit(
 }
 
 fn orbit_from(
-    p: &Params,
+    _p: &Params,
     x: State,
     r: Return,
     dp: Matrix3<f64>,
@@ -295,7 +295,7 @@ fn orbit_from(
         .collect();
     sort_by_modulus(&mut map_multipliers);
     let stable = map_multipliers.iter().all(|m| m[0].hypot(m[1]) < 1.0);
-    let _ = p;
+
     PeriodicOrbit {
         x0: x,
         period: r.t,

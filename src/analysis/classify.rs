@@ -73,7 +73,23 @@ pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, An
         });
     }
     let eq = equilibrium(p)?;
-    let att = simulate_attractor(p, opts)?;
+    let first = classify_after(p, &eq, opts, opts.transient)?;
+    // Near a bifurcation the approach is slow and Newton may start too far
+    // away: look again after a longer transient before giving up.
+    if first.regime == Regime::Other && !first.detail.starts_with("coexisting") {
+        return classify_after(p, &eq, opts, 5.0 * opts.transient);
+    }
+    Ok(first)
+}
+
+fn classify_after(
+    p: &Params,
+    eq: &Equilibrium,
+    opts: &AnalysisOptions,
+    transient: f64,
+) -> Result<Classification, AnalysisError> {
+    let eq = eq.clone();
+    let att = simulate_attractor(p, opts, transient)?;
     let scale = eq.x[0].abs().max(1e-9);
     let amp = |x: &State| distance(p, &eq, x);
     let equilibrium_result = || Classification {
@@ -104,13 +120,11 @@ pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, An
         Some(o) if o.stable && distance(p, &eq, &o.x0) > 1e-3 * scale => {
             let (regime, detail) = cycle_regime(&o);
             if eq.stable {
-                let mut c = from_orbit(
+                return Ok(from_orbit(
                     &o,
                     Regime::Other,
                     format!("coexisting: stable equilibrium and {detail}"),
-                );
-                c.detail = format!("coexisting: stable equilibrium and {detail}");
-                return Ok(c);
+                ));
             }
             Ok(from_orbit(&o, regime, detail.into()))
         }
@@ -121,7 +135,7 @@ pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, An
 
 /// The cycle the simulation from the stuck start settles on, pinned down by shooting.
 pub(crate) fn attractor_orbit(p: &Params, opts: &AnalysisOptions) -> Option<PeriodicOrbit> {
-    let att = simulate_attractor(p, opts).ok()?;
+    let att = simulate_attractor(p, opts, opts.transient).ok()?;
     let n = att.sections.len();
     let &(t_last, x_last) = att.sections.last()?;
     let t_guess = if n >= 2 {
@@ -205,14 +219,18 @@ fn period_k(att: &Attractor, p: &Params, eq: &Equilibrium) -> String {
 }
 
 /// Simulates the transient from the stuck start, then records returns.
-fn simulate_attractor(p: &Params, opts: &AnalysisOptions) -> Result<Attractor, AnalysisError> {
+fn simulate_attractor(
+    p: &Params,
+    opts: &AnalysisOptions,
+    transient: f64,
+) -> Result<Attractor, AnalysisError> {
     let cfg = SimConfig {
         tol: Tolerance::new(opts.sim_rtol),
         section: Some(Section::body_velocity_rising()),
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(BodyStriker::new(*p), default_initial_state(p.v), cfg)?;
-    sim.advance_to(opts.transient, &mut ())?;
+    sim.advance_to(transient, &mut ())?;
     let dt = fast_period(p) / 40.0;
     sim.set_config(SimConfig {
         output_dt: Some(dt),
@@ -223,7 +241,7 @@ fn simulate_attractor(p: &Params, opts: &AnalysisOptions) -> Result<Attractor, A
         min_y: f64::INFINITY,
         ..Attractor::default()
     };
-    let t_stop = opts.transient + 40.0 * fast_period(p) * opts.returns as f64 + 5.0;
+    let t_stop = transient + 40.0 * fast_period(p) * opts.returns as f64 + 5.0;
     while att.sections.len() < opts.returns && sim.t() < t_stop {
         let t = sim.t() + 10.0 * fast_period(p);
         sim.advance_to(t, &mut att)?;

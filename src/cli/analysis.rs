@@ -164,6 +164,13 @@ fn print_json(v: &serde_json::Value) -> Result<(), CliError> {
     writeln!(out, "{s}").map_err(|e| CliError::io("stdout", e))
 }
 
+/// println! that stops quietly when stdout is closed (`| head`).
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        let _ = writeln!(std::io::stdout().lock(), $($arg)*);
+    }};
+}
+
 fn fmt_opt(x: Option<f64>) -> String {
     x.map_or(String::new(), |v| format!("{v}"))
 }
@@ -186,9 +193,9 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             if json {
                 print_json(&v)
             } else {
-                println!("equilibrium x = {:?}, stable = {}", eq.x, eq.stable);
+                say!("equilibrium x = {:?}, stable = {}", eq.x, eq.stable);
                 for e in &eq.eigenvalues {
-                    println!("  eigenvalue {:+.6} {:+.6}i", e[0], e[1]);
+                    say!("  eigenvalue {:+.6} {:+.6}i", e[0], e[1]);
                 }
                 Ok(())
             }
@@ -223,7 +230,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             if json {
                 print_json(&json!(rows))
             } else {
-                print!("{csv}");
+                let _ = std::io::stdout().lock().write_all(csv.as_bytes());
                 Ok(())
             }
         }
@@ -240,18 +247,19 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             if json {
                 print_json(&v)
             } else {
-                println!(
+                say!(
                     "period {:.9} s, stable {}, regime {regime} ({detail})",
-                    o.period, o.stable
+                    o.period,
+                    o.stable
                 );
-                println!(
+                say!(
                     "min_y {:.6}, stick fraction {:.4}, segments {}",
                     o.min_y,
                     o.stick_fraction,
                     segs.join(" ")
                 );
                 for m in &o.multipliers {
-                    println!("  multiplier {:+.6} {:+.6}i", m[0], m[1]);
+                    say!("  multiplier {:+.6} {:+.6}i", m[0], m[1]);
                 }
                 Ok(())
             }
@@ -263,8 +271,8 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 let v = serde_json::to_value(&c).map_err(|e| CliError::Failed(e.to_string()))?;
                 print_json(&v)
             } else {
-                println!("regime {} ({})", c.regime, c.detail);
-                println!(
+                say!("regime {} ({})", c.regime, c.detail);
+                say!(
                     "period {} s, min_y {:.6}, stick fraction {:.4}, segments {}",
                     fmt_opt(c.period),
                     c.min_y,
@@ -289,7 +297,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             match out {
                 Some(path) => write_file(&path, &csv),
                 None => {
-                    print!("{csv}");
+                    let _ = std::io::stdout().lock().write_all(csv.as_bytes());
                     Ok(())
                 }
             }

@@ -132,7 +132,7 @@ pub(crate) fn return_map(
 ) -> Result<Return, AnalysisError> {
     let cfg = SimConfig {
         tol: Tolerance::new(rtol),
-        output_dt: Some(t_guess.max(0.5 * fast_period(p)) / 400.0),
+        output_dt: Some(t_guess.max(0.5 * fast_period(p)) / 100.0),
         section: Some(Section::body_velocity_rising()),
         ..SimConfig::default()
     };

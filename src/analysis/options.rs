@@ -23,8 +23,8 @@ impl Default for AnalysisOptions {
     fn default() -> Self {
         Self {
             rtol: 1e-10,
-            sim_rtol: 1e-7,
-            transient: 30.0,
+            sim_rtol: 1e-6,
+            transient: 20.0,
             returns: 12,
             newton_tol: 1e-11,
             newton_max: 30,

@@ -358,7 +358,8 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             write_file(&out, &csv)?;
             if let Some(path) = &png {
                 let curves = analysis::fig3_curves(&p, &opts).unwrap_or_default();
-                analysis::figure::draw_diagram(path, &p, &curves, &cells, &[]).map_err(cli_err)?;
+                analysis::figure::draw_diagram(path, &p, &curves, &cells, &LABELS)
+                    .map_err(cli_err)?;
             }
             Ok(())
         }

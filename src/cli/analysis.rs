@@ -4,65 +4,12 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::Ordering;
 
-use clap::{Args, Subcommand};
+use clap::Subcommand;
 use serde_json::json;
 
 use crate::analysis::{self, AnalysisError, AnalysisOptions, MapGrid, Progress};
-use crate::model::Params;
 
-use super::{parse_range, CliError, ParamArgs, Range};
-
-/// The physical-parameter flags except v and mu (for commands that sweep them).
-#[derive(Debug, Clone, Default, Args)]
-pub struct ShapeArgs {
-    /// Mass ratio beta = m2/m1 (sets m2, keeps m1).
-    #[arg(long, conflicts_with = "m2", allow_hyphen_values = true)]
-    pub beta: Option<f64>,
-    /// Frequency ratio gamma = omega2/omega1 (sets k2, keeps m1 and k1).
-    #[arg(long, conflicts_with = "k2", allow_hyphen_values = true)]
-    pub gamma: Option<f64>,
-    /// Body mass m1 (kg).
-    #[arg(long, allow_hyphen_values = true)]
-    pub m1: Option<f64>,
-    /// Striker mass m2 (kg).
-    #[arg(long, allow_hyphen_values = true)]
-    pub m2: Option<f64>,
-    /// Main spring k1 (N/m).
-    #[arg(long, allow_hyphen_values = true)]
-    pub k1: Option<f64>,
-    /// Secondary spring k2 (N/m).
-    #[arg(long, allow_hyphen_values = true)]
-    pub k2: Option<f64>,
-    /// Dashpot c2 (N s/m).
-    #[arg(long, allow_hyphen_values = true)]
-    pub c2: Option<f64>,
-    /// Critical relative velocity vcr (m/s).
-    #[arg(long, allow_hyphen_values = true)]
-    pub vcr: Option<f64>,
-    /// Gravitational acceleration g (m/s^2).
-    #[arg(long, allow_hyphen_values = true)]
-    pub g: Option<f64>,
-}
-
-impl ShapeArgs {
-    fn params(&self) -> Result<Params, CliError> {
-        ParamArgs {
-            v: None,
-            mu: None,
-            beta: self.beta,
-            gamma: self.gamma,
-            m1: self.m1,
-            m2: self.m2,
-            k1: self.k1,
-            k2: self.k2,
-            c2: self.c2,
-            vcr: self.vcr,
-            g: self.g,
-            ..ParamArgs::default()
-        }
-        .params()
-    }
-}
+use super::{parse_range, CliError, ParamArgs, Range, ShapeArgs};
 
 #[derive(Debug, Subcommand)]
 pub enum AnalysisCommand {

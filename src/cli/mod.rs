@@ -15,7 +15,7 @@ pub use analysis::AnalysisCommand;
 #[cfg(feature = "app")]
 pub use app::AppCommand;
 pub use error::CliError;
-pub use params::{parse_range, ParamArgs, Range};
+pub use params::{parse_range, ParamArgs, Range, ShapeArgs};
 pub use simulate::SimulateArgs;
 
 use clap::{Parser, Subcommand};

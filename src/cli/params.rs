@@ -15,6 +15,14 @@ pub struct ParamArgs {
     /// Friction coefficient mu.
     #[arg(long, allow_hyphen_values = true)]
     pub mu: Option<f64>,
+    #[command(flatten)]
+    pub shape: ShapeArgs,
+}
+
+/// The physical-parameter flags except v and mu (commands that sweep v and
+/// mu take these alone).
+#[derive(Debug, Clone, Default, Args)]
+pub struct ShapeArgs {
     /// Mass ratio beta = m2/m1 (sets m2, keeps m1).
     #[arg(long, conflicts_with = "m2", allow_hyphen_values = true)]
     pub beta: Option<f64>,
@@ -56,14 +64,26 @@ pub struct ParamArgs {
 impl ParamArgs {
     /// The parameters these flags describe, validated.
     pub fn params(&self) -> Result<Params, CliError> {
+        self.shape.params_with(self.v, self.mu)
+    }
+}
+
+impl ShapeArgs {
+    /// The parameters these flags describe (v and mu at the paper's
+    /// defaults), validated.
+    pub fn params(&self) -> Result<Params, CliError> {
+        self.params_with(None, None)
+    }
+
+    fn params_with(&self, v: Option<f64>, mu: Option<f64>) -> Result<Params, CliError> {
         let mut p = Params::default();
         let set = |slot: &mut f64, v: Option<f64>| {
             if let Some(v) = v {
                 *slot = v;
             }
         };
-        set(&mut p.v, self.v);
-        set(&mut p.mu, self.mu);
+        set(&mut p.v, v);
+        set(&mut p.mu, mu);
         set(&mut p.m1, self.m1);
         set(&mut p.m2, self.m2);
         set(&mut p.k1, self.k1);

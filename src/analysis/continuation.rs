@@ -449,3 +449,54 @@ impl Problem for SsProblem {
         Ok((f, j))
     }
 }
+
+#[cfg(test)]
+mod detector_tests {
+    use super::*;
+
+    fn point(lambda: f64, multipliers: &[[f64; 2]], segments: &[&str]) -> BranchPoint {
+        BranchPoint {
+            lambda,
+            x0: [0.0; 4],
+            period: 0.2,
+            map_multipliers: multipliers.to_vec(),
+            segments: segments.iter().map(|s| s.to_string()).collect(),
+            min_y: 0.1,
+        }
+    }
+
+    /// A real multiplier passing -1 is a period doubling, one passing +1 a
+    /// fold, a change of segments a sliding bifurcation; a complex pair
+    /// moving inside the unit circle is none of them. (No fold or
+    /// period doubling occurs on the paper's branches, so the detector is
+    /// checked on branches whose multipliers are given.)
+    #[test]
+    fn special_points_from_multipliers_and_segments() {
+        let slip = ["slip+"];
+        let branch = [
+            point(1.0, &[[-0.8, 0.0], [0.3, 0.2], [0.3, -0.2]], &slip),
+            point(1.1, &[[-0.95, 0.0], [0.2, 0.2], [0.2, -0.2]], &slip),
+            point(1.2, &[[-1.05, 0.0], [0.2, 0.1], [0.2, -0.1]], &slip),
+            point(1.3, &[[-1.1, 0.0], [0.9, 0.0], [0.1, 0.0]], &slip),
+            point(1.4, &[[-1.1, 0.0], [1.2, 0.0], [0.1, 0.0]], &slip),
+            point(
+                1.5,
+                &[[-1.1, 0.0], [1.2, 0.0], [0.0, 0.0]],
+                &["slip+", "stick"],
+            ),
+        ];
+        let found = special_points(&branch);
+        assert_eq!(
+            found,
+            vec![
+                SpecialPoint::PeriodDoubling { index: 2 },
+                SpecialPoint::Fold { index: 4 },
+                SpecialPoint::Sliding {
+                    index: 5,
+                    from: vec!["slip+".into()],
+                    to: vec!["slip+".into(), "stick".into()],
+                },
+            ]
+        );
+    }
+}

@@ -40,7 +40,7 @@ pub enum Command {
     /// Simulate the model and write samples, events and a summary.
     Simulate(Box<SimulateArgs>),
     #[command(flatten)]
-    Analysis(AnalysisCommand),
+    Analysis(Box<AnalysisCommand>),
     #[cfg(feature = "app")]
     #[command(flatten)]
     App(AppCommand),
@@ -51,7 +51,7 @@ pub enum Command {
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
-        Some(Command::Analysis(cmd)) => analysis::run(cmd),
+        Some(Command::Analysis(cmd)) => analysis::run(*cmd),
         #[cfg(feature = "app")]
         Some(Command::App(cmd)) => app::run(cmd),
         None => open_default(cli.scene, cli.exit_after),

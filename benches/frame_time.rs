@@ -82,6 +82,13 @@ fn main() {
     }
     drop(app);
     // Baseline: an egui frame with one empty panel (the adapter's fixed cost).
+    // The adapter's floor: a clear alone, then one full-window egui panel
+    // (on lavapipe the panel's fragment shading, not the UI, dominates).
+    let mut clear = Vec::new();
+    for _ in 0..20 {
+        let (_, f) = headless.timed_frame(SIZE, |_ui| {}).expect("frame");
+        clear.push(f.as_secs_f64() * 1e3);
+    }
     let mut base = Vec::new();
     for _ in 0..20 {
         let (_, f) = headless
@@ -131,6 +138,11 @@ fn main() {
     println!(
         "{:<44} {:>7.2}ms {:>7.2}ms {:>7.2}ms",
         "baseline: empty egui frame, same adapter", m, med, p95
+    );
+    let (m, med, p95) = stats(clear);
+    println!(
+        "{:<44} {:>7.2}ms {:>7.2}ms {:>7.2}ms",
+        "floor: clear only, same adapter", m, med, p95
     );
     let (m, med, p95) = stats(cpu);
     println!(

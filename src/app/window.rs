@@ -21,6 +21,7 @@ use winit::window::{Window, WindowId};
 
 use super::frame_stats::{distinct_colours, FrameStats};
 use super::{App, Drive, WINDOW_SIZE};
+use crate::render::frame::submit_frame;
 use crate::render::headless::read_back;
 use crate::render::MechanismCallback;
 use crate::scene::Scene;
@@ -292,29 +293,7 @@ impl Gfx {
         };
         let primitives = ctx.tessellate(shapes, ppp);
         let view = texture.texture.create_view(&Default::default());
-        let mut encoder = device.create_command_encoder(&Default::default());
-        let mut renderer = self.state.renderer.write();
-        let user = renderer.update_buffers(device, queue, &mut encoder, &primitives, &screen);
-        {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("window egui"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &view,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                            store: wgpu::StoreOp::Store,
-                        },
-                        depth_slice: None,
-                    })],
-                    ..Default::default()
-                })
-                .forget_lifetime();
-            renderer.render(&mut pass, &primitives, &screen);
-        }
-        drop(renderer);
-        queue.submit(user.into_iter().chain(std::iter::once(encoder.finish())));
+        submit_frame(&self.state, &view, &primitives, &screen, "window egui");
         stats.frames += 1;
         let readable = self.config.usage.contains(wgpu::TextureUsages::COPY_SRC);
         if readable && (stats.frames == 5 || stats.frames % READBACK_EVERY == 0) {

@@ -10,6 +10,7 @@ use egui_wgpu::{RenderState, RendererOptions, ScreenDescriptor, WgpuConfiguratio
 use thiserror::Error;
 
 use super::callback::MechanismCallback;
+use super::frame::submit_frame;
 
 /// Why an off-screen render failed.
 #[derive(Debug, Error)]
@@ -192,36 +193,12 @@ impl Headless {
         primitives: &[egui::ClippedPrimitive],
         texture: &wgpu::Texture,
     ) {
-        let device = &self.state.device;
-        let queue = &self.state.queue;
         let screen = ScreenDescriptor {
             size_in_pixels: size,
             pixels_per_point: 1.0,
         };
         let view = texture.create_view(&Default::default());
-        let mut encoder = device.create_command_encoder(&Default::default());
-        let mut renderer = self.state.renderer.write();
-        let user = renderer.update_buffers(device, queue, &mut encoder, primitives, &screen);
-        {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("headless egui"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &view,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                            store: wgpu::StoreOp::Store,
-                        },
-                        depth_slice: None,
-                    })],
-                    ..Default::default()
-                })
-                .forget_lifetime();
-            renderer.render(&mut pass, primitives, &screen);
-        }
-        drop(renderer);
-        queue.submit(user.into_iter().chain(iter::once(encoder.finish())));
+        submit_frame(&self.state, &view, primitives, &screen, "headless egui");
     }
 }
 

@@ -6,9 +6,11 @@
 //! * [`view`]: the world-to-screen transform (glam);
 //! * [`pipeline`]: the wgpu pipeline and its buffers, created once;
 //! * [`callback`]: the egui paint callback that draws a copied frame;
+//! * [`frame`]: one egui frame into a colour target (window and headless);
 //! * [`headless`]: the same UI rendered into a texture and read back.
 
 pub mod callback;
+pub mod frame;
 pub mod headless;
 pub mod mechanism;
 pub mod pipeline;

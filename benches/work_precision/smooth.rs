@@ -179,37 +179,13 @@ fn run_rodas(
     })
 }
 
-/// The root of g in [ta, tb], g(ta) <= 0 < g(tb) (Illinois method).
-fn root(mut g: impl FnMut(f64) -> f64, mut ta: f64, mut ga: f64, mut tb: f64, mut gb: f64) -> f64 {
+/// The root of g in [ta, tb], g(ta) <= 0 < g(tb): the simulator's own
+/// Illinois bracketing, on -g.
+fn root(mut g: impl FnMut(f64) -> f64, ta: f64, ga: f64, tb: f64, gb: f64) -> f64 {
     if ga == 0.0 {
         return ta;
     }
     let tol = 2.0 * f64::EPSILON * tb.abs().max(1.0);
-    let mut side = 0;
-    for _ in 0..100 {
-        if tb - ta <= tol {
-            break;
-        }
-        let mut t = (ta * gb - tb * ga) / (gb - ga);
-        if !(t > ta && t < tb) {
-            t = 0.5 * (ta + tb);
-        }
-        let gt = g(t);
-        if gt <= 0.0 {
-            ta = t;
-            ga = gt;
-            if side == -1 {
-                gb *= 0.5;
-            }
-            side = -1;
-        } else {
-            tb = t;
-            gb = gt;
-            if side == 1 {
-                ga *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    ta - ga * (tb - ta) / (gb - ga)
+    let (a, b) = stickslip::sim::roots::bracket_root(|t| -g(t), ta, -ga, tb, -gb, tol);
+    0.5 * (a + b)
 }

@@ -42,7 +42,7 @@ mod flow;
 mod mode;
 mod output;
 pub mod rk;
-mod roots;
+pub mod roots;
 mod scene_sim;
 pub mod smoothed;
 mod stepper;

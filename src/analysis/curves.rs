@@ -11,7 +11,7 @@ use std::cell::Cell;
 
 use nalgebra::DVector;
 
-use crate::model::Params;
+use crate::model::{Params, State};
 
 use super::classify::attractor_orbit;
 use super::continuation::{trace, GsProblem, SsProblem};
@@ -63,13 +63,7 @@ pub fn gs_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, Ana
         t_guess: Cell::new(period),
     };
     let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v0, mu]);
-    let w = DVector::from_vec(vec![
-        x[0].abs().max(1e-4),
-        x[0].abs().max(1e-4),
-        x[3].abs().max(1e-3),
-        0.1,
-        0.05,
-    ]);
+    let w = curve_weights(&x);
     let fix = DVector::from_vec(vec![0.0, 0.0, 0.0, 1.0, 0.0]);
     let zs = trace(
         &prob,
@@ -124,13 +118,7 @@ pub fn ss_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, Ana
         t_guess: Cell::new(o.period),
     };
     let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v, mu_s]);
-    let w = DVector::from_vec(vec![
-        x[0].abs().max(1e-4),
-        x[0].abs().max(1e-4),
-        x[3].abs().max(1e-3),
-        0.1,
-        0.05,
-    ]);
+    let w = curve_weights(&x);
     let fix = DVector::from_vec(vec![0.0, 0.0, 0.0, 0.0, 1.0]);
     let steps = 4 * opts.curve_points;
     let up = trace(
@@ -167,4 +155,16 @@ pub fn gs_mu(curve: &[[f64; 2]], v: f64) -> Option<f64> {
         let ([v0, m0], [v1, m1]) = (w[0], w[1]);
         ((v0 - v) * (v1 - v) <= 0.0 && v0 != v1).then(|| m0 + (m1 - m0) * (v - v0) / (v1 - v0))
     })
+}
+
+/// Scales of the unknowns (x1, x2, x2', v, mu) of a two-parameter curve,
+/// for the pseudo-arclength step length.
+fn curve_weights(x: &State) -> DVector<f64> {
+    DVector::from_vec(vec![
+        x[0].abs().max(1e-4),
+        x[0].abs().max(1e-4),
+        x[3].abs().max(1e-3),
+        0.1,
+        0.05,
+    ])
 }

@@ -123,6 +123,16 @@ pub(crate) fn fast_period(p: &Params) -> f64 {
     std::f64::consts::TAU / w2.sqrt()
 }
 
+/// Applies a Newton correction of the section coordinates (x1, x2, x2'),
+/// damped so that no component moves more than half the orbit's scale
+/// (Newton from far away overshoots).
+pub(crate) fn damped_newton_update(x: &mut State, delta: &nalgebra::Vector3<f64>, scale: f64) {
+    let damp = (0.5 * scale / delta.amax()).min(1.0);
+    x[0] += damp * delta[0];
+    x[2] += damp * delta[1];
+    x[3] += damp * delta[2];
+}
+
 /// Integrates from x (on the section) to the next rising section crossing.
 pub(crate) fn return_map(
     p: &Params,
@@ -261,11 +271,7 @@ pub fn find_orbit(
         if res.amax() < opts.newton_tol * scale.max(1.0) || step < 1e-12 * scale {
             return Ok(orbit_from(p, x, r, dp, it + 1));
         }
-        // Damp large steps (Newton from far away).
-        let damp = (0.5 * scale / step).min(1.0);
-        x[0] += damp * delta[0];
-        x[2] += damp * delta[1];
-        x[3] += damp * delta[2];
+        damped_newton_update(&mut x, &delta, scale);
         if x.iter().any(|v| !v.is_finite()) {
             break;
         }

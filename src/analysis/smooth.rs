@@ -13,7 +13,7 @@ use crate::sim::effects::variational::Variational;
 use crate::sim::rk::{Dp8, Integrator, StepFailure};
 use crate::sim::{Flow, Mode, Tolerance};
 
-use super::shooting::fast_period;
+use super::shooting::{damped_newton_update, fast_period};
 use super::{AnalysisError, AnalysisOptions};
 
 /// A cycle of the extended slip+ field.
@@ -169,10 +169,7 @@ pub fn slip_cycle(
                 map_multipliers: mm,
             });
         }
-        let damp = (0.5 * scale / delta.amax()).min(1.0);
-        x[0] += damp * delta[0];
-        x[2] += damp * delta[1];
-        x[3] += damp * delta[2];
+        damped_newton_update(&mut x, &delta, scale);
         if x.iter().any(|v| !v.is_finite()) {
             break;
         }

@@ -17,6 +17,7 @@ mod map;
 mod options;
 mod shooting;
 mod smooth;
+pub mod studies;
 mod types;
 
 pub use classify::{attractor_orbit_for, classify, cycle_regime_of};

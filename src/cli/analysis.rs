@@ -93,12 +93,7 @@ fn parse_tile(s: &str) -> Result<(usize, usize), String> {
 }
 
 fn cli_err(e: AnalysisError) -> CliError {
-    match e {
-        AnalysisError::Model(m) => CliError::Model(m),
-        AnalysisError::Setting { .. } => CliError::Usage(e.to_string()),
-        AnalysisError::Sim(s) => CliError::Sim(s),
-        other => CliError::Failed(other.to_string()),
-    }
+    e.into()
 }
 
 fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
@@ -124,7 +119,7 @@ fn fmt_opt(x: Option<f64>) -> String {
 }
 
 /// The points I-IV of Fig. 3 (see the analysis report) for labels.
-const LABELS: [(f64, f64, &str); 4] = [
+pub(super) const LABELS: [(f64, f64, &str); 4] = [
     (2.45, 0.2, "I"),
     (2.12, 0.37, "II"),
     (0.3, 0.5, "III"),

@@ -1,5 +1,6 @@
 use thiserror::Error;
 
+use crate::analysis::AnalysisError;
 use crate::model::ModelError;
 use crate::sim::SimError;
 
@@ -36,6 +37,18 @@ impl CliError {
         CliError::Io {
             context: context.into(),
             source,
+        }
+    }
+}
+
+impl From<AnalysisError> for CliError {
+    /// Bad settings are the user's (exit code 2); a failed run is not.
+    fn from(e: AnalysisError) -> Self {
+        match e {
+            AnalysisError::Model(m) => CliError::Model(m),
+            AnalysisError::Setting { .. } => CliError::Usage(e.to_string()),
+            AnalysisError::Sim(s) => CliError::Sim(s),
+            other => CliError::Failed(other.to_string()),
         }
     }
 }

@@ -8,15 +8,19 @@ mod analysis;
 #[cfg(feature = "app")]
 mod app;
 mod error;
+mod figures;
 mod params;
 mod simulate;
+mod study;
 
 pub use analysis::AnalysisCommand;
 #[cfg(feature = "app")]
 pub use app::AppCommand;
 pub use error::CliError;
-pub use params::{parse_range, ParamArgs, Range, ShapeArgs};
+pub use figures::FiguresArgs;
+pub use params::{parse_range, BodyArgs, ParamArgs, Range, ShapeArgs};
 pub use simulate::SimulateArgs;
+pub use study::StudyCommand;
 
 use clap::{Parser, Subcommand};
 
@@ -41,6 +45,11 @@ pub enum Command {
     Simulate(Box<SimulateArgs>),
     #[command(flatten)]
     Analysis(Box<AnalysisCommand>),
+    /// The Section 6 design studies (settling time, modes, spectrum, lobes, modulation).
+    #[command(subcommand)]
+    Study(StudyCommand),
+    /// Every figure of the paper's results, fig3.png to fig17.png, into --out DIR.
+    Figures(FiguresArgs),
     #[cfg(feature = "app")]
     #[command(flatten)]
     App(AppCommand),
@@ -52,6 +61,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Analysis(cmd)) => analysis::run(*cmd),
+        Some(Command::Study(cmd)) => study::run(cmd),
+        Some(Command::Figures(args)) => figures::run(&args),
         #[cfg(feature = "app")]
         Some(Command::App(cmd)) => app::run(cmd),
         None => open_default(cli.scene, cli.exit_after),

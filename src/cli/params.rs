@@ -29,6 +29,14 @@ pub struct ShapeArgs {
     /// Frequency ratio gamma = omega2/omega1 (sets k2, keeps m1 and k1).
     #[arg(long, conflicts_with = "k2", allow_hyphen_values = true)]
     pub gamma: Option<f64>,
+    #[command(flatten)]
+    pub body: BodyArgs,
+}
+
+/// The physical-parameter flags except v, mu, beta and gamma (the studies
+/// sweep those four under the same names).
+#[derive(Debug, Clone, Default, Args)]
+pub struct BodyArgs {
     /// Body mass m1 (kg).
     #[arg(long, allow_hyphen_values = true)]
     pub m1: Option<f64>,
@@ -76,6 +84,20 @@ impl ShapeArgs {
     }
 
     fn params_with(&self, v: Option<f64>, mu: Option<f64>) -> Result<Params, CliError> {
+        self.body.params_with(v, mu, self.beta, self.gamma)
+    }
+}
+
+impl BodyArgs {
+    /// The parameters these flags describe with the given v, mu, beta and
+    /// gamma (unset: the paper's values), validated.
+    pub fn params_with(
+        &self,
+        v: Option<f64>,
+        mu: Option<f64>,
+        beta: Option<f64>,
+        gamma: Option<f64>,
+    ) -> Result<Params, CliError> {
         let mut p = Params::default();
         let set = |slot: &mut f64, v: Option<f64>| {
             if let Some(v) = v {
@@ -100,9 +122,9 @@ impl ShapeArgs {
             },
         };
         p.validate()?;
-        if self.beta.is_some() || self.gamma.is_some() {
-            let beta = self.beta.unwrap_or(p.beta());
-            let gamma = self.gamma.unwrap_or(p.gamma());
+        if beta.is_some() || gamma.is_some() {
+            let beta = beta.unwrap_or(p.beta());
+            let gamma = gamma.unwrap_or(p.gamma());
             for (name, value) in [("beta", beta), ("gamma", gamma)] {
                 if !value.is_finite() || value <= 0.0 {
                     return Err(CliError::Usage(format!(

@@ -1,0 +1,17 @@
+//! The design studies of the paper's Section 6 (Figs. 10-17), one file per
+//! study, plus the signal tools they share. Each study is a pure function
+//! of the parameters and its options; the command line and the app call it.
+
+pub mod lobes;
+pub mod modes;
+pub mod modulation;
+pub mod plots;
+pub mod poincare;
+pub mod section5;
+pub mod settle;
+pub mod signal;
+pub mod spectrum;
+pub mod steady;
+
+pub use poincare::{periodicity, Periodicity};
+pub use steady::{record, record_from_start, RunSpec, Trace};

@@ -1,0 +1,313 @@
+//! PNG figures of the studies: panels of line plots, a 3-D curve and a
+//! cell map (plotters on a bitmap, the embedded font).
+
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::super::AnalysisError;
+
+fn fig_err(e: impl std::fmt::Display) -> AnalysisError {
+    AnalysisError::NotFound(format!("cannot draw the figure: {e}"))
+}
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Style {
+    Line,
+    Dashed,
+    Markers,
+}
+
+/// One curve of a panel.
+#[derive(Debug, Clone)]
+pub struct Series {
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+    pub color: RGBColor,
+    pub width: u32,
+    pub style: Style,
+}
+
+impl Series {
+    pub fn line(label: &str, points: Vec<(f64, f64)>, color: RGBColor, width: u32) -> Self {
+        Self {
+            label: label.into(),
+            points,
+            color,
+            width,
+            style: Style::Line,
+        }
+    }
+    pub fn styled(mut self, style: Style) -> Self {
+        self.style = style;
+        self
+    }
+}
+
+/// One chart: axes, their names and the curves on them.
+#[derive(Debug, Clone, Default)]
+pub struct Panel {
+    pub title: String,
+    pub x: String,
+    pub y: String,
+    pub series: Vec<Series>,
+    /// Fixed ranges (None: fitted to the data with a margin).
+    pub x_range: Option<(f64, f64)>,
+    pub y_range: Option<(f64, f64)>,
+}
+
+pub const BLUE_: RGBColor = RGBColor(20, 70, 190);
+pub const RED_: RGBColor = RGBColor(200, 30, 30);
+pub const GREEN_: RGBColor = RGBColor(20, 140, 40);
+pub const GREY_: RGBColor = RGBColor(90, 90, 90);
+pub const ORANGE_: RGBColor = RGBColor(230, 120, 0);
+
+fn fit(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let span = (hi - lo).max(1e-12 * lo.abs().max(1e-12));
+    (lo - 0.05 * span, hi + 0.05 * span)
+}
+
+fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, p: &Panel) -> Result<(), AnalysisError> {
+    let xr = p
+        .x_range
+        .unwrap_or_else(|| fit(p.series.iter().flat_map(|s| s.points.iter().map(|q| q.0))));
+    let yr = p
+        .y_range
+        .unwrap_or_else(|| fit(p.series.iter().flat_map(|s| s.points.iter().map(|q| q.1))));
+    let mut chart = ChartBuilder::on(area)
+        .caption(&p.title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(42)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        .map_err(fig_err)?;
+    chart
+        .configure_mesh()
+        .x_desc(&p.x)
+        .y_desc(&p.y)
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(fig_err)?;
+    let mut labelled = false;
+    for s in &p.series {
+        let style = s.color.stroke_width(s.width);
+        let pts = s
+            .points
+            .iter()
+            .cloned()
+            .filter(|q| q.0.is_finite() && q.1.is_finite());
+        let anno = match s.style {
+            Style::Line => chart.draw_series(LineSeries::new(pts, style)),
+            Style::Dashed => chart.draw_series(DashedLineSeries::new(pts, 6, 5, style)),
+            Style::Markers => {
+                chart.draw_series(pts.map(|q| Circle::new(q, 3 + s.width as i32, s.color.filled())))
+            }
+        }
+        .map_err(fig_err)?;
+        if !s.label.is_empty() {
+            labelled = true;
+            let c = s.color;
+            let w = s.width;
+            anno.label(s.label.clone()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(w.max(2)))
+            });
+        }
+    }
+    if labelled {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(fig_err)?;
+    }
+    Ok(())
+}
+
+/// Panels in a grid of `cols` columns under one title.
+pub fn draw_panels(
+    path: &Path,
+    title: &str,
+    panels: &[Panel],
+    cols: usize,
+    size: (u32, u32),
+) -> Result<(), AnalysisError> {
+    let plots: Vec<Plot> = panels.iter().cloned().map(Plot::D2).collect();
+    draw_grid(path, title, &plots, cols, size)
+}
+
+/// A curve in 3-D (x, y, t), seen from the given yaw and pitch (radians).
+pub struct Curve3 {
+    pub title: String,
+    pub axes: [String; 3],
+    pub points: Vec<(f64, f64, f64)>,
+    /// A second curve (e.g. the envelope), drawn thicker.
+    pub overlay: Vec<(f64, f64, f64)>,
+    pub yaw: f64,
+    pub pitch: f64,
+}
+
+fn draw_curve3(area: &DrawingArea<BitMapBackend, Shift>, c: &Curve3) -> Result<(), AnalysisError> {
+    let all = || c.points.iter().chain(&c.overlay);
+    let xr = fit(all().map(|q| q.0));
+    let yr = fit(all().map(|q| q.1));
+    let zr = fit(all().map(|q| q.2));
+    let mut chart = ChartBuilder::on(area)
+        .caption(&c.title, ("sans-serif", 18))
+        .margin(20)
+        .build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1)
+        .map_err(fig_err)?;
+    chart.with_projection(|mut pb| {
+        pb.yaw = c.yaw;
+        pb.pitch = c.pitch;
+        pb.scale = 0.8;
+        pb.into_matrix()
+    });
+    chart
+        .configure_axes()
+        .label_style(("sans-serif", 12))
+        .light_grid_style(RGBColor(230, 230, 230))
+        .draw()
+        .map_err(fig_err)?;
+    chart
+        .draw_series(LineSeries::new(
+            c.points.iter().map(|q| (q.0, q.2, q.1)),
+            BLUE_.stroke_width(1),
+        ))
+        .map_err(fig_err)?;
+    if !c.overlay.is_empty() {
+        chart
+            .draw_series(LineSeries::new(
+                c.overlay.iter().map(|q| (q.0, q.2, q.1)),
+                RED_.stroke_width(3),
+            ))
+            .map_err(fig_err)?;
+    }
+    // Axis names at the far ends of the axes.
+    let names = [
+        ((xr.1, zr.0, yr.0), &c.axes[0]),
+        ((xr.0, zr.1, yr.0), &c.axes[2]),
+        ((xr.0, zr.0, yr.1), &c.axes[1]),
+    ];
+    chart
+        .draw_series(
+            names
+                .iter()
+                .map(|(p, n)| Text::new(n.to_string(), *p, ("sans-serif", 16))),
+        )
+        .map_err(fig_err)?;
+    Ok(())
+}
+
+/// A chart of a grid: 2-D panel or 3-D curve.
+pub enum Plot {
+    D2(Panel),
+    D3(Curve3),
+}
+
+/// Plots in a grid of `cols` columns under one title.
+pub fn draw_grid(
+    path: &Path,
+    title: &str,
+    plots: &[Plot],
+    cols: usize,
+    size: (u32, u32),
+) -> Result<(), AnalysisError> {
+    crate::plot::register_fonts();
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(fig_err)?;
+    let root = root.titled(title, ("sans-serif", 24)).map_err(fig_err)?;
+    let cols = cols.max(1);
+    let rows = plots.len().div_ceil(cols).max(1);
+    for (a, p) in root.split_evenly((rows, cols)).iter().zip(plots) {
+        match p {
+            Plot::D2(panel) => draw_panel(a, panel)?,
+            Plot::D3(curve) => draw_curve3(a, curve)?,
+        }
+    }
+    root.present().map_err(fig_err)?;
+    Ok(())
+}
+
+/// A map of coloured cells on a grid (x, y, colour), with a legend.
+pub fn draw_cells(
+    path: &Path,
+    title: &str,
+    axes: (&str, &str),
+    cells: &[(f64, f64, RGBColor)],
+    legend: &[(&str, RGBColor)],
+) -> Result<(), AnalysisError> {
+    crate::plot::register_fonts();
+    let step = |vals: Vec<f64>| {
+        let mut v = vals;
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+        if v.len() < 2 {
+            (v.first().copied().unwrap_or(0.0), 1.0)
+        } else {
+            (v[0], (v[v.len() - 1] - v[0]) / (v.len() - 1) as f64)
+        }
+    };
+    let (_, dx) = step(cells.iter().map(|c| c.0).collect());
+    let (_, dy) = step(cells.iter().map(|c| c.1).collect());
+    let xr = fit(cells.iter().flat_map(|c| [c.0 - dx / 2.0, c.0 + dx / 2.0]));
+    let yr = fit(cells.iter().flat_map(|c| [c.1 - dy / 2.0, c.1 + dy / 2.0]));
+    let root = BitMapBackend::new(path, (900, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(fig_err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        .map_err(fig_err)?;
+    chart
+        .configure_mesh()
+        .x_desc(axes.0)
+        .y_desc(axes.1)
+        .label_style(("sans-serif", 15))
+        .draw()
+        .map_err(fig_err)?;
+    chart
+        .draw_series(cells.iter().map(|c| {
+            Rectangle::new(
+                [
+                    (c.0 - dx / 2.0, c.1 - dy / 2.0),
+                    (c.0 + dx / 2.0, c.1 + dy / 2.0),
+                ],
+                c.2.filled(),
+            )
+        }))
+        .map_err(fig_err)?;
+    for (name, color) in legend {
+        let c = *color;
+        chart
+            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+            .map_err(fig_err)?
+            .label(name.to_string())
+            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 16, y + 6)], c.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(fig_err)?;
+    root.present().map_err(fig_err)?;
+    Ok(())
+}

@@ -1,0 +1,268 @@
+//! What every study arm shares: parameter axes, output flags, sweeps.
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use clap::Args;
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::model::Params;
+
+use super::super::{parse_range, BodyArgs, CliError, Range};
+
+/// A flag value: one number or a sweep `A:B:N`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Axis {
+    Value(f64),
+    Sweep(Range),
+}
+
+impl Axis {
+    pub fn values(&self) -> Vec<f64> {
+        match self {
+            Axis::Value(v) => vec![*v],
+            Axis::Sweep(r) => r.values().collect(),
+        }
+    }
+}
+
+/// Parses `X` or `A:B:N` (clap value parser).
+pub fn parse_axis(s: &str) -> Result<Axis, String> {
+    if s.contains(':') {
+        return parse_range(s).map(Axis::Sweep);
+    }
+    s.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite())
+        .map(Axis::Value)
+        .ok_or_else(|| format!("`{s}` is not a finite number or a sweep A:B:N"))
+}
+
+/// The physical-parameter flags of the studies.
+#[derive(Debug, Clone, Default, Args)]
+pub struct StudyParams {
+    /// Belt speed v (m/s), or a sweep A:B:N.
+    #[arg(long, value_parser = parse_axis, allow_hyphen_values = true)]
+    pub v: Option<Axis>,
+    /// Friction coefficient mu, or a sweep A:B:N.
+    #[arg(long, value_parser = parse_axis, allow_hyphen_values = true)]
+    pub mu: Option<Axis>,
+    /// Mass ratio beta = m2/m1 (sets m2), or a sweep A:B:N.
+    #[arg(long, conflicts_with = "m2", value_parser = parse_axis, allow_hyphen_values = true)]
+    pub beta: Option<Axis>,
+    /// Frequency ratio gamma = omega2/omega1 (sets k2), or a sweep A:B:N.
+    #[arg(long, conflicts_with = "k2", value_parser = parse_axis, allow_hyphen_values = true)]
+    pub gamma: Option<Axis>,
+    #[command(flatten)]
+    pub body: BodyArgs,
+}
+
+/// The parameter points of a study, in sweep order.
+#[derive(Debug, Clone)]
+pub struct Points {
+    /// The swept flags and their values (at most `max_axes` of them).
+    pub axes: Vec<(&'static str, Vec<f64>)>,
+    /// Row-major over `axes` (the last axis fastest).
+    pub params: Vec<Params>,
+}
+
+impl Points {
+    pub fn is_sweep(&self) -> bool {
+        !self.axes.is_empty()
+    }
+}
+
+impl StudyParams {
+    /// Every parameter point, validated; at most `max_axes` sweeps.
+    pub fn points(&self, max_axes: usize) -> Result<Points, CliError> {
+        let named = [
+            ("v", self.v),
+            ("mu", self.mu),
+            ("beta", self.beta),
+            ("gamma", self.gamma),
+        ];
+        let axes: Vec<(&'static str, Vec<f64>)> = named
+            .iter()
+            .filter_map(|(n, a)| match a {
+                Some(a @ Axis::Sweep(_)) => Some((*n, a.values())),
+                _ => None,
+            })
+            .collect();
+        if axes.len() > max_axes {
+            return Err(CliError::Usage(format!(
+                "this study sweeps at most {max_axes} of --v, --mu, --beta, --gamma at a time, got {}",
+                axes.len()
+            )));
+        }
+        let total: usize = axes.iter().map(|(_, v)| v.len()).product();
+        if total > 100_000 {
+            return Err(CliError::Usage(format!(
+                "{total} parameter points is more than 100000"
+            )));
+        }
+        let mut params = Vec::with_capacity(total);
+        for i in 0..total {
+            // Decode the row-major index into one value per axis.
+            let mut rest = i;
+            let mut pick = [None; 4];
+            for (name, vals) in axes.iter().rev() {
+                let k = rest % vals.len();
+                rest /= vals.len();
+                let slot = named.iter().position(|(n, _)| n == name).unwrap_or(0);
+                pick[slot] = Some(vals[k]);
+            }
+            let value = |slot: usize| {
+                pick[slot].or(match named[slot].1 {
+                    Some(Axis::Value(v)) => Some(v),
+                    _ => None,
+                })
+            };
+            params.push(
+                self.body
+                    .params_with(value(0), value(1), value(2), value(3))?,
+            );
+        }
+        Ok(Points { axes, params })
+    }
+}
+
+/// Output flags of every study.
+#[derive(Debug, Clone, Default, Args)]
+pub struct OutputArgs {
+    /// Write the CSV here (default: stdout, unless --json).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Draw the study's figure into this PNG file.
+    #[arg(long)]
+    pub png: Option<PathBuf>,
+    /// Print JSON on stdout (an object for one point, an array for a sweep).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A result that is one CSV row.
+pub trait CsvRow {
+    fn header() -> &'static str;
+    fn row(&self) -> String;
+}
+
+/// An optional number as a CSV field (empty when missing).
+pub fn field(x: Option<f64>) -> String {
+    x.map_or(String::new(), |v| format!("{v}"))
+}
+
+/// A free-text CSV field, quoted when it needs to be.
+pub fn text(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// Writes the rows as CSV (to `--out`, or stdout without `--json`) and as
+/// JSON (with `--json`: one object for a single point, else an array).
+pub fn emit<R: CsvRow + Serialize>(
+    rows: &[R],
+    sweep: bool,
+    out: &OutputArgs,
+) -> Result<(), CliError> {
+    let mut csv = String::from(R::header());
+    csv.push('\n');
+    for r in rows {
+        csv += &r.row();
+        csv.push('\n');
+    }
+    if let Some(path) = &out.out {
+        std::fs::write(path, &csv)
+            .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))?;
+    }
+    let stdout = if out.json {
+        let text = if sweep || rows.len() != 1 {
+            serde_json::to_string_pretty(rows)
+        } else {
+            serde_json::to_string_pretty(&rows[0])
+        }
+        .map_err(|e| CliError::Failed(e.to_string()))?;
+        text + "\n"
+    } else if out.out.is_none() {
+        csv
+    } else {
+        String::new()
+    };
+    // A closed stdout (`| head`) is not an error.
+    let _ = std::io::stdout().lock().write_all(stdout.as_bytes());
+    Ok(())
+}
+
+/// Runs `f` on every point in parallel, in order, with progress on stderr.
+pub fn sweep<R: Send>(name: &str, params: &[Params], f: impl Fn(&Params) -> R + Sync) -> Vec<R> {
+    let done = AtomicUsize::new(0);
+    let n = params.len();
+    let out = params
+        .par_iter()
+        .map(|p| {
+            let r = f(p);
+            let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+            if n > 1 {
+                eprint!("\r{name}: {d}/{n} points");
+            }
+            r
+        })
+        .collect();
+    if n > 1 {
+        eprintln!();
+    }
+    out
+}
+
+/// How long the studies on a steady signal simulate.
+#[derive(Debug, Clone, Args)]
+pub struct RunArgs {
+    /// Simulated before recording, from the machine's start (s).
+    #[arg(long, default_value_t = 20.0, allow_hyphen_values = true)]
+    pub transient: f64,
+    /// Recorded time (s); the spectral resolution is 1 / window.
+    #[arg(long, allow_hyphen_values = true)]
+    pub window: Option<f64>,
+    /// Sample step (s).
+    #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
+    pub dt: f64,
+}
+
+impl RunArgs {
+    /// The run these flags ask for, `window` defaulting to `default_window`.
+    pub fn spec(&self, default_window: f64) -> Result<crate::analysis::studies::RunSpec, CliError> {
+        let s = crate::analysis::studies::RunSpec {
+            transient: self.transient,
+            window: self.window.unwrap_or(default_window),
+            dt: self.dt,
+            ..Default::default()
+        };
+        s.validate()?;
+        Ok(s)
+    }
+}
+
+/// Collects per-point results; a single point that failed is an error.
+pub fn collect<R>(
+    results: Vec<Result<R, crate::analysis::AnalysisError>>,
+) -> Result<Vec<R>, CliError> {
+    results
+        .into_iter()
+        .map(|r| r.map_err(CliError::from))
+        .collect()
+}
+
+/// A single point whose study gave no number: its note as a usage error
+/// (exit code 2), after the output was written.
+pub fn single_failure(sweep: bool, missing: bool, note: &str) -> Result<(), CliError> {
+    if !sweep && missing {
+        Err(CliError::Usage(note.to_string()))
+    } else {
+        Ok(())
+    }
+}

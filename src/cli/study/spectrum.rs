@@ -1,0 +1,135 @@
+//! `stickslip study spectrum`.
+
+use clap::{Args, ValueEnum};
+
+use crate::analysis::studies::spectrum::{
+    doubling_scan, draw, spectrum, SpectrumOptions, SpectrumResult,
+};
+use crate::analysis::{AnalysisOptions, ContinuationParam};
+
+use super::super::CliError;
+use super::common::{
+    collect, emit, single_failure, sweep, text, CsvRow, OutputArgs, RunArgs, StudyParams,
+};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ContinueIn {
+    Mu,
+    V,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct SpectrumArgs {
+    #[command(flatten)]
+    pub params: StudyParams,
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// Peaks reported, strongest first.
+    #[arg(long, default_value_t = 8, allow_hyphen_values = true)]
+    pub peaks: usize,
+    /// Continue the attracting period-1 cycle in this parameter and report
+    /// where a Floquet multiplier passes through -1 (period doubling).
+    #[arg(long = "continue", value_enum)]
+    pub continue_in: Option<ContinueIn>,
+    /// Continuation steps.
+    #[arg(long, default_value_t = 60, allow_hyphen_values = true)]
+    pub steps: usize,
+    /// Continue towards decreasing values of the parameter.
+    #[arg(long)]
+    pub down: bool,
+    /// Seconds of motion drawn in the PNG.
+    #[arg(long, default_value_t = 3.0, allow_hyphen_values = true)]
+    pub span: f64,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+impl CsvRow for SpectrumResult {
+    fn header() -> &'static str {
+        "v,mu,beta,gamma,resolution_hz,peak1_hz,peak1_amplitude,peak2_hz,peak2_amplitude,period,distinct_section_points,note"
+    }
+    fn row(&self) -> String {
+        let pk = |k: usize| {
+            self.peaks.get(k).map_or(",".to_string(), |p| {
+                format!("{},{}", p.freq_hz, p.amplitude)
+            })
+        };
+        format!(
+            "{},{},{},{},{},{},{},{},{},{}",
+            self.v,
+            self.mu,
+            self.beta,
+            self.gamma,
+            self.resolution_hz,
+            pk(0),
+            pk(1),
+            self.period,
+            self.distinct_section_points,
+            text(&self.note)
+        )
+    }
+}
+
+pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
+    let pts = a.params.points(1)?;
+    if !(1..=64).contains(&a.peaks) {
+        return Err(CliError::Usage(format!(
+            "--peaks must lie in 1..=64, got {}",
+            a.peaks
+        )));
+    }
+    if !(a.span.is_finite() && a.span > 0.0) {
+        return Err(CliError::Usage(format!(
+            "--span must be positive, got {}",
+            a.span
+        )));
+    }
+    if let Some(c) = a.continue_in {
+        if pts.is_sweep() {
+            return Err(CliError::Usage(
+                "--continue takes a single parameter point".into(),
+            ));
+        }
+        let param = match c {
+            ContinueIn::Mu => ContinuationParam::Mu,
+            ContinueIn::V => ContinuationParam::V,
+        };
+        let dir = if a.down { -1.0 } else { 1.0 };
+        eprintln!(
+            "spectrum: continuing the cycle in {c:?} ({} steps)",
+            a.steps
+        );
+        let scan = doubling_scan(
+            &pts.params[0],
+            param,
+            dir,
+            a.steps,
+            &AnalysisOptions::default(),
+        )?;
+        let text =
+            serde_json::to_string_pretty(&scan).map_err(|e| CliError::Failed(e.to_string()))?;
+        println!("{text}");
+        return Ok(());
+    }
+    let o = SpectrumOptions {
+        run: a.run.spec(SpectrumOptions::default().run.window)?,
+        max_peaks: a.peaks,
+        ..SpectrumOptions::default()
+    };
+    let results = collect(sweep("spectrum", &pts.params, |p| spectrum(p, &o)))?;
+    if let Some(path) = &a.output.png {
+        if pts.is_sweep() {
+            return Err(CliError::Usage(
+                "--png draws a single parameter point".into(),
+            ));
+        }
+        draw(path, &results[0], a.span)?;
+    }
+    emit(&results, pts.is_sweep(), &a.output)?;
+    let r = &results[0];
+    single_failure(
+        pts.is_sweep(),
+        r.peaks.is_empty() || !r.note.is_empty(),
+        &r.note,
+    )
+}

@@ -43,23 +43,24 @@ fn thread_cpu(name: &str) -> Option<f64> {
 fn main() {
     let scene = Scene::load("default").expect("default scene");
     let mut app = App::new(scene.clone(), "default", Drive::Headless);
-    assert!(
-        app.run_to(5.0, Duration::from_secs(120)),
-        "simulation/analysis did not finish"
-    );
+    app.session
+        .run_to(5.0, Duration::from_secs(120))
+        .expect("simulation/analysis did not finish");
     // The window's renderer options (hardware texture filtering).
     let mut headless = Headless::with_options(window_options()).expect("a wgpu adapter");
     let info = headless.state.adapter.get_info();
     // Warm up (pipelines, font atlas).
     for _ in 0..5 {
-        let _ = headless.timed_frame(SIZE, |ui| app.ui(ui));
+        let _ = headless.timed_frame(SIZE, |ui| app.frame(ui));
     }
     let (mut cpu, mut total) = (Vec::new(), Vec::new());
     let mut t = 5.0;
     for _ in 0..FRAMES {
         t += 1.0 / 60.0;
-        app.run_to(t, Duration::from_secs(10));
-        let (c, f) = headless.timed_frame(SIZE, |ui| app.ui(ui)).expect("frame");
+        let _ = app.session.run_to(t, Duration::from_secs(10));
+        let (c, f) = headless
+            .timed_frame(SIZE, |ui| app.frame(ui))
+            .expect("frame");
         cpu.push(c.as_secs_f64() * 1e3);
         total.push(f.as_secs_f64() * 1e3);
     }
@@ -69,13 +70,15 @@ fn main() {
         ("  without phase portraits and traces", false, false, true),
         ("  without map and readout", true, true, false),
     ] {
-        app.scene.panels.phase = phase;
-        app.scene.panels.traces = traces;
-        app.scene.panels.map = map;
-        app.scene.panels.readout = map;
+        app.session.scene.panels.phase = phase;
+        app.session.scene.panels.traces = traces;
+        app.session.scene.panels.map = map;
+        app.session.scene.panels.readout = map;
         let mut v = Vec::new();
         for _ in 0..20 {
-            let (_, f) = headless.timed_frame(SIZE, |ui| app.ui(ui)).expect("frame");
+            let (_, f) = headless
+                .timed_frame(SIZE, |ui| app.frame(ui))
+                .expect("frame");
             v.push(f.as_secs_f64() * 1e3);
         }
         breakdown.push((label, v));
@@ -103,18 +106,18 @@ fn main() {
     let mut live = App::new(scene, "default", Drive::Live);
     let wall = Duration::from_secs(5);
     std::thread::sleep(Duration::from_millis(300));
-    live.poll();
+    live.update();
     let cpu0 = thread_cpu("stickslip-sim");
-    let t_start = live.live.map_or(0.0, |l| l.t);
+    let t_start = live.session.live.map_or(0.0, |l| l.t);
     let start = Instant::now();
     while start.elapsed() < wall {
         std::thread::sleep(Duration::from_millis(16));
-        live.poll();
+        live.update();
     }
     let elapsed = start.elapsed().as_secs_f64();
     let cpu1 = thread_cpu("stickslip-sim");
-    let sim_advance = live.live.map_or(0.0, |l| l.t) - t_start;
-    let meter = live.cost.cost();
+    let sim_advance = live.session.live.map_or(0.0, |l| l.t) - t_start;
+    let meter = live.session.cost.cost();
     drop(live);
 
     println!(

@@ -28,6 +28,8 @@ pub mod model;
 pub mod plot;
 pub mod scene;
 pub mod sim;
+pub mod theme;
+pub mod units;
 
 #[cfg(feature = "app")]
 pub mod app;

@@ -271,6 +271,11 @@ impl Scene {
         Ok(())
     }
 
+    /// The scene as TOML text that [`Scene::parse`] reads back equal.
+    pub fn to_toml(&self) -> Result<String, toml::ser::Error> {
+        toml::to_string(self)
+    }
+
     /// The initial state the scene asks for.
     pub fn initial_state(&self) -> State {
         self.initial
@@ -304,6 +309,19 @@ mod tests {
         let s = Scene::parse("[ratios]\nbeta = 0.3\ngamma = 1.2\n", "test").unwrap();
         assert!((s.params.beta() - 0.3).abs() < 1e-12);
         assert!((s.params.gamma() - 1.2).abs() < 1e-12);
+    }
+
+    /// Every shipped scene, written out and read back, is the same scene.
+    #[test]
+    fn scenes_round_trip_through_toml() {
+        for (name, _) in SHIPPED {
+            let mut s = Scene::load(name).unwrap();
+            // Ratios are applied on load; the written file carries m2, k2.
+            s.ratios = None;
+            let text = s.to_toml().unwrap();
+            let back = Scene::parse(&text, name).unwrap_or_else(|e| panic!("{name}: {e}\n{text}"));
+            assert_eq!(back, s, "{name}:\n{text}");
+        }
     }
 
     /// Malformed scenes are refused with a message naming the problem.

@@ -18,7 +18,7 @@ fn harness(scene: &str, drive: Drive) -> Harness<'static, App> {
     let mut h = Harness::builder()
         .with_size(WINDOW_SIZE)
         .with_max_steps(16)
-        .build_ui_state(|ui, app: &mut App| app.ui(ui), app);
+        .build_ui_state(|ui, app: &mut App| app.frame(ui), app);
     h.run_steps(3);
     h
 }
@@ -28,7 +28,7 @@ fn harness(scene: &str, drive: Drive) -> Harness<'static, App> {
 #[test]
 fn click_on_map_sets_v_and_mu() {
     let mut h = harness("default", Drive::Headless);
-    let transform = h.state().map_transform.expect("the map was drawn");
+    let transform = h.state().panels.map.transform.expect("the map was drawn");
     let target = egui_plot::PlotPoint::new(1.25, 0.45);
     let pos = transform.position_from_point(&target);
     h.hover_at(pos);
@@ -38,7 +38,7 @@ fn click_on_map_sets_v_and_mu() {
     h.drop_at(pos);
     h.run_steps(2);
     let [dv, dmu] = transform.dvalue_dpos();
-    let p = h.state().params;
+    let p = h.state().session.params();
     assert!(
         (p.v - 1.25).abs() <= dv.abs(),
         "v = {} (one pixel = {dv})",
@@ -50,7 +50,7 @@ fn click_on_map_sets_v_and_mu() {
         p.mu
     );
     let (v, mu) = (p.v, p.mu);
-    let app = h.state_mut();
+    let app = &mut h.state_mut().session;
     assert!(
         app.wait_for(WAIT, |l| l.params.v == v && l.params.mu == mu),
         "the simulation did not take (v, mu)"
@@ -62,7 +62,7 @@ fn click_on_map_sets_v_and_mu() {
 #[test]
 fn dragging_the_v_slider_changes_the_simulation() {
     let mut h = harness("default", Drive::Live);
-    let before = h.state().params.v;
+    let before = h.state().session.params().v;
     let rect = h.get_by_role_and_label(Role::Slider, "v (m/s)").rect();
     let from = egui::pos2(rect.left() + rect.width() * 0.25, rect.center().y);
     let to = egui::pos2(rect.left() + rect.width() * 0.75, rect.center().y);
@@ -74,10 +74,10 @@ fn dragging_the_v_slider_changes_the_simulation() {
     h.run_steps(1);
     h.drop_at(to);
     h.run_steps(2);
-    let after = h.state().params.v;
+    let after = h.state().session.params().v;
     assert!(after > before + 0.5, "v went from {before} to {after}");
-    let t_before = h.state().live.map_or(0.0, |l| l.t);
-    let app = h.state_mut();
+    let t_before = h.state().session.live.map_or(0.0, |l| l.t);
+    let app = &mut h.state_mut().session;
     assert!(
         app.wait_for(WAIT, |l| l.params.v == after),
         "the simulation did not take v = {after}"
@@ -99,24 +99,30 @@ fn bad_scene_shows_an_error_and_keeps_running() {
     let path = dir.join("bad.toml");
     std::fs::write(&path, "speed = \"very fast\"\n[params]\nmu = 0.3\n").unwrap();
     let mut h = harness("point-iii", Drive::Live);
-    let before = h.state().params;
-    h.state_mut().load_scene(path.to_str().unwrap());
+    let before = h.state().session.params();
+    h.state_mut().session.load_scene(path.to_str().unwrap());
     h.run_steps(2);
     assert!(
         h.query_by_label_contains("Error:").is_some(),
         "no error on screen"
     );
-    let shown = h.state().error.clone().unwrap_or_default();
+    let shown = h
+        .state()
+        .session
+        .error
+        .as_ref()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
     assert!(shown.contains("speed"), "error shown: {shown}");
-    assert_eq!(h.state().scene_name, "point-iii");
-    assert_eq!(h.state().params, before);
+    assert_eq!(h.state().session.scene_name, "point-iii");
+    assert_eq!(h.state().session.params(), before);
     // Unknown names too, and the UI and the simulation still run.
-    h.state_mut().load_scene("no-such-scene");
+    h.state_mut().session.load_scene("no-such-scene");
     h.run_steps(2);
     assert!(h
         .query_by_label_contains("Error: no scene `no-such-scene`")
         .is_some());
-    let app = h.state_mut();
+    let app = &mut h.state_mut().session;
     let t0 = app.live.map_or(0.0, |l| l.t);
     assert!(
         app.wait_for(WAIT, |l| l.t > t0 + 0.05),
@@ -129,10 +135,10 @@ fn bad_scene_shows_an_error_and_keeps_running() {
 #[test]
 fn non_finite_parameter_is_refused() {
     let mut h = harness("default", Drive::Headless);
-    let mut p = h.state().params;
+    let mut p = h.state().session.params();
     p.mu = f64::NAN;
-    h.state_mut().apply_params(p);
+    h.state_mut().session.apply_params(p);
     h.run_steps(2);
     assert!(h.query_by_label_contains("Error: parameter `mu`").is_some());
-    assert!(h.state().params.mu.is_finite());
+    assert!(h.state().session.params().mu.is_finite());
 }

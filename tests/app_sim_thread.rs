@@ -84,7 +84,7 @@ fn bad_setting_is_reported_and_drop_joins() {
     let t = spawn(true);
     t.send(SimCommand::SetSpeed(f64::NAN));
     let (u, _) = until(&t, |u| u.error.is_some());
-    assert!(u.error.unwrap().contains("speed"));
+    assert!(u.error.unwrap().to_string().contains("speed"));
     t.send(SimCommand::RunTo(0.2));
     until(&t, |u| u.t >= 0.2);
     assert!(t.is_alive());

@@ -24,18 +24,22 @@ use stickslip::scene::{Scene, SHIPPED};
 const T: f64 = 4.0;
 
 fn harness(app: App) -> Harness<'static, App> {
+    harness_sized(app, WINDOW_SIZE)
+}
+
+fn harness_sized(app: App, size: [f32; 2]) -> Harness<'static, App> {
     let state = create_render_state(
         egui_kittest::wgpu::default_wgpu_setup(),
         egui_wgpu::RendererOptions::PREDICTABLE,
     )
     .expect("a wgpu adapter (Mesa lavapipe on CI)");
     Harness::builder()
-        .with_size(WINDOW_SIZE)
+        .with_size(size)
         .with_pixels_per_point(1.0)
         .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(
             state,
         ))
-        .build_ui_state(|ui, app: &mut App| app.ui(ui), app)
+        .build_ui_state(|ui, app: &mut App| app.frame(ui), app)
 }
 
 /// Every shipped scene renders the mechanism and all its panels as in its golden image.
@@ -46,13 +50,32 @@ fn every_scene_matches_its_snapshot() {
     for (name, _) in SHIPPED {
         let scene = Scene::load(name).unwrap();
         let mut app = App::new(scene, name, Drive::Headless);
-        assert!(
-            app.run_to(T, Duration::from_secs(600)),
-            "{name}: simulation/analysis timed out"
-        );
+        if let Err(e) = app.session.run_to(T, Duration::from_secs(600)) {
+            panic!("{name}: {e}");
+        }
         let mut h = harness(app);
         h.run();
         results.add(h.try_snapshot_options(*name, &options));
+    }
+    results.unwrap();
+}
+
+/// The layout adapts: at 900 x 600 every panel, the trace-window buttons
+/// and the readout are on screen (the top bar wraps); at 1920 x 1200 the
+/// room goes to the mechanism and the plots.
+#[test]
+fn layout_at_a_small_and_a_large_window() {
+    let options = SnapshotOptions::new().threshold(0.6).max_failed_pixels(400);
+    let mut results = SnapshotResults::new();
+    for size in [[900.0, 600.0], [1920.0, 1200.0]] {
+        let mut app = App::new(Scene::load("default").unwrap(), "default", Drive::Headless);
+        if let Err(e) = app.session.run_to(T, Duration::from_secs(600)) {
+            panic!("{e}");
+        }
+        let mut h = harness_sized(app, size);
+        h.run();
+        let name = format!("default-{}x{}", size[0], size[1]);
+        results.add(h.try_snapshot_options(&name, &options));
     }
     results.unwrap();
 }

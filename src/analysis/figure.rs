@@ -12,23 +12,17 @@ fn fig_err(e: impl std::fmt::Display) -> AnalysisError {
     AnalysisError::NotFound(format!("cannot draw the figure: {e}"))
 }
 
-fn curve_color(kind: CurveKind) -> RGBColor {
-    match kind {
-        CurveKind::H => RGBColor(200, 30, 30),
-        CurveKind::GS => RGBColor(20, 90, 200),
-        CurveKind::SS => RGBColor(20, 140, 40),
-    }
+fn rgb([r, g, b]: crate::theme::Rgb) -> RGBColor {
+    RGBColor(r, g, b)
 }
 
-/// Colour of a regime in maps.
+fn curve_color(kind: CurveKind) -> RGBColor {
+    rgb(crate::theme::curve(kind))
+}
+
+/// Colour of a regime in maps (the window's, see [`crate::theme`]).
 pub fn regime_color(r: Regime) -> RGBColor {
-    match r {
-        Regime::I => RGBColor(235, 235, 235),
-        Regime::II => RGBColor(255, 214, 140),
-        Regime::III => RGBColor(150, 200, 255),
-        Regime::IV => RGBColor(170, 230, 160),
-        Regime::Other => RGBColor(230, 120, 200),
-    }
+    rgb(crate::theme::regime(r))
 }
 
 /// Draws the curves (and optionally map cells under them) in (v, mu), with

@@ -1,70 +1,151 @@
-//! Where the panels go. One function draws the whole window, for the real
-//! window, the headless renderer and the UI tests alike.
+//! The app: the session and the panels, and where the panels go. One
+//! function draws the whole window, for the real window, the headless
+//! renderer and the UI tests alike; the per-frame logic (draining the
+//! channels, starting analysis) is [`App::update`], apart from drawing.
 
-use super::panels;
-use super::state::App;
+use super::panels::{Panel, Panels};
+use super::session::{Drive, Session};
+use crate::scene::Scene;
 
 /// The default window size (points).
 pub const WINDOW_SIZE: [f32; 2] = [1280.0, 800.0];
 
+/// The session and the panels that show it.
+pub struct App {
+    pub session: Session,
+    pub panels: Panels,
+    scene_serial: u64,
+}
+
 impl App {
-    /// Draws the whole UI into `ui` (the window's root).
+    /// Opens `scene` (see [`Session::new`]).
+    pub fn new(scene: Scene, name: &str, drive: Drive) -> Self {
+        Self::with_paused(scene, name, drive, false)
+    }
+
+    /// As [`App::new`], starting paused if `paused`.
+    pub fn with_paused(scene: Scene, name: &str, drive: Drive, paused: bool) -> Self {
+        let mut app = Self {
+            session: Session::new(scene, name, drive, paused),
+            panels: Panels::new(),
+            scene_serial: 0,
+        };
+        app.update();
+        app
+    }
+
+    /// The per-frame logic; true when something new arrived to be drawn.
+    pub fn update(&mut self) -> bool {
+        let changed = self.session.update();
+        if self.session.scene_serial != self.scene_serial {
+            self.scene_serial = self.session.scene_serial;
+            self.panels.map = Default::default();
+        }
+        changed
+    }
+
+    /// One frame: [`App::update`], then [`App::ui`].
+    pub fn frame(&mut self, ui: &mut egui::Ui) {
+        self.update();
+        self.ui(ui);
+    }
+
+    /// Draws the whole UI into `ui` (the window's root); reads the session,
+    /// changes it only through what the user does.
+    ///
+    /// Panels are resizable (drag their edges; egui keeps the sizes while
+    /// the app runs, across scene loads); their first sizes are fractions of
+    /// the window with minimums, so a small window still shows every panel
+    /// and a large one gives the room to the mechanism and the plots.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
-        self.poll();
-        let shown = self.scene.panels;
-        egui::Panel::top("top_bar").show(ui, |ui| panels::top_bar::show(self, ui));
-        if let Some(err) = self.error.clone() {
-            egui::Panel::top("error_bar").show(ui, |ui| panels::error_bar::show(self, ui, &err));
+        let s = &mut self.session;
+        let p = &mut self.panels;
+        let shown = s.scene.panels;
+        let full = ui.max_rect().size();
+        let sizes = PanelSizes::for_window(full);
+        egui::Panel::top("top_bar").show(ui, |ui| p.top_bar.ui(ui, s));
+        if s.error.is_some() {
+            egui::Panel::top("error_bar").show(ui, |ui| p.error_bar.ui(ui, s));
         }
         if shown.controls {
             egui::Panel::left("controls")
-                .exact_size(270.0)
-                .show(ui, |ui| panels::controls::show(self, ui));
+                .resizable(true)
+                .default_size(sizes.controls)
+                .size_range(MIN_SIDE..=(0.4 * full.x).max(MIN_SIDE))
+                .show(ui, |ui| p.controls.ui(ui, s));
         }
         if shown.map || shown.readout {
             egui::Panel::right("analysis")
-                .exact_size(330.0)
+                .resizable(true)
+                .default_size(sizes.analysis)
+                .size_range(MIN_ANALYSIS..=(0.45 * full.x).max(MIN_ANALYSIS))
                 .show(ui, |ui| {
-                    if shown.map {
-                        panels::map::show(self, ui);
-                    }
-                    if shown.readout {
-                        panels::readout::show(self, ui);
-                    }
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        if shown.map {
+                            p.map.ui(ui, s);
+                        }
+                        if shown.readout {
+                            p.readout.ui(ui, s);
+                        }
+                    });
                 });
         }
         if shown.phase || shown.traces {
             egui::Panel::bottom("plots")
-                .exact_size(280.0)
+                .resizable(true)
+                .default_size(sizes.plots)
+                .size_range(MIN_PLOTS..=(0.65 * full.y).max(MIN_PLOTS))
                 .show(ui, |ui| {
                     // Phase portraits a quarter each, traces the rest.
                     let h = ui.available_height();
                     let w = ui.available_width();
                     let n_phase = if shown.phase { 2.0 } else { 0.0 };
-                    let w_phase = if shown.traces { w * 0.25 } else { w * 0.5 } - 6.0;
+                    // Portraits no wider than tall, the traces get the rest.
+                    let share = if shown.traces { 0.25 } else { 0.5 };
+                    let w_phase = (w * share).min(h.max(120.0)) - 6.0;
                     let w_traces = w - n_phase * (w_phase + 6.0) - 4.0;
                     ui.horizontal(|ui| {
                         let size = egui::vec2(w_phase, h);
                         let down = egui::Layout::top_down(egui::Align::Min);
                         if shown.phase {
-                            ui.allocate_ui_with_layout(size, down, |ui| {
-                                panels::phase::show_body(self, ui)
-                            });
-                            ui.allocate_ui_with_layout(size, down, |ui| {
-                                panels::phase::show_striker(self, ui)
-                            });
+                            ui.allocate_ui_with_layout(size, down, |ui| p.body_phase.ui(ui, s));
+                            ui.allocate_ui_with_layout(size, down, |ui| p.striker_phase.ui(ui, s));
                         }
                         if shown.traces {
                             ui.allocate_ui_with_layout(egui::vec2(w_traces, h), down, |ui| {
-                                panels::traces::show(self, ui)
+                                p.traces.ui(ui, s)
                             });
                         }
                     });
                 });
         }
-        egui::CentralPanel::default().show(ui, |ui| panels::mechanism::show(self, ui));
-        if self.drive == super::Drive::Live && !self.paused {
-            ui.ctx().request_repaint();
+        egui::CentralPanel::default().show(ui, |ui| p.mechanism.ui(ui, s));
+    }
+}
+
+/// Narrowest side panel (points).
+const MIN_SIDE: f32 = 180.0;
+/// Narrowest analysis panel: the map and the readout's two columns.
+const MIN_ANALYSIS: f32 = 240.0;
+/// Lowest plot panel: three stacked traces of 40 points and their labels.
+const MIN_PLOTS: f32 = 170.0;
+
+/// First sizes of the panels for a window of `size` points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PanelSizes {
+    pub controls: f32,
+    pub analysis: f32,
+    pub plots: f32,
+}
+
+impl PanelSizes {
+    /// Fractions of the window within sensible bounds (at 1280 x 800:
+    /// 270, 330 and 280 points).
+    pub fn for_window(size: egui::Vec2) -> Self {
+        Self {
+            controls: (size.x * 27.0 / 128.0).clamp(MIN_SIDE + 20.0, 340.0),
+            analysis: (size.x * 33.0 / 128.0).clamp(MIN_ANALYSIS + 20.0, 460.0),
+            plots: (0.35 * size.y).clamp(240.0, 520.0),
         }
     }
 }

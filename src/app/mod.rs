@@ -1,22 +1,28 @@
 //! The visualiser: an egui UI around the animated mechanism, fed by a
 //! simulation thread and background analysis.
 //!
-//! * [`state`]: the [`App`] (scene, edited parameters, links to the threads);
+//! * [`session`]: the one source of truth (scene, requested and confirmed
+//!   parameters, links to the threads);
 //! * [`sim_thread`]: the fixed-timestep simulation thread;
-//! * [`analysis_worker`]: the regime map, curves and classification threads;
+//! * [`worker`]: one latest-request background thread, reused by
+//!   [`analysis`] (the regime map and the classification);
 //! * [`history`], [`cost`]: what the UI keeps of the run;
-//! * [`panels`]: one file per panel; [`layout`] places them;
+//! * [`panels`]: one file per panel, each with its own state; [`layout`]
+//!   holds the [`App`] and places them;
 //! * [`window`]: the winit + wgpu window; [`frame_stats`]: its frame timing.
 
-pub mod analysis_worker;
+pub mod analysis;
 pub mod cost;
+pub mod error;
 pub mod frame_stats;
 pub mod history;
 pub mod layout;
 pub mod panels;
+pub mod session;
 pub mod sim_thread;
-pub mod state;
 pub mod window;
+pub mod worker;
 
-pub use layout::WINDOW_SIZE;
-pub use state::{App, Drive, Live};
+pub use error::AppError;
+pub use layout::{App, WINDOW_SIZE};
+pub use session::{Drive, Live, Session};

@@ -7,6 +7,7 @@
 //! simulation cannot keep up it drops the backlog, says so in
 //! [`SimUpdate::behind`] and carries on.
 
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -14,7 +15,7 @@ use std::time::{Duration, Instant};
 use crate::model::{Params, State};
 use crate::scene::SPEED_RANGE;
 use crate::sim::effects::Effects;
-use crate::sim::{Event, Mode, Observer, Sample, SceneSimulator, SimConfig, Stats};
+use crate::sim::{Event, Mode, Observer, Sample, SceneSimulator, SimConfig, SimError, Stats};
 
 /// Simulated time per fixed step (s): the accumulator's quantum.
 pub const FIXED_STEP: f64 = 1.0 / 240.0;
@@ -73,7 +74,10 @@ pub struct SimUpdate {
     /// Set after a `Reset` or `Load`: the history before is stale.
     pub restarted: bool,
     /// A refused command or a failed step.
-    pub error: Option<String>,
+    pub error: Option<SimError>,
+    /// Number of the last command applied (see [`SimThread::send`]): the
+    /// UI knows which of its requests this update confirms.
+    pub generation: u64,
 }
 
 /// Collects one tick's output.
@@ -94,7 +98,8 @@ impl Observer for Batch {
 
 /// Handle to the running thread; dropping it stops and joins the thread.
 pub struct SimThread {
-    tx: Sender<SimCommand>,
+    tx: Sender<(u64, SimCommand)>,
+    sent: AtomicU64,
     rx: Receiver<SimUpdate>,
     handle: Option<JoinHandle<()>>,
 }
@@ -110,14 +115,17 @@ impl SimThread {
             .spawn(move || worker.run(cmd_rx))?;
         Ok(Self {
             tx,
+            sent: AtomicU64::new(0),
             rx,
             handle: Some(handle),
         })
     }
 
-    /// Sends a command; false if the thread has gone.
-    pub fn send(&self, cmd: SimCommand) -> bool {
-        self.tx.send(cmd).is_ok()
+    /// Sends a command; its number (1, 2, ...), echoed in
+    /// [`SimUpdate::generation`] once applied, or None if the thread has gone.
+    pub fn send(&self, cmd: SimCommand) -> Option<u64> {
+        let g = self.sent.fetch_add(1, Ordering::Relaxed) + 1;
+        self.tx.send((g, cmd)).is_ok().then_some(g)
     }
 
     /// All updates that have arrived, without blocking.
@@ -143,7 +151,7 @@ impl SimThread {
 
 impl Drop for SimThread {
     fn drop(&mut self) {
-        let _ = self.tx.send(SimCommand::Quit);
+        let _ = self.send(SimCommand::Quit);
         if let Some(h) = self.handle.take() {
             let _ = h.join();
         }
@@ -160,7 +168,8 @@ struct Worker {
     batch: Batch,
     behind: bool,
     restarted: bool,
-    error: Option<String>,
+    error: Option<SimError>,
+    generation: u64,
     busy: Duration,
     last_send: Instant,
     dirty: bool,
@@ -179,6 +188,7 @@ impl Worker {
             behind: false,
             restarted: true,
             error: None,
+            generation: 0,
             busy: Duration::ZERO,
             last_send: Instant::now(),
             dirty: true,
@@ -193,11 +203,11 @@ impl Worker {
         let mut cfg = self.base_cfg;
         cfg.output_dt = Some(BASE_OUTPUT_DT * self.speed.max(1.0));
         if let Err(e) = self.sim.set_config(cfg) {
-            self.error = Some(e.to_string());
+            self.error = Some(e);
         }
     }
 
-    fn run(&mut self, rx: Receiver<SimCommand>) {
+    fn run(&mut self, rx: Receiver<(u64, SimCommand)>) {
         let mut acc = 0.0;
         let mut last = Instant::now();
         loop {
@@ -211,7 +221,7 @@ impl Worker {
             } else {
                 None
             };
-            let mut cmds: Vec<SimCommand> = first.into_iter().collect();
+            let mut cmds: Vec<(u64, SimCommand)> = first.into_iter().collect();
             loop {
                 match rx.try_recv() {
                     Ok(c) => cmds.push(c),
@@ -219,7 +229,8 @@ impl Worker {
                     Err(TryRecvError::Disconnected) => return,
                 }
             }
-            for c in cmds {
+            for (g, c) in cmds {
+                self.generation = g;
                 if !self.apply(c) {
                     return;
                 }
@@ -259,7 +270,7 @@ impl Worker {
         match cmd {
             SimCommand::SetParams(p) => {
                 if let Err(e) = self.sim.set_params(p) {
-                    self.error = Some(e.to_string());
+                    self.error = Some(e);
                 }
             }
             SimCommand::SetConfig(cfg) => match cfg.validate() {
@@ -267,13 +278,18 @@ impl Worker {
                     self.base_cfg = cfg;
                     self.apply_output_dt();
                 }
-                Err(e) => self.error = Some(e.to_string()),
+                Err(e) => self.error = Some(e),
             },
             SimCommand::SetSpeed(s) if s.is_finite() => {
                 self.speed = s.clamp(SPEED_RANGE.0, SPEED_RANGE.1);
                 self.apply_output_dt();
             }
-            SimCommand::SetSpeed(_) => self.error = Some("speed must be a number".into()),
+            SimCommand::SetSpeed(_) => {
+                self.error = Some(SimError::Setting {
+                    name: "speed",
+                    why: "must be a number".into(),
+                })
+            }
             SimCommand::Pause(p) => self.paused = p,
             SimCommand::Step => {
                 let start = Instant::now();
@@ -296,13 +312,13 @@ impl Worker {
                     self.batch = Batch::default();
                     self.restarted = true;
                 }
-                Err(e) => self.error = Some(e.to_string()),
+                Err(e) => self.error = Some(e),
             },
             SimCommand::RunTo(t) => {
                 let start = Instant::now();
                 if t.is_finite() && t > self.sim.t() {
                     if let Err(e) = self.sim.advance_to(t, &mut self.batch) {
-                        self.error = Some(e.to_string());
+                        self.error = Some(e);
                     }
                 }
                 self.busy += start.elapsed();
@@ -319,14 +335,14 @@ impl Worker {
                 self.batch = Batch::default();
                 self.restarted = true;
             }
-            Err(e) => self.error = Some(e.to_string()),
+            Err(e) => self.error = Some(e),
         }
     }
 
     fn step(&mut self, dt: f64) {
         if let Err(e) = self.sim.advance(dt, &mut self.batch) {
             // A failed step (e.g. chattering) pauses rather than spinning.
-            self.error = Some(e.to_string());
+            self.error = Some(e);
             self.paused = true;
         }
         self.dirty = true;
@@ -357,6 +373,7 @@ impl Worker {
             wall: (now - self.last_send).as_secs_f64(),
             restarted: std::mem::take(&mut self.restarted),
             error: self.error.take(),
+            generation: self.generation,
         };
         self.last_send = now;
         // The UI has gone: nothing to do but wait for Quit.

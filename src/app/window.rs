@@ -2,6 +2,13 @@
 //! egui through egui-winit and egui-wgpu, the same [`App::ui`] as the
 //! headless path.
 //!
+//! Frames are drawn on demand: after input, when egui asks for one (an
+//! animation, a tooltip), or when the simulation or the analysis sent
+//! something new; never faster than [`FRAME`], and on a slow adapter no
+//! faster than twice the time the last frames took, so a software
+//! renderer slows the frame rate instead of taking every core. Paused and
+//! untouched, the window only polls its channels a few times a second.
+//!
 //! The surface is handled defensively: a zero-sized or minimised window
 //! draws nothing (and does not configure a zero-sized surface); an
 //! outdated surface is reconfigured; a lost one is recreated from the
@@ -12,7 +19,7 @@
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use egui_wgpu::{RenderState, ScreenDescriptor, WgpuConfiguration, WgpuSetup};
+use egui_wgpu::{RenderState, ScreenDescriptor, WgpuSetup};
 use thiserror::Error;
 use winit::application::ApplicationHandler;
 use winit::event::WindowEvent;
@@ -21,9 +28,8 @@ use winit::window::{Window, WindowId};
 
 use super::frame_stats::{distinct_colours, FrameStats};
 use super::{App, Drive, WINDOW_SIZE};
-use crate::render::frame::submit_frame;
+use crate::render::frame::{create_render_state, free_textures, submit_frame, upload_textures};
 use crate::render::headless::read_back;
-use crate::render::MechanismCallback;
 use crate::scene::Scene;
 
 /// Why the window could not run.
@@ -37,8 +43,12 @@ pub enum WindowError {
     Graphics(String),
 }
 
-/// Frame pacing of the window (about 60 Hz).
+/// Shortest interval between frames (about 60 Hz).
 const FRAME: Duration = Duration::from_millis(16);
+/// Longest interval between frames while something changes (4 Hz).
+const SLOWEST_FRAME: Duration = Duration::from_millis(250);
+/// How often an idle window looks at its channels (no frame unless needed).
+const IDLE_POLL: Duration = Duration::from_millis(100);
 /// Read a presented frame back this often (frames) to check it is not blank.
 const READBACK_EVERY: u64 = 120;
 
@@ -47,19 +57,20 @@ pub fn run(
     scene: Scene,
     name: &str,
     exit_after: Option<Duration>,
+    paused: bool,
 ) -> Result<FrameStats, WindowError> {
     let event_loop = EventLoop::new().map_err(|e| WindowError::EventLoop(e.to_string()))?;
-    event_loop.set_control_flow(ControlFlow::Poll);
+    event_loop.set_control_flow(ControlFlow::Wait);
     let selftest = std::env::var("STICKSLIP_WINDOW_SELFTEST").is_ok_and(|v| v == "1");
     let mut handler = Handler {
-        app: App::new(scene, name, Drive::Live),
+        app: App::with_paused(scene, name, Drive::Live, paused),
         ctx: egui::Context::default(),
         gfx: None,
         start: Instant::now(),
         exit_after,
         stats: FrameStats::default(),
         error: None,
-        next_frame: Instant::now(),
+        pacing: Pacing::default(),
         selftest: selftest.then(SelfTest::default),
     };
     event_loop
@@ -103,8 +114,60 @@ struct Handler {
     exit_after: Option<Duration>,
     stats: FrameStats,
     error: Option<WindowError>,
-    next_frame: Instant,
+    pacing: Pacing,
     selftest: Option<SelfTest>,
+}
+
+/// When the next frame is due.
+struct Pacing {
+    /// Something changed that is not drawn yet.
+    dirty: bool,
+    /// egui asked for a frame at this time.
+    egui_wants: Option<Instant>,
+    /// No frame before this (the frame-rate limit).
+    earliest: Instant,
+    /// Smoothed wall time of a frame (s).
+    frame_cost: f64,
+}
+
+impl Default for Pacing {
+    fn default() -> Self {
+        Self {
+            dirty: true,
+            egui_wants: None,
+            earliest: Instant::now(),
+            frame_cost: 0.0,
+        }
+    }
+}
+
+impl Pacing {
+    /// After a frame that took `cost` and asked for a repaint in `delay`.
+    fn drawn(&mut self, started: Instant, cost: Duration, delay: Duration) {
+        self.frame_cost = 0.8 * self.frame_cost + 0.2 * cost.as_secs_f64();
+        let interval = Duration::from_secs_f64(2.0 * self.frame_cost).clamp(FRAME, SLOWEST_FRAME);
+        self.earliest = started + interval;
+        self.egui_wants = (delay < Duration::from_secs(3600)).then(|| Instant::now() + delay);
+    }
+
+    /// Whether a frame should be drawn now.
+    fn due(&self, now: Instant) -> bool {
+        let wanted = self.dirty || self.egui_wants.is_some_and(|t| t <= now);
+        wanted && now >= self.earliest
+    }
+
+    /// When to wake up next.
+    fn next_wake(&self, now: Instant, running: bool) -> Instant {
+        let poll = if running { FRAME } else { IDLE_POLL };
+        let mut at = now + poll;
+        if self.dirty {
+            at = at.min(self.earliest.max(now));
+        }
+        if let Some(t) = self.egui_wants {
+            at = at.min(t.max(self.earliest));
+        }
+        at
+    }
 }
 
 impl Handler {
@@ -122,19 +185,9 @@ impl Handler {
         let surface = instance
             .create_surface(window.clone())
             .map_err(|e| WindowError::Graphics(e.to_string()))?;
-        let config = WgpuConfiguration {
-            wgpu_setup: setup,
-            ..Default::default()
-        };
         let options = crate::render::headless::window_options();
-        let state = pollster::block_on(RenderState::create(
-            &config,
-            &instance,
-            Some(&surface),
-            options,
-        ))
-        .map_err(|e| WindowError::Graphics(e.to_string()))?;
-        MechanismCallback::install(&state);
+        let state = create_render_state(&instance, setup, options, Some(&surface))
+            .map_err(|e| WindowError::Graphics(e.to_string()))?;
         let size = window.inner_size();
         let caps = surface.get_capabilities(&state.adapter);
         let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
@@ -206,25 +259,24 @@ impl Gfx {
     }
 
     /// Runs the UI and presents one frame; Ok(false) if it was skipped.
+    /// `repaint` gets the delay after which egui wants the next frame.
     fn frame(
         &mut self,
         ctx: &egui::Context,
         app: &mut App,
         stats: &mut FrameStats,
+        repaint: &mut Duration,
     ) -> Result<bool, WindowError> {
         let started = Instant::now();
         let input = self.egui.take_egui_input(&self.window);
         let mut output = ctx.run_ui(input, |ui| app.ui(ui));
+        *repaint = output
+            .viewport_output
+            .get(&egui::ViewportId::ROOT)
+            .map_or(Duration::MAX, |v| v.repaint_delay);
         self.egui
             .handle_platform_output(&self.window, std::mem::take(&mut output.platform_output));
-        {
-            let mut renderer = self.state.renderer.write();
-            for (id, images) in output.textures_delta.set.drain() {
-                for image in images {
-                    renderer.update_texture(&self.state.device, &self.state.queue, id, &image);
-                }
-            }
-        }
+        upload_textures(&self.state, &mut output.textures_delta);
         let mut delta = std::mem::take(&mut output.textures_delta);
         let output = output;
         if self.hidden {
@@ -271,10 +323,7 @@ impl Gfx {
     }
 
     fn free(&mut self, delta: &mut egui::TexturesDelta) {
-        let mut renderer = self.state.renderer.write();
-        for id in delta.free.drain() {
-            renderer.free_texture(&id);
-        }
+        free_textures(&self.state, delta);
     }
 
     fn draw(
@@ -316,6 +365,7 @@ impl Handler {
         if t.step >= due.len() || elapsed < due[t.step] {
             return;
         }
+        self.pacing.dirty = true;
         match t.step {
             0 => g.resize(0, 0, &mut self.stats),
             1 => {
@@ -364,13 +414,23 @@ impl ApplicationHandler for Handler {
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
         let Some(g) = self.gfx.as_mut() else { return };
-        let _ = g.egui.on_window_event(&g.window, &event);
+        let response = g.egui.on_window_event(&g.window, &event);
+        if response.repaint {
+            self.pacing.dirty = true;
+        }
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
-            WindowEvent::Resized(size) => g.resize(size.width, size.height, &mut self.stats),
+            WindowEvent::Resized(size) => {
+                g.resize(size.width, size.height, &mut self.stats);
+                self.pacing.dirty = true;
+            }
             WindowEvent::Occluded(occluded) => g.hidden = occluded || g.config.width == 0,
             WindowEvent::RedrawRequested => {
-                match g.frame(&self.ctx, &mut self.app, &mut self.stats) {
+                let started = Instant::now();
+                let mut delay = Duration::MAX;
+                let result = g.frame(&self.ctx, &mut self.app, &mut self.stats, &mut delay);
+                self.pacing.drawn(started, started.elapsed(), delay);
+                match result {
                     Ok(true) => {}
                     Ok(false) => self.stats.skipped += 1,
                     Err(e) => {
@@ -389,14 +449,20 @@ impl ApplicationHandler for Handler {
             return;
         }
         self.selftest_step();
+        if self.app.update() {
+            self.pacing.dirty = true;
+        }
         let now = Instant::now();
-        if now >= self.next_frame {
-            self.next_frame = now + FRAME;
+        if self.pacing.due(now) {
+            self.pacing.dirty = false;
+            self.pacing.egui_wants = None;
             if let Some(g) = &self.gfx {
                 g.window.request_redraw();
             }
         }
-        event_loop.set_control_flow(ControlFlow::WaitUntil(self.next_frame));
+        let running = self.app.session.running() || self.app.session.analysis.busy();
+        let wake = self.pacing.next_wake(now, running);
+        event_loop.set_control_flow(ControlFlow::WaitUntil(wake));
     }
 }
 

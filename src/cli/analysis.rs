@@ -131,6 +131,25 @@ const LABELS: [(f64, f64, &str); 4] = [
     (1.2, 0.5, "IV"),
 ];
 
+/// Most cells one `map` run computes (and holds in memory, about 200 bytes
+/// each with its CSV line): 10^6 cells is about 200 MB and, at a few ms a
+/// cell, hours of CPU; larger maps are split with `--tile`.
+pub const MAX_MAP_CELLS: usize = 1_000_000;
+
+/// Refuses a grid too large for one run, before anything is allocated.
+fn check_map_size(nv: usize, rows: usize) -> Result<(), CliError> {
+    let cells = nv.checked_mul(rows);
+    if cells.is_some_and(|c| c <= MAX_MAP_CELLS) {
+        return Ok(());
+    }
+    let shown = cells.map_or("more than 2^64".to_string(), |c| c.to_string());
+    let tiles = cells.map_or(usize::MAX, |c| c.div_ceil(MAX_MAP_CELLS));
+    Err(CliError::Usage(format!(
+        "the map has {shown} cells ({nv} x {rows}); one run computes at most {MAX_MAP_CELLS}: \
+         use fewer points or split it with --tile I/{tiles} (or more slices)"
+    )))
+}
+
 pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
     let opts = AnalysisOptions::default();
     match cmd {
@@ -221,11 +240,15 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             } else {
                 say!("regime {} ({})", c.regime, c.detail);
                 say!(
-                    "period {} s, min_y {:.6}, stick fraction {:.4}, segments {}",
-                    fmt_opt(c.period),
-                    c.min_y,
-                    c.stick_fraction,
-                    c.segments.join(" ")
+                    "period {}, min_y {}, stick fraction {}, segments {}",
+                    crate::units::quantity(c.period, "s"),
+                    crate::units::quantity(Some(c.min_y), "m/s"),
+                    crate::units::plain(c.stick_fraction),
+                    if c.segments.is_empty() {
+                        "none".to_string()
+                    } else {
+                        c.segments.join(" ")
+                    }
                 );
                 Ok(())
             }
@@ -262,6 +285,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             let (i, n) = tile.unwrap_or((1, 1));
             let rows = mu.count;
             let (r0, r1) = ((i - 1) * rows / n, i * rows / n);
+            check_map_size(v.count, r1.saturating_sub(r0))?;
             if r0 >= r1 {
                 return Err(CliError::Usage(format!(
                     "tile {i}/{n} of {rows} mu rows is empty"

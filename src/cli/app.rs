@@ -7,7 +7,7 @@ use clap::{Args, Subcommand};
 
 use super::CliError;
 use crate::app::{App, Drive};
-use crate::render::headless::{write_png, Headless};
+use crate::render::headless::{write_png, Headless, Image};
 use crate::scene::Scene;
 
 #[derive(Debug, Subcommand)]
@@ -63,40 +63,52 @@ fn render(args: &RenderArgs) -> Result<(), CliError> {
         return Err(CliError::Usage("--t must be a non-negative number".into()));
     }
     let scene = Scene::load(&args.scene).map_err(|e| CliError::Usage(e.to_string()))?;
-    let image = render_scene(scene, &args.scene, args.t, args.size)?;
-    write_png(&image, &args.out)
-        .map_err(|e| CliError::io(format!("writing {}", args.out.display()), e))?;
-    eprintln!(
-        "wrote {} ({}x{})",
-        args.out.display(),
-        image.width,
-        image.height
-    );
-    Ok(())
+    let (image, failed) = match render_scene(scene, &args.scene, args.t, args.size) {
+        Ok(image) => (Some(image), None),
+        Err((image, e)) => (image, Some(e)),
+    };
+    if let Some(image) = image {
+        write_png(&image, &args.out)
+            .map_err(|e| CliError::io(format!("writing {}", args.out.display()), e))?;
+        eprintln!(
+            "wrote {} ({}x{})",
+            args.out.display(),
+            image.width,
+            image.height
+        );
+    }
+    failed.map_or(Ok(()), Err)
 }
 
 /// Advances `scene` deterministically to `t` and renders the window.
+///
+/// When the simulation fails, the image is still rendered (with the error
+/// bar, as the window shows it) and returned beside the error.
 pub fn render_scene(
     scene: Scene,
     name: &str,
     t: f64,
     size: [u32; 2],
-) -> Result<crate::render::headless::Image, CliError> {
+) -> Result<Image, (Option<Image>, CliError)> {
     let mut app = App::new(scene, name, Drive::Headless);
-    if !app.run_to(t, RENDER_TIMEOUT) {
-        return Err(CliError::Failed(format!(
-            "the simulation or analysis did not finish within {RENDER_TIMEOUT:?}"
-        )));
+    let run = app.session.run_to(t, RENDER_TIMEOUT);
+    let mut headless = Headless::new().map_err(|e| (None, CliError::Failed(e.to_string())))?;
+    let image = headless
+        .render(size, 3, |ui| app.frame(ui))
+        .map_err(|e| (None, CliError::Failed(e.to_string())))?;
+    match run {
+        Ok(()) => Ok(image),
+        Err(e) => Err((Some(image), CliError::Failed(e.to_string()))),
     }
-    let mut headless = Headless::new().map_err(|e| CliError::Failed(e.to_string()))?;
-    headless
-        .render(size, 3, |ui| app.ui(ui))
-        .map_err(|e| CliError::Failed(e.to_string()))
 }
 
 /// Opens the window on `scene` (default: the default scene); closes after
 /// `exit_after` seconds if given.
-pub fn open_window(scene: Option<String>, exit_after: Option<f64>) -> Result<(), CliError> {
+pub fn open_window(
+    scene: Option<String>,
+    exit_after: Option<f64>,
+    paused: bool,
+) -> Result<(), CliError> {
     if let Some(s) = exit_after {
         if !(s.is_finite() && s >= 0.0) {
             return Err(CliError::Usage(
@@ -106,7 +118,8 @@ pub fn open_window(scene: Option<String>, exit_after: Option<f64>) -> Result<(),
     }
     let name = scene.unwrap_or_else(|| "default".to_string());
     let scene = Scene::load(&name).map_err(|e| CliError::Usage(e.to_string()))?;
-    let stats = crate::app::window::run(scene, &name, exit_after.map(Duration::from_secs_f64))
+    let exit_after = exit_after.map(Duration::from_secs_f64);
+    let stats = crate::app::window::run(scene, &name, exit_after, paused)
         .map_err(|e| CliError::Failed(e.to_string()))?;
     eprintln!("window closed: {}", stats.summary());
     Ok(())

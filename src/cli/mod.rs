@@ -33,6 +33,9 @@ pub struct Cli {
     /// Without a subcommand: close the window after this many seconds.
     #[arg(long)]
     pub exit_after: Option<f64>,
+    /// Without a subcommand: open the window paused.
+    #[arg(long)]
+    pub paused: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -54,17 +57,25 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Analysis(cmd)) => analysis::run(*cmd),
         #[cfg(feature = "app")]
         Some(Command::App(cmd)) => app::run(cmd),
-        None => open_default(cli.scene, cli.exit_after),
+        None => open_default(cli.scene, cli.exit_after, cli.paused),
     }
 }
 
 #[cfg(feature = "app")]
-fn open_default(scene: Option<String>, exit_after: Option<f64>) -> Result<(), CliError> {
-    app::open_window(scene, exit_after)
+fn open_default(
+    scene: Option<String>,
+    exit_after: Option<f64>,
+    paused: bool,
+) -> Result<(), CliError> {
+    app::open_window(scene, exit_after, paused)
 }
 
 #[cfg(not(feature = "app"))]
-fn open_default(_scene: Option<String>, _exit_after: Option<f64>) -> Result<(), CliError> {
+fn open_default(
+    _scene: Option<String>,
+    _exit_after: Option<f64>,
+    _paused: bool,
+) -> Result<(), CliError> {
     // Without the visualiser: simulate the default case and print a summary.
     match Cli::try_parse_from(["stickslip", "simulate", "--json"]) {
         Ok(Cli {

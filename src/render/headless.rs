@@ -6,11 +6,10 @@ use std::iter;
 use std::sync::mpsc;
 use std::time::Duration;
 
-use egui_wgpu::{RenderState, RendererOptions, ScreenDescriptor, WgpuConfiguration, WgpuSetup};
+use egui_wgpu::{RenderState, RendererOptions, ScreenDescriptor, WgpuSetup};
 use thiserror::Error;
 
-use super::callback::MechanismCallback;
-use super::frame::submit_frame;
+use super::frame::{free_textures, submit_frame, upload_textures};
 
 /// Why an off-screen render failed.
 #[derive(Debug, Error)]
@@ -40,20 +39,14 @@ pub struct Headless {
     texture: Option<wgpu::Texture>,
 }
 
-/// Creates a render state with the mechanism pipeline installed.
+/// A render state without a surface (see [`super::frame::create_render_state`]).
 pub fn create_render_state(
     setup: WgpuSetup,
     options: RendererOptions,
 ) -> Result<RenderState, RenderError> {
     let instance = pollster::block_on(setup.new_instance());
-    let config = WgpuConfiguration {
-        wgpu_setup: setup,
-        ..Default::default()
-    };
-    let state = pollster::block_on(RenderState::create(&config, &instance, None, options))
-        .map_err(|e| RenderError::Adapter(e.to_string()))?;
-    MechanismCallback::install(&state);
-    Ok(state)
+    super::frame::create_render_state(&instance, setup, options, None)
+        .map_err(|e| RenderError::Adapter(e.to_string()))
 }
 
 impl Headless {
@@ -98,7 +91,10 @@ impl Headless {
                 ..Default::default()
             };
             let mut out = self.ctx.run_ui(input, &mut ui_fn);
-            self.update_textures(&mut out.textures_delta);
+            upload_textures(&self.state, &mut out.textures_delta);
+            if pass + 1 < passes.max(1) {
+                free_textures(&self.state, &mut out.textures_delta);
+            }
             output = Some(out);
         }
         let Some(output) = output else {
@@ -123,11 +119,12 @@ impl Headless {
             ..Default::default()
         };
         let mut out = self.ctx.run_ui(input, ui_fn);
-        self.update_textures(&mut out.textures_delta);
+        upload_textures(&self.state, &mut out.textures_delta);
         let primitives = self.ctx.tessellate(std::mem::take(&mut out.shapes), 1.0);
         let cpu = start.elapsed();
         let texture = self.target(size);
         self.submit(size, &primitives, &texture);
+        free_textures(&self.state, &mut out.textures_delta);
         self.state
             .device
             .poll(wgpu::PollType::Wait {
@@ -138,22 +135,11 @@ impl Headless {
         Ok((cpu, start.elapsed()))
     }
 
-    fn update_textures(&mut self, delta: &mut egui::TexturesDelta) {
-        let mut renderer = self.state.renderer.write();
-        for (id, images) in delta.set.drain() {
-            for image in images {
-                renderer.update_texture(&self.state.device, &self.state.queue, id, &image);
-            }
-        }
-        for id in delta.free.drain() {
-            renderer.free_texture(&id);
-        }
-    }
-
-    fn draw(&mut self, size: [u32; 2], output: egui::FullOutput) -> Result<Image, RenderError> {
-        let primitives = self.ctx.tessellate(output.shapes, 1.0);
+    fn draw(&mut self, size: [u32; 2], mut output: egui::FullOutput) -> Result<Image, RenderError> {
+        let primitives = self.ctx.tessellate(std::mem::take(&mut output.shapes), 1.0);
         let texture = self.target(size);
         self.submit(size, &primitives, &texture);
+        free_textures(&self.state, &mut output.textures_delta);
         read_back(
             &self.state.device,
             &self.state.queue,

@@ -59,13 +59,10 @@ const SPRING2: Rgba = rgb(170, 90, 190);
 const LEVER: Rgba = rgb(90, 110, 140);
 const STRIKER: Rgba = rgb(200, 170, 60);
 
-/// Body colour per mode: stick blue, slip+ orange, slip- red.
+/// Body colour per mode (the palette's, see [`crate::theme::mode`]).
 pub fn mode_colour(mode: Mode) -> Rgba {
-    match mode {
-        Mode::Stick => rgb(60, 120, 220),
-        Mode::SlipPos => rgb(235, 150, 40),
-        Mode::SlipNeg => rgb(220, 50, 60),
-    }
+    let [r, g, b] = crate::theme::mode(mode);
+    rgb(r, g, b)
 }
 
 impl MechanismFrame {

@@ -20,6 +20,11 @@ struct ViewUniform {
     _pad: [f32; 3],
 }
 
+// WGSL `View`: mat4x4<f32> (64 bytes) + four f32 = 80 bytes, 16-aligned.
+const _: () = assert!(std::mem::size_of::<ViewUniform>() == 80);
+// WGSL `Instance`: four vec2<f32> + two vec4<f32> = 64 bytes per instance.
+const _: () = assert!(std::mem::size_of::<Shape>() == 64);
+
 const INITIAL_CAPACITY: usize = 512;
 
 /// GPU resources of the mechanism view; lives in egui_wgpu's callback resources.

@@ -1,7 +1,8 @@
 //! The controls: parameters (each a slider with a numeric field), the
 //! integrator's tolerance and method, magnification and trace window.
 
-use crate::app::App;
+use super::Panel;
+use crate::app::session::Session;
 use crate::model::Params;
 use crate::sim::{Method, Tolerance};
 
@@ -9,10 +10,22 @@ use crate::sim::{Method, Tolerance};
 pub const V_RANGE: (f64, f64) = (0.0, 4.0);
 pub const MU_RANGE: (f64, f64) = (0.0, 1.5);
 
-pub fn show(app: &mut App, ui: &mut egui::Ui) {
+/// The controls hold no state of their own: every value is the session's.
+#[derive(Debug, Default)]
+pub struct Controls;
+
+impl Panel for Controls {
+    fn ui(&mut self, ui: &mut egui::Ui, app: &mut Session) {
+        show(app, ui);
+    }
+}
+
+fn show(app: &mut Session, ui: &mut egui::Ui) {
     egui::ScrollArea::vertical().show(ui, |ui| {
+        // Sliders share the panel's width with their value and label.
+        ui.spacing_mut().slider_width = (ui.available_width() - 165.0).clamp(50.0, 240.0);
         ui.heading("Parameters");
-        let mut p = app.params;
+        let mut p = app.params();
         let mut changed = false;
         changed |= slider(ui, "v (m/s)", &mut p.v, V_RANGE, false);
         changed |= slider(ui, "mu", &mut p.mu, MU_RANGE, false);
@@ -41,12 +54,12 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
             p = Params::paper(p.v, p.mu);
             changed = true;
         }
-        if changed && p != app.params {
+        if changed && p != app.params() {
             app.apply_params(p);
         }
         ui.separator();
         ui.heading("Integrator");
-        let mut cfg = app.config;
+        let mut cfg = app.requested().config;
         let mut rtol = cfg.tol.rtol;
         let mut cfg_changed = ui
             .add(
@@ -76,12 +89,12 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
         ui.separator();
         ui.heading("View");
         ui.add(
-            egui::Slider::new(&mut app.magnification, 1.0..=1000.0)
+            egui::Slider::new(&mut app.view.magnification, 1.0..=1000.0)
                 .logarithmic(true)
                 .text("magnification"),
         );
         ui.add(
-            egui::Slider::new(&mut app.trace_window, 0.5..=60.0)
+            egui::Slider::new(&mut app.view.trace_window, 0.5..=60.0)
                 .logarithmic(true)
                 .text("trace window (s)"),
         );

@@ -1,15 +1,25 @@
 //! The error line: the last refused input or failure, until dismissed.
 
-use crate::app::App;
+use super::Panel;
+use crate::app::session::Session;
 
-pub fn show(app: &mut App, ui: &mut egui::Ui, message: &str) {
-    ui.horizontal(|ui| {
-        ui.colored_label(
-            egui::Color32::from_rgb(220, 60, 60),
-            format!("Error: {message}"),
-        );
-        if ui.small_button("dismiss").clicked() {
-            app.error = None;
-        }
-    });
+#[derive(Debug, Default)]
+pub struct ErrorBar;
+
+impl Panel for ErrorBar {
+    fn ui(&mut self, ui: &mut egui::Ui, s: &mut Session) {
+        let Some(message) = s.error.as_ref().map(|e| e.to_string()) else {
+            return;
+        };
+        ui.horizontal(|ui| {
+            let [r, g, b] = crate::theme::ERROR;
+            ui.colored_label(
+                egui::Color32::from_rgb(r, g, b),
+                format!("Error: {message}"),
+            );
+            if ui.small_button("dismiss").clicked() {
+                s.error = None;
+            }
+        });
+    }
 }

@@ -3,11 +3,24 @@
 
 use glam::Vec2;
 
-use crate::app::App;
-use crate::render::{MechanismCallback, MechanismInput, View};
+use super::Panel;
+use crate::app::session::Session;
+use crate::render::{MechanismCallback, MechanismFrame, MechanismInput, View};
 use crate::sim::Mode;
 
-pub fn show(app: &mut App, ui: &mut egui::Ui) {
+/// The mechanism panel keeps its shape buffers between frames.
+#[derive(Default)]
+pub struct MechanismPanel {
+    frame: MechanismFrame,
+}
+
+impl Panel for MechanismPanel {
+    fn ui(&mut self, ui: &mut egui::Ui, app: &mut Session) {
+        show(&mut self.frame, app, ui);
+    }
+}
+
+fn show(frame: &mut MechanismFrame, app: &Session, ui: &mut egui::Ui) {
     let rect = ui.available_rect_before_wrap();
     let _ = ui.allocate_rect(rect, egui::Sense::hover());
     let (x, mode, t) = match app.live {
@@ -17,24 +30,24 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
     let input = MechanismInput {
         x,
         mode,
-        v: app.live.map_or(app.params.v, |l| l.params.v),
+        v: app.params().v,
         t,
-        magnification: app.magnification,
+        magnification: app.view.magnification,
         striker: app.scene.effects.striker,
     };
-    app.mechanism.build(&input);
+    frame.build(&input);
     let view = View::fit(
         Vec2::new(rect.min.x, rect.min.y),
         Vec2::new(rect.width(), rect.height()),
     );
     let callback = MechanismCallback {
         view,
-        shapes: app.mechanism.shapes.clone(),
+        shapes: frame.shapes.clone(),
     };
     let painter = ui.painter_at(rect);
     painter.add(egui_wgpu::Callback::new_paint_callback(rect, callback));
     let font = egui::FontId::proportional(13.0);
-    for (at, text) in &app.mechanism.labels {
+    for (at, text) in &frame.labels {
         let p = view.to_screen(*at);
         painter.text(
             egui::pos2(p.x, p.y),
@@ -45,10 +58,10 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
         );
     }
     let legend = format!(
-        "displacements drawn x{:.0}   body: blue stick, orange slip+, red slip-   x1 = {:+.2} mm, x2 = {:+.2} mm",
-        app.magnification,
-        x[0] * 1e3,
-        x[2] * 1e3
+        "displacements drawn x{:.0}   body: blue stick, orange slip+, red slip-   x1 = {}, x2 = {}",
+        app.view.magnification,
+        crate::units::quantity(Some(x[0]), "m"),
+        crate::units::quantity(Some(x[2]), "m")
     );
     painter.text(
         rect.left_top() + egui::vec2(8.0, 8.0),

@@ -1,4 +1,5 @@
-//! The panels, one file each.
+//! The panels, one file each; each owns its state and draws itself from
+//! the shared [`Session`], as egui's demo windows do.
 
 pub mod controls;
 pub mod error_bar;
@@ -8,3 +9,34 @@ pub mod phase;
 pub mod readout;
 pub mod top_bar;
 pub mod traces;
+
+use super::session::Session;
+
+/// A panel: its own state plus the shared session it reads and edits.
+pub trait Panel {
+    fn ui(&mut self, ui: &mut egui::Ui, session: &mut Session);
+}
+
+/// Every panel of the window.
+#[derive(Default)]
+pub struct Panels {
+    pub top_bar: top_bar::TopBar,
+    pub error_bar: error_bar::ErrorBar,
+    pub controls: controls::Controls,
+    pub map: map::MapPanel,
+    pub readout: readout::Readout,
+    pub body_phase: phase::Phase,
+    pub striker_phase: phase::Phase,
+    pub traces: traces::Traces,
+    pub mechanism: mechanism::MechanismPanel,
+}
+
+impl Panels {
+    pub fn new() -> Self {
+        Self {
+            body_phase: phase::Phase::body(),
+            striker_phase: phase::Phase::striker(),
+            ..Default::default()
+        }
+    }
+}

@@ -4,25 +4,44 @@
 use egui::Color32;
 use egui_plot::{HLine, Line, LineStyle, Plot, PlotPoints, Points};
 
-use crate::app::App;
+use super::Panel;
+use crate::app::session::Session;
 use crate::sim::Mode;
 
 /// Seconds of trail shown; older parts fade out in [`FADE_STEPS`] steps.
 const TRAIL: f64 = 2.0;
 const FADE_STEPS: usize = 4;
 
-pub fn show_body(app: &mut App, ui: &mut egui::Ui) {
-    ui.label("body: x1' (m/s) vs x1 (mm)");
-    let v = app.live.map_or(app.params.v, |l| l.params.v);
-    portrait(app, ui, "phase_body", 0, Some(-v));
+/// One phase portrait: which coordinate pair it shows.
+#[derive(Debug, Default)]
+pub struct Phase {
+    /// Index of the displacement in the state (0: body, 2: striker).
+    k: usize,
 }
 
-pub fn show_striker(app: &mut App, ui: &mut egui::Ui) {
-    ui.label("striker: x2' (m/s) vs x2 (mm)");
-    portrait(app, ui, "phase_striker", 2, None);
+impl Phase {
+    pub fn body() -> Self {
+        Self { k: 0 }
+    }
+    pub fn striker() -> Self {
+        Self { k: 2 }
+    }
 }
 
-fn portrait(app: &App, ui: &mut egui::Ui, id: &str, k: usize, surface: Option<f64>) {
+impl Panel for Phase {
+    fn ui(&mut self, ui: &mut egui::Ui, app: &mut Session) {
+        if self.k == 0 {
+            ui.label("body phase portrait");
+            let v = app.params().v;
+            portrait(app, ui, "phase_body", 0, Some(-v));
+        } else {
+            ui.label("striker phase portrait");
+            portrait(app, ui, "phase_striker", 2, None);
+        }
+    }
+}
+
+fn portrait(app: &Session, ui: &mut egui::Ui, id: &str, k: usize, surface: Option<f64>) {
     let t_now = app.live.map_or(0.0, |l| l.t);
     let t0 = t_now - TRAIL;
     let pts: Vec<(f64, [f64; 2], Mode)> = app
@@ -30,9 +49,12 @@ fn portrait(app: &App, ui: &mut egui::Ui, id: &str, k: usize, surface: Option<f6
         .since_thinned(t0, 4000)
         .map(|s| (s.t, [s.x[k] * 1e3, s.x[k + 1]], s.mode))
         .collect();
+    let n = k / 2 + 1;
     Plot::new(id)
         .height(ui.available_height() - 4.0)
         .width(ui.available_width())
+        .x_axis_label(format!("x{n} (mm)"))
+        .y_axis_label(format!("x{n}' (m/s)"))
         .allow_scroll(false)
         .show(ui, |plot| {
             if let Some(y) = surface {

@@ -4,24 +4,57 @@
 use egui::Color32;
 use egui_plot::{Line, Plot, PlotPoints, Points};
 
-use crate::app::{App, Drive};
+use super::Panel;
+use crate::app::session::{Drive, Session};
+use crate::units::{plain, quantity};
 
-pub fn show(app: &mut App, ui: &mut egui::Ui) {
+#[derive(Debug, Default)]
+pub struct Readout;
+
+impl Panel for Readout {
+    fn ui(&mut self, ui: &mut egui::Ui, app: &mut Session) {
+        show(app, ui);
+    }
+}
+
+fn show(app: &Session, ui: &mut egui::Ui) {
     ui.separator();
     ui.heading("Readout");
+    // Side by side where there is room, else the multipliers below.
+    if ui.available_width() >= 320.0 {
+        ui.columns(2, |cols| {
+            figures(app, &mut cols[0]);
+            multipliers(app, &mut cols[1]);
+        });
+    } else {
+        figures(app, ui);
+        multipliers(app, ui);
+    }
+}
+
+/// The classification and the cost, as text.
+fn figures(app: &Session, ui: &mut egui::Ui) {
     let t_now = app.live.map_or(0.0, |l| l.t);
-    ui.columns(2, |cols| {
-        let ui = &mut cols[0];
-        match &app.analysis.classification {
+    {
+        let here = app.params();
+        let classification = app.analysis.classification();
+        if let Some(c) = classification.filter(|c| c.params != here) {
+            ui.small(format!(
+                "for v = {}, mu = {} (the current point is being classified)",
+                quantity(Some(c.params.v), "m/s"),
+                plain(c.params.mu)
+            ));
+        }
+        match classification {
             Some(c) => match &c.result {
                 Ok(k) => {
                     ui.label(format!("regime {} ({})", k.regime, k.detail));
+                    ui.label(format!("period: {}", quantity(k.period, "s")));
                     ui.label(format!(
-                        "period: {}",
-                        k.period.map_or("-".to_string(), |p| format!("{p:.4} s"))
+                        "stick fraction: {}",
+                        quantity(Some(100.0 * k.stick_fraction), "%")
                     ));
-                    ui.label(format!("stick fraction: {:.3}", k.stick_fraction));
-                    ui.label(format!("min y: {:.4} m/s", k.min_y));
+                    ui.label(format!("min y: {}", quantity(Some(k.min_y), "m/s")));
                     if !k.segments.is_empty() {
                         ui.label(format!("cycle: {}", k.segments.join(" -> ")));
                     }
@@ -35,34 +68,43 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
             }
         }
         ui.label(format!(
-            "switches: {:.2} /s",
-            app.history.switch_rate(t_now, 5.0)
+            "switches: {}",
+            quantity(Some(app.history.switch_rate(t_now, 5.0)), "/s")
         ));
         match app.cost.cost() {
             Some(c) => {
-                ui.label(format!("steps: {:.0} /sim s", c.steps_per_s));
-                ui.label(format!("RHS evals: {:.0} /sim s", c.rhs_per_s));
-                ui.label(format!("rejected: {:.1} %", 100.0 * c.rejected_fraction));
+                ui.label(format!(
+                    "steps: {}",
+                    quantity(Some(c.steps_per_s), "/sim s")
+                ));
+                ui.label(format!(
+                    "RHS evals: {}",
+                    quantity(Some(c.rhs_per_s), "/sim s")
+                ));
+                ui.label(format!(
+                    "rejected: {}",
+                    quantity(Some(100.0 * c.rejected_fraction), "%")
+                ));
                 let live = app.drive == Drive::Live;
-                ui.label(match (live, c.real_time_factor) {
-                    (true, Some(f)) => format!("real-time factor: {f:.2}"),
-                    _ => "real-time factor: -".into(),
-                });
-                ui.label(match (live, c.cpu) {
-                    (true, Some(f)) => format!("sim CPU: {:.1} % of a core", 100.0 * f),
-                    _ => "sim CPU: -".into(),
-                });
+                let factor = c.real_time_factor.filter(|_| live);
+                ui.label(format!("real-time factor: {}", quantity(factor, "")));
+                let cpu = c.cpu.filter(|_| live).map(|f| 100.0 * f);
+                ui.label(format!("sim CPU: {}", quantity(cpu, "% of a core")));
             }
             None => {
-                ui.label("cost: -");
+                ui.label("cost: none yet");
             }
         }
-        let ui = &mut cols[1];
+    }
+}
+
+/// The Floquet multipliers on the unit circle.
+fn multipliers(app: &Session, ui: &mut egui::Ui) {
+    {
         ui.label("Floquet multipliers");
         let mults: Vec<[f64; 2]> = app
             .analysis
-            .classification
-            .as_ref()
+            .classification()
             .and_then(|c| c.result.as_ref().ok())
             .map(|k| k.multipliers.clone())
             .unwrap_or_default();
@@ -94,5 +136,5 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
                     );
                 }
             });
-    });
+    }
 }

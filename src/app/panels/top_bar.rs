@@ -1,10 +1,24 @@
 //! The top bar: scene picker, playback (pause, step, speed, reset) and status.
 
-use crate::app::{App, Drive};
+use super::Panel;
+use crate::app::session::{Drive, Session};
 use crate::scene::{SHIPPED, SPEED_RANGE};
 
-pub fn show(app: &mut App, ui: &mut egui::Ui) {
-    ui.horizontal(|ui| {
+/// The top bar's own state: the text of the scene-file field.
+#[derive(Debug, Default)]
+pub struct TopBar {
+    pub scene_path: String,
+}
+
+impl Panel for TopBar {
+    fn ui(&mut self, ui: &mut egui::Ui, app: &mut Session) {
+        show(&mut self.scene_path, app, ui);
+    }
+}
+
+fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
+    // Wraps onto a second line in a narrow window rather than cutting off.
+    ui.horizontal_wrapped(|ui| {
         ui.strong("stickslip");
         let mut picked = None;
         egui::ComboBox::from_id_salt("scene_picker")
@@ -22,24 +36,31 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
             .response
             .on_hover_text("scene");
         ui.add(
-            egui::TextEdit::singleline(&mut app.scene_path)
+            egui::TextEdit::singleline(scene_path)
                 .hint_text("scene file .toml")
-                .desired_width(140.0),
+                .desired_width(120.0),
         );
         if ui.button("Load").clicked() {
-            picked = Some(app.scene_path.trim().to_string());
+            picked = Some(scene_path.trim().to_string());
+        }
+        if ui
+            .button("Save")
+            .on_hover_text("write the current scene to the file named left")
+            .clicked()
+        {
+            save(scene_path, app);
         }
         if let Some(name) = picked {
             app.load_scene(&name);
         }
         ui.separator();
-        let label = if app.paused { "Run" } else { "Pause" };
+        let paused = app.requested().paused;
+        let label = if paused { "Run" } else { "Pause" };
         // Keyboard shortcuts, unless a text field has the keyboard.
         let keys = !ui.ctx().egui_wants_keyboard_input();
         let key = |ui: &egui::Ui, k| keys && ui.input(|i| i.key_pressed(k));
         if ui.button(label).on_hover_text("Space").clicked() || key(ui, egui::Key::Space) {
-            let paused = !app.paused;
-            app.set_paused(paused);
+            app.set_paused(!paused);
         }
         if ui
             .button("Step")
@@ -52,7 +73,7 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
         if ui.button("Reset").on_hover_text("R").clicked() || key(ui, egui::Key::R) {
             app.reset();
         }
-        let mut speed = app.speed;
+        let mut speed = app.requested().speed;
         let slider = egui::Slider::new(&mut speed, SPEED_RANGE.0..=SPEED_RANGE.1)
             .logarithmic(true)
             .text("x real time")
@@ -62,18 +83,30 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
         }
         ui.separator();
         if let Some(live) = app.live {
-            ui.monospace(format!("t = {:8.3} s", live.t));
+            ui.monospace(format!("t = {}", crate::units::clock(live.t)));
             ui.colored_label(colour(live.mode), live.mode.name());
         }
         if app.drive == Drive::Live && app.is_behind() {
+            let [r, g, b] = crate::theme::WARNING;
             ui.colored_label(
-                egui::Color32::from_rgb(230, 120, 30),
+                egui::Color32::from_rgb(r, g, b),
                 "simulation behind real time",
             )
             .on_hover_text("the backlog is dropped; lower the speed or loosen the tolerance");
         }
     });
     ui.label(egui::RichText::new(app.scene.title.as_str()).small());
+}
+
+/// Saves to the path in the field (a default name when it is empty).
+fn save(scene_path: &mut String, app: &mut Session) {
+    if scene_path.trim().is_empty() {
+        *scene_path = "scene.toml".into();
+    }
+    let path = std::path::PathBuf::from(scene_path.trim());
+    if let Err(e) = app.save_scene(&path) {
+        app.error = Some(e);
+    }
 }
 
 /// The mode colours the mechanism uses, for text.

@@ -1,0 +1,429 @@
+//! The session: the one source of truth every panel reads.
+//!
+//! The parameters exist twice, and only twice: as *requested* (what the
+//! panels asked for, sent at once to the simulation thread with a number)
+//! and as *confirmed* (what the thread echoes back with the number of the
+//! last command it applied, in [`Live`]). Panels read [`Session::params`];
+//! when the thread has caught up the requested value is replaced by the
+//! confirmed one, so a value the simulator refused rolls back by itself.
+
+use std::time::{Duration, Instant};
+
+use crate::model::{Params, State};
+use crate::scene::Scene;
+use crate::sim::{Mode, SceneSimulator, SimConfig, SimError, Stats};
+
+use super::analysis::Analysis;
+use super::cost::CostMeter;
+use super::error::AppError;
+use super::history::History;
+use super::sim_thread::{SimCommand, SimThread, SimUpdate};
+
+/// How the app is driven.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Drive {
+    /// Real time: the simulation thread runs on its clock.
+    Live,
+    /// Deterministic: the simulation moves only on [`Session::run_to`];
+    /// wall-clock figures are not shown (the headless path and snapshot tests).
+    Headless,
+}
+
+/// The latest state the simulation reported (a copy).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Live {
+    pub t: f64,
+    pub x: State,
+    pub mode: Mode,
+    pub friction: f64,
+    pub stats: Stats,
+    /// The parameters the simulator is running with (confirmed).
+    pub params: Params,
+    pub config: SimConfig,
+    pub speed: f64,
+    pub paused: bool,
+    /// Number of the last command the thread applied.
+    pub generation: u64,
+    /// Wall-clock time the simulation last said it fell behind.
+    pub behind_at: Option<Instant>,
+}
+
+/// What the UI has asked the simulation for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Requested {
+    pub params: Params,
+    pub config: SimConfig,
+    pub speed: f64,
+    pub paused: bool,
+    /// Number of the last command sent (0: none yet).
+    pub generation: u64,
+}
+
+/// How the scene is looked at (saved with the scene).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ViewSettings {
+    /// Drawing magnification of the displacements.
+    pub magnification: f64,
+    /// Seconds of history in the time traces.
+    pub trace_window: f64,
+}
+
+/// Everything the panels share.
+pub struct Session {
+    pub scene: Scene,
+    pub scene_name: String,
+    pub drive: Drive,
+    pub view: ViewSettings,
+    requested: Requested,
+    /// The latest confirmed state; None before the first update.
+    pub live: Option<Live>,
+    pub history: History,
+    pub cost: CostMeter,
+    pub analysis: Analysis,
+    /// The last error (bad scene, refused value, failed step); shown until dismissed.
+    pub error: Option<AppError>,
+    /// Counts scene loads, so panels with their own state can follow.
+    pub scene_serial: u64,
+    sim: Option<SimThread>,
+}
+
+impl Session {
+    /// Opens `scene`; the simulation thread starts paused when headless or
+    /// when `paused` is set.
+    pub fn new(scene: Scene, name: &str, drive: Drive, paused: bool) -> Self {
+        let mut s = Self {
+            requested: Requested {
+                params: scene.params,
+                config: scene.sim,
+                speed: scene.speed,
+                paused: paused || drive == Drive::Headless,
+                generation: 0,
+            },
+            view: ViewSettings {
+                magnification: scene.magnification,
+                trace_window: scene.trace_window,
+            },
+            scene_name: name.to_string(),
+            scene,
+            drive,
+            live: None,
+            history: History::default(),
+            cost: CostMeter::default(),
+            analysis: Analysis::new(),
+            error: None,
+            scene_serial: 0,
+            sim: None,
+        };
+        s.start_sim();
+        s
+    }
+
+    fn start_sim(&mut self) {
+        let s = &self.scene;
+        let sim = match SceneSimulator::new(s.params, s.effects, s.initial_state(), s.sim) {
+            Ok(sim) => sim,
+            Err(e) => {
+                self.error = Some(e.into());
+                return;
+            }
+        };
+        let r = &self.requested;
+        match SimThread::spawn(sim, r.speed, r.paused) {
+            Ok(t) => self.sim = Some(t),
+            Err(e) => {
+                self.error = Some(AppError::Thread(format!(
+                    "cannot start the simulation thread: {e}"
+                )))
+            }
+        }
+    }
+
+    /// The parameters every panel shows (requested; confirmed once applied).
+    pub fn params(&self) -> Params {
+        self.requested.params
+    }
+
+    pub fn requested(&self) -> &Requested {
+        &self.requested
+    }
+
+    /// Whether the simulation has applied everything the UI sent.
+    pub fn in_sync(&self) -> bool {
+        self.live
+            .is_some_and(|l| l.generation == self.requested.generation)
+    }
+
+    fn send(&mut self, cmd: SimCommand) {
+        match self.sim.as_ref().and_then(|s| s.send(cmd)) {
+            Some(g) => self.requested.generation = g,
+            None => self.error = Some(AppError::Thread("the simulation thread has stopped".into())),
+        }
+    }
+
+    /// Switches to another scene; the current one stays if `scene` fails.
+    pub fn load_scene(&mut self, name_or_path: &str) {
+        match Scene::load(name_or_path) {
+            Ok(scene) => self.set_scene(scene, name_or_path),
+            Err(e) => self.error = Some(e.into()),
+        }
+    }
+
+    /// Replaces the scene (parameters, speed, view) and restarts the run.
+    pub fn set_scene(&mut self, scene: Scene, name: &str) {
+        self.requested.params = scene.params;
+        self.requested.config = scene.sim;
+        self.requested.speed = scene.speed;
+        self.view = ViewSettings {
+            magnification: scene.magnification,
+            trace_window: scene.trace_window,
+        };
+        self.scene_name = name.to_string();
+        self.send(SimCommand::Load {
+            params: scene.params,
+            effects: scene.effects,
+            x0: scene.initial_state(),
+            cfg: scene.sim,
+            speed: scene.speed,
+        });
+        self.scene = scene;
+        self.history.clear();
+        self.cost = CostMeter::default();
+        self.error = None;
+        self.scene_serial += 1;
+    }
+
+    /// Applies edited parameters (validated first; a bad value is refused
+    /// with a message and the simulation keeps the last good ones).
+    pub fn apply_params(&mut self, p: Params) {
+        match p.validate() {
+            Ok(()) => {
+                self.requested.params = p;
+                self.send(SimCommand::SetParams(p));
+            }
+            Err(e) => self.error = Some(e.into()),
+        }
+    }
+
+    pub fn apply_config(&mut self, cfg: SimConfig) {
+        match cfg.validate() {
+            Ok(()) => {
+                self.requested.config = cfg;
+                self.send(SimCommand::SetConfig(cfg));
+            }
+            Err(e) => self.error = Some(e.into()),
+        }
+    }
+
+    pub fn set_speed(&mut self, speed: f64) {
+        self.requested.speed = speed;
+        self.send(SimCommand::SetSpeed(speed));
+    }
+
+    pub fn set_paused(&mut self, paused: bool) {
+        self.requested.paused = paused;
+        self.send(SimCommand::Pause(paused));
+    }
+
+    pub fn single_step(&mut self) {
+        self.set_paused(true);
+        self.send(SimCommand::Step);
+    }
+
+    /// Restarts from the scene's initial state with the current parameters.
+    pub fn reset(&mut self) {
+        let x0 = self
+            .scene
+            .initial
+            .unwrap_or_else(|| crate::sim::default_initial_state(self.requested.params.v));
+        self.send(SimCommand::Reset(x0));
+        self.history.clear();
+        self.cost = CostMeter::default();
+    }
+
+    /// The per-frame logic: takes in whatever the simulation and the
+    /// analysis sent (never blocking) and starts the analysis the visible
+    /// panels need. True when something new arrived (a frame is due).
+    pub fn update(&mut self) -> bool {
+        let updates = match self.sim.as_ref() {
+            Some(s) => s.drain(),
+            None => Vec::new(),
+        };
+        let mut changed = !updates.is_empty();
+        for u in updates {
+            self.ingest(u);
+        }
+        changed |= self.analysis.poll();
+        self.request_analysis();
+        changed
+    }
+
+    /// Starts the background analysis the visible panels need (a no-op
+    /// when it was asked for these parameters already).
+    fn request_analysis(&mut self) {
+        let panels = self.scene.panels;
+        let p = self.requested.params;
+        if let Err(e) = self
+            .analysis
+            .request(&p, &self.scene.map, panels.map, panels.readout)
+        {
+            self.error = Some(AppError::Thread(e));
+        }
+    }
+
+    fn ingest(&mut self, u: SimUpdate) {
+        if u.restarted {
+            self.history.clear();
+            self.cost = CostMeter::default();
+        }
+        self.history.extend(&u.samples, &u.events);
+        self.cost.record(u.t, u.stats, u.busy, u.wall);
+        let behind_at = if u.behind {
+            Some(Instant::now())
+        } else {
+            self.live.and_then(|l| l.behind_at)
+        };
+        if let Some(e) = u.error {
+            self.error = Some(e.into());
+        }
+        if u.generation == self.requested.generation {
+            // Caught up: what the thread runs with is what is requested.
+            self.requested.params = u.params;
+            self.requested.config = u.config;
+            self.requested.speed = u.speed;
+            self.requested.paused = u.paused;
+        }
+        self.live = Some(Live {
+            t: u.t,
+            x: u.state,
+            mode: u.mode,
+            friction: u.friction,
+            stats: u.stats,
+            params: u.params,
+            config: u.config,
+            speed: u.speed,
+            paused: u.paused,
+            generation: u.generation,
+            behind_at,
+        });
+    }
+
+    /// Headless: advances the simulation to `t` and waits for it and for
+    /// the background analysis, up to `timeout`. A failed simulation ends
+    /// the wait at once with its error (which stays in the error bar).
+    pub fn run_to(&mut self, t: f64, timeout: Duration) -> Result<(), AppError> {
+        if let Some(AppError::Sim(e)) = &self.error {
+            return Err(AppError::Sim(e.clone()));
+        }
+        self.send(SimCommand::RunTo(t));
+        let target = self.requested.generation;
+        let deadline = Instant::now() + timeout;
+        loop {
+            let Some(sim) = self.sim.as_ref() else {
+                let why = self
+                    .error
+                    .as_ref()
+                    .map_or(String::new(), |e| format!(": {e}"));
+                return Err(AppError::Thread(format!(
+                    "the simulation did not start{why}"
+                )));
+            };
+            if Instant::now() >= deadline {
+                return Err(AppError::Thread(format!(
+                    "the simulation did not reach t = {t} s within {timeout:?}"
+                )));
+            }
+            let Some(u) = sim.wait(Duration::from_millis(50)) else {
+                if !sim.is_alive() {
+                    return Err(AppError::Thread("the simulation thread has stopped".into()));
+                }
+                continue;
+            };
+            let failed: Option<SimError> = u.error.clone();
+            let done = u.generation >= target;
+            self.ingest(u);
+            if let Some(e) = failed {
+                return Err(AppError::Sim(e));
+            }
+            if done {
+                break;
+            }
+        }
+        self.request_analysis();
+        if self
+            .analysis
+            .wait(deadline.saturating_duration_since(Instant::now()))
+        {
+            self.analysis.poll();
+            Ok(())
+        } else {
+            Err(AppError::Thread(format!(
+                "the analysis did not finish within {timeout:?}"
+            )))
+        }
+    }
+
+    /// The scene as it stands now: the requested parameters, integrator,
+    /// speed and view over what the file said (effects, panels, map
+    /// region and initial state are the scene's own).
+    pub fn current_scene(&self) -> Scene {
+        let r = &self.requested;
+        Scene {
+            params: r.params,
+            // The ratios are already in the parameters (m2, k2).
+            ratios: None,
+            sim: r.config,
+            speed: r.speed,
+            magnification: self.view.magnification,
+            trace_window: self.view.trace_window,
+            ..self.scene.clone()
+        }
+    }
+
+    /// Writes [`Session::current_scene`] as TOML; it reopens identically.
+    pub fn save_scene(&self, path: &std::path::Path) -> Result<(), AppError> {
+        let err = |why: String| AppError::Save {
+            path: path.display().to_string(),
+            why,
+        };
+        let text = self
+            .current_scene()
+            .to_toml()
+            .map_err(|e| err(e.to_string()))?;
+        std::fs::write(path, text).map_err(|e| err(e.to_string()))
+    }
+
+    /// Whether the simulation said it fell behind in the last second.
+    pub fn is_behind(&self) -> bool {
+        self.live
+            .and_then(|l| l.behind_at)
+            .is_some_and(|at| at.elapsed() < Duration::from_secs(1))
+    }
+
+    /// Whether the simulation thread is running.
+    pub fn sim_alive(&self) -> bool {
+        self.sim.as_ref().is_some_and(|s| s.is_alive())
+    }
+
+    /// Whether the simulation is running (not paused) as far as the UI knows.
+    pub fn running(&self) -> bool {
+        !self.requested.paused && self.sim_alive()
+    }
+
+    /// Headless or tests: waits until the simulation reports `pred`.
+    pub fn wait_for(&mut self, timeout: Duration, pred: impl Fn(&Live) -> bool) -> bool {
+        let deadline = Instant::now() + timeout;
+        while Instant::now() < deadline {
+            if self.live.as_ref().is_some_and(&pred) {
+                return true;
+            }
+            if let Some(u) = self
+                .sim
+                .as_ref()
+                .and_then(|s| s.wait(Duration::from_millis(20)))
+            {
+                self.ingest(u);
+            }
+        }
+        self.live.as_ref().is_some_and(pred)
+    }
+}

@@ -1,0 +1,56 @@
+//! The one palette: regimes, bifurcation curves and modes look the same in
+//! the window's panels and in the PNG figures (plain sRGB triples, so the
+//! physics-side figures need no GUI type).
+
+use crate::analysis::{CurveKind, Regime};
+use crate::sim::Mode;
+
+/// An sRGB colour, 0..=255 per channel.
+pub type Rgb = [u8; 3];
+
+/// Fill of a regime's area in maps (light, so the curves and the labels
+/// on top of it read on screen and on paper).
+pub fn regime(r: Regime) -> Rgb {
+    match r {
+        Regime::I => [235, 235, 235],
+        Regime::II => [255, 214, 140],
+        Regime::III => [150, 200, 255],
+        Regime::IV => [170, 230, 160],
+        Regime::Other => [230, 120, 200],
+    }
+}
+
+/// Text drawn on a regime's fill.
+pub const ON_REGIME: Rgb = [20, 20, 20];
+
+/// Line colour of a bifurcation curve of Fig. 3.
+pub fn curve(k: CurveKind) -> Rgb {
+    match k {
+        CurveKind::H => [200, 30, 30],
+        CurveKind::GS => [20, 90, 200],
+        CurveKind::SS => [20, 140, 40],
+    }
+}
+
+/// The curve's name as the legends give it.
+pub fn curve_label(k: CurveKind) -> &'static str {
+    match k {
+        CurveKind::H => "H (Hopf)",
+        CurveKind::GS => "GS (grazing-sliding)",
+        CurveKind::SS => "SS (switching-sliding)",
+    }
+}
+
+/// The body's colour per mode: stick blue, slip+ orange, slip- red.
+pub fn mode(m: Mode) -> Rgb {
+    match m {
+        Mode::Stick => [60, 120, 220],
+        Mode::SlipPos => [235, 150, 40],
+        Mode::SlipNeg => [220, 50, 60],
+    }
+}
+
+/// The error bar's text.
+pub const ERROR: Rgb = [220, 60, 60];
+/// The "behind real time" warning.
+pub const WARNING: Rgb = [230, 120, 30];

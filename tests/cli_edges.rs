@@ -1,0 +1,65 @@
+//! The command line at its edges: a grid too large for memory is refused
+//! before anything is allocated, and figures that do not exist print as
+//! "none" with their unit elsewhere.
+
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_stickslip"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// `map --v 0:3:100000 --mu 0:1:100000` (10^10 cells) used to abort on
+/// allocation (exit 134); it is refused with exit code 2 and a hint at once.
+#[test]
+fn huge_map_is_refused_up_front() {
+    let start = Instant::now();
+    let (code, _, err) = run(&[
+        "map",
+        "--v",
+        "0:3:100000",
+        "--mu",
+        "0:1:100000",
+        "--out",
+        "/dev/null",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("10000000000 cells"), "{err}");
+    assert!(err.contains("--tile"), "{err}");
+    assert!(start.elapsed() < Duration::from_secs(10));
+    // Tiles small enough pass the check (an empty-result slice is still
+    // checked for its own size only): 10^6 cells exactly is allowed, one
+    // row more is not.
+    let (code, _, err) = run(&[
+        "map",
+        "--v",
+        "0:3:1001",
+        "--mu",
+        "0:1:1000",
+        "--out",
+        "/dev/null",
+        "--tile",
+        "1/1",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("1001000 cells"), "{err}");
+}
+
+/// At an equilibrium (point I) there is no period: `classify` says "none",
+/// not `period  s`, and gives min y with its unit.
+#[test]
+fn classify_prints_none_for_a_missing_period() {
+    let (code, out, err) = run(&["classify", "--v", "2.45", "--mu", "0.2"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("period none,"), "{out}");
+    assert!(!out.contains("period  s"), "{out}");
+    assert!(out.contains("m/s"), "{out}");
+}

@@ -10,6 +10,8 @@
 mod event_driven;
 #[path = "work_precision/extras.rs"]
 mod extras;
+#[path = "work_precision/impact.rs"]
+mod impact;
 #[path = "work_precision/plot.rs"]
 mod plot;
 #[path = "work_precision/smooth.rs"]
@@ -86,6 +88,11 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         std::thread::available_parallelism().map_or(0, |n| n.get()),
         load()
     );
+    // `cargo bench --bench work_precision -- impact`: the impact section alone.
+    if std::env::args().any(|a| a == "impact") {
+        impact::report();
+        return Ok(());
+    }
     let reference = event_driven::run(Method::Dp8, 1e-13)?;
     print_reference(&reference);
 
@@ -99,6 +106,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let targets = print_targets(&rows);
     print_dop853();
     print_effects();
+    impact::report();
 
     write_outputs(&rows)?;
     println!("\n== Summary ==");

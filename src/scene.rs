@@ -17,6 +17,10 @@
 //! map = false
 //! ```
 //!
+//! Effects: `[effects]` with `striker` (default true), `energy_audit`
+//! (default false) and `impact = { gap = 0.001, restitution = 0.5 }` (off
+//! unless given; gap in m, restitution in [0, 1]).
+//!
 //! The shipped scenes (`assets/scenes/*.toml`) are embedded in the binary;
 //! [`Scene::load`] takes one of their names or a path to a file.
 
@@ -230,6 +234,10 @@ impl Scene {
             source,
         })?;
         self.sim.validate().map_err(|source| SceneError::Sim {
+            origin: o(),
+            source,
+        })?;
+        self.effects.validate().map_err(|source| SceneError::Sim {
             origin: o(),
             source,
         })?;

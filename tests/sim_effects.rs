@@ -36,6 +36,7 @@ fn striker_off_halves_component_work() {
     let off = Effects {
         striker: false,
         energy_audit: false,
+        impact: None,
     };
     let mut alone = SceneSimulator::new(p, off, x0, c).unwrap();
     alone.advance_to(20.0, &mut ()).unwrap();

@@ -165,6 +165,7 @@ pub fn scene_vs_direct() -> (EffectCost, EffectCost) {
     let effects = Effects {
         striker: true,
         energy_audit: false,
+        impact: None,
     };
     let (mut ts, mut td, mut cs, mut cd) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let (mut ss, mut sd) = (Stats::default(), Stats::default());

@@ -44,7 +44,11 @@ impl Observer for Attractor {
                     self.stick_time += e.t - t0;
                 }
             }
-            EventKind::Cross { .. } => {}
+            EventKind::Cross { .. }
+            | EventKind::Impact
+            | EventKind::Graze
+            | EventKind::Contact
+            | EventKind::Release => {}
         }
     }
 }

@@ -113,14 +113,14 @@ impl Observer for Tracker {
                 self.modes.push((e.t, to));
             }
             EventKind::Unstick { to } => self.modes.push((e.t, to)),
+            EventKind::Impact | EventKind::Graze | EventKind::Contact | EventKind::Release => {}
         }
     }
 }
 
 /// The fastest natural period, used to scale time budgets.
 pub(crate) fn fast_period(p: &Params) -> f64 {
-    let w2 = (p.k1 + p.k2) / p.m1 + p.k2 / p.m2;
-    std::f64::consts::TAU / w2.sqrt()
+    p.fast_period()
 }
 
 /// Applies a Newton correction of the section coordinates (x1, x2, x2'),

@@ -6,7 +6,7 @@ use clap::Args;
 use serde::Serialize;
 
 use crate::model::State;
-use crate::sim::effects::Effects;
+use crate::sim::effects::{Effects, ImpactLaw, ImpactTally};
 use crate::sim::{
     default_initial_state, Event, Method, Observer, Sample, SceneSimulator, SimConfig, Stats,
     Tolerance,
@@ -38,12 +38,21 @@ pub struct SimulateArgs {
     #[arg(long, default_value = "dp8")]
     pub method: Method,
     /// Simulate the body alone (the striker effect off).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "impact_gap")]
     pub no_striker: bool,
+    /// Switch impacts on: the gap delta (m) between striker and body,
+    /// g = delta - (x2 - x1).
+    #[arg(long, allow_hyphen_values = true)]
+    pub impact_gap: Option<f64>,
+    /// Coefficient of restitution r in [0, 1] of the impacts.
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
+    pub restitution: f64,
     /// Samples CSV: t,x1,dx1,x2,dx2,mode.
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
-    /// Events CSV: t,kind,x1,dx1,x2,dx2.
+    /// Events CSV: t,kind,x1,dx1,x2,dx2,dx1_before,dx2_before (the last two
+    /// only for impacts: the velocities just before; the row's state is the
+    /// one just after).
     #[arg(long)]
     pub events: Option<std::path::PathBuf>,
     /// Print a JSON summary (statistics, final state, events count).
@@ -94,7 +103,11 @@ impl Observer for CsvSink {
         self.event_count += 1;
         if let Some(w) = self.events.as_mut() {
             let [a, b, c, d] = e.x;
-            if let Err(err) = writeln!(w, "{},{},{a},{b},{c},{d}", e.t, e.kind.name()) {
+            let before = match e.before {
+                Some([u, v]) => format!("{u},{v}"),
+                None => ",".into(),
+            };
+            if let Err(err) = writeln!(w, "{},{},{a},{b},{c},{d},{before}", e.t, e.kind.name()) {
                 self.error.get_or_insert(err);
             }
         }
@@ -112,7 +125,49 @@ struct Summary {
     final_mode: &'static str,
     events: usize,
     stats: Stats,
+    /// Present when impacts are on.
+    impacts: Option<ImpactSummary>,
     wall_seconds: f64,
+}
+
+/// The impacts of a run, per simulated second where a rate is asked.
+#[derive(Serialize)]
+struct ImpactSummary {
+    count: u64,
+    per_second: f64,
+    /// Closing velocities |w-| = x2' - x1' before impact (m/s).
+    mean_velocity: f64,
+    max_velocity: f64,
+    /// Kinetic energy lost in the impacts (W).
+    dissipated_power: f64,
+    /// Energy of the blows, 1/2 mu w-^2, per second (W): the drill's figure of merit.
+    delivered_power: f64,
+    grazes: u64,
+    chatter_sums: u64,
+    contacts: u64,
+    releases: u64,
+}
+
+impl ImpactSummary {
+    fn new(t: &ImpactTally, duration: f64) -> Self {
+        let per = |x: f64| if duration > 0.0 { x / duration } else { 0.0 };
+        Self {
+            count: t.impacts,
+            per_second: per(t.impacts as f64),
+            mean_velocity: if t.impacts > 0 {
+                t.sum_w / t.impacts as f64
+            } else {
+                0.0
+            },
+            max_velocity: t.max_w,
+            dissipated_power: per(t.dissipated),
+            delivered_power: per(t.delivered),
+            grazes: t.grazes,
+            chatter_sums: t.chatter_sums,
+            contacts: t.contacts,
+            releases: t.releases,
+        }
+    }
 }
 
 fn create(
@@ -156,8 +211,17 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         output_dt: args.out.as_ref().map(|_| args.dt),
         ..SimConfig::default()
     };
+    let impact = args.impact_gap.map(|gap| ImpactLaw {
+        gap,
+        restitution: args.restitution,
+    });
+    if let Some(law) = impact {
+        law.validate()
+            .map_err(|e| CliError::Usage(format!("--impact-gap / --restitution: {e}")))?;
+    }
     let effects = Effects {
         striker: !args.no_striker,
+        impact,
         ..Effects::default()
     };
     let x0 = args.x0.unwrap_or_else(|| default_initial_state(p.v));
@@ -168,7 +232,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             None => None,
         },
         events: match &args.events {
-            Some(path) => Some(create(path, "t,kind,x1,dx1,x2,dx2")?),
+            Some(path) => Some(create(path, "t,kind,x1,dx1,x2,dx2,dx1_before,dx2_before")?),
             None => None,
         },
         event_count: 0,
@@ -199,6 +263,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         final_mode: sim.mode().name(),
         events: sink.event_count,
         stats: sim.stats(),
+        impacts: sim.impact_tally().map(|t| ImpactSummary::new(&t, sim.t())),
         wall_seconds: wall,
     };
     if args.json {
@@ -225,6 +290,12 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             wall,
             summary.t_end / wall.max(1e-12)
         );
+        if let Some(i) = &summary.impacts {
+            println!(
+                "{} impacts ({:.3}/s), |w-| mean {:.4} max {:.4} m/s; delivered {:.4} W, dissipated {:.4} W",
+                i.count, i.per_second, i.mean_velocity, i.max_velocity, i.delivered_power, i.dissipated_power
+            );
+        }
     }
     Ok(())
 }

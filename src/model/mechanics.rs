@@ -8,6 +8,9 @@ pub const DIM: usize = 4;
 /// The mechanical state `[x1, x1', x2, x2']` (m, m/s).
 pub type State = [f64; DIM];
 
+/// A 4x4 matrix on the mechanical state, row-major (Jacobians, monodromies).
+pub type Mat4 = [[f64; DIM]; DIM];
+
 /// The springs' force on the body, F_s = k1 x1 + k2 (x1 - x2): the force
 /// the friction must balance for the body to stick.
 #[inline]

@@ -1,6 +1,6 @@
 use serde::{Deserialize, Serialize};
 
-use super::{FrictionKind, ModelError};
+use super::{Friction, FrictionKind, Mat4, Mode, ModelError, State};
 
 /// The paper's Section 5 values.
 pub const PAPER_K1: f64 = 156_250.0;
@@ -115,8 +115,76 @@ impl Params {
     }
 
     /// The friction law these parameters select.
-    pub fn friction_law(&self) -> super::Friction {
-        super::Friction::from_params(self)
+    pub fn friction_law(&self) -> Friction {
+        Friction::from_params(self)
+    }
+
+    /// Squared fastest natural frequency bound of Eq. (1),
+    /// (k1 + k2)/m1 + k2/m2 (the trace of the stiffness part, >= the
+    /// largest eigenvalue), in rad^2/s^2.
+    fn fast_omega_squared(&self) -> f64 {
+        (self.k1 + self.k2) / self.m1 + self.k2 / self.m2
+    }
+
+    /// The fastest natural period, 2 pi / sqrt((k1 + k2)/m1 + k2/m2) (s):
+    /// the time scale budgets and step limits are measured in.
+    pub fn fast_period(&self) -> f64 {
+        std::f64::consts::TAU / self.fast_omega_squared().sqrt()
+    }
+
+    /// Largest integration step: a fifth of the fastest natural period
+    /// (damping c2/m2 counted as a rate), so that no pair steps over a whole
+    /// oscillation at loose tolerances.
+    pub fn max_step(&self) -> f64 {
+        let w = self.fast_omega_squared().sqrt() + self.c2 / self.m2;
+        (std::f64::consts::TAU / w) / 5.0
+    }
+
+    /// Friction force Fr of the smooth field of a slip mode at relative
+    /// velocity y, extended past y = 0 (0 in stick, where the force is the
+    /// constraint's). `law` is [`Params::friction_law`], passed in because
+    /// hot loops resolve it once.
+    #[inline]
+    pub fn slip_friction(&self, law: &Friction, mode: Mode, y: f64) -> f64 {
+        let n = self.static_friction();
+        match mode {
+            Mode::SlipPos => n * law.magnitude(y),
+            Mode::SlipNeg => -n * law.magnitude(-y),
+            Mode::Stick => 0.0,
+        }
+    }
+
+    /// The Jacobian of Eq. (1)'s field in `mode` at x (the slip modes'
+    /// smooth branches; in stick x1' = -v is imposed so the x1, x1' rows
+    /// vanish).
+    pub fn jacobian(&self, mode: Mode, x: &State) -> Mat4 {
+        let law = self.friction_law();
+        let n = self.static_friction();
+        let y = x[1] + self.v;
+        let mut j = [[0.0; 4]; 4];
+        match mode {
+            Mode::Stick => {}
+            Mode::SlipPos | Mode::SlipNeg => {
+                // Fr = n phi+(y) in slip+, -n phi+(-y) in slip-: dFr/dy = n phi+'(|y|).
+                let a = if mode == Mode::SlipPos { y } else { -y };
+                let dfr = n * law.magnitude_slope(a);
+                j[0] = [0.0, 1.0, 0.0, 0.0];
+                j[1] = [
+                    -(self.k1 + self.k2) / self.m1,
+                    -dfr / self.m1,
+                    self.k2 / self.m1,
+                    0.0,
+                ];
+            }
+        }
+        j[2] = [0.0, 0.0, 0.0, 1.0];
+        j[3] = [
+            self.k2 / self.m2,
+            0.0,
+            -self.k2 / self.m2,
+            -self.c2 / self.m2,
+        ];
+        j
     }
 
     /// Checks every value; the error names the first bad parameter.

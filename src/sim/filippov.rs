@@ -9,8 +9,15 @@
 //! * slip, y -> 0: sticks when |F_s| <= mu m1 g (Filippov sliding), crosses
 //!   into the other slip mode when |F_s| > mu m1 g;
 //! * stick, |F_s| -> mu m1 g: slips in the direction of the net force.
+//!
+//! The effects' own event functions ([`Flow::guard`]) are checked the same
+//! way after the friction ones; at the earliest zero the effect's jump map
+//! runs, the Filippov logic decides the mode of the new state and the effect
+//! settles its discrete state ([`Flow::settle`]).
 
 use crate::model::{Params, State};
+
+use super::flow::Jump;
 
 use super::rk::Rhs;
 use super::roots::{bracket_root, min_or_negative};
@@ -41,6 +48,8 @@ enum Guard {
     /// mu m1 g - F_s (exit into slip-) or mu m1 g + F_s (exit into slip+).
     StickLimit(f64),
     Section(Section),
+    /// The effects' event function of this index.
+    Effect(usize),
 }
 
 /// A located crossing: the time just past it and the state there.
@@ -75,14 +84,8 @@ pub struct Simulator<F: Flow<N>, const N: usize> {
     pending: Option<(Crossing<N>, Guard)>,
     /// A section crossing located in the last step, reported when time reaches it.
     pending_section: Option<Event>,
-}
-
-/// Largest step: a fifth of the fastest natural period, so that no pair
-/// steps over a whole oscillation at loose tolerances.
-fn h_max_for(p: &Params) -> f64 {
-    let w2 = (p.k1 + p.k2) / p.m1 + p.k2 / p.m2;
-    let w = w2.sqrt() + p.c2 / p.m2;
-    (std::f64::consts::TAU / w) / 5.0
+    /// Evaluations of the effects' event functions (0 when no effect declares any).
+    effect_guard_evals: u64,
 }
 
 impl<F: Flow<N>, const N: usize> Simulator<F, N> {
@@ -92,7 +95,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         flow.params().validate()?;
         cfg.validate()?;
         let p = *flow.params();
-        let stepper = Stepper::new(cfg.method, cfg.tol, h_max_for(&p));
+        let stepper = Stepper::new(cfg.method, cfg.tol, p.max_step());
         let mut sim = Self {
             flow,
             cfg,
@@ -109,6 +112,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             y_now: [0.0; N],
             pending: None,
             pending_section: None,
+            effect_guard_evals: 0,
         };
         sim.reset(0.0, x0)?;
         Ok(sim)
@@ -127,8 +131,12 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 why: "the start time must be finite".into(),
             });
         }
+        self.flow.start(&x)?;
         let mut y = self.flow.lift(&x);
         self.mode = self.classify(&mut y);
+        if self.flow.settle(self.mode, &mut y).is_some() {
+            self.mode = self.classify(&mut y);
+        }
         self.sample_origin = t;
         self.next_sample = 0;
         self.switch_times = [f64::NEG_INFINITY; 64];
@@ -149,6 +157,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             let to = self.decide_on_surface(y);
             if to == Mode::Stick {
                 y[1] = -v;
+                self.flow.constrain(y);
             }
             to
         }
@@ -227,6 +236,12 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         &self.cfg
     }
 
+    /// How often the effects' event functions were evaluated: the work an
+    /// effect with guards adds (0 for a composition without one).
+    pub fn effect_guard_evals(&self) -> u64 {
+        self.effect_guard_evals
+    }
+
     pub fn stats(&self) -> Stats {
         let (a, r, e, d) = self.stepper.counters();
         let (ra, rr, re, rd) = self.retired;
@@ -248,11 +263,15 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         let t = self.t_now;
         let mut y = self.y_now;
         self.flow.set_params(p);
-        self.stepper.set_h_max(h_max_for(&p));
+        self.stepper.set_h_max(p.max_step());
         if self.mode == Mode::Stick {
             y[1] = -p.v;
+            self.flow.constrain(&mut y);
         }
         self.mode = self.classify(&mut y);
+        if self.flow.settle(self.mode, &mut y).is_some() {
+            self.mode = self.classify(&mut y);
+        }
         self.stepper.forget_step_size();
         self.restart(t, y);
         Ok(())
@@ -275,7 +294,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             self.next_sample = 0;
         }
         self.cfg = cfg;
-        self.stepper = Stepper::new(cfg.method, cfg.tol, h_max_for(self.flow.params()));
+        self.stepper = Stepper::new(cfg.method, cfg.tol, self.flow.params().max_step());
         self.restart(t, y);
         Ok(())
     }
@@ -355,6 +374,13 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 }
             }
         }
+        for i in 0..self.flow.guard_count() {
+            if let Some(c) = self.locate_effect(i) {
+                if hit.as_ref().is_none_or(|(c1, _)| c.t < c1.t) {
+                    hit = Some((c, Guard::Effect(i)));
+                }
+            }
+        }
         let seg_end = hit.as_ref().map_or(self.stepper.t(), |(c, _)| c.t);
         if let Some(section) = self.cfg.section {
             let guard = Guard::Section(Section {
@@ -367,6 +393,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                         t: c.t,
                         kind: EventKind::Section,
                         x: self.flow.mechanical(&c.y),
+                        before: None,
                     });
                 }
             }
@@ -383,6 +410,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             Guard::SlipVelocity(sign) => sign * (x[1] + self.flow.params().v),
             Guard::StickLimit(sign) => bound + sign * self.flow.spring_force(&x),
             Guard::Section(s) => s.value(&x),
+            Guard::Effect(i) => self.flow.guard(i, self.mode, y),
         }
     }
 
@@ -394,6 +422,8 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             Guard::SlipVelocity(sign) => sign * dx[1],
             Guard::StickLimit(sign) => sign * dot(&self.flow.spring_gradient(), &dx),
             Guard::Section(s) => s.value(&dx) - s.offset * f64::from(s.direction),
+            // Effect guards take their slopes from the effect (locate_effect).
+            Guard::Effect(_) => 0.0,
         }
     }
 
@@ -450,6 +480,94 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         Some(Crossing { t: t_right, y })
     }
 
+    /// Finds the first zero of an effect's event function in the last step.
+    ///
+    /// Unlike the friction guards, a value <= 0 at the start of the step
+    /// fires at once only while it is still falling: right after its own
+    /// jump (a rebound from g = 0) the guard sits at zero moving away, and a
+    /// zero can only come after its maximum in the step.
+    fn locate_effect(&mut self, i: usize) -> Option<Crossing<N>> {
+        let (t0, t1) = (self.stepper.t_prev(), self.stepper.t());
+        let y0 = *self.stepper.y_prev();
+        let y1 = *self.stepper.y();
+        let mode = self.mode;
+        self.effect_guard_evals += 4;
+        let g0 = self.flow.guard(i, mode, &y0);
+        let g1 = self.flow.guard(i, mode, &y1);
+        let d0 = self.flow.guard_slope(i, mode, &y0, self.stepper.f_prev());
+        let d1 = self.flow.guard_slope(i, mode, &y1, self.stepper.f());
+        if g0 <= 0.0 && d0 < 0.0 {
+            return Some(Crossing { t: t0, y: y0 });
+        }
+        let guard = Guard::Effect(i);
+        let bound = self.flow.params().static_friction();
+        let (ta, ga) = if g0 <= 0.0 {
+            if g1 >= 0.0 {
+                return None;
+            }
+            // Rising from zero and negative at the end: a point above zero
+            // before the crossing, or none (it never left: a touch).
+            let (tm, neg) = min_or_negative(|t| -self.guard_at(guard, bound, t), t0, t1);
+            if neg >= 0.0 {
+                return Some(self.effect_crossing(i, tm));
+            }
+            (tm, -neg)
+        } else {
+            (t0, g0)
+        };
+        let right = if g1 < 0.0 {
+            Some((t1, g1))
+        } else if d0 < 0.0
+            && d1 > 0.0
+            // A dip can reach zero only if the values are small against
+            // what the slopes can take off over the step (a wide margin
+            // over the cubic Hermite bound h (|d0| + |d1|) / 4): a gap far
+            // from the motion costs no dense output.
+            && ga.min(g1) <= 2.0 * (t1 - ta) * (d0.abs() + d1.abs()) + 2.0 * (g1 - ga).abs()
+        {
+            let (tm, gm) = min_or_negative(|t| self.guard_at(guard, bound, t), ta, t1);
+            (gm < 0.0).then_some((tm, gm))
+        } else {
+            None
+        }?;
+        let (mut ta, mut ga) = (ta, ga);
+        let (mut tb, mut gb) = right;
+        const GRID: usize = 4;
+        let t_left = ta;
+        for j in 1..GRID {
+            let t = t_left + (right.0 - t_left) * j as f64 / GRID as f64;
+            let g = self.guard_at(guard, bound, t);
+            if g < 0.0 {
+                (tb, gb) = (t, g);
+                break;
+            }
+            (ta, ga) = (t, g);
+        }
+        let tol = 4.0 * f64::EPSILON * tb.abs().max(1.0);
+        let (before, after) = bracket_root(|t| self.guard_at(guard, bound, t), ta, ga, tb, gb, tol);
+        let t = if self.flow.guard_before(i) {
+            before
+        } else {
+            after
+        };
+        Some(self.effect_crossing(i, t))
+    }
+
+    /// The state of the last step at t, as a crossing of effect guard `i`.
+    fn effect_crossing(&mut self, _i: usize, t: f64) -> Crossing<N> {
+        let mut y = [0.0; N];
+        if t == self.stepper.t() {
+            y = *self.stepper.y();
+        } else {
+            let mut rhs = ModeRhs {
+                flow: &self.flow,
+                mode: self.mode,
+            };
+            self.stepper.dense(&mut rhs, t, &mut y);
+        }
+        Crossing { t, y }
+    }
+
     /// The guard on the dense output of the last step.
     fn guard_at(&mut self, guard: Guard, bound: f64, t: f64) -> f64 {
         let mut y = [0.0; N];
@@ -458,6 +576,9 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             mode: self.mode,
         };
         self.stepper.dense(&mut rhs, t, &mut y);
+        if matches!(guard, Guard::Effect(_)) {
+            self.effect_guard_evals += 1;
+        }
         self.guard_value(guard, bound, &y)
     }
 
@@ -495,11 +616,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
 
     /// Friction force on the body in a mode (the balancing force in stick).
     pub fn friction(&self, mode: Mode, x: &State) -> f64 {
-        let p = self.flow.params();
-        match mode {
-            Mode::Stick => -self.flow.spring_force(x),
-            _ => crate::sim::effects::slip_force(p, mode, x[1] + p.v),
-        }
+        self.flow.friction(mode, x)
     }
 
     fn switch(
@@ -534,10 +651,12 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 };
                 (to, EventKind::Unstick { to }, self.flow.spring_gradient())
             }
-            Guard::Section(_) => unreachable!("sections do not switch modes"),
+            Guard::Section(_) => return Ok(()),
+            Guard::Effect(i) => return self.effect_jump(c, i, obs),
         };
         if to == Mode::Stick {
             y[1] = -self.flow.params().v;
+            self.flow.constrain(&mut y);
         }
         self.flow.on_switch(&Switch { from, to, normal }, &mut y);
         self.mode = to;
@@ -546,10 +665,89 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             t: c.t,
             kind,
             x: self.flow.mechanical(&y),
+            before: None,
         });
         self.zeno_guard(c.t)?;
+        self.settle(c.t, &mut y, obs);
         self.restart(c.t, y);
         Ok(())
+    }
+
+    /// An effect's guard reached zero: its jump map, the Filippov decision
+    /// on the new state, a summed Zeno sequence if the effect found one.
+    fn effect_jump(
+        &mut self,
+        c: Crossing<N>,
+        i: usize,
+        obs: &mut impl Observer,
+    ) -> Result<(), SimError> {
+        let mut y = c.y;
+        let Jump {
+            kind,
+            before,
+            accumulate,
+        } = self.flow.jump(i, self.mode, &mut y);
+        self.mode = self.classify(&mut y);
+        self.switches += 1;
+        obs.event(&Event {
+            t: c.t,
+            kind,
+            x: self.flow.mechanical(&y),
+            before,
+        });
+        self.zeno_guard(c.t)?;
+        let mut t = c.t;
+        if let Some((tau, then)) = accumulate {
+            // Second order (midpoint) along the new field: tau is below the
+            // effect's chattering time, orders of magnitude under any step.
+            let mode = self.mode;
+            let (mut k1, mut k2) = ([0.0; N], [0.0; N]);
+            self.flow.rhs(mode, &y, &mut k1);
+            let mut mid = y;
+            for (m, k) in mid.iter_mut().zip(&k1) {
+                *m += 0.5 * tau * k;
+            }
+            self.flow.rhs(mode, &mid, &mut k2);
+            for (v, k) in y.iter_mut().zip(&k2) {
+                *v += tau * k;
+            }
+            if mode == Mode::Stick {
+                y[1] = -self.flow.params().v;
+            }
+            self.flow.constrain(&mut y);
+            t += tau;
+            self.mode = self.classify(&mut y);
+            self.switches += 1;
+            obs.event(&Event {
+                t,
+                kind: then,
+                x: self.flow.mechanical(&y),
+                before: None,
+            });
+        }
+        self.settle(t, &mut y, obs);
+        self.restart(t, y);
+        Ok(())
+    }
+
+    /// Lets the effects change their discrete state after a Filippov
+    /// decision; each change is reported and the mode decided again (a
+    /// contact entered and left at once ends the loop).
+    #[inline]
+    fn settle(&mut self, t: f64, y: &mut [f64; N], obs: &mut impl Observer) {
+        for _ in 0..3 {
+            let Some(kind) = self.flow.settle(self.mode, y) else {
+                return;
+            };
+            self.mode = self.classify(y);
+            self.switches += 1;
+            obs.event(&Event {
+                t,
+                kind,
+                x: self.flow.mechanical(y),
+                before: None,
+            });
+        }
     }
 
     fn zeno_guard(&mut self, t: f64) -> Result<(), SimError> {

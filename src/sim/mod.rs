@@ -28,18 +28,34 @@
 //! points into Σ iff F_s > -mu m1 g, the slip- field iff F_s < mu m1 g, so
 //! the body sticks iff |F_s| <= mu m1 g and otherwise crosses Σ.
 //!
+//! # Impacts (the vibro-impact machine of the paper's Section 2)
+//!
+//! With the impact effect ([`effects::Impacting`]) on, the striker hits the
+//! body across a gap delta >= 0: the gap function g = delta - (x2 - x1)
+//! stays >= 0, and g = 0 reached with closing velocity w = x2' - x1' > 0 is
+//! an impact. Newton's law w+ = -r w- (restitution r in [0, 1]) with the
+//! momentum m1 x1' + m2 x2' conserved gives the jump; positions do not
+//! jump, and the energy 1/2 mu (1 - r^2) w-^2 (mu = m1 m2 / (m1 + m2)) is
+//! lost. After the jump the Filippov logic decides the mode anew (an impact
+//! knocks a stuck body off the belt). A touch with w = 0 is a graze, not an
+//! impact. Chattering (impacts accumulating for r < 1) is summed by its
+//! geometric series to the accumulation point, where a contact mode begins:
+//! g = 0 held, the two moving as one mass m1 + m2 on the belt with the same
+//! stick/slip logic, until the contact force turns tensile (release).
+//!
 //! # Composition
 //!
 //! A [`Flow`] is one composition of [`effects`]; the driver
 //! [`Simulator`] is generic over it, so an effect that is off is not in the
-//! code that runs. [`SceneSimulator`] picks the composition a scene asks for.
+//! code that runs. Effects declare their own event functions and jump maps
+//! through the flow (see [`Flow::guard`], [`Flow::jump`]).
+//! [`SceneSimulator`] picks the composition a scene asks for.
 
 mod config;
 pub mod effects;
 mod error;
 mod filippov;
 mod flow;
-mod mode;
 mod output;
 pub mod rk;
 pub mod roots;
@@ -47,11 +63,11 @@ mod scene_sim;
 pub mod smoothed;
 mod stepper;
 
+pub use crate::model::Mode;
 pub use config::{Section, SimConfig};
 pub use error::SimError;
 pub use filippov::Simulator;
-pub use flow::{Flow, Switch};
-pub use mode::Mode;
+pub use flow::{Flow, Jump, Switch};
 pub use output::{Event, EventKind, EventLog, Observer, Recorder, Sample, Stats};
 pub use rk::{Method, Tolerance};
 pub use scene_sim::SceneSimulator;

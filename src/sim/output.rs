@@ -27,6 +27,14 @@ pub enum EventKind {
     Cross { to: Mode },
     /// A crossing of the configured Poincare section.
     Section,
+    /// The striker hit the body (g = 0 closing); the state is the one after.
+    Impact,
+    /// g = 0 reached with no closing velocity: a touch, no impact.
+    Graze,
+    /// Striker and body move together from here (g = 0 held).
+    Contact,
+    /// The contact force turned tensile: striker and body separate.
+    Release,
 }
 
 impl EventKind {
@@ -38,6 +46,10 @@ impl EventKind {
             EventKind::Cross { to: Mode::SlipPos } => "cross+",
             EventKind::Cross { .. } => "cross-",
             EventKind::Section => "section",
+            EventKind::Impact => "impact",
+            EventKind::Graze => "graze",
+            EventKind::Contact => "contact",
+            EventKind::Release => "release",
         }
     }
 }
@@ -48,6 +60,9 @@ pub struct Event {
     pub t: f64,
     pub kind: EventKind,
     pub x: State,
+    /// For an impact, the velocities (x1', x2') just before it (`x` is the
+    /// state just after); None for every other event.
+    pub before: Option<[f64; 2]>,
 }
 
 /// Work counters of a run.
@@ -62,7 +77,8 @@ pub struct Stats {
     pub component_evals: u64,
     /// Steps whose continuous extension was built (outputs, events).
     pub dense_preparations: u64,
-    /// Mode changes (stick, unstick, cross).
+    /// Mode changes (stick, unstick, cross) and effect jumps (impact,
+    /// graze, contact, release): each restarts the integrator.
     pub switches: u64,
     /// Poincare section crossings.
     pub section_crossings: u64,

@@ -2,7 +2,7 @@
 
 use crate::model::{Params, State};
 
-use super::effects::{BodyAlone, BodyStriker, Effects, EnergyAudit};
+use super::effects::{BodyAlone, BodyStriker, Effects, EnergyAudit, ImpactTally, Impacting};
 use super::{Mode, Observer, SimConfig, SimError, Simulator, Stats};
 
 /// A simulator of whichever composition the effects select.
@@ -11,6 +11,8 @@ pub enum SceneSimulator {
     Body(Box<Simulator<BodyAlone, 2>>),
     Full(Box<Simulator<BodyStriker, 4>>),
     Audit(Box<Simulator<EnergyAudit, 6>>),
+    Impact(Box<Simulator<Impacting, 4>>),
+    ImpactAudit(Box<Simulator<EnergyAudit<Impacting>, 6>>),
 }
 
 macro_rules! each {
@@ -19,43 +21,75 @@ macro_rules! each {
             SceneSimulator::Body($i) => $e,
             SceneSimulator::Full($i) => $e,
             SceneSimulator::Audit($i) => $e,
+            SceneSimulator::Impact($i) => $e,
+            SceneSimulator::ImpactAudit($i) => $e,
         }
     };
 }
 
 impl SceneSimulator {
     pub fn new(p: Params, effects: Effects, x0: State, cfg: SimConfig) -> Result<Self, SimError> {
-        Ok(match (effects.striker, effects.energy_audit) {
-            (false, _) => Self::Body(Box::new(Simulator::new(BodyAlone::new(p), x0, cfg)?)),
-            (true, false) => Self::Full(Box::new(Simulator::new(BodyStriker::new(p), x0, cfg)?)),
-            (true, true) => Self::Audit(Box::new(Simulator::new(EnergyAudit::new(p), x0, cfg)?)),
-        })
+        effects.validate()?;
+        Ok(
+            match (effects.striker, effects.energy_audit, effects.impact) {
+                (false, _, _) => Self::Body(Box::new(Simulator::new(BodyAlone::new(p), x0, cfg)?)),
+                (true, false, None) => {
+                    Self::Full(Box::new(Simulator::new(BodyStriker::new(p), x0, cfg)?))
+                }
+                (true, true, None) => {
+                    Self::Audit(Box::new(Simulator::new(EnergyAudit::new(p), x0, cfg)?))
+                }
+                (true, false, Some(law)) => {
+                    Self::Impact(Box::new(Simulator::new(Impacting::new(p, law), x0, cfg)?))
+                }
+                (true, true, Some(law)) => Self::ImpactAudit(Box::new(Simulator::new(
+                    EnergyAudit::wrap(Impacting::new(p, law)),
+                    x0,
+                    cfg,
+                )?)),
+            },
+        )
     }
 
     /// The effects this composition has.
     pub fn effects(&self) -> Effects {
-        match self {
-            Self::Body(_) => Effects {
-                striker: false,
-                energy_audit: false,
-            },
-            Self::Full(_) => Effects {
-                striker: true,
-                energy_audit: false,
-            },
-            Self::Audit(_) => Effects {
-                striker: true,
-                energy_audit: true,
-            },
+        let (striker, energy_audit) = match self {
+            Self::Body(_) => (false, false),
+            Self::Full(_) | Self::Impact(_) => (true, false),
+            Self::Audit(_) | Self::ImpactAudit(_) => (true, true),
+        };
+        Effects {
+            striker,
+            energy_audit,
+            impact: self.impacting().map(Impacting::law),
         }
+    }
+
+    /// The impact effect, when it is on.
+    fn impacting(&self) -> Option<&Impacting> {
+        match self {
+            Self::Impact(s) => Some(s.flow()),
+            Self::ImpactAudit(s) => Some(s.flow().inner()),
+            _ => None,
+        }
+    }
+
+    /// What the impacts did so far, when the effect is on.
+    pub fn impact_tally(&self) -> Option<ImpactTally> {
+        self.impacting().map(Impacting::tally)
+    }
+
+    /// Whether striker and body are held in contact now.
+    pub fn in_contact(&self) -> bool {
+        self.impacting().is_some_and(Impacting::in_contact)
     }
 
     /// Dimension of the integrated state.
     pub fn dim(&self) -> usize {
         match self {
             Self::Body(_) => 2,
-            Self::Full(_) => 4,
-            Self::Audit(_) => 6,
+            Self::Full(_) | Self::Impact(_) => 4,
+            Self::Audit(_) | Self::ImpactAudit(_) => 6,
         }
     }
 
@@ -77,15 +111,18 @@ impl SceneSimulator {
     pub fn stats(&self) -> Stats {
         each!(self, s => s.stats())
     }
+    /// Evaluations of the effects' event functions (0 without impacts).
+    pub fn effect_guard_evals(&self) -> u64 {
+        each!(self, s => s.effect_guard_evals())
+    }
     /// Work of friction and of the dashpot, when the energy audit is on.
     pub fn work(&self) -> Option<(f64, f64)> {
-        match self {
-            Self::Audit(s) => {
-                let y = s.full_state();
-                Some((y[4], y[5]))
-            }
-            _ => None,
-        }
+        let y = match self {
+            Self::Audit(s) => s.full_state(),
+            Self::ImpactAudit(s) => s.full_state(),
+            _ => return None,
+        };
+        Some((y[4], y[5]))
     }
     pub fn set_params(&mut self, p: Params) -> Result<(), SimError> {
         each!(self, s => s.set_params(p))

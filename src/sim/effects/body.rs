@@ -4,20 +4,9 @@ use crate::model::{Friction, Params, State};
 use crate::sim::{Flow, Mode};
 
 /// Friction force Fr in a slip mode at relative velocity y (the mode's
-/// smooth branch, extended past y = 0).
+/// smooth branch, extended past y = 0; see [`Params::slip_friction`]).
 pub fn slip_force(p: &Params, mode: Mode, y: f64) -> f64 {
-    slip_friction(&p.friction_law(), p, mode, y)
-}
-
-/// Friction force Fr of the smooth field of a slip mode, extended past y = 0.
-#[inline]
-pub(crate) fn slip_friction(law: &Friction, p: &Params, mode: Mode, y: f64) -> f64 {
-    let n = p.mu * p.m1 * p.g;
-    match mode {
-        Mode::SlipPos => n * law.magnitude(y),
-        Mode::SlipNeg => -n * law.magnitude(-y),
-        Mode::Stick => 0.0,
-    }
+    p.slip_friction(&p.friction_law(), mode, y)
 }
 
 /// Eq. (1) with the striker: state `[x1, x1', x2, x2']`.
@@ -43,13 +32,10 @@ impl BodyStriker {
         }
     }
 
-    /// The friction force acting in `mode` (the balancing force in stick).
+    /// The friction force of a slip mode's smooth field at x.
     #[inline]
-    pub fn friction(&self, mode: Mode, x: &State) -> f64 {
-        match mode {
-            Mode::Stick => -crate::model::spring_force(&self.p, x),
-            _ => slip_friction(&self.law, &self.p, mode, x[1] + self.p.v),
-        }
+    pub(crate) fn slip(&self, mode: Mode, x: &State) -> f64 {
+        self.p.slip_friction(&self.law, mode, x[1] + self.p.v)
     }
 
     #[inline]
@@ -115,6 +101,14 @@ impl Flow<4> for BodyStriker {
     fn spring_gradient(&self) -> State {
         [self.p.k1 + self.p.k2, 0.0, -self.p.k2, 0.0]
     }
+
+    #[inline]
+    fn friction(&self, mode: Mode, x: &State) -> f64 {
+        match mode {
+            Mode::Stick => -crate::model::spring_force(&self.p, x),
+            _ => self.slip(mode, x),
+        }
+    }
 }
 
 /// The body alone on its main spring (striker off): state `[x1, x1']`.
@@ -153,7 +147,7 @@ impl Flow<2> for BodyAlone {
                 dy[1] = 0.0;
             }
             _ => {
-                let fr = slip_friction(&self.law, p, mode, y[1] + p.v);
+                let fr = p.slip_friction(&self.law, mode, y[1] + p.v);
                 dy[0] = y[1];
                 dy[1] = (-p.k1 * y[0] - fr) / p.m1;
             }
@@ -180,5 +174,13 @@ impl Flow<2> for BodyAlone {
 
     fn spring_gradient(&self) -> State {
         [self.p.k1, 0.0, 0.0, 0.0]
+    }
+
+    #[inline]
+    fn friction(&self, mode: Mode, x: &State) -> f64 {
+        match mode {
+            Mode::Stick => -self.spring_force(x),
+            _ => self.p.slip_friction(&self.law, mode, x[1] + self.p.v),
+        }
     }
 }

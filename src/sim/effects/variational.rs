@@ -24,8 +24,7 @@ use crate::sim::{Flow, Mode, Switch};
 
 use super::BodyStriker;
 
-/// A 4x4 matrix, row-major.
-pub type Mat4 = [[f64; 4]; 4];
+pub use crate::model::Mat4;
 
 /// Eq. (1) with the striker plus the first variational equations.
 #[derive(Debug, Clone)]
@@ -92,26 +91,9 @@ pub fn identity() -> Mat4 {
     m
 }
 
-/// The Jacobian of Eq. (1)'s field in `mode` (the slip modes' smooth
-/// branches; in stick x1' = -v is imposed so the x1, x1' rows vanish).
+/// The Jacobian of Eq. (1)'s field in `mode` (see [`Params::jacobian`]).
 pub fn mode_jacobian(p: &Params, mode: Mode, x: &State) -> Mat4 {
-    let law = p.friction_law();
-    let n = p.mu * p.m1 * p.g;
-    let y = x[1] + p.v;
-    let mut j = [[0.0; 4]; 4];
-    match mode {
-        Mode::Stick => {}
-        Mode::SlipPos | Mode::SlipNeg => {
-            // Fr = n phi+(y) in slip+, -n phi+(-y) in slip-: dFr/dy = n phi+'(|y|).
-            let a = if mode == Mode::SlipPos { y } else { -y };
-            let dfr = n * law.magnitude_slope(a);
-            j[0] = [0.0, 1.0, 0.0, 0.0];
-            j[1] = [-(p.k1 + p.k2) / p.m1, -dfr / p.m1, p.k2 / p.m1, 0.0];
-        }
-    }
-    j[2] = [0.0, 0.0, 0.0, 1.0];
-    j[3] = [p.k2 / p.m2, 0.0, -p.k2 / p.m2, -p.c2 / p.m2];
-    j
+    p.jacobian(mode, x)
 }
 
 /// a b for 4x4 matrices.
@@ -181,6 +163,10 @@ impl Flow<20> for Variational {
 
     fn spring_gradient(&self) -> State {
         self.inner.spring_gradient()
+    }
+
+    fn friction(&self, mode: Mode, x: &State) -> f64 {
+        self.inner.friction(mode, x)
     }
 
     fn on_switch(&self, switch: &Switch, y: &mut [f64; 20]) {

@@ -1,0 +1,539 @@
+//! Vibro-impact: the striker hits the body across a gap (the paper's
+//! Section 2 machine, Fig. 1).
+//!
+//! # The model
+//!
+//! The gap function is g(x) = delta - (x2 - x1) >= 0 (free flight while
+//! g > 0). An impact is g = 0 reached with closing velocity
+//! w = x2' - x1' > 0. Over it Newton's law w+ = -r w- holds and the momentum
+//! m1 x1' + m2 x2' is conserved (spring, dashpot and friction forces are
+//! bounded, so their impulses vanish); positions do not jump:
+//!
+//! ```text
+//! x1'+ = x1'- + m2 (1 + r) w- / (m1 + m2),   x2'+ = x2'- - m1 (1 + r) w- / (m1 + m2),
+//! ```
+//!
+//! losing 1/2 mu (1 - r^2) w-^2 of kinetic energy, mu = m1 m2 / (m1 + m2).
+//! The blow's energy 1/2 mu w-^2 (the relative kinetic energy the contact
+//! has to absorb) is the drill's figure of merit, "delivered" below. After
+//! the jump the Filippov logic decides the body's mode anew: an impact on a
+//! stuck body knocks it off the belt.
+//!
+//! * A touch at g = 0 with w <= a rounding-level threshold is a graze: the
+//!   residue of w is removed (momentum kept), no impact is counted.
+//! * Chattering: with r < 1 and a relative acceleration a > 0 pushing the two
+//!   together, the rebound r w- returns after 2 r w- / a and the impacts form
+//!   a geometric series that accumulates after tau = 2 r w- / (a (1 - r)).
+//!   Once tau is below [`CHATTER`] fastest periods the rest of the series is
+//!   summed: its momentum exchange ends the relative motion (w = 0, the
+//!   energy 1/2 mu w-^2 dissipated), the state is carried tau on to the
+//!   accumulation point and contact begins.
+//! * Contact: g = 0 held, striker and body move as one mass m1 + m2 under
+//!   M x1'' = -k1 x1 - c2 x1' - Fr (the k2 forces are internal); the belt
+//!   logic stays the Filippov one with F_s = k1 x1 + c2 x1' (the pair's net
+//!   non-friction force). The contact force lambda = F2 - m2 x1'' (F2 the
+//!   striker's spring and dashpot force; in slip mu (F2/m2 - F1/m1)) must
+//!   stay compressive; where it turns tensile the two separate (release).
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::{Friction, Params, State};
+use crate::sim::{EventKind, Flow, Jump, Mode, SimError};
+
+use super::BodyStriker;
+
+/// A summed chattering sequence may last at most this many fastest natural
+/// periods: short enough that the relative acceleration is constant over it
+/// (the series' assumption) to ~1e-4, long enough that a sequence needs only
+/// tens of explicit impacts before it is summed.
+pub const CHATTER: f64 = 1e-4;
+
+/// A closing velocity at most this fraction of the velocity scale
+/// (v + |x1'| + |x2'|) is a graze.
+const GRAZE: f64 = 1e-9;
+
+/// The gap and the coefficient of restitution of the striker-body contact.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImpactLaw {
+    /// delta >= 0 (m): x2 - x1 at contact.
+    pub gap: f64,
+    /// r in [0, 1]: w+ = -r w-.
+    pub restitution: f64,
+}
+
+impl ImpactLaw {
+    pub fn validate(&self) -> Result<(), SimError> {
+        if !(self.gap.is_finite() && self.gap >= 0.0) {
+            return Err(SimError::Setting {
+                name: "gap",
+                why: format!("must be a finite number >= 0 (m), got {}", self.gap),
+            });
+        }
+        if !(self.restitution.is_finite() && (0.0..=1.0).contains(&self.restitution)) {
+            return Err(SimError::Setting {
+                name: "restitution",
+                why: format!("must lie in [0, 1], got {}", self.restitution),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// What the impacts of a run did.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct ImpactTally {
+    /// Impacts integrated one by one (a summed chattering sequence counts once).
+    pub impacts: u64,
+    pub grazes: u64,
+    /// Chattering sequences summed to their accumulation point.
+    pub chatter_sums: u64,
+    pub contacts: u64,
+    pub releases: u64,
+    /// Sum and maximum of the closing velocities w- (m/s).
+    pub sum_w: f64,
+    pub max_w: f64,
+    /// Kinetic energy the impacts dissipated (J).
+    pub dissipated: f64,
+    /// Energy of the blows, 1/2 mu w-^2 summed (J).
+    pub delivered: f64,
+}
+
+/// Eq. (1) with the striker and the impact law: state `[x1, x1', x2, x2']`.
+#[derive(Debug, Clone)]
+pub struct Impacting {
+    inner: BodyStriker,
+    law: ImpactLaw,
+    friction: Friction,
+    contact: bool,
+    tally: ImpactTally,
+}
+
+impl Impacting {
+    /// The law must be valid (see [`ImpactLaw::validate`]).
+    pub fn new(p: Params, law: ImpactLaw) -> Self {
+        Self {
+            inner: BodyStriker::new(p),
+            law,
+            friction: p.friction_law(),
+            contact: false,
+            tally: ImpactTally::default(),
+        }
+    }
+
+    pub fn law(&self) -> ImpactLaw {
+        self.law
+    }
+
+    pub fn tally(&self) -> ImpactTally {
+        self.tally
+    }
+
+    /// Whether striker and body are in contact (g = 0 held).
+    pub fn in_contact(&self) -> bool {
+        self.contact
+    }
+
+    /// The gap function g = delta - (x2 - x1).
+    #[inline]
+    pub fn gap(&self, x: &State) -> f64 {
+        self.law.gap - (x[2] - x[0])
+    }
+
+    fn masses(&self) -> (f64, f64, f64) {
+        let p = self.params();
+        (p.m1, p.m2, p.m1 + p.m2)
+    }
+
+    /// Spring, dashpot and friction forces on the body (F1) and on the
+    /// striker (F2) with the body in a slip mode.
+    #[inline]
+    fn forces(&self, mode: Mode, x: &State) -> (f64, f64) {
+        let p = self.params();
+        let f1 = -p.k1 * x[0] - p.k2 * (x[0] - x[2]) - self.inner.slip(mode, x);
+        let f2 = -p.c2 * x[3] - p.k2 * (x[2] - x[0]);
+        (f1, f2)
+    }
+
+    /// Free-flight relative acceleration w' = x2'' - x1'' (> 0 pushes the
+    /// two together); a stuck body does not accelerate.
+    pub fn closing_acceleration(&self, mode: Mode, x: &State) -> f64 {
+        let (m1, m2, _) = self.masses();
+        let (f1, f2) = self.forces(mode, x);
+        match mode {
+            Mode::Stick => f2 / m2,
+            _ => f2 / m2 - f1 / m1,
+        }
+    }
+
+    /// The contact force lambda (>= 0 compressive) in contact.
+    pub fn contact_force(&self, mode: Mode, x: &State) -> f64 {
+        let (m1, m2, m) = self.masses();
+        let (f1, f2) = self.forces(mode, x);
+        match mode {
+            Mode::Stick => f2,
+            _ => (m1 * f2 - m2 * f1) / m,
+        }
+    }
+
+    /// Gradient of the contact force in the mechanical state.
+    fn contact_force_gradient(&self, mode: Mode, x: &State) -> State {
+        let p = self.params();
+        let df2 = [p.k2, 0.0, -p.k2, -p.c2];
+        if mode == Mode::Stick {
+            return df2;
+        }
+        let y = x[1] + p.v;
+        let a = if mode == Mode::SlipPos { y } else { -y };
+        let dfr = p.static_friction() * self.friction.magnitude_slope(a);
+        let df1 = [-(p.k1 + p.k2), -dfr, p.k2, 0.0];
+        let (m1, m2, m) = self.masses();
+        std::array::from_fn(|k| (m1 * df2[k] - m2 * df1[k]) / m)
+    }
+
+    /// A velocity below which a closing motion is a touch (graze).
+    fn graze_velocity(&self, x: &State) -> f64 {
+        GRAZE * (self.params().v + x[1].abs() + x[3].abs()) + 1e-300
+    }
+
+    /// A gap below which g counts as zero (rounding of the positions).
+    fn gap_tolerance(&self, x: &State) -> f64 {
+        1e-12 * (self.law.gap + x[0].abs() + x[2].abs()) + 1e-300
+    }
+
+    /// Removes the relative velocity w (and the gap residue g) keeping the
+    /// momentum and the centre of mass; a stuck body keeps its velocity and
+    /// place (the belt takes the rounding-level impulse).
+    fn join(&self, mode: Mode, x: &mut State) {
+        let (_, m2, m) = self.masses();
+        let w = x[3] - x[1];
+        let g = self.gap(x);
+        if mode == Mode::Stick {
+            x[3] = x[1];
+            x[2] = x[0] + self.law.gap;
+        } else {
+            x[1] += m2 * w / m;
+            x[3] = x[1];
+            x[0] -= m2 * g / m;
+            x[2] = x[0] + self.law.gap;
+        }
+    }
+
+    /// Newton's law and the chattering check at g = 0 in free flight.
+    fn impact(&mut self, mode: Mode, x: &mut State) -> Jump {
+        let w = x[3] - x[1];
+        if w <= self.graze_velocity(x) {
+            if w > 0.0 {
+                let (m1, m2, m) = self.masses();
+                if mode == Mode::Stick {
+                    x[3] = x[1];
+                } else {
+                    x[1] += m2 * w / m;
+                    x[3] -= m1 * w / m;
+                }
+            }
+            self.tally.grazes += 1;
+            return Jump {
+                kind: EventKind::Graze,
+                before: None,
+                accumulate: None,
+            };
+        }
+        let before = [x[1], x[3]];
+        let (m1, m2, m) = self.masses();
+        let r = self.law.restitution;
+        let reduced = m1 * m2 / m;
+        let blow = 0.5 * reduced * w * w;
+        let mut after = *x;
+        after[1] += m2 * (1.0 + r) * w / m;
+        after[3] -= m1 * (1.0 + r) * w / m;
+        let rel = after[1] + self.params().v;
+        let mode_after = if rel > 0.0 {
+            Mode::SlipPos
+        } else if rel < 0.0 {
+            Mode::SlipNeg
+        } else {
+            mode
+        };
+        let a = self.closing_acceleration(mode_after, &after);
+        let tau = 2.0 * r * w / (a * (1.0 - r));
+        self.tally.impacts += 1;
+        self.tally.sum_w += w;
+        self.tally.max_w = self.tally.max_w.max(w);
+        if r < 1.0 && a > 0.0 && tau <= CHATTER * self.params().fast_period() {
+            // The rest of the series: its impulses sum to the momentum
+            // exchange that ends the relative motion.
+            x[1] += m2 * w / m;
+            x[3] = x[1];
+            x[2] = x[0] + self.law.gap;
+            self.contact = true;
+            self.tally.chatter_sums += 1;
+            self.tally.contacts += 1;
+            self.tally.dissipated += blow;
+            self.tally.delivered += blow / (1.0 - r * r);
+            return Jump {
+                kind: EventKind::Impact,
+                before: Some(before),
+                accumulate: Some((tau, EventKind::Contact)),
+            };
+        }
+        *x = after;
+        self.tally.dissipated += (1.0 - r * r) * blow;
+        self.tally.delivered += blow;
+        Jump {
+            kind: EventKind::Impact,
+            before: Some(before),
+            accumulate: None,
+        }
+    }
+}
+
+impl Flow<4> for Impacting {
+    const NAME: &'static str = "body+striker+impact";
+
+    fn params(&self) -> &Params {
+        self.inner.params()
+    }
+
+    fn set_params(&mut self, p: Params) {
+        self.inner.set_params(p);
+        self.friction = p.friction_law();
+    }
+
+    #[inline]
+    fn rhs(&self, mode: Mode, x: &[f64; 4], dx: &mut [f64; 4]) {
+        if !self.contact {
+            self.inner.mech_rhs(mode, x, dx);
+            return;
+        }
+        let p = self.params();
+        let (_, _, m) = self.masses();
+        match mode {
+            Mode::Stick => {
+                dx[0] = -p.v;
+                dx[1] = 0.0;
+            }
+            _ => {
+                let fr = self.inner.slip(mode, x);
+                dx[0] = x[1];
+                dx[1] = (-p.k1 * x[0] - p.c2 * x[3] - fr) / m;
+            }
+        }
+        dx[2] = x[3];
+        dx[3] = dx[1];
+    }
+
+    #[inline]
+    fn mechanical(&self, y: &[f64; 4]) -> State {
+        *y
+    }
+
+    fn lift(&self, x: &State) -> [f64; 4] {
+        *x
+    }
+
+    fn has_striker(&self) -> bool {
+        true
+    }
+
+    #[inline]
+    fn spring_force(&self, x: &State) -> f64 {
+        if self.contact {
+            let p = self.params();
+            p.k1 * x[0] + p.c2 * x[1]
+        } else {
+            self.inner.spring_force(x)
+        }
+    }
+
+    fn spring_gradient(&self) -> State {
+        if self.contact {
+            let p = self.params();
+            [p.k1, p.c2, 0.0, 0.0]
+        } else {
+            self.inner.spring_gradient()
+        }
+    }
+
+    #[inline]
+    fn friction(&self, mode: Mode, x: &State) -> f64 {
+        match mode {
+            Mode::Stick => -self.spring_force(x),
+            _ => self.inner.slip(mode, x),
+        }
+    }
+
+    #[inline]
+    fn guard_count(&self) -> usize {
+        1
+    }
+
+    #[inline]
+    fn guard(&self, _i: usize, mode: Mode, x: &[f64; 4]) -> f64 {
+        if self.contact {
+            self.contact_force(mode, x)
+        } else {
+            self.gap(x)
+        }
+    }
+
+    #[inline]
+    fn guard_slope(&self, _i: usize, mode: Mode, x: &[f64; 4], dx: &[f64; 4]) -> f64 {
+        if self.contact {
+            let n = self.contact_force_gradient(mode, x);
+            n[0] * dx[0] + n[1] * dx[1] + n[2] * dx[2] + n[3] * dx[3]
+        } else {
+            dx[0] - dx[2]
+        }
+    }
+
+    fn guard_before(&self, _i: usize) -> bool {
+        // The gap must not be entered; a tensile contact force is what
+        // separates the two.
+        !self.contact
+    }
+
+    fn jump(&mut self, _i: usize, mode: Mode, x: &mut [f64; 4]) -> Jump {
+        if !self.contact {
+            return self.impact(mode, x);
+        }
+        self.contact = false;
+        self.tally.releases += 1;
+        Jump {
+            kind: EventKind::Release,
+            before: None,
+            accumulate: None,
+        }
+    }
+
+    fn settle(&mut self, mode: Mode, x: &mut [f64; 4]) -> Option<EventKind> {
+        if self.contact {
+            if self.contact_force(mode, x) < 0.0 {
+                self.contact = false;
+                self.tally.releases += 1;
+                return Some(EventKind::Release);
+            }
+            return None;
+        }
+        let w = x[3] - x[1];
+        if self.gap(x).abs() <= self.gap_tolerance(x)
+            && w.abs() <= self.graze_velocity(x)
+            && self.closing_acceleration(mode, x) > 0.0
+        {
+            self.join(mode, x);
+            self.contact = true;
+            self.tally.contacts += 1;
+            return Some(EventKind::Contact);
+        }
+        None
+    }
+
+    #[inline]
+    fn constrain(&self, x: &mut [f64; 4]) {
+        if self.contact {
+            x[3] = x[1];
+        }
+    }
+
+    fn start(&mut self, x: &State) -> Result<(), SimError> {
+        let g = self.gap(x);
+        if g < -self.gap_tolerance(x) {
+            return Err(SimError::Setting {
+                name: "x0",
+                why: format!(
+                    "the striker starts inside the body: x2 - x1 = {} m exceeds the gap {} m",
+                    x[2] - x[0],
+                    self.law.gap
+                ),
+            });
+        }
+        self.contact = false;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Newton's law conserves momentum, reverses w by r and loses
+    /// 1/2 mu (1 - r^2) w^2, to rounding.
+    #[test]
+    fn jump_map_closed_form() {
+        let p = Params::paper(5.0, 0.3);
+        for r in [0.0, 0.3, 0.8, 1.0] {
+            let mut f = Impacting::new(
+                p,
+                ImpactLaw {
+                    gap: 1e-3,
+                    restitution: r,
+                },
+            );
+            let x0 = [0.0, -0.2, 1e-3, 0.7];
+            let mut x = x0;
+            let j = f.impact(Mode::SlipPos, &mut x);
+            assert_eq!(j.kind, EventKind::Impact);
+            let (m1, m2) = (p.m1, p.m2);
+            let w = x0[3] - x0[1];
+            let mom0 = m1 * x0[1] + m2 * x0[3];
+            let mom1 = m1 * x[1] + m2 * x[3];
+            assert!((mom1 - mom0).abs() <= 4.0 * f64::EPSILON * mom0.abs().max(m2 * w));
+            assert!(((x[3] - x[1]) + r * w).abs() <= 8.0 * f64::EPSILON * w);
+            let ke = |x: &State| 0.5 * (m1 * x[1] * x[1] + m2 * x[3] * x[3]);
+            let loss = 0.5 * m1 * m2 / (m1 + m2) * (1.0 - r * r) * w * w;
+            assert!(
+                (ke(&x0) - ke(&x) - loss).abs() <= 1e-13 * ke(&x0),
+                "r {r}: {} vs {loss}",
+                ke(&x0) - ke(&x)
+            );
+            assert_eq!([x[0], x[2]], [x0[0], x0[2]]);
+            assert!((f.tally().dissipated - loss).abs() <= 1e-13 * ke(&x0));
+        }
+    }
+
+    /// The contact force's analytic gradient matches central differences.
+    #[test]
+    fn contact_force_gradient_matches_differences() {
+        let p = Params::paper(1.0, 0.3);
+        let f = Impacting::new(
+            p,
+            ImpactLaw {
+                gap: 1e-3,
+                restitution: 0.5,
+            },
+        );
+        let x = [-0.004, 0.3, -0.003, 0.3];
+        for mode in [Mode::SlipPos, Mode::SlipNeg, Mode::Stick] {
+            let n = f.contact_force_gradient(mode, &x);
+            for k in 0..4 {
+                let h = 1e-7;
+                let (mut a, mut b) = (x, x);
+                a[k] += h;
+                b[k] -= h;
+                let fd = (f.contact_force(mode, &a) - f.contact_force(mode, &b)) / (2.0 * h);
+                assert!((fd - n[k]).abs() < 1e-5 * (1.0 + fd.abs()), "{mode} {k}");
+            }
+        }
+    }
+
+    /// Bad laws are refused with the parameter's name.
+    #[test]
+    fn law_validation() {
+        let bad = |gap, restitution| {
+            ImpactLaw { gap, restitution }
+                .validate()
+                .unwrap_err()
+                .to_string()
+        };
+        assert!(bad(-1e-3, 0.5).contains("gap"));
+        assert!(bad(f64::NAN, 0.5).contains("gap"));
+        assert!(bad(1e-3, 1.5).contains("restitution"));
+        assert!(bad(1e-3, f64::INFINITY).contains("restitution"));
+        assert!(ImpactLaw {
+            gap: 0.0,
+            restitution: 0.0
+        }
+        .validate()
+        .is_ok());
+    }
+}

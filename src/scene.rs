@@ -17,6 +17,10 @@
 //! map = false
 //! ```
 //!
+//! Effects: `[effects]` with `striker` (default true), `energy_audit`
+//! (default false) and `impact = { gap = 0.001, restitution = 0.5 }` (off
+//! unless given; gap in m, restitution in [0, 1]).
+//!
 //! The shipped scenes (`assets/scenes/*.toml`) are embedded in the binary;
 //! [`Scene::load`] takes one of their names or a path to a file.
 
@@ -233,6 +237,10 @@ impl Scene {
             origin: o(),
             source,
         })?;
+        self.effects.validate().map_err(|source| SceneError::Sim {
+            origin: o(),
+            source,
+        })?;
         if let Some(x) = self.initial {
             if x.iter().any(|c| !c.is_finite()) {
                 return Err(value_error(
@@ -271,6 +279,11 @@ impl Scene {
         Ok(())
     }
 
+    /// The scene as TOML text that [`Scene::parse`] reads back equal.
+    pub fn to_toml(&self) -> Result<String, toml::ser::Error> {
+        toml::to_string(self)
+    }
+
     /// The initial state the scene asks for.
     pub fn initial_state(&self) -> State {
         self.initial
@@ -304,6 +317,19 @@ mod tests {
         let s = Scene::parse("[ratios]\nbeta = 0.3\ngamma = 1.2\n", "test").unwrap();
         assert!((s.params.beta() - 0.3).abs() < 1e-12);
         assert!((s.params.gamma() - 1.2).abs() < 1e-12);
+    }
+
+    /// Every shipped scene, written out and read back, is the same scene.
+    #[test]
+    fn scenes_round_trip_through_toml() {
+        for (name, _) in SHIPPED {
+            let mut s = Scene::load(name).unwrap();
+            // Ratios are applied on load; the written file carries m2, k2.
+            s.ratios = None;
+            let text = s.to_toml().unwrap();
+            let back = Scene::parse(&text, name).unwrap_or_else(|e| panic!("{name}: {e}\n{text}"));
+            assert_eq!(back, s, "{name}:\n{text}");
+        }
     }
 
     /// Malformed scenes are refused with a message naming the problem.

@@ -526,3 +526,96 @@ fn monodromy_through_impacts_matches_finite_differences() {
         }
     }
 }
+
+/// The paper's springs without friction or damping: a linear two-mass
+/// oscillator (v = 10 m/s keeps y > 0, mu = 0 makes friction vanish).
+fn linear_oscillator() -> Params {
+    let mut p = free_masses();
+    p.k1 = 156_250.0;
+    p.k2 = 35_156.0;
+    p
+}
+
+/// A touch at g = 0 with a closing velocity below the graze threshold is a
+/// graze, reported as such, counted apart and with no impact: pulled apart
+/// (a < 0) the two fly on as without the effect; pushed together (a > 0)
+/// they are joined at once and the run reports the contact.
+#[test]
+fn graze_is_an_event_of_its_own() {
+    let p = linear_oscillator();
+    let l = law(1e-3, 0.5);
+    let c = cfg(1e-11, Method::Dp8);
+    for (x1, pushed) in [(0.0, false), (8.8e-3, true)] {
+        let x0 = [x1, 0.0, x1 + l.gap, 1e-12];
+        let mut sim = impacting(p, l, x0, c);
+        let mut rec = Recorder::default();
+        sim.advance_to(0.01, &mut rec).unwrap();
+        let ev = &rec.events;
+        let t = sim.flow().tally();
+        assert_eq!(t.impacts, 0, "{t:?}");
+        assert_eq!(ev[0].t, 0.0);
+        assert_eq!(ev[0].before, None);
+        if pushed {
+            assert_eq!(ev[0].kind, EventKind::Contact, "{ev:?}");
+            assert_eq!(t.contacts, 1);
+            assert!(sim.flow().in_contact());
+            assert_eq!(sim.state()[1], sim.state()[3]);
+        } else {
+            assert_eq!(ev[0].kind, EventKind::Graze, "{ev:?}");
+            assert_eq!(t.grazes, 1);
+            assert_eq!(ev.len(), 1, "{ev:?}");
+            let mut plain = full(p, x0, c);
+            plain.advance_to(0.01, &mut ()).unwrap();
+            for (a, b) in sim.state().iter().zip(plain.state()) {
+                assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+            }
+        }
+    }
+}
+
+/// A gap equal to the largest x2 - x1 of the motion (found as the section
+/// x2' - x1' = 0 falling of the run without impacts) is touched
+/// tangentially: no impact of any size the integration can resolve, and
+/// the run goes on as without the effect.
+#[test]
+fn tangent_gap_gives_no_spurious_impact() {
+    use stickslip::sim::Section;
+    let p = linear_oscillator();
+    let x0 = [0.0, 0.3, 0.0, -0.2];
+    let c = cfg(1e-11, Method::Dp8);
+    let mut plain = full(
+        p,
+        x0,
+        SimConfig {
+            section: Some(Section {
+                normal: [0.0, -1.0, 0.0, 1.0],
+                offset: 0.0,
+                direction: -1,
+            }),
+            ..c
+        },
+    );
+    let mut rec = Recorder::default();
+    plain.advance_to(0.2, &mut rec).unwrap();
+    let widest = rec
+        .events
+        .iter()
+        .filter(|e| e.kind == EventKind::Section)
+        .map(|e| e.x[2] - e.x[0])
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(widest > 1e-3);
+    let l = law(widest, 0.5);
+    let mut sim = impacting(p, l, x0, c);
+    let mut w = GapWatch::new(l.gap);
+    sim.advance_to(0.2, &mut w).unwrap();
+    for e in w.rec.events.iter().filter(|e| e.kind == EventKind::Impact) {
+        let [u1, u2] = e.before.unwrap();
+        assert!(u2 - u1 < 1e-6, "spurious impact at w = {}", u2 - u1);
+    }
+    assert!(w.least >= -1e-12);
+    let mut quiet = full(p, x0, c);
+    quiet.advance_to(0.2, &mut ()).unwrap();
+    for (a, b) in sim.state().iter().zip(quiet.state()) {
+        assert!((a - b).abs() < 1e-8, "{a} vs {b}");
+    }
+}

@@ -86,6 +86,9 @@ pub struct Simulator<F: Flow<N>, const N: usize> {
     pending_section: Option<Event>,
     /// Evaluations of the effects' event functions (0 when no effect declares any).
     effect_guard_evals: u64,
+    /// An effect's change of state decided outside a run (at a reset or a
+    /// parameter change), reported when the run goes on.
+    queued: Option<Event>,
 }
 
 impl<F: Flow<N>, const N: usize> Simulator<F, N> {
@@ -113,6 +116,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             pending: None,
             pending_section: None,
             effect_guard_evals: 0,
+            queued: None,
         };
         sim.reset(0.0, x0)?;
         Ok(sim)
@@ -134,9 +138,8 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         self.flow.start(&x)?;
         let mut y = self.flow.lift(&x);
         self.mode = self.classify(&mut y);
-        if self.flow.settle(self.mode, &mut y).is_some() {
-            self.mode = self.classify(&mut y);
-        }
+        self.queued = None;
+        self.settle_now(t, &mut y);
         self.sample_origin = t;
         self.next_sample = 0;
         self.switch_times = [f64::NEG_INFINITY; 64];
@@ -192,6 +195,19 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             Mode::SlipPos
         } else {
             Mode::Stick
+        }
+    }
+
+    /// Lets the effects settle outside a run; their event waits in `queued`.
+    fn settle_now(&mut self, t: f64, y: &mut [f64; N]) {
+        if let Some(kind) = self.flow.settle(self.mode, y) {
+            self.mode = self.classify(y);
+            self.queued = Some(Event {
+                t,
+                kind,
+                x: self.flow.mechanical(y),
+                before: None,
+            });
         }
     }
 
@@ -269,9 +285,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             self.flow.constrain(&mut y);
         }
         self.mode = self.classify(&mut y);
-        if self.flow.settle(self.mode, &mut y).is_some() {
-            self.mode = self.classify(&mut y);
-        }
+        self.settle_now(t, &mut y);
         self.stepper.forget_step_size();
         self.restart(t, y);
         Ok(())
@@ -308,6 +322,9 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             });
         }
         let t_end = t_end.max(self.t_now);
+        if let Some(e) = self.queued.take() {
+            obs.event(&e);
+        }
         loop {
             let seg_end = self.pending.as_ref().map_or(self.stepper.t(), |(c, _)| c.t);
             let reach = t_end.min(seg_end);

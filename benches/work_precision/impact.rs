@@ -16,11 +16,12 @@ pub const T_IMPACT: f64 = 20.0;
 /// chaos of a long run could separate trajectories).
 const COMPARED: usize = 40;
 
-/// The impact scenes: (name, params, law).
+/// The impact scenes: (name, params, law); "slip": the impacting cycle
+/// never sticks, "stick": an impacting stick-slip cycle.
 fn scenes() -> Vec<(&'static str, Params, ImpactLaw)> {
     vec![
         (
-            "stick-slip, gap 1.5 mm, r 0.5",
+            "v 1 mu 0.3, gap 1.5 mm, r 0.5 (slip)",
             Params::paper(1.0, 0.3),
             ImpactLaw {
                 gap: 1.5e-3,
@@ -28,7 +29,15 @@ fn scenes() -> Vec<(&'static str, Params, ImpactLaw)> {
             },
         ),
         (
-            "stick-slip, gap 1.5 mm, r 0.8",
+            "v 1 mu 0.3, gap 56 mm, r 0.5 (stick)",
+            Params::paper(1.0, 0.3),
+            ImpactLaw {
+                gap: 0.056,
+                restitution: 0.5,
+            },
+        ),
+        (
+            "v 1 mu 0.3, gap 1.5 mm, r 0.8 (slip)",
             Params::paper(1.0, 0.3),
             ImpactLaw {
                 gap: 1.5e-3,
@@ -83,7 +92,7 @@ pub fn report() -> String {
     );
     let _ = writeln!(
         s,
-        "{:<34} {:<5} {:>7} {:>9} {:>10} {:>12} {:>10} {:>10} {:>8}",
+        "{:<38} {:<5} {:>7} {:>9} {:>10} {:>12} {:>10} {:>10} {:>8}",
         "scene",
         "pair",
         "rtol",
@@ -119,7 +128,7 @@ pub fn report() -> String {
                 let (timing, _) = median_time(3, 15, 0.5, || run(p, law, method, rtol));
                 let _ = writeln!(
                     s,
-                    "{:<34} {:<5} {:>7.0e} {:>9} {:>10.2e} {:>12.3e} {:>10.0} {:>10.0} {:>8}",
+                    "{:<38} {:<5} {:>7.0e} {:>9} {:>10.2e} {:>12.3e} {:>10.0} {:>10.0} {:>8}",
                     name,
                     method.name(),
                     rtol,

@@ -13,6 +13,7 @@ mod equilibrium;
 mod error;
 pub mod figure;
 mod hopf;
+mod impact;
 mod map;
 mod options;
 mod shooting;
@@ -25,6 +26,10 @@ pub use curves::{fig3_curves, gs_curve, gs_mu, ss_curve};
 pub use equilibrium::{equilibrium, Equilibrium};
 pub use error::AnalysisError;
 pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
+pub use impact::{
+    find_impact_orbit, gap_sweep, grazing_gap, impact_regime, GapPoint, GapSweep, ImpactOrbit,
+    ImpactRegime,
+};
 pub use map::{regime_map, MapCell, MapGrid, Progress};
 pub use options::AnalysisOptions;
 pub use shooting::{find_orbit, PeriodicOrbit};

@@ -196,6 +196,14 @@ impl Impacting {
         GRAZE * (self.params().v + x[1].abs() + x[3].abs()) + 1e-300
     }
 
+    /// A contact force this small is zero: at a rest on the release
+    /// boundary (a zero gap at the equilibrium) rounding must not make the
+    /// pair separate and rejoin.
+    fn force_tolerance(&self) -> f64 {
+        let p = self.params();
+        1e-12 * (p.m1 + p.m2) * p.g
+    }
+
     /// A gap below which g counts as zero (rounding of the positions).
     fn gap_tolerance(&self, x: &State) -> f64 {
         1e-12 * (self.law.gap + x[0].abs() + x[2].abs()) + 1e-300
@@ -371,7 +379,7 @@ impl Flow<4> for Impacting {
     #[inline]
     fn guard(&self, _i: usize, mode: Mode, x: &[f64; 4]) -> f64 {
         if self.contact {
-            self.contact_force(mode, x)
+            self.contact_force(mode, x) + self.force_tolerance()
         } else {
             self.gap(x)
         }
@@ -408,7 +416,7 @@ impl Flow<4> for Impacting {
 
     fn settle(&mut self, mode: Mode, x: &mut [f64; 4]) -> Option<EventKind> {
         if self.contact {
-            if self.contact_force(mode, x) < 0.0 {
+            if self.contact_force(mode, x) < -self.force_tolerance() {
                 self.contact = false;
                 self.tally.releases += 1;
                 return Some(EventKind::Release);
@@ -418,7 +426,7 @@ impl Flow<4> for Impacting {
         let w = x[3] - x[1];
         if self.gap(x).abs() <= self.gap_tolerance(x)
             && w.abs() <= self.graze_velocity(x)
-            && self.closing_acceleration(mode, x) > 0.0
+            && self.closing_acceleration(mode, x) * self.params().m2 > self.force_tolerance()
         {
             self.join(mode, x);
             self.contact = true;

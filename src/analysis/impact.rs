@@ -1,0 +1,515 @@
+//! Impacting orbits: shooting on the impact section, Floquet multipliers
+//! through the impact saltation matrix, the regime of an impacting
+//! attractor and the grazing gap of the non-impacting cycle.
+//!
+//! The section is the impact itself: the state just before an impact, on
+//! g = delta - (x2 - x1) = 0 with w = x2' - x1' > 0, in the coordinates
+//! u = (x1, x1', x2') (x2 = x1 + delta). The return map P takes it to the
+//! state just before the k-th following impact; with Phi the monodromy
+//! from [`ImpactVariational`] (the impact saltation at the first impact,
+//! friction saltations on the way) and f the field there,
+//!
+//! ```text
+//! DP = (I - f n^T / (n^T f)) Phi,   n = grad g = (1, 0, -1, 0),
+//! ```
+//!
+//! restricted to the section. Its eigenvalues are the nontrivial Floquet
+//! multipliers. Orbits with a contact phase (chattering summed to its
+//! accumulation point) have no regular saltation matrix: the shooting says
+//! so instead of returning multipliers.
+
+use nalgebra::Matrix3;
+use serde::Serialize;
+
+use crate::model::{Mat4, Params, State};
+use crate::sim::effects::{ImpactLaw, ImpactVariational, Impacting};
+use crate::sim::{
+    default_initial_state, Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance,
+};
+
+use super::shooting::sort_by_modulus;
+use super::{AnalysisError, AnalysisOptions};
+
+/// A periodic orbit with impacts, located by shooting on the impact section.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ImpactOrbit {
+    /// The state just before the orbit's first impact (g = 0, w > 0).
+    pub x0: State,
+    pub period: f64,
+    /// Impacts per period.
+    pub impacts: usize,
+    /// Phi(T) from just before the first impact to just before the next
+    /// period's, saltation-corrected.
+    pub monodromy: Mat4,
+    /// The return map's Jacobian on (x1, x1', x2').
+    pub map_jacobian: [[f64; 3]; 3],
+    /// Its eigenvalues [re, im], largest modulus first.
+    pub multipliers: Vec<[f64; 2]>,
+    pub stable: bool,
+    /// Closing velocities w- of the impacts over one period (m/s).
+    pub impact_velocities: Vec<f64>,
+    /// Energy of the blows per second, sum of 1/2 mu w-^2 over T (W).
+    pub delivered_power: f64,
+    /// Whether the body sticks to the belt during the period.
+    pub sticks: bool,
+    pub iterations: usize,
+}
+
+/// Watches one return: impact times and velocities, sticks, contacts.
+#[derive(Clone, Default)]
+struct Impacts {
+    times: Vec<f64>,
+    velocities: Vec<f64>,
+    sticks: usize,
+    contact: bool,
+}
+
+impl Observer for Impacts {
+    fn event(&mut self, e: &Event) {
+        match e.kind {
+            EventKind::Impact => {
+                self.times.push(e.t);
+                if let Some([u1, u2]) = e.before {
+                    self.velocities.push(u2 - u1);
+                }
+            }
+            EventKind::Stick => self.sticks += 1,
+            EventKind::Contact => self.contact = true,
+            _ => {}
+        }
+    }
+}
+
+/// One application of the return map from the pre-impact state x.
+struct Return {
+    x: State,
+    t: f64,
+    phi: Mat4,
+    mode: Mode,
+    seen: Impacts,
+}
+
+/// The state on the section for coordinates u = (x1, x1', x2').
+fn on_section(law: &ImpactLaw, u: [f64; 3]) -> State {
+    [u[0], u[1], u[0] + law.gap, u[2]]
+}
+
+/// Integrates from x (just before an impact) to just before the k-th
+/// following impact.
+fn impact_return(
+    p: &Params,
+    law: &ImpactLaw,
+    x: State,
+    k: usize,
+    rtol: f64,
+) -> Result<Return, AnalysisError> {
+    if x[3] - x[1] <= 0.0 {
+        return Err(AnalysisError::NotFound(
+            "the section point is not closing (w <= 0): no impact there".into(),
+        ));
+    }
+    let cfg = SimConfig {
+        tol: Tolerance::new(rtol),
+        ..SimConfig::default()
+    };
+    let mut sim = Simulator::new(ImpactVariational::new(*p, *law), x, cfg)?;
+    let mut seen = Impacts::default();
+    let chunk = p.fast_period();
+    let t_max = 200.0 * chunk + 10.0;
+    loop {
+        let (saved, saved_seen) = (sim.clone(), seen.clone());
+        sim.advance_to(sim.t() + chunk, &mut seen)?;
+        if seen.contact {
+            return Err(AnalysisError::NotFound(
+                "chattering ends in contact on this orbit: no regular saltation, no multipliers"
+                    .into(),
+            ));
+        }
+        if seen.times.len() > k {
+            let tk = seen.times[k];
+            sim = saved;
+            seen = saved_seen;
+            sim.advance_to(tk, &mut seen)?;
+            break;
+        }
+        if sim.t() > t_max {
+            return Err(AnalysisError::NotFound(format!(
+                "fewer than {k} impacts within {t_max:.2} s"
+            )));
+        }
+    }
+    Ok(Return {
+        x: sim.state(),
+        t: sim.t(),
+        phi: ImpactVariational::phi(sim.full_state()),
+        mode: sim.mode(),
+        seen,
+    })
+}
+
+/// The return map's Jacobian on u = (x1, x1', x2').
+fn map_jacobian(p: &Params, law: &ImpactLaw, r: &Return) -> Matrix3<f64> {
+    let f = ImpactVariational::new(*p, *law).field(r.mode, &r.x);
+    let n = [1.0, 0.0, -1.0, 0.0];
+    let nf: f64 = (0..4).map(|k| n[k] * f[k]).sum();
+    let mut full = r.phi;
+    for (i, row) in full.iter_mut().enumerate() {
+        for (j, e) in row.iter_mut().enumerate() {
+            let nphi: f64 = (0..4).map(|k| n[k] * r.phi[k][j]).sum();
+            *e = r.phi[i][j] - f[i] * nphi / nf;
+        }
+    }
+    // u -> x: x1 = u0, x1' = u1, x2 = u0 + delta, x2' = u2.
+    const ROWS: [usize; 3] = [0, 1, 3];
+    Matrix3::from_fn(|i, j| {
+        let row = &full[ROWS[i]];
+        match j {
+            0 => row[0] + row[2],
+            1 => row[1],
+            _ => row[3],
+        }
+    })
+}
+
+/// Newton's method on P(u) = u from a pre-impact state near the section
+/// (its x2 is set from x1 and the gap), with `k` impacts per period.
+pub fn find_impact_orbit(
+    p: &Params,
+    law: &ImpactLaw,
+    start: State,
+    k: usize,
+    opts: &AnalysisOptions,
+) -> Result<ImpactOrbit, AnalysisError> {
+    p.validate()?;
+    law.validate()?;
+    if !(1..=16).contains(&k) {
+        return Err(AnalysisError::Setting {
+            name: "impacts",
+            why: "impacts per period must lie in 1..=16".into(),
+        });
+    }
+    if start.iter().any(|s| !s.is_finite()) {
+        return Err(AnalysisError::Setting {
+            name: "start",
+            why: "the start state must be finite".into(),
+        });
+    }
+    let mut u = [start[0], start[1], start[3]];
+    for it in 0..opts.newton_max {
+        let x = on_section(law, u);
+        let r = impact_return(p, law, x, k, opts.rtol)?;
+        let res = nalgebra::Vector3::new(r.x[0] - u[0], r.x[1] - u[1], r.x[3] - u[2]);
+        let dp = map_jacobian(p, law, &r);
+        if dp.iter().any(|v| !v.is_finite()) {
+            return Err(AnalysisError::NoConvergence {
+                what: "impact shooting",
+                why: "non-finite monodromy (a graze on the orbit)".into(),
+            });
+        }
+        let scale = 1e-3 + u.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+        let delta = (dp - Matrix3::identity())
+            .lu()
+            .solve(&(-res))
+            .ok_or_else(|| AnalysisError::NoConvergence {
+                what: "impact shooting",
+                why: "singular Newton matrix (a multiplier at 1)".into(),
+            })?;
+        if res.amax() < opts.newton_tol * scale.max(1.0) || delta.amax() < 1e-12 * scale {
+            return Ok(orbit_from(p, law, x, r, dp, k, it + 1));
+        }
+        let damp = (0.5 * scale / delta.amax()).min(1.0);
+        for (ui, d) in u.iter_mut().zip(delta.iter()) {
+            *ui += damp * d;
+        }
+        if u.iter().any(|v| !v.is_finite()) {
+            break;
+        }
+    }
+    Err(AnalysisError::NoConvergence {
+        what: "impact shooting",
+        why: format!(
+            "no fixed point of the impact map in {} iterations",
+            opts.newton_max
+        ),
+    })
+}
+
+fn orbit_from(
+    p: &Params,
+    _law: &ImpactLaw,
+    x: State,
+    r: Return,
+    dp: Matrix3<f64>,
+    k: usize,
+    iterations: usize,
+) -> ImpactOrbit {
+    let mut multipliers: Vec<[f64; 2]> = dp
+        .complex_eigenvalues()
+        .iter()
+        .map(|c| [c.re, c.im])
+        .collect();
+    sort_by_modulus(&mut multipliers);
+    let stable = multipliers.iter().all(|m| m[0].hypot(m[1]) < 1.0);
+    let reduced = p.m1 * p.m2 / (p.m1 + p.m2);
+    let velocities: Vec<f64> = r.seen.velocities.iter().take(k).copied().collect();
+    let delivered = velocities
+        .iter()
+        .map(|w| 0.5 * reduced * w * w)
+        .sum::<f64>()
+        / r.t;
+    ImpactOrbit {
+        x0: x,
+        period: r.t,
+        impacts: k,
+        monodromy: r.phi,
+        map_jacobian: std::array::from_fn(|i| std::array::from_fn(|j| dp[(i, j)])),
+        multipliers,
+        stable,
+        impact_velocities: velocities,
+        delivered_power: delivered,
+        sticks: r.seen.sticks > 0,
+        iterations,
+    }
+}
+
+/// What the machine with impacts settles to.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum ImpactRegime {
+    /// No impact after the transient (the gap is wider than the motion).
+    NoImpacts,
+    /// No impact after the transient, striker and body held in contact.
+    ContactHeld,
+    /// A periodic orbit with `impacts` impacts per period.
+    Periodic { orbit: Box<ImpactOrbit> },
+    /// Chattering summed to contact phases on the attractor.
+    ChatterContact {
+        impacts_per_second: f64,
+        impact_velocity: f64,
+        delivered_power: f64,
+    },
+    /// Impacts that no orbit with up to 8 impacts per period closes on.
+    Irregular {
+        impacts_per_second: f64,
+        impact_velocity: f64,
+        delivered_power: f64,
+    },
+}
+
+impl ImpactRegime {
+    /// Short label for tables.
+    pub fn label(&self) -> String {
+        match self {
+            Self::NoImpacts => "no impacts".into(),
+            Self::ContactHeld => "contact held".into(),
+            Self::Periodic { orbit } => format!(
+                "period-1 impacting, {} impact{} per period{}",
+                orbit.impacts,
+                if orbit.impacts == 1 { "" } else { "s" },
+                if orbit.sticks { ", with stick" } else { "" }
+            ),
+            Self::ChatterContact { .. } => "chattering and contact".into(),
+            Self::Irregular { .. } => "irregular impacting".into(),
+        }
+    }
+}
+
+/// Watches the attractor: impacts (pre-impact states) and contacts.
+#[derive(Default)]
+struct Attractor {
+    pre: Vec<(f64, State)>,
+    contacts: usize,
+}
+
+impl Observer for Attractor {
+    fn event(&mut self, e: &Event) {
+        match e.kind {
+            EventKind::Impact => {
+                if let Some([u1, u2]) = e.before {
+                    self.pre.push((e.t, [e.x[0], u1, e.x[2], u2]));
+                }
+            }
+            EventKind::Contact => self.contacts += 1,
+            _ => {}
+        }
+    }
+}
+
+/// Simulates from the machine's start (stuck to the belt at rest) past the
+/// transient and decides what the impacts do; a periodic attractor is
+/// pinned down by shooting with its multipliers.
+pub fn impact_regime(
+    p: &Params,
+    law: &ImpactLaw,
+    opts: &AnalysisOptions,
+) -> Result<ImpactRegime, AnalysisError> {
+    p.validate()?;
+    law.validate()?;
+    let cfg = SimConfig {
+        tol: Tolerance::new(opts.sim_rtol.min(1e-8)),
+        ..SimConfig::default()
+    };
+    let mut sim = Simulator::new(Impacting::new(*p, *law), default_initial_state(p.v), cfg)?;
+    sim.advance_to(opts.transient, &mut ())?;
+    let before = sim.flow().tally();
+    let window = 40.0 * p.fast_period() * opts.returns as f64;
+    let mut seen = Attractor::default();
+    sim.advance_to(opts.transient + window, &mut seen)?;
+    let after = sim.flow().tally();
+    let rate = (after.impacts - before.impacts) as f64 / window;
+    let power = (after.delivered - before.delivered) / window;
+    let count = (after.impacts - before.impacts).max(1) as f64;
+    let velocity = (after.sum_w - before.sum_w) / count;
+    if seen.pre.is_empty() {
+        return Ok(if sim.flow().in_contact() {
+            ImpactRegime::ContactHeld
+        } else {
+            ImpactRegime::NoImpacts
+        });
+    }
+    if seen.contacts > 0 {
+        return Ok(ImpactRegime::ChatterContact {
+            impacts_per_second: rate,
+            impact_velocity: velocity,
+            delivered_power: power,
+        });
+    }
+    // The smallest k with which the last impacts nearly repeat.
+    let n = seen.pre.len();
+    let scale = |x: &State| 1e-3 + x.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+    for k in 1..=8.min(n.saturating_sub(1)) {
+        let (a, b) = (seen.pre[n - 1 - k].1, seen.pre[n - 1].1);
+        let gap = (0..4).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
+        if gap < 1e-4 * scale(&b) {
+            if let Ok(orbit) = find_impact_orbit(p, law, b, k, opts) {
+                return Ok(ImpactRegime::Periodic {
+                    orbit: Box::new(orbit),
+                });
+            }
+        }
+    }
+    Ok(ImpactRegime::Irregular {
+        impacts_per_second: rate,
+        impact_velocity: velocity,
+        delivered_power: power,
+    })
+}
+
+/// The gap at which impacts begin: max(x2 - x1) over the non-impacting
+/// attractor's cycle (found by shooting), located as the section
+/// x2' - x1' = 0 falling on one period.
+pub fn grazing_gap(p: &Params, opts: &AnalysisOptions) -> Result<f64, AnalysisError> {
+    let orbit = super::attractor_orbit_for(p, opts)?;
+    let cfg = SimConfig {
+        tol: Tolerance::new(opts.rtol),
+        section: Some(crate::sim::Section {
+            normal: [0.0, -1.0, 0.0, 1.0],
+            offset: 0.0,
+            direction: -1,
+        }),
+        ..SimConfig::default()
+    };
+    let mut sim = Simulator::new(crate::sim::effects::BodyStriker::new(*p), orbit.x0, cfg)?;
+    let mut log = crate::sim::EventLog::default();
+    sim.advance_to(orbit.period, &mut log)?;
+    log.events
+        .iter()
+        .filter(|e| e.kind == EventKind::Section)
+        .map(|e| e.x[2] - e.x[0])
+        .fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.max(d))))
+        .ok_or_else(|| AnalysisError::NotFound("no maximum of x2 - x1 on the cycle".into()))
+}
+
+/// One gap of the study `stickslip study impact`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GapPoint {
+    /// delta (m).
+    pub gap: f64,
+    pub regime: String,
+    /// Impacts per period of a periodic impacting attractor.
+    pub impacts_per_period: Option<usize>,
+    pub period: Option<f64>,
+    /// Mean closing velocity w- of the impacts (m/s; 0 without impacts).
+    pub impact_velocity: f64,
+    pub impacts_per_second: f64,
+    /// Energy of the blows per second (W): the drill's figure of merit.
+    pub delivered_power: f64,
+    /// Floquet multipliers of the periodic attractor (largest first).
+    pub multipliers: Vec<[f64; 2]>,
+}
+
+/// The gap study: what the impacts do as delta varies, with the grazing gap
+/// of the non-impacting cycle (where impacts begin) when that cycle exists.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GapSweep {
+    pub restitution: f64,
+    pub grazing_gap: Option<f64>,
+    pub points: Vec<GapPoint>,
+}
+
+/// Sweeps the gap at fixed parameters and restitution (in parallel).
+pub fn gap_sweep(
+    p: &Params,
+    restitution: f64,
+    gaps: &[f64],
+    opts: &AnalysisOptions,
+) -> Result<GapSweep, AnalysisError> {
+    use rayon::prelude::*;
+    p.validate()?;
+    for &gap in gaps {
+        ImpactLaw { gap, restitution }.validate()?;
+    }
+    let points = gaps
+        .par_iter()
+        .map(|&gap| {
+            let law = ImpactLaw { gap, restitution };
+            let regime = impact_regime(p, &law, opts)?;
+            Ok(gap_point(gap, &regime))
+        })
+        .collect::<Result<Vec<_>, AnalysisError>>()?;
+    Ok(GapSweep {
+        restitution,
+        grazing_gap: grazing_gap(p, opts).ok(),
+        points,
+    })
+}
+
+fn gap_point(gap: f64, regime: &ImpactRegime) -> GapPoint {
+    let mut point = GapPoint {
+        gap,
+        regime: regime.label(),
+        impacts_per_period: None,
+        period: None,
+        impact_velocity: 0.0,
+        impacts_per_second: 0.0,
+        delivered_power: 0.0,
+        multipliers: Vec::new(),
+    };
+    match regime {
+        ImpactRegime::NoImpacts | ImpactRegime::ContactHeld => {}
+        ImpactRegime::Periodic { orbit } => {
+            let n = orbit.impact_velocities.len().max(1) as f64;
+            point.impacts_per_period = Some(orbit.impacts);
+            point.period = Some(orbit.period);
+            point.impact_velocity = orbit.impact_velocities.iter().sum::<f64>() / n;
+            point.impacts_per_second = orbit.impacts as f64 / orbit.period;
+            point.delivered_power = orbit.delivered_power;
+            point.multipliers = orbit.multipliers.clone();
+        }
+        ImpactRegime::ChatterContact {
+            impacts_per_second,
+            impact_velocity,
+            delivered_power,
+        }
+        | ImpactRegime::Irregular {
+            impacts_per_second,
+            impact_velocity,
+            delivered_power,
+        } => {
+            point.impact_velocity = *impact_velocity;
+            point.impacts_per_second = *impacts_per_second;
+            point.delivered_power = *delivered_power;
+        }
+    }
+    point
+}

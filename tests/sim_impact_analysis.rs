@@ -122,3 +122,35 @@ fn grazing_gap_and_regimes() {
     let slip = impact_regime(&p, &law(0.03), &opts).unwrap();
     assert_eq!(slip.label(), "period-1 impacting, 1 impact per period");
 }
+
+/// The gap study over three gaps: an impacting slip cycle, an impacting
+/// stick-slip cycle and no impacts above the grazing gap; rates and power
+/// follow from each orbit.
+#[test]
+fn gap_sweep_reads_the_regimes() {
+    use stickslip::analysis::gap_sweep;
+    let p = Params::paper(1.0, 0.3);
+    let s = gap_sweep(&p, 0.5, &[0.03, 0.056, 0.07], &AnalysisOptions::default()).unwrap();
+    let dg = s.grazing_gap.unwrap();
+    assert!(dg > 0.056 && dg < 0.07, "{dg}");
+    let labels: Vec<&str> = s.points.iter().map(|q| q.regime.as_str()).collect();
+    assert_eq!(
+        labels,
+        [
+            "period-1 impacting, 1 impact per period",
+            "period-1 impacting, 1 impact per period, with stick",
+            "no impacts"
+        ]
+    );
+    for q in &s.points[..2] {
+        let t = q.period.unwrap();
+        assert!((q.impacts_per_second - 1.0 / t).abs() < 1e-12);
+        let mu = p.m1 * p.m2 / (p.m1 + p.m2);
+        let w = q.impact_velocity;
+        assert!((q.delivered_power - 0.5 * mu * w * w / t).abs() < 1e-9);
+        assert!(q.multipliers[0][0].hypot(q.multipliers[0][1]) < 1.0);
+    }
+    assert_eq!(s.points[2].delivered_power, 0.0);
+    assert!(gap_sweep(&p, 1.5, &[0.01], &AnalysisOptions::default()).is_err());
+    assert!(gap_sweep(&p, 0.5, &[-0.01], &AnalysisOptions::default()).is_err());
+}

@@ -26,6 +26,8 @@ struct Attractor {
     min_y: f64,
     stick_since: Option<f64>,
     stick_time: f64,
+    /// The transient stopped early on the stable equilibrium.
+    settled: bool,
 }
 
 impl Observer for Attractor {
@@ -60,26 +62,109 @@ fn distance(p: &Params, eq: &Equilibrium, x: &State) -> f64 {
 
 /// Classifies the long-time behaviour at `p` (see the module docs).
 pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, AnalysisError> {
+    classify_cold(p, opts).map(|(c, _)| c)
+}
+
+/// [`classify`], with the stable cycle it found (the seed of a warm start).
+pub(crate) fn classify_cold(
+    p: &Params,
+    opts: &AnalysisOptions,
+) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
+    classify_from_rest(p, opts, false)
+}
+
+/// The transient from the stuck start; with `settle`, it stops as soon as
+/// the state is within 1e-3 of the stable equilibrium's offset (the test
+/// [`classify`] applies after the whole transient), checked every second.
+fn classify_from_rest(
+    p: &Params,
+    opts: &AnalysisOptions,
+    settle: bool,
+) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
     p.validate()?;
     if p.v <= 0.0 {
-        return Ok(Classification {
-            regime: Regime::Other,
-            detail: "stuck (belt at rest)".into(),
-            period: None,
-            min_y: 0.0,
-            stick_fraction: 1.0,
-            multipliers: vec![],
-            segments: vec!["stick".into()],
-        });
+        return Ok((
+            Classification {
+                regime: Regime::Other,
+                detail: "stuck (belt at rest)".into(),
+                period: None,
+                min_y: 0.0,
+                stick_fraction: 1.0,
+                multipliers: vec![],
+                segments: vec!["stick".into()],
+            },
+            None,
+        ));
     }
     let eq = equilibrium(p)?;
-    let first = classify_after(p, &eq, opts, opts.transient)?;
+    let first = classify_after(p, &eq, opts, opts.transient, settle)?;
     // Near a bifurcation the approach is slow and Newton may start too far
     // away: look again after a longer transient before giving up.
-    if first.regime == Regime::Other && !first.detail.starts_with("coexisting") {
-        return classify_after(p, &eq, opts, 5.0 * opts.transient);
+    if first.0.regime == Regime::Other && !first.0.detail.starts_with("coexisting") {
+        return classify_after(p, &eq, opts, 5.0 * opts.transient, false);
     }
     Ok(first)
+}
+
+/// The options of warm-start shooting: rtol `opts.warm_rtol` and a Newton
+/// tolerance to match, at most 8 iterations (a seed that far off is no
+/// warm start; the transient decides).
+fn warm_options(opts: &AnalysisOptions) -> AnalysisOptions {
+    AnalysisOptions {
+        rtol: opts.warm_rtol.max(opts.rtol),
+        newton_tol: opts.newton_tol.max(opts.warm_rtol),
+        newton_max: opts.newton_max.min(8),
+        ..opts.clone()
+    }
+}
+
+/// Classifies `p` starting from a neighbour's stable cycle `seed`: shooting
+/// from it (at `opts.warm_rtol`) replaces the transient when the
+/// equilibrium is unstable and the cycle found is stable. Otherwise the
+/// transient from the stuck start decides, stopped once it has settled on
+/// a stable equilibrium; where it settles there but the seed leads to a
+/// stable cycle, both attractors are reported ("coexisting"), not hidden.
+pub(crate) fn classify_warm(
+    p: &Params,
+    opts: &AnalysisOptions,
+    seed: Option<&PeriodicOrbit>,
+) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
+    p.validate()?;
+    if p.v <= 0.0 {
+        return classify_cold(p, opts);
+    }
+    let eq = equilibrium(p)?;
+    let scale = eq.x[0].abs().max(1e-9);
+    let wopts = warm_options(opts);
+    let cycle = || {
+        let s = seed?;
+        find_orbit(p, s.x0, s.period, &wopts)
+            .ok()
+            .filter(|o| o.stable && distance(p, &eq, &o.x0) > 1e-3 * scale)
+    };
+    if !eq.stable {
+        if let Some(o) = cycle() {
+            let (regime, detail) = cycle_regime(&o);
+            return Ok((from_orbit(&o, regime, detail.into()), Some(o)));
+        }
+        return classify_cold(p, opts);
+    }
+    let (c, orbit) = classify_from_rest(p, opts, true)?;
+    if c.regime != Regime::I {
+        return Ok((c, orbit));
+    }
+    match cycle() {
+        Some(o) => {
+            let (_, detail) = cycle_regime(&o);
+            let c = from_orbit(
+                &o,
+                Regime::Other,
+                format!("coexisting: stable equilibrium and {detail}"),
+            );
+            Ok((c, Some(o)))
+        }
+        None => Ok((c, None)),
+    }
 }
 
 fn classify_after(
@@ -87,11 +172,18 @@ fn classify_after(
     eq: &Equilibrium,
     opts: &AnalysisOptions,
     transient: f64,
-) -> Result<Classification, AnalysisError> {
+    settle: bool,
+) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
     let eq = eq.clone();
-    let att = simulate_attractor(p, opts, transient)?;
     let scale = eq.x[0].abs().max(1e-9);
     let amp = |x: &State| distance(p, &eq, x);
+    let settled = |x: &State| amp(x).max(x[1].abs() / p.omega1()) < 1e-3 * scale;
+    let att = simulate_attractor(
+        p,
+        opts,
+        transient,
+        (settle && eq.stable).then_some(&settled),
+    )?;
     let equilibrium_result = || Classification {
         regime: Regime::I,
         detail: "equilibrium".into(),
@@ -101,15 +193,21 @@ fn classify_after(
         multipliers: vec![],
         segments: vec!["slip+".into()],
     };
+    if att.settled {
+        return Ok((equilibrium_result(), None));
+    }
     let Some(&(t_last, x_last)) = att.sections.last() else {
-        return Ok(if eq.stable {
-            equilibrium_result()
-        } else {
-            other(&att, "no oscillation through x1' = 0")
-        });
+        return Ok((
+            if eq.stable {
+                equilibrium_result()
+            } else {
+                other(&att, "no oscillation through x1' = 0")
+            },
+            None,
+        ));
     };
     if eq.stable && amp(&x_last) < 1e-3 * scale {
-        return Ok(equilibrium_result());
+        return Ok((equilibrium_result(), None));
     }
     let t_guess = match att.sections.len() {
         n if n >= 2 => t_last - att.sections[n - 2].0,
@@ -119,23 +217,25 @@ fn classify_after(
     match orbit {
         Some(o) if o.stable && distance(p, &eq, &o.x0) > 1e-3 * scale => {
             let (regime, detail) = cycle_regime(&o);
-            if eq.stable {
-                return Ok(from_orbit(
+            let c = if eq.stable {
+                from_orbit(
                     &o,
                     Regime::Other,
                     format!("coexisting: stable equilibrium and {detail}"),
-                ));
-            }
-            Ok(from_orbit(&o, regime, detail.into()))
+                )
+            } else {
+                from_orbit(&o, regime, detail.into())
+            };
+            Ok((c, Some(o)))
         }
-        _ if eq.stable => Ok(equilibrium_result()),
-        _ => Ok(other(&att, &period_k(&att, p, &eq))),
+        _ if eq.stable => Ok((equilibrium_result(), None)),
+        _ => Ok((other(&att, &period_k(&att, p, &eq)), None)),
     }
 }
 
 /// The cycle the simulation from the stuck start settles on, pinned down by shooting.
 pub(crate) fn attractor_orbit(p: &Params, opts: &AnalysisOptions) -> Option<PeriodicOrbit> {
-    let att = simulate_attractor(p, opts, opts.transient).ok()?;
+    let att = simulate_attractor(p, opts, opts.transient, None).ok()?;
     let n = att.sections.len();
     let &(t_last, x_last) = att.sections.last()?;
     let t_guess = if n >= 2 {
@@ -219,10 +319,13 @@ fn period_k(att: &Attractor, p: &Params, eq: &Equilibrium) -> String {
 }
 
 /// Simulates the transient from the stuck start, then records returns.
+/// With `settled`, the transient goes in 1 s steps and stops (with
+/// `Attractor::settled`) once `settled` holds for the state.
 fn simulate_attractor(
     p: &Params,
     opts: &AnalysisOptions,
     transient: f64,
+    settled: Option<&dyn Fn(&State) -> bool>,
 ) -> Result<Attractor, AnalysisError> {
     let cfg = SimConfig {
         tol: Tolerance::new(opts.sim_rtol),
@@ -230,7 +333,21 @@ fn simulate_attractor(
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(BodyStriker::new(*p), default_initial_state(p.v), cfg)?;
-    sim.advance_to(transient, &mut ())?;
+    if let Some(done) = settled {
+        while sim.t() < transient {
+            sim.advance_to((sim.t() + 1.0).min(transient), &mut ())?;
+            if done(&sim.state()) {
+                return Ok(Attractor {
+                    v: p.v,
+                    min_y: p.v,
+                    settled: true,
+                    ..Attractor::default()
+                });
+            }
+        }
+    } else {
+        sim.advance_to(transient, &mut ())?;
+    }
     let dt = fast_period(p) / 40.0;
     sim.set_config(SimConfig {
         output_dt: Some(dt),

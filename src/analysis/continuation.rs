@@ -49,16 +49,60 @@ fn section_state(z: &DVector<f64>) -> State {
     [z[0], 0.0, z[1], z[2]]
 }
 
-/// Newton's corrector plus tangent predictor along F(z) = 0.
-#[allow(clippy::too_many_arguments)]
+/// How far the polyline of a two-parameter curve may stray: its chords
+/// must stay within `tol[0]` of the curve in z[idx[0]] or `tol[1]` in z[idx[1]].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ChordTol {
+    pub idx: [usize; 2],
+    pub tol: [f64; 2],
+}
+
+/// Step control of [`trace`]: the first and largest step (scaled arclength),
+/// the number of points, and optionally the chord tolerance.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Steps {
+    pub ds0: f64,
+    pub ds_max: f64,
+    pub points: usize,
+    pub chord: Option<ChordTol>,
+}
+
+/// Newton iterations of the corrector above which the next step is
+/// shorter and at or below which it may grow (a converged point is kept:
+/// near non-smooth points the iteration count is noisy).
+const NEWTON_SLOW: usize = 5;
+const NEWTON_FAST: usize = 2;
+
+/// The chord's distance from the curve in units of the tolerance, from the
+/// predictor's miss `zn - pred` (a curve of curvature k misses the tangent
+/// by k ds^2 / 2 and its chord by k ds^2 / 8): the part of the miss across
+/// the chord, divided by 4, times sqrt 2 (the distance along either axis
+/// is at most sqrt 2 times the distance across the chord in tolerance units).
+fn chord_error(c: &ChordTol, z: &DVector<f64>, zn: &DVector<f64>, pred: &DVector<f64>) -> f64 {
+    let at = |x: &DVector<f64>| [x[c.idx[0]] / c.tol[0], x[c.idx[1]] / c.tol[1]];
+    let (a, b, q) = (at(z), at(zn), at(pred));
+    let chord = [b[0] - a[0], b[1] - a[1]];
+    let miss = [b[0] - q[0], b[1] - q[1]];
+    let len = chord[0].hypot(chord[1]);
+    let across = if len > 0.0 {
+        (miss[0] * chord[1] - miss[1] * chord[0]).abs() / len
+    } else {
+        miss[0].hypot(miss[1])
+    };
+    std::f64::consts::SQRT_2 * across / 4.0
+}
+
+/// Newton's corrector plus tangent predictor along F(z) = 0, with the step
+/// controlled by the corrector's work and, given `steps.chord`, by the
+/// curvature (a step whose chord would stray more than half the tolerance
+/// from the curve is retried shorter; one within 0.3 of it may grow).
 pub(crate) fn trace(
     prob: &dyn Problem,
     z0: DVector<f64>,
     fix: DVector<f64>,
     dir: DVector<f64>,
     w: &DVector<f64>,
-    ds0: f64,
-    steps: usize,
+    steps: Steps,
     keep_going: &mut dyn FnMut(&DVector<f64>) -> bool,
 ) -> Vec<DVector<f64>> {
     let scaled = |z: &DVector<f64>| z.component_div(w);
@@ -67,7 +111,7 @@ pub(crate) fn trace(
     // Correct the start with the constraint "stay at fix . z = fix . z0",
     // then take the tangent oriented along `dir`.
     let fix = scaled(&fix).normalize();
-    let Some(mut z) = correct(prob, &scaled(&z0), &fix, &scaled(&z0), 0.0, w) else {
+    let Some((mut z, _)) = correct(prob, &scaled(&z0), &fix, &scaled(&z0), 0.0, w) else {
         return out;
     };
     let Some(mut tau) = tangent(prob, &z, &fix, w) else {
@@ -77,33 +121,51 @@ pub(crate) fn trace(
         tau = -tau;
     }
     out.push(unscaled(&z));
-    let mut ds = ds0;
+    let mut ds = steps.ds0;
+    let ds_min = steps.ds0 * 1e-3;
     let mut fails = 0;
-    while out.len() < steps && fails < 6 {
+    while out.len() < steps.points && fails < 12 && ds >= ds_min {
         let pred = &z + &tau * ds;
-        match correct(prob, &pred, &tau, &z, ds, w) {
-            Some(zn) => {
-                let secant = (&zn - &z).normalize();
-                tau = if secant.dot(&tau) < 0.0 {
-                    -secant
-                } else {
-                    secant
-                };
-                z = zn;
-                let zu = unscaled(&z);
-                let go = keep_going(&zu);
-                out.push(zu);
-                if !go {
-                    break;
-                }
-                fails = 0;
-                ds = (ds * 1.3).min(4.0 * ds0);
-            }
-            None => {
-                ds *= 0.5;
-                fails += 1;
-            }
+        let Some((zn, iters)) = correct(prob, &pred, &tau, &z, ds, w) else {
+            ds *= 0.5;
+            fails += 1;
+            continue;
+        };
+        let (zu, zpu, predu) = (unscaled(&zn), unscaled(&z), unscaled(&pred));
+        let err = steps
+            .chord
+            .map_or(0.0, |c| chord_error(&c, &zpu, &zu, &predu));
+        if err > 0.5 {
+            // Too curved: shorter, by the error's square root (the chord
+            // error grows like ds^2).
+            ds *= (0.4 / err).sqrt().clamp(0.2, 0.8);
+            fails += 1;
+            continue;
         }
+        let secant = (&zn - &z).normalize();
+        tau = if secant.dot(&tau) < 0.0 {
+            -secant
+        } else {
+            secant
+        };
+        z = zn;
+        let go = keep_going(&zu);
+        out.push(zu);
+        if !go {
+            break;
+        }
+        fails = 0;
+        let grow: f64 = match iters {
+            i if i <= NEWTON_FAST => 1.5,
+            i if i > NEWTON_SLOW => 0.7,
+            _ => 1.15,
+        };
+        let grow = if err > 0.0 {
+            grow.min((0.3 / err).sqrt().max(1.0))
+        } else {
+            grow
+        };
+        ds = (ds * grow).min(steps.ds_max);
     }
     out
 }
@@ -140,10 +202,10 @@ fn correct(
     zk: &DVector<f64>,
     ds: f64,
     w: &DVector<f64>,
-) -> Option<DVector<f64>> {
+) -> Option<(DVector<f64>, usize)> {
     let n = prob.dim();
     let mut s = start.clone();
-    for _ in 0..16 {
+    for it in 0..16 {
         let z = s.component_mul(w);
         let (f, j) = prob.eval(&z).ok()?;
         if f.iter().chain(j.iter()).any(|v| !v.is_finite()) {
@@ -167,7 +229,7 @@ fn correct(
             return None;
         }
         if d.amax() < 1e-8 {
-            return Some(s);
+            return Some((s, it + 1));
         }
     }
     None
@@ -284,7 +346,13 @@ pub fn continue_cycles(
         lambda0.abs().max(0.05),
     ]);
     let d = DVector::from_vec(vec![0.0, 0.0, 0.0, dir.signum()]);
-    let zs = trace(&prob, z0, d.clone(), d, &w, 0.05, steps, &mut |_| true);
+    let control = Steps {
+        ds0: 0.05,
+        ds_max: 0.2,
+        points: steps,
+        chord: None,
+    };
+    let zs = trace(&prob, z0, d.clone(), d, &w, control, &mut |_| true);
     if zs.is_empty() {
         return Err(AnalysisError::NoConvergence {
             what: "cycle continuation",

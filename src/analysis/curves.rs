@@ -14,7 +14,7 @@ use nalgebra::DVector;
 use crate::model::{Params, State};
 
 use super::classify::attractor_orbit;
-use super::continuation::{trace, GsProblem, SsProblem};
+use super::continuation::{trace, ChordTol, GsProblem, SsProblem, Steps};
 use super::hopf::hopf_cycle_guess;
 use super::{hopf_mu, AnalysisError, AnalysisOptions, Curve, CurveKind};
 
@@ -71,8 +71,7 @@ pub fn gs_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, Ana
         fix.clone(),
         fix,
         &w,
-        0.5,
-        4 * opts.curve_points,
+        curve_steps(opts),
         &mut |z| in_window(p, z),
     );
     if zs.is_empty() {
@@ -81,11 +80,28 @@ pub fn gs_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, Ana
             why: "no grazing cycle near the Hopf point".into(),
         });
     }
-    Ok(zs
-        .iter()
-        .filter(|z| in_window(p, z))
-        .map(|z| [z[3], z[4]])
-        .collect())
+    Ok(clipped(p, &zs))
+}
+
+/// The (v, mu) points of a traced curve inside the window, plus the chord's
+/// crossing of mu = MU_MAX where the curve leaves through the top (so the
+/// polyline reaches the edge of the diagram).
+fn clipped(p: &Params, zs: &[DVector<f64>]) -> Vec<[f64; 2]> {
+    let mut out = Vec::new();
+    for (k, z) in zs.iter().enumerate() {
+        if in_window(p, z) {
+            out.push([z[3], z[4]]);
+            continue;
+        }
+        let Some(prev) = k.checked_sub(1).map(|j| &zs[j]) else {
+            continue;
+        };
+        if in_window(p, prev) && z[4] > MU_MAX {
+            let t = (MU_MAX - prev[4]) / (z[4] - prev[4]);
+            out.push([prev[3] + t * (z[3] - prev[3]), MU_MAX]);
+        }
+    }
+    out
 }
 
 /// The SS curve as (v, mu) points along the curve.
@@ -120,32 +136,22 @@ pub fn ss_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, Ana
     let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v, mu_s]);
     let w = curve_weights(&x);
     let fix = DVector::from_vec(vec![0.0, 0.0, 0.0, 0.0, 1.0]);
-    let steps = 4 * opts.curve_points;
+    let steps = curve_steps(opts);
     let up = trace(
         &prob,
         z0.clone(),
         fix.clone(),
         fix.clone(),
         &w,
-        0.5,
         steps,
         &mut |z| in_window(p, z),
     );
-    let down = trace(&prob, z0, fix.clone(), -fix, &w, 0.5, steps, &mut |z| {
+    let down = trace(&prob, z0, fix.clone(), -fix, &w, steps, &mut |z| {
         in_window(p, z)
     });
-    let mut pts: Vec<[f64; 2]> = up
-        .iter()
-        .rev()
-        .filter(|z| in_window(p, z))
-        .map(|z| [z[3], z[4]])
-        .collect();
-    pts.extend(
-        down.iter()
-            .skip(1)
-            .filter(|z| in_window(p, z))
-            .map(|z| [z[3], z[4]]),
-    );
+    let mut pts: Vec<[f64; 2]> = clipped(p, &up);
+    pts.reverse();
+    pts.extend(clipped(p, &down).into_iter().skip(1));
     Ok(pts)
 }
 
@@ -155,6 +161,23 @@ pub fn gs_mu(curve: &[[f64; 2]], v: f64) -> Option<f64> {
         let ([v0, m0], [v1, m1]) = (w[0], w[1]);
         ((v0 - v) * (v1 - v) <= 0.0 && v0 != v1).then(|| m0 + (m1 - m0) * (v - v0) / (v1 - v0))
     })
+}
+
+/// Largest distance (v in m/s, mu) of a curve's polyline from the curve.
+pub const CURVE_TOL: [f64; 2] = [0.005, 0.002];
+
+/// Step control of the GS and SS continuations: chords within
+/// [`CURVE_TOL`] (in v or in mu) of the curve, at most 10 x curve_points.
+fn curve_steps(opts: &AnalysisOptions) -> Steps {
+    Steps {
+        ds0: 0.5,
+        ds_max: 2.0,
+        points: 10 * opts.curve_points.max(2),
+        chord: Some(ChordTol {
+            idx: [3, 4],
+            tol: CURVE_TOL,
+        }),
+    }
 }
 
 /// Scales of the unknowns (x1, x2, x2', v, mu) of a two-parameter curve,

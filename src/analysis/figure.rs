@@ -54,7 +54,7 @@ pub fn draw_diagram(
     } else {
         cells.iter().map(|c| c.v).fold(0.0, f64::max) * 1.02
     };
-    let root = BitMapBackend::new(path, (900, 700)).into_drawing_area();
+    let root = BitMapBackend::new(path, figure_size(cells)).into_drawing_area();
     root.fill(&WHITE).map_err(fig_err)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(
@@ -120,6 +120,24 @@ pub fn draw_diagram(
         .map_err(fig_err)?;
     root.present().map_err(fig_err)?;
     Ok(())
+}
+
+/// 900 x 700, or larger so that every map cell gets at least a pixel
+/// (the plot area is the figure less about 100 x 130 pixels of margins).
+fn figure_size(cells: &[MapCell]) -> (u32, u32) {
+    let count = |values: Vec<f64>| {
+        let mut v = values;
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+        v.len() as u32
+    };
+    if cells.is_empty() {
+        return (900, 700);
+    }
+    let nv = count(cells.iter().map(|c| c.v).collect());
+    let nm = count(cells.iter().map(|c| c.mu).collect());
+    // The axes reach 2-5% past the cells: 10% spare keeps a pixel per cell.
+    ((nv + nv / 10 + 110).max(900), (nm + nm / 10 + 140).max(700))
 }
 
 /// The grid spacing of a set of axis values.

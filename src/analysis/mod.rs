@@ -1,11 +1,13 @@
 //! Bifurcation analysis of the paper's Section 5: equilibria and the Hopf
 //! curve, periodic orbits by shooting (with saltation-corrected monodromy
 //! matrices), continuation of the grazing-sliding (GS) and switching-sliding
-//! (SS) curves, the regime classification of Fig. 3 and brute-force maps.
+//! (SS) curves, the regime classification of Fig. 3 and regime maps (brute
+//! force, adaptive, warm-started).
 //!
 //! No GUI dependency; the app calls [`classify`], [`fig3_curves`],
 //! [`regime_map`] and [`hopf_mu`] live.
 
+mod adaptive_map;
 mod classify;
 mod continuation;
 mod curves;
@@ -19,13 +21,14 @@ mod shooting;
 mod smooth;
 mod types;
 
+pub use adaptive_map::{refined_map, MapResult, MapStrategy};
 pub use classify::{attractor_orbit_for, classify, cycle_regime_of};
 pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
-pub use curves::{fig3_curves, gs_curve, gs_mu, ss_curve};
+pub use curves::{fig3_curves, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibrium::{equilibrium, Equilibrium};
 pub use error::AnalysisError;
 pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
-pub use map::{regime_map, MapCell, MapGrid, Progress};
+pub use map::{regime_map, regime_map_rows, MapCell, MapGrid, Progress, MAX_MAP_CELLS};
 pub use options::AnalysisOptions;
 pub use shooting::{find_orbit, PeriodicOrbit};
 pub use smooth::{slip_cycle, SlipCycle};

@@ -17,6 +17,9 @@ pub struct AnalysisOptions {
     pub newton_max: usize,
     /// Points per curve of Fig. 3.
     pub curve_points: usize,
+    /// Relative tolerance of warm-start shooting in maps (only the cycle's
+    /// stability and segments decide a cell; the figures keep ~1e-8).
+    pub warm_rtol: f64,
 }
 
 impl Default for AnalysisOptions {
@@ -29,6 +32,7 @@ impl Default for AnalysisOptions {
             newton_tol: 1e-11,
             newton_max: 30,
             curve_points: 40,
+            warm_rtol: 1e-8,
         }
     }
 }

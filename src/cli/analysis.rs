@@ -2,12 +2,11 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::Ordering;
 
 use clap::Subcommand;
 use serde_json::json;
 
-use crate::analysis::{self, AnalysisError, AnalysisOptions, MapGrid, Progress};
+use crate::analysis::{self, AnalysisError, AnalysisOptions};
 
 use super::{parse_range, CliError, ParamArgs, Range, ShapeArgs};
 
@@ -55,41 +54,10 @@ pub enum AnalysisCommand {
         #[command(flatten)]
         shape: ShapeArgs,
     },
-    /// A brute-force regime map: CSV columns v,mu,regime,period,min_y,stick_fraction.
-    Map {
-        #[arg(long, value_parser = parse_range)]
-        v: Range,
-        #[arg(long, value_parser = parse_range)]
-        mu: Range,
-        #[arg(long)]
-        out: PathBuf,
-        #[arg(long)]
-        png: Option<PathBuf>,
-        /// Compute only slice I of N (I in 1..=N, slices of mu rows; only
-        /// slice 1 writes the CSV header, so the files concatenate).
-        #[arg(long, value_parser = parse_tile)]
-        tile: Option<(usize, usize)>,
-        #[command(flatten)]
-        shape: ShapeArgs,
-    },
-}
-
-fn parse_tile(s: &str) -> Result<(usize, usize), String> {
-    let (a, b) = s
-        .split_once('/')
-        .ok_or_else(|| format!("expected I/N, got `{s}`"))?;
-    let i: usize = a
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{a}` is not a whole number"))?;
-    let n: usize = b
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{b}` is not a whole number"))?;
-    if n == 0 || i == 0 || i > n {
-        return Err(format!("need 1 <= I <= N, got {i}/{n}"));
-    }
-    Ok((i, n))
+    /// A regime map (brute force, `--warm` or `--adaptive`): CSV columns
+    /// v,mu,regime,period,min_y,stick_fraction (+ computed when adaptive);
+    /// `map merge` joins tiles.
+    Map(Box<super::map::MapArgs>),
 }
 
 fn cli_err(e: AnalysisError) -> CliError {
@@ -123,13 +91,7 @@ fn fmt_opt(x: Option<f64>) -> String {
     x.map_or(String::new(), |v| format!("{v}"))
 }
 
-/// The points I-IV of Fig. 3 (see the analysis report) for labels.
-const LABELS: [(f64, f64, &str); 4] = [
-    (2.45, 0.2, "I"),
-    (2.12, 0.37, "II"),
-    (0.3, 0.5, "III"),
-    (1.2, 0.5, "IV"),
-];
+use super::map::LABELS;
 
 pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
     let opts = AnalysisOptions::default();
@@ -250,66 +212,6 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 }
             }
         }
-        AnalysisCommand::Map {
-            v,
-            mu,
-            out,
-            png,
-            tile,
-            shape,
-        } => {
-            let p = shape.params()?;
-            let (i, n) = tile.unwrap_or((1, 1));
-            let rows = mu.count;
-            let (r0, r1) = ((i - 1) * rows / n, i * rows / n);
-            if r0 >= r1 {
-                return Err(CliError::Usage(format!(
-                    "tile {i}/{n} of {rows} mu rows is empty"
-                )));
-            }
-            let mu_vals: Vec<f64> = mu.values().collect();
-            let grid = MapGrid {
-                v: (v.start, v.end, v.count),
-                mu: (mu_vals[r0], mu_vals[r1 - 1], r1 - r0),
-            };
-            let progress = Progress::default();
-            let cells = std::thread::scope(|s| {
-                let job = s.spawn(|| analysis::regime_map(&p, &grid, &opts, &progress));
-                while !job.is_finished() {
-                    std::thread::sleep(std::time::Duration::from_millis(500));
-                    let (d, t) = (
-                        progress.done.load(Ordering::Relaxed),
-                        progress.total.load(Ordering::Relaxed),
-                    );
-                    eprint!("\rmap: {d}/{t} cells");
-                }
-                eprintln!();
-                job.join().unwrap_or(Err(AnalysisError::Cancelled))
-            })
-            .map_err(cli_err)?;
-            let mut csv = if i == 1 {
-                String::from("v,mu,regime,period,min_y,stick_fraction\n")
-            } else {
-                String::new()
-            };
-            for c in &cells {
-                csv += &format!(
-                    "{},{},{},{},{},{}\n",
-                    c.v,
-                    c.mu,
-                    c.regime,
-                    fmt_opt(c.period),
-                    c.min_y,
-                    c.stick_fraction
-                );
-            }
-            write_file(&out, &csv)?;
-            if let Some(path) = &png {
-                let curves = analysis::fig3_curves(&p, &opts).unwrap_or_default();
-                analysis::figure::draw_diagram(path, &p, &curves, &cells, &LABELS)
-                    .map_err(cli_err)?;
-            }
-            Ok(())
-        }
+        AnalysisCommand::Map(args) => super::map::run(*args),
     }
 }

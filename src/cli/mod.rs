@@ -8,6 +8,7 @@ mod analysis;
 #[cfg(feature = "app")]
 mod app;
 mod error;
+mod map;
 mod params;
 mod simulate;
 

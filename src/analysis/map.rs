@@ -12,9 +12,9 @@ use crate::model::Params;
 
 use super::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
 
-/// Most cells one map run holds in memory (2048 x 2048); larger maps are
-/// computed as tiles of mu rows and merged.
-pub const MAX_MAP_CELLS: usize = 2048 * 2048;
+/// Most cells one map run holds in memory (1024 x 1024, about 200 MB with
+/// the CSV); larger maps are computed as tiles of mu rows and merged.
+pub const MAX_MAP_CELLS: usize = 1024 * 1024;
 
 /// A grid: (start, end, count) per axis, both ends included.
 #[derive(Debug, Clone, PartialEq, Serialize)]

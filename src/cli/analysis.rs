@@ -87,10 +87,6 @@ macro_rules! say {
     }};
 }
 
-fn fmt_opt(x: Option<f64>) -> String {
-    x.map_or(String::new(), |v| format!("{v}"))
-}
-
 use super::map::LABELS;
 
 pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
@@ -183,11 +179,15 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             } else {
                 say!("regime {} ({})", c.regime, c.detail);
                 say!(
-                    "period {} s, min_y {:.6}, stick fraction {:.4}, segments {}",
-                    fmt_opt(c.period),
-                    c.min_y,
-                    c.stick_fraction,
-                    c.segments.join(" ")
+                    "period {}, min_y {}, stick fraction {}, segments {}",
+                    crate::units::quantity(c.period, "s"),
+                    crate::units::quantity(Some(c.min_y), "m/s"),
+                    crate::units::plain(c.stick_fraction),
+                    if c.segments.is_empty() {
+                        "none".to_string()
+                    } else {
+                        c.segments.join(" ")
+                    }
                 );
                 Ok(())
             }

@@ -143,6 +143,22 @@ fn draw_png(path: &Path, p: &crate::model::Params, cells: &[MapCell]) -> Result<
     analysis::figure::draw_diagram(path, p, &curves, cells, &LABELS).map_err(cli_err)
 }
 
+/// Refuses a grid too large for one run, before anything is allocated
+/// (about 200 bytes a cell with its CSV line; larger maps go in tiles).
+fn check_map_size(nv: usize, rows: usize) -> Result<(), CliError> {
+    const MAX: usize = analysis::MAX_MAP_CELLS;
+    let cells = nv.checked_mul(rows);
+    if cells.is_some_and(|c| c <= MAX) {
+        return Ok(());
+    }
+    let shown = cells.map_or("more than 2^64".to_string(), |c| c.to_string());
+    let tiles = cells.map_or(usize::MAX, |c| c.div_ceil(MAX));
+    Err(CliError::Usage(format!(
+        "the map has {shown} cells ({nv} x {rows}); one run computes at most {MAX}: \
+         use fewer points or split it with --tile I/{tiles} (or more slices)"
+    )))
+}
+
 pub fn run(args: MapArgs) -> Result<(), CliError> {
     if let Some(MapSub::Merge {
         tiles,
@@ -162,6 +178,7 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     let (i, n) = args.tile.unwrap_or((1, 1));
     let rows = mu.count;
     let (r0, r1) = ((i - 1) * rows / n, i * rows / n);
+    check_map_size(v.count, r1.saturating_sub(r0))?;
     if r0 >= r1 {
         return Err(CliError::Usage(format!(
             "tile {i}/{n} of {rows} mu rows is empty"

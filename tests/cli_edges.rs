@@ -35,22 +35,21 @@ fn huge_map_is_refused_up_front() {
     assert!(err.contains("10000000000 cells"), "{err}");
     assert!(err.contains("--tile"), "{err}");
     assert!(start.elapsed() < Duration::from_secs(10));
-    // Tiles small enough pass the check (an empty-result slice is still
-    // checked for its own size only): 10^6 cells exactly is allowed, one
-    // row more is not.
+    // One run holds at most 1024 x 1024 cells: one row and column more is
+    // refused.
     let (code, _, err) = run(&[
         "map",
         "--v",
-        "0:3:1001",
+        "0:3:1025",
         "--mu",
-        "0:1:1000",
+        "0:1:1024",
         "--out",
         "/dev/null",
         "--tile",
         "1/1",
     ]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("1001000 cells"), "{err}");
+    assert!(err.contains("1049600 cells"), "{err}");
 }
 
 /// At an equilibrium (point I) there is no period: `classify` says "none",

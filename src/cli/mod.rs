@@ -9,6 +9,7 @@ mod analysis;
 mod app;
 mod error;
 mod figures;
+mod map;
 mod params;
 mod simulate;
 mod study;

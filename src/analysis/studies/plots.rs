@@ -166,7 +166,13 @@ fn draw_curve3(area: &DrawingArea<BitMapBackend, Shift>, c: &Curve3) -> Result<(
     let yr = fit(all().map(|q| q.1));
     let zr = fit(all().map(|q| q.2));
     let mut chart = ChartBuilder::on(area)
-        .caption(&c.title, ("sans-serif", 18))
+        .caption(
+            format!(
+                "{}: {} across, {} in depth, {} up",
+                c.title, c.axes[0], c.axes[1], c.axes[2]
+            ),
+            ("sans-serif", 16),
+        )
         .margin(20)
         .build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1)
         .map_err(fig_err)?;
@@ -196,19 +202,6 @@ fn draw_curve3(area: &DrawingArea<BitMapBackend, Shift>, c: &Curve3) -> Result<(
             ))
             .map_err(fig_err)?;
     }
-    // Axis names at the far ends of the axes.
-    let names = [
-        ((xr.1, zr.0, yr.0), &c.axes[0]),
-        ((xr.0, zr.1, yr.0), &c.axes[2]),
-        ((xr.0, zr.0, yr.1), &c.axes[1]),
-    ];
-    chart
-        .draw_series(
-            names
-                .iter()
-                .map(|(p, n)| Text::new(n.to_string(), *p, ("sans-serif", 16))),
-        )
-        .map_err(fig_err)?;
     Ok(())
 }
 

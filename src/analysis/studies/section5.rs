@@ -17,13 +17,15 @@ pub struct PointTrace<'a> {
     pub trace: Trace,
 }
 
-/// The attractor at `p`: 20 s of transient, then `window` s recorded.
+/// The attractor at `p`: 200 s of transient (near the Hopf curve the ring-down
+/// to the equilibrium at point I is slow), then `window` s recorded.
 pub fn steady_trace<'a>(
     label: &'a str,
     p: &Params,
     window: f64,
 ) -> Result<PointTrace<'a>, AnalysisError> {
     let spec = RunSpec {
+        transient: 200.0,
         window,
         dt: 5e-4,
         ..RunSpec::default()
@@ -105,7 +107,7 @@ pub fn fig4(path: &Path, p: &Params, duration: f64) -> Result<(), AnalysisError>
 pub fn portraits(path: &Path, title: &str, points: &[PointTrace]) -> Result<(), AnalysisError> {
     let colors = [BLUE_, RED_];
     let mut body = Panel {
-        title: "(a) body: x1' against x1 (dotted: y = 0)".into(),
+        title: "(a) body: x1' against x1 (dashed: y = 0)".into(),
         x: "x1 (mm)".into(),
         y: "x1' (m/s)".into(),
         ..Panel::default()
@@ -180,7 +182,7 @@ pub fn histories(path: &Path, title: &str, pt: &PointTrace) -> Result<(), Analys
         ..Panel::default()
     };
     let vel = Panel {
-        title: "(b) velocities (dotted: y = 0)".into(),
+        title: "(b) velocities (dashed: y = 0)".into(),
         x: "t (s)".into(),
         y: "m/s".into(),
         series: vec![
@@ -208,7 +210,7 @@ pub fn fig9(path: &Path, pt: &PointTrace) -> Result<(), AnalysisError> {
     let all: Vec<(f64, f64)> = idx.iter().map(|&i| (x[i][0] * 1e3, x[i][1])).collect();
     let xr = span(all.iter().map(|q| q.0));
     let a = Panel {
-        title: "(a) x1' against x1 (dotted: y = 0)".into(),
+        title: "(a) x1' against x1 (dashed: y = 0)".into(),
         x: "x1 (mm)".into(),
         y: "x1' (m/s)".into(),
         series: vec![Series::line("", all.clone(), BLUE_, 2), surface(v, xr, "")],

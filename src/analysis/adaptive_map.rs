@@ -7,7 +7,9 @@
 //! (and neighbours) agree is filled from its nearest corner. The cost grows
 //! with the length of the boundaries, not with the area. With `warm`, a new
 //! point starts by shooting from the stable cycle of the nearest corner of
-//! its parent block instead of a transient from rest
+//! its parent block instead of a transient from rest; where all four parent
+//! corners are at the equilibrium and it is stable here too, the cell is at
+//! the equilibrium without a transient
 //! ([`classify_warm`](super::classify::classify_warm)).
 
 use std::ops::Range;
@@ -18,9 +20,9 @@ use serde::Serialize;
 
 use crate::model::Params;
 
-use super::classify::{classify_cold, classify_warm};
+use super::classify::{classify_cold, classify_warm, Seed};
 use super::shooting::PeriodicOrbit;
-use super::{AnalysisError, AnalysisOptions, MapCell, MapGrid, Progress};
+use super::{AnalysisError, AnalysisOptions, MapCell, MapGrid, Progress, Regime};
 
 /// How [`refined_map`] covers the grid.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -132,7 +134,7 @@ pub fn refined_map(
     let mut points: Vec<Option<Point>> = vec![None; n];
     let mut filled: Vec<Option<usize>> = vec![None; n];
 
-    let compute = |todo: Vec<(usize, Option<&PeriodicOrbit>)>| -> Vec<Option<(usize, Point)>> {
+    let compute = |todo: Vec<(usize, Seed)>| -> Vec<Option<(usize, Point)>> {
         todo.into_par_iter()
             .map(|(k, seed)| {
                 if progress.cancel.load(Ordering::Relaxed) {
@@ -171,7 +173,7 @@ pub fn refined_map(
     let mut first: Vec<usize> = blocks.iter().flat_map(|b| b.corners().map(idx)).collect();
     first.sort_unstable();
     first.dedup();
-    let done = compute(first.into_iter().map(|k| (k, None)).collect());
+    let done = compute(first.into_iter().map(|k| (k, Seed::None)).collect());
     store(&mut points, done)?;
 
     while !blocks.is_empty() {
@@ -198,17 +200,23 @@ pub fn refined_map(
             blocks.iter().map(|b| !b.is_leaf()).collect()
         };
         let mut next = Vec::new();
-        let mut todo: Vec<(usize, usize)> = Vec::new(); // (point, seed point)
+        // (point, seed point, all parent corners at the equilibrium)
+        let mut todo: Vec<(usize, usize, bool)> = Vec::new();
         for (b, &m) in blocks.iter().zip(&marked) {
             if !m {
                 fill(b, nv, &points, &mut filled);
                 continue;
             }
+            let at_rest = b.corners().iter().all(|q| {
+                points[idx(*q)]
+                    .as_ref()
+                    .is_some_and(|p| p.0.regime == Regime::I)
+            });
             for c in b.children() {
                 for q in c.corners() {
                     let k = idx(q);
                     if points[k].is_none() {
-                        todo.push((k, nearest_seed(b, q, nv, &points)));
+                        todo.push((k, nearest_seed(b, q, nv, &points), at_rest));
                     }
                 }
                 next.push(c);
@@ -216,9 +224,16 @@ pub fn refined_map(
         }
         todo.sort_unstable();
         todo.dedup_by_key(|t| t.0);
-        let work: Vec<(usize, Option<&PeriodicOrbit>)> = todo
+        let work: Vec<(usize, Seed)> = todo
             .iter()
-            .map(|&(k, s)| (k, points[s].as_ref().and_then(|p| p.1.as_ref())))
+            .map(|&(k, s, at_rest)| {
+                let seed = match points[s].as_ref().and_then(|p| p.1.as_ref()) {
+                    Some(o) => Seed::Cycle(o),
+                    None if at_rest => Seed::AtRest,
+                    None => Seed::None,
+                };
+                (k, seed)
+            })
             .collect();
         let done = compute(work);
         store(&mut points, done)?;

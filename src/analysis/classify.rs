@@ -122,16 +122,29 @@ fn warm_options(opts: &AnalysisOptions) -> AnalysisOptions {
     }
 }
 
+/// What a warm start starts from.
+#[derive(Clone, Copy)]
+pub(crate) enum Seed<'a> {
+    /// A computed neighbour's stable cycle.
+    Cycle(&'a PeriodicOrbit),
+    /// The neighbours all settled on their (stable) equilibria.
+    AtRest,
+    /// Nothing usable: the transient from the stuck start decides.
+    None,
+}
+
 /// Classifies `p` starting from a neighbour's stable cycle `seed`: shooting
 /// from it (at `opts.warm_rtol`) replaces the transient when the
 /// equilibrium is unstable and the cycle found is stable. Otherwise the
 /// transient from the stuck start decides, stopped once it has settled on
 /// a stable equilibrium; where it settles there but the seed leads to a
 /// stable cycle, both attractors are reported ("coexisting"), not hidden.
+/// With [`Seed::AtRest`] (the neighbours' transients all settled on the
+/// equilibrium) a stable equilibrium is the answer without a transient.
 pub(crate) fn classify_warm(
     p: &Params,
     opts: &AnalysisOptions,
-    seed: Option<&PeriodicOrbit>,
+    seed: Seed,
 ) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
     p.validate()?;
     if p.v <= 0.0 {
@@ -141,7 +154,9 @@ pub(crate) fn classify_warm(
     let scale = eq.x[0].abs().max(1e-9);
     let wopts = warm_options(opts);
     let cycle = || {
-        let s = seed?;
+        let Seed::Cycle(s) = seed else {
+            return None;
+        };
         find_orbit(p, s.x0, s.period, &wopts)
             .ok()
             .filter(|o| o.stable && distance(p, &eq, &o.x0) > 1e-3 * scale)
@@ -152,6 +167,9 @@ pub(crate) fn classify_warm(
             return Ok((from_orbit(&o, regime, detail.into()), Some(o)));
         }
         return classify_cold(p, opts);
+    }
+    if matches!(seed, Seed::AtRest) {
+        return Ok((equilibrium_classification(p), None));
     }
     let (c, orbit) = classify_from_rest(p, opts, true)?;
     if c.regime != Regime::I {
@@ -188,15 +206,7 @@ fn classify_after(
         transient,
         (settle && eq.stable).then_some(&settled),
     )?;
-    let equilibrium_result = || Classification {
-        regime: Regime::I,
-        detail: "equilibrium".into(),
-        period: None,
-        min_y: p.v,
-        stick_fraction: 0.0,
-        multipliers: vec![],
-        segments: vec!["slip+".into()],
-    };
+    let equilibrium_result = || equilibrium_classification(p);
     if att.settled {
         return Ok((equilibrium_result(), None));
     }
@@ -234,6 +244,19 @@ fn classify_after(
         }
         _ if eq.stable => Ok((equilibrium_result(), None)),
         _ => Ok((other(&att, &period_k(&att, p, &eq)), None)),
+    }
+}
+
+/// Area I: the stable equilibrium, slipping at y = v.
+fn equilibrium_classification(p: &Params) -> Classification {
+    Classification {
+        regime: Regime::I,
+        detail: "equilibrium".into(),
+        period: None,
+        min_y: p.v,
+        stick_fraction: 0.0,
+        multipliers: vec![],
+        segments: vec!["slip+".into()],
     }
 }
 

@@ -123,28 +123,22 @@ pub fn portraits(path: &Path, title: &str, points: &[PointTrace]) -> Result<(), 
         let idx = last_cycle(&pt.trace);
         let x = &pt.trace.x;
         let name = format!("{} ({})", pt.label, params_text(&pt.p));
-        let b: Vec<(f64, f64)> = idx.iter().map(|&i| (x[i][0] * 1e3, x[i][1])).collect();
-        let mut b = b;
-        if b.len() < 2 {
-            // An equilibrium: draw it as a point.
-            b = vec![(x[x.len() - 1][0] * 1e3, x[x.len() - 1][1])];
+        let last = x[x.len() - 1];
+        // No cycle (no section crossings): the equilibrium, drawn as a point.
+        if pt.trace.sections.len() < 2 {
+            let name = format!("{name}: equilibrium");
+            let at = |i: usize, j: usize| vec![(last[i] * 1e3, last[j])];
             body.series
-                .push(Series::line(&name, b, c, 3).styled(Style::Markers));
-        } else {
-            body.series.push(Series::line(&name, b, c, 2));
+                .push(Series::line(&name, at(0, 1), c, 3).styled(Style::Markers));
+            striker
+                .series
+                .push(Series::line(&name, at(2, 3), c, 3).styled(Style::Markers));
+            continue;
         }
+        let b: Vec<(f64, f64)> = idx.iter().map(|&i| (x[i][0] * 1e3, x[i][1])).collect();
+        body.series.push(Series::line(&name, b, c, 2));
         let s: Vec<(f64, f64)> = idx.iter().map(|&i| (x[i][2] * 1e3, x[i][3])).collect();
-        striker.series.push(if s.len() < 2 {
-            Series::line(
-                &name,
-                vec![(x[x.len() - 1][2] * 1e3, x[x.len() - 1][3])],
-                c,
-                3,
-            )
-            .styled(Style::Markers)
-        } else {
-            Series::line(&name, s, c, 2)
-        });
+        striker.series.push(Series::line(&name, s, c, 2));
     }
     let xr = span(
         body.series

@@ -84,3 +84,45 @@ fn window_runs_survives_surface_events_and_exits() {
         "no frame after the surface loss: {selftest}"
     );
 }
+
+/// Paused and untouched, the window draws on demand only: a scene without
+/// background analysis presents its first frames and then nothing (a 60 Hz
+/// redraw, the old behaviour, presented hundreds in 6 s), while the same
+/// scene running keeps animating.
+#[test]
+fn paused_window_draws_on_demand_only() {
+    let x = display();
+    let dir = std::env::temp_dir().join(format!("stickslip-idle-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("no-analysis.toml");
+    std::fs::write(&scene, "[panels]\nmap = false\nreadout = false\n").unwrap();
+    let run = |paused: bool| {
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_stickslip"));
+        cmd.arg("--scene").arg(&scene).args(["--exit-after", "6"]);
+        if paused {
+            cmd.arg("--paused");
+        }
+        let out = cmd
+            .env("DISPLAY", &x.1)
+            .env_remove("WAYLAND_DISPLAY")
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+        assert!(out.status.success(), "exit {:?}\n{stderr}", out.status);
+        let closed = stderr
+            .lines()
+            .find(|l| l.starts_with("window closed:"))
+            .expect("frame statistics")
+            .to_string();
+        (field(&closed, "frames"), closed)
+    };
+    let (paused, line) = run(true);
+    assert!(paused >= 1, "nothing drawn: {line}");
+    assert!(paused <= 10, "paused window drew {paused} frames: {line}");
+    let (running, line) = run(false);
+    assert!(
+        running >= paused + 5,
+        "running window drew {running} frames, paused {paused}: {line}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -47,6 +47,8 @@ pub enum WindowError {
 const FRAME: Duration = Duration::from_millis(16);
 /// Longest interval between frames while something changes (4 Hz).
 const SLOWEST_FRAME: Duration = Duration::from_millis(250);
+/// How often a progress bar moves while the analysis runs.
+const PROGRESS_EVERY: Duration = Duration::from_millis(250);
 /// How often an idle window looks at its channels (no frame unless needed).
 const IDLE_POLL: Duration = Duration::from_millis(100);
 /// Read a presented frame back this often (frames) to check it is not blank.
@@ -142,12 +144,18 @@ impl Default for Pacing {
 }
 
 impl Pacing {
-    /// After a frame that took `cost` and asked for a repaint in `delay`.
+    /// After a frame that took `cost` and asked for a repaint in `delay`:
+    /// the next one waits for [`FRAME`] from this one's start and for as
+    /// long as frames take (up to [`SLOWEST_FRAME`]) from its end, so a
+    /// slow adapter spends at most half the time drawing.
     fn drawn(&mut self, started: Instant, cost: Duration, delay: Duration) {
         self.frame_cost = 0.8 * self.frame_cost + 0.2 * cost.as_secs_f64();
-        let interval = Duration::from_secs_f64(2.0 * self.frame_cost).clamp(FRAME, SLOWEST_FRAME);
-        self.earliest = started + interval;
+        let rest = Duration::from_secs_f64(self.frame_cost).min(SLOWEST_FRAME);
+        self.earliest = (started + FRAME).max(started + cost + rest);
         self.egui_wants = (delay < Duration::from_secs(3600)).then(|| Instant::now() + delay);
+        if debug() {
+            eprintln!("frame took {cost:?}; egui asks for the next in {delay:?}");
+        }
     }
 
     /// Whether a frame should be drawn now.
@@ -308,7 +316,7 @@ impl Gfx {
             }
             other => {
                 // Timeout, occluded, validation: skip this frame.
-                if std::env::var_os("STICKSLIP_WINDOW_DEBUG").is_some() {
+                if debug() {
                     eprintln!("frame skipped: {other:?}");
                 }
                 self.free(&mut delta);
@@ -415,7 +423,13 @@ impl ApplicationHandler for Handler {
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
         let Some(g) = self.gfx.as_mut() else { return };
         let response = g.egui.on_window_event(&g.window, &event);
-        if response.repaint {
+        // egui-winit asks for a repaint on every RedrawRequested too; that
+        // one is being answered.
+        let redraw = matches!(event, WindowEvent::RedrawRequested);
+        if response.repaint && !redraw {
+            if debug() {
+                eprintln!("repaint for {event:?}");
+            }
             self.pacing.dirty = true;
         }
         match event {
@@ -450,9 +464,16 @@ impl ApplicationHandler for Handler {
         }
         self.selftest_step();
         if self.app.update() {
+            if debug() {
+                eprintln!("repaint for an update");
+            }
             self.pacing.dirty = true;
         }
         let now = Instant::now();
+        // A running analysis shows its progress a few times a second.
+        if self.app.session.analysis.busy() && now >= self.pacing.earliest + PROGRESS_EVERY {
+            self.pacing.dirty = true;
+        }
         if self.pacing.due(now) {
             self.pacing.dirty = false;
             self.pacing.egui_wants = None;
@@ -464,6 +485,11 @@ impl ApplicationHandler for Handler {
         let wake = self.pacing.next_wake(now, running);
         event_loop.set_control_flow(ControlFlow::WaitUntil(wake));
     }
+}
+
+/// `STICKSLIP_WINDOW_DEBUG=1`: say why frames are drawn or skipped.
+fn debug() -> bool {
+    std::env::var_os("STICKSLIP_WINDOW_DEBUG").is_some()
 }
 
 /// Vsync unless `STICKSLIP_NO_VSYNC=1` (benchmarks).

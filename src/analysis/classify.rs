@@ -73,7 +73,7 @@ pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, An
             min_y: 0.0,
             stick_fraction: 1.0,
             multipliers: vec![],
-            segments: vec!["stick".into()],
+            segments: vec![Mode::Stick],
         });
     }
     let eq = equilibrium(p)?;
@@ -103,7 +103,7 @@ fn classify_after(
         min_y: p.v,
         stick_fraction: 0.0,
         multipliers: vec![],
-        segments: vec!["slip+".into()],
+        segments: vec![Mode::SlipPos],
     };
     let Some(&(t_last, x_last)) = att.sections.last() else {
         return Ok(if eq.stable {
@@ -151,7 +151,7 @@ pub(crate) fn attractor_orbit(p: &Params, opts: &AnalysisOptions) -> Option<Peri
 }
 
 /// The regime of a stable cycle from its segments.
-pub(crate) fn cycle_regime(o: &PeriodicOrbit) -> (Regime, &'static str) {
+pub fn cycle_regime(o: &PeriodicOrbit) -> (Regime, &'static str) {
     let sticks = o.segments.contains(&Mode::Stick);
     let crosses = o.segments.contains(&Mode::SlipNeg);
     match (sticks, crosses) {
@@ -169,8 +169,12 @@ pub(crate) fn from_orbit(o: &PeriodicOrbit, regime: Regime, detail: String) -> C
         period: Some(o.period),
         min_y: o.min_y,
         stick_fraction: o.stick_fraction,
-        multipliers: o.multipliers.clone(),
-        segments: o.segments.iter().map(|m| m.name().to_string()).collect(),
+        multipliers: o
+            .multipliers
+            .iter()
+            .map(|&[re, im]| nalgebra::Complex::new(re, im))
+            .collect(),
+        segments: o.segments.clone(),
     }
 }
 
@@ -270,9 +274,4 @@ pub fn attractor_orbit_for(
     attractor_orbit(p, opts).ok_or_else(|| {
         AnalysisError::NotFound("no periodic attractor found (equilibrium, or not period-1)".into())
     })
-}
-
-/// The regime and description of a cycle from its segment sequence.
-pub fn cycle_regime_of(o: &PeriodicOrbit) -> (Regime, &'static str) {
-    cycle_regime(o)
 }

@@ -19,7 +19,7 @@ mod shooting;
 mod smooth;
 mod types;
 
-pub use classify::{attractor_orbit_for, classify, cycle_regime_of};
+pub use classify::{attractor_orbit_for, classify, cycle_regime};
 pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
 pub use curves::{fig3_curves, gs_curve, gs_mu, ss_curve};
 pub use equilibrium::{equilibrium, Equilibrium};

@@ -1,6 +1,9 @@
 //! The results the app and the command line show.
 
+use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
+
+use crate::model::Mode;
 
 /// The areas of the paper's Fig. 3.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -52,11 +55,11 @@ pub struct Classification {
     pub min_y: f64,
     /// Stick time / period.
     pub stick_fraction: f64,
-    /// Floquet multipliers [re, im] of the cycle's monodromy matrix,
+    /// Floquet multipliers of the cycle's monodromy matrix (JSON: [re, im]),
     /// largest modulus first, the trivial multiplier 1 included.
-    pub multipliers: Vec<[f64; 2]>,
+    pub multipliers: Vec<Complex<f64>>,
     /// Segment sequence over one cycle from the section x1' = 0 rising.
-    pub segments: Vec<String>,
+    pub segments: Vec<Mode>,
 }
 
 /// Which bifurcation a curve of Fig. 3 is.

@@ -5,9 +5,11 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::Ordering;
 
 use clap::Subcommand;
-use serde_json::json;
+use serde::Serialize;
 
-use crate::analysis::{self, AnalysisError, AnalysisOptions, MapGrid, Progress};
+use crate::analysis::{self, AnalysisError, AnalysisOptions, Criticality, MapGrid, Progress};
+use crate::analysis::{PeriodicOrbit, Regime};
+use crate::model::State;
 
 use super::{parse_range, CliError, ParamArgs, Range, ShapeArgs};
 
@@ -106,7 +108,7 @@ fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
         .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))
 }
 
-fn print_json(v: &serde_json::Value) -> Result<(), CliError> {
+fn print_json(v: &impl Serialize) -> Result<(), CliError> {
     let s = serde_json::to_string_pretty(v).map_err(|e| CliError::Failed(e.to_string()))?;
     let mut out = std::io::stdout().lock();
     writeln!(out, "{s}").map_err(|e| CliError::io("stdout", e))
@@ -117,6 +119,32 @@ macro_rules! say {
     ($($arg:tt)*) => {{
         let _ = writeln!(std::io::stdout().lock(), $($arg)*);
     }};
+}
+
+/// `equilibrium --json`.
+#[derive(Serialize)]
+struct EquilibriumJson<'a> {
+    position: State,
+    eigenvalues: &'a [[f64; 2]],
+    stable: bool,
+}
+
+/// One row of `hopf --json` (nulls where v has no Hopf point).
+#[derive(Serialize)]
+struct HopfRow {
+    v: f64,
+    mu_h: Option<f64>,
+    freq_hz: Option<f64>,
+    criticality: Option<Criticality>,
+}
+
+/// `orbit --json`: the orbit's own fields and its regime.
+#[derive(Serialize)]
+struct OrbitJson<'a> {
+    #[serde(flatten)]
+    orbit: &'a PeriodicOrbit,
+    regime: Regime,
+    detail: &'a str,
 }
 
 fn fmt_opt(x: Option<f64>) -> String {
@@ -156,9 +184,12 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
         AnalysisCommand::Equilibrium { params, json } => {
             let p = params.params()?;
             let eq = analysis::equilibrium(&p).map_err(cli_err)?;
-            let v = json!({ "position": eq.x, "eigenvalues": eq.eigenvalues, "stable": eq.stable });
             if json {
-                print_json(&v)
+                print_json(&EquilibriumJson {
+                    position: eq.x,
+                    eigenvalues: &eq.eigenvalues,
+                    stable: eq.stable,
+                })
             } else {
                 say!("equilibrium x = {:?}, stable = {}", eq.x, eq.stable);
                 for e in &eq.eigenvalues {
@@ -181,13 +212,21 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                     Some(h) => {
                         let f = h.omega / std::f64::consts::TAU;
                         csv += &format!("{vi},{},{f},{}\n", h.mu, h.criticality.as_str());
-                        rows.push(json!({"v": vi, "mu_h": h.mu, "freq_hz": f, "criticality": h.criticality.as_str()}));
+                        rows.push(HopfRow {
+                            v: vi,
+                            mu_h: Some(h.mu),
+                            freq_hz: Some(f),
+                            criticality: Some(h.criticality),
+                        });
                     }
                     None => {
                         csv += &format!("{vi},,,none\n");
-                        rows.push(
-                            json!({"v": vi, "mu_h": null, "freq_hz": null, "criticality": "none"}),
-                        );
+                        rows.push(HopfRow {
+                            v: vi,
+                            mu_h: None,
+                            freq_hz: None,
+                            criticality: None,
+                        });
                     }
                 }
             }
@@ -195,7 +234,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 write_file(&path, &csv)?;
             }
             if json {
-                print_json(&json!(rows))
+                print_json(&rows)
             } else {
                 let _ = std::io::stdout().lock().write_all(csv.as_bytes());
                 Ok(())
@@ -204,15 +243,14 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
         AnalysisCommand::Orbit { params, json } => {
             let p = params.params()?;
             let o = analysis::attractor_orbit_for(&p, &opts).map_err(cli_err)?;
-            let (regime, detail) = analysis::cycle_regime_of(&o);
+            let (regime, detail) = analysis::cycle_regime(&o);
             let segs: Vec<&str> = o.segments.iter().map(|m| m.name()).collect();
-            let v = json!({
-                "period": o.period, "multipliers": o.multipliers, "map_multipliers": o.map_multipliers,
-                "stable": o.stable, "regime": regime.as_str(), "detail": detail, "min_y": o.min_y,
-                "stick_fraction": o.stick_fraction, "segments": segs, "x0": o.x0,
-            });
             if json {
-                print_json(&v)
+                print_json(&OrbitJson {
+                    orbit: &o,
+                    regime,
+                    detail,
+                })
             } else {
                 say!(
                     "period {:.9} s, stable {}, regime {regime} ({detail})",
@@ -235,8 +273,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             let p = params.params()?;
             let c = analysis::classify(&p, &opts).map_err(cli_err)?;
             if json {
-                let v = serde_json::to_value(&c).map_err(|e| CliError::Failed(e.to_string()))?;
-                print_json(&v)
+                print_json(&c)
             } else {
                 say!("regime {} ({})", c.regime, c.detail);
                 say!(
@@ -247,7 +284,8 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                     if c.segments.is_empty() {
                         "none".to_string()
                     } else {
-                        c.segments.join(" ")
+                        let names: Vec<&str> = c.segments.iter().map(|m| m.name()).collect();
+                        names.join(" ")
                     }
                 );
                 Ok(())

@@ -1,13 +1,17 @@
 use serde::{Deserialize, Serialize};
 
-/// Which smooth vector field of the Filippov system is active.
+/// Which smooth vector field of the Filippov system is active (serde
+/// names as [`Mode::name`]: "slip+", "slip-", "stick").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Mode {
     /// y = x1' + v > 0: the body lags the belt, friction pushes it along.
+    #[serde(rename = "slip+")]
     SlipPos,
     /// y < 0: the body overtakes the belt.
+    #[serde(rename = "slip-")]
     SlipNeg,
     /// y = 0: the body moves with the belt, friction balances the springs.
+    #[serde(rename = "stick")]
     Stick,
 }
 

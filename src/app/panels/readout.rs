@@ -56,7 +56,8 @@ fn figures(app: &Session, ui: &mut egui::Ui) {
                     ));
                     ui.label(format!("min y: {}", quantity(Some(k.min_y), "m/s")));
                     if !k.segments.is_empty() {
-                        ui.label(format!("cycle: {}", k.segments.join(" -> ")));
+                        let cycle: Vec<&str> = k.segments.iter().map(|m| m.name()).collect();
+                        ui.label(format!("cycle: {}", cycle.join(" -> ")));
                     }
                 }
                 Err(e) => {
@@ -106,7 +107,7 @@ fn multipliers(app: &Session, ui: &mut egui::Ui) {
             .analysis
             .classification()
             .and_then(|c| c.result.as_ref().ok())
-            .map(|k| k.multipliers.clone())
+            .map(|k| k.multipliers.iter().map(|z| [z.re, z.im]).collect())
             .unwrap_or_default();
         let circle: Vec<[f64; 2]> = (0..=64)
             .map(|i| {

@@ -26,12 +26,30 @@ pub fn fig3_curves(p: &Params, opts: &AnalysisOptions) -> Result<Vec<Curve>, Ana
     p.validate()?;
     let n = opts.curve_points.max(2);
     let v_hi = p.vcr * 0.98;
-    let h: Vec<[f64; 2]> = (0..n)
+    let mut h: Vec<[f64; 2]> = (0..n)
         .filter_map(|i| {
             let v = v_hi * (i as f64 + 0.5) / n as f64;
             hopf_mu(p, v).filter(|mu| *mu <= MU_MAX).map(|mu| [v, mu])
         })
         .collect();
+    // H rises steeply to vcr: end it where it leaves the window (mu_H = MU_MAX).
+    if let Some(&[v0, _]) = h.last() {
+        let above = |v: f64| hopf_mu(p, v).is_none_or(|mu| mu > MU_MAX);
+        let (mut lo, mut hi) = (v0, v_hi);
+        if above(hi) {
+            for _ in 0..60 {
+                let m = 0.5 * (lo + hi);
+                if above(m) {
+                    hi = m;
+                } else {
+                    lo = m;
+                }
+            }
+            if let Some(mu) = hopf_mu(p, lo) {
+                h.push([lo, mu]);
+            }
+        }
+    }
     let mut curves = vec![Curve {
         kind: CurveKind::H,
         points: h,

@@ -54,6 +54,18 @@ pub const SHIPPED: &[(&str, &str)] = &[
     ),
     ("gamma3", include_str!("../assets/scenes/gamma3.toml")),
     ("gamma6", include_str!("../assets/scenes/gamma6.toml")),
+    (
+        "impact-stick-slip",
+        include_str!("../assets/scenes/impact-stick-slip.toml"),
+    ),
+    (
+        "impact-chatter",
+        include_str!("../assets/scenes/impact-chatter.toml"),
+    ),
+    (
+        "impact-regime",
+        include_str!("../assets/scenes/impact-regime.toml"),
+    ),
 ];
 
 /// Why a scene could not be loaded.
@@ -311,6 +323,19 @@ mod tests {
         }
     }
 
+    /// `[effects] impact = { gap, restitution }` switches the impacts on.
+    #[test]
+    fn impact_effect_parses() {
+        let s = Scene::parse(
+            "[effects]\nimpact = { gap = 0.002, restitution = 0.3 }\n",
+            "test",
+        )
+        .unwrap();
+        let law = s.effects.impact.unwrap();
+        assert_eq!((law.gap, law.restitution), (0.002, 0.3));
+        assert!(Scene::parse("", "test").unwrap().effects.impact.is_none());
+    }
+
     /// Ratios set m2 and k2 so that beta and gamma read back.
     #[test]
     fn ratios_apply() {
@@ -344,6 +369,15 @@ mod tests {
         assert!(
             err("initial = [0.0, 1.0]").contains("initial")
                 || err("initial = [0.0, 1.0]").contains("4")
+        );
+        assert!(err("[effects]\nimpact = { gap = -1.0, restitution = 0.5 }").contains("gap"));
+        assert!(
+            err("[effects]\nimpact = { gap = 0.01, restitution = 2.0 }").contains("restitution")
+        );
+        assert!(err("[effects]\nimpact = { gap = 0.01 }").contains("restitution"));
+        assert!(
+            err("[effects]\nstriker = false\nimpact = { gap = 0.01, restitution = 0.5 }")
+                .contains("striker")
         );
         assert!(Scene::load("no-such-scene")
             .unwrap_err()

@@ -143,3 +143,34 @@ fn impact_events_and_summary() {
     assert!(p > 0.0 && (d - 0.75 * p).abs() < 1e-9 * p, "{d} {p}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The gap study prints one CSV row per gap after the grazing-gap comment;
+/// bad gaps and restitutions exit with code 2.
+#[test]
+fn impact_gap_study() {
+    let o = stickslip(&["impact-study", "--gap", "0.03:0.07:3"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines[0].starts_with("# grazing gap"), "{text}");
+    assert!(lines[1].starts_with("gap,regime,"));
+    assert_eq!(lines.len(), 5, "{text}");
+    assert!(lines[4].contains("no impacts"), "{text}");
+    for args in [
+        vec!["impact-study", "--gap", "-0.01:0.01:3"],
+        vec!["impact-study", "--gap", "0.01:0.02:0"],
+        vec![
+            "impact-study",
+            "--gap",
+            "0.01:0.02:3",
+            "--restitution",
+            "-1",
+        ],
+        vec!["impact-study", "--gap", "0.01:0.02:100000"],
+        vec!["impact-study"],
+    ] {
+        let o = stickslip(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(!String::from_utf8_lossy(&o.stderr).contains("panicked"));
+    }
+}

@@ -619,3 +619,50 @@ fn tangent_gap_gives_no_spurious_impact() {
         assert!((a - b).abs() < 1e-8, "{a} vs {b}");
     }
 }
+
+/// What the impact scenes say they show: the regime scene never sticks
+/// after its transient and hits once per period; the chattering scene sums
+/// a sequence whose closing velocities fall by r, then holds contact for
+/// about 30 ms.
+#[test]
+fn impact_scenes_show_what_they_say() {
+    use stickslip::scene::Scene;
+    let run = |name: &str, t: f64| {
+        let s = Scene::load(name).unwrap();
+        let mut sim = SceneSimulator::new(s.params, s.effects, s.initial_state(), s.sim).unwrap();
+        let mut rec = Recorder::default();
+        sim.advance_to(t, &mut rec).unwrap();
+        (rec.events, sim.impact_tally().unwrap())
+    };
+    let (ev, _) = run("impact-regime", 30.0);
+    let late: Vec<&Event> = ev.iter().filter(|e| e.t > 20.0).collect();
+    assert!(late.iter().all(|e| e.kind == EventKind::Impact), "{late:?}");
+    let gaps: Vec<f64> = late.windows(2).map(|w| w[1].t - w[0].t).collect();
+    assert!(gaps.iter().all(|g| (g - 0.626).abs() < 2e-3), "{gaps:?}");
+
+    let (ev, _) = run("impact-stick-slip", 30.0);
+    let late: Vec<&Event> = ev.iter().filter(|e| e.t > 20.0).collect();
+    assert!(count(&ev, EventKind::Stick) > 10);
+    let impacts = late.iter().filter(|e| e.kind == EventKind::Impact).count();
+    let sticks = late.iter().filter(|e| e.kind == EventKind::Stick).count();
+    assert!(
+        impacts.abs_diff(sticks) <= 1,
+        "{impacts} impacts, {sticks} sticks"
+    );
+
+    let (ev, tally) = run("impact-chatter", 0.4);
+    assert_eq!(tally.chatter_sums, 1);
+    let contact = ev.iter().find(|e| e.kind == EventKind::Contact).unwrap();
+    let release = ev.iter().find(|e| e.kind == EventKind::Release).unwrap();
+    assert!((contact.t - 0.2992).abs() < 1e-3, "{}", contact.t);
+    assert!((release.t - contact.t - 0.030).abs() < 2e-3);
+    let w: Vec<f64> = ev
+        .iter()
+        .filter(|e| e.kind == EventKind::Impact && e.t > 0.27 && e.t < contact.t)
+        .map(|e| e.before.unwrap()[1] - e.before.unwrap()[0])
+        .collect();
+    assert!(w.len() >= 5, "{w:?}");
+    for k in 2..w.len() {
+        assert!((w[k] / w[k - 1] - 0.2).abs() < 0.03, "{w:?}");
+    }
+}

@@ -57,6 +57,27 @@ impl History {
         self.samples.range(start..).step_by(step)
     }
 
+    /// The impacts of the last `span` seconds ending at `t_now`: impacts per
+    /// second, the last closing velocity w- (m/s) and the blows' energy
+    /// 1/2 mu w-^2 per second (W), mu the reduced mass.
+    pub fn impact_figures(&self, t_now: f64, span: f64, reduced_mass: f64) -> ImpactFigures {
+        let mut f = ImpactFigures::default();
+        let mut energy = 0.0;
+        for e in self.events.iter().filter(|e| e.t > t_now - span) {
+            if let (EventKind::Impact, Some([u1, u2])) = (e.kind, e.before) {
+                f.count += 1;
+                f.last_velocity = Some(u2 - u1);
+                energy += 0.5 * reduced_mass * (u2 - u1) * (u2 - u1);
+            }
+        }
+        let covered = span.min(t_now.max(0.0));
+        if covered > 0.0 {
+            f.per_second = f.count as f64 / covered;
+            f.delivered_power = energy / covered;
+        }
+        f
+    }
+
     /// Mode switches (stick, unstick, cross) per simulated second over the
     /// last `span` seconds ending at `t_now`.
     pub fn switch_rate(&self, t_now: f64, span: f64) -> f64 {
@@ -71,5 +92,46 @@ impl History {
         } else {
             0.0
         }
+    }
+}
+
+/// What [`History::impact_figures`] reports.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ImpactFigures {
+    pub count: usize,
+    pub per_second: f64,
+    pub last_velocity: Option<f64>,
+    pub delivered_power: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::Event;
+
+    /// Two impacts in the last second: the rate, the last velocity and the
+    /// blows' energy per second follow from their `before` velocities.
+    #[test]
+    fn impact_figures_from_events() {
+        let mut h = History::default();
+        let ev = |t: f64, kind, before| Event {
+            t,
+            kind,
+            x: [0.0; 4],
+            before,
+        };
+        h.extend(
+            &[],
+            &[
+                ev(0.2, EventKind::Impact, Some([0.0, 2.0])),
+                ev(0.5, EventKind::Stick, None),
+                ev(0.7, EventKind::Impact, Some([-1.0, 0.0])),
+            ],
+        );
+        let f = h.impact_figures(1.0, 1.0, 0.5);
+        assert_eq!(f.count, 2);
+        assert_eq!(f.per_second, 2.0);
+        assert_eq!(f.last_velocity, Some(1.0));
+        assert!((f.delivered_power - 0.25 * (4.0 + 1.0)).abs() < 1e-15);
     }
 }

@@ -8,6 +8,7 @@ mod analysis;
 #[cfg(feature = "app")]
 mod app;
 mod error;
+mod impact_study;
 mod map;
 mod params;
 mod simulate;
@@ -45,6 +46,9 @@ pub enum Command {
     Simulate(Box<SimulateArgs>),
     #[command(flatten)]
     Analysis(Box<AnalysisCommand>),
+    /// The gap study of the impact effect (`--gap A:B:N`): CSV
+    /// gap,regime,impacts_per_period,period,impact_velocity,impacts_per_second,delivered_power,max_multiplier.
+    ImpactStudy(Box<impact_study::ImpactStudyArgs>),
     #[cfg(feature = "app")]
     #[command(flatten)]
     App(AppCommand),
@@ -56,6 +60,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Analysis(cmd)) => analysis::run(*cmd),
+        Some(Command::ImpactStudy(a)) => impact_study::run(&a),
         #[cfg(feature = "app")]
         Some(Command::App(cmd)) => app::run(cmd),
         None => open_default(cli.scene, cli.exit_after, cli.paused),

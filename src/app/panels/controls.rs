@@ -86,6 +86,13 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
             on_off(effects.striker),
             on_off(effects.energy_audit)
         ));
+        if let Some(law) = effects.impact {
+            ui.label(format!(
+                "impacts: gap {}, restitution {}",
+                crate::units::quantity(Some(law.gap), "m"),
+                law.restitution
+            ));
+        }
         ui.separator();
         ui.heading("View");
         ui.add(

@@ -48,6 +48,9 @@ fn figures(app: &Session, ui: &mut egui::Ui) {
         match classification {
             Some(c) => match &c.result {
                 Ok(k) => {
+                    if app.scene.effects.impact.is_some() {
+                        ui.small("without impacts:");
+                    }
                     ui.label(format!("regime {} ({})", k.regime, k.detail));
                     ui.label(format!("period: {}", quantity(k.period, "s")));
                     ui.label(format!(
@@ -71,6 +74,21 @@ fn figures(app: &Session, ui: &mut egui::Ui) {
             "switches: {}",
             quantity(Some(app.history.switch_rate(t_now, 5.0)), "/s")
         ));
+        if app.scene.effects.impact.is_some() {
+            let p = app.params();
+            let f = app
+                .history
+                .impact_figures(t_now, 5.0, p.m1 * p.m2 / (p.m1 + p.m2));
+            ui.label(format!(
+                "impacts: {}, last w-: {}",
+                quantity(Some(f.per_second), "/s"),
+                quantity(f.last_velocity, "m/s")
+            ));
+            ui.label(format!(
+                "delivered: {}",
+                quantity(Some(f.delivered_power), "W")
+            ));
+        }
         match app.cost.cost() {
             Some(c) => {
                 ui.label(format!(

@@ -426,7 +426,10 @@ impl Flow<4> for Impacting {
         let w = x[3] - x[1];
         if self.gap(x).abs() <= self.gap_tolerance(x)
             && w.abs() <= self.graze_velocity(x)
-            && self.closing_acceleration(mode, x) * self.params().m2 > self.force_tolerance()
+            // The contact force the pair would carry: joined unless it is
+            // clearly tensile (the release threshold), so two bodies resting
+            // together with no force between them stay joined.
+            && self.contact_force(mode, x) >= -self.force_tolerance()
         {
             self.join(mode, x);
             self.contact = true;

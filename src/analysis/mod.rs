@@ -23,7 +23,7 @@ mod smooth;
 mod types;
 
 pub use adaptive_map::{refined_map, MapResult, MapStrategy};
-pub use classify::{attractor_orbit_for, classify, cycle_regime_of};
+pub use classify::{attractor_orbit_for, classify, cycle_regime};
 pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
 pub use curves::{fig3_curves, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibrium::{equilibrium, Equilibrium};

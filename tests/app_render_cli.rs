@@ -70,6 +70,21 @@ fn render_refuses_bad_input() {
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
+    // A simulated time of 1e300 s would keep the simulation busy forever:
+    // refused at once, not waited on.
+    for t in ["1e300", "1e5", "-1", "nan"] {
+        let o = stickslip()
+            .args(["render", &format!("--t={t}"), "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "--t {t}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains("--t"),
+            "--t {t}"
+        );
+        assert!(!out.exists());
+    }
 }
 
 /// A scene whose simulation fails at once (a non-finite state after the

@@ -148,7 +148,7 @@ fn impact_events_and_summary() {
 /// bad gaps and restitutions exit with code 2.
 #[test]
 fn impact_gap_study() {
-    let o = stickslip(&["impact-study", "--gap", "0.03:0.07:3"]);
+    let o = stickslip(&["study", "impact", "--gap", "0.03:0.07:3"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
     let lines: Vec<&str> = text.lines().collect();
@@ -157,17 +157,18 @@ fn impact_gap_study() {
     assert_eq!(lines.len(), 5, "{text}");
     assert!(lines[4].contains("no impacts"), "{text}");
     for args in [
-        vec!["impact-study", "--gap", "-0.01:0.01:3"],
-        vec!["impact-study", "--gap", "0.01:0.02:0"],
+        vec!["study", "impact", "--gap", "-0.01:0.01:3"],
+        vec!["study", "impact", "--gap", "0.01:0.02:0"],
         vec![
-            "impact-study",
+            "study",
+            "impact",
             "--gap",
             "0.01:0.02:3",
             "--restitution",
             "-1",
         ],
-        vec!["impact-study", "--gap", "0.01:0.02:100000"],
-        vec!["impact-study"],
+        vec!["study", "impact", "--gap", "0.01:0.02:100000"],
+        vec!["study", "impact"],
     ] {
         let o = stickslip(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");

@@ -49,6 +49,11 @@ pub fn parse_size(s: &str) -> Result<[u32; 2], String> {
     Ok(size)
 }
 
+/// Longest simulated time `render` advances to (s). The simulator runs at
+/// about 10^4 x real time, so this is seconds of work; a larger `--t` would
+/// keep the simulation thread busy for hours and is refused up front.
+pub const MAX_RENDER_T: f64 = 1.0e4;
+
 /// Longest wait for the simulation and the background analysis.
 const RENDER_TIMEOUT: Duration = Duration::from_secs(300);
 
@@ -59,8 +64,10 @@ pub fn run(cmd: AppCommand) -> Result<(), CliError> {
 }
 
 fn render(args: &RenderArgs) -> Result<(), CliError> {
-    if !(args.t.is_finite() && args.t >= 0.0) {
-        return Err(CliError::Usage("--t must be a non-negative number".into()));
+    if !(args.t.is_finite() && (0.0..=MAX_RENDER_T).contains(&args.t)) {
+        return Err(CliError::Usage(format!(
+            "--t must be a number of seconds in 0..={MAX_RENDER_T}"
+        )));
     }
     let scene = Scene::load(&args.scene).map_err(|e| CliError::Usage(e.to_string()))?;
     let (image, failed) = match render_scene(scene, &args.scene, args.t, args.size) {

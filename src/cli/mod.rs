@@ -9,7 +9,6 @@ mod analysis;
 mod app;
 mod error;
 mod figures;
-mod impact_study;
 mod map;
 mod params;
 mod simulate;
@@ -50,14 +49,11 @@ pub enum Command {
     Simulate(Box<SimulateArgs>),
     #[command(flatten)]
     Analysis(Box<AnalysisCommand>),
-    /// The Section 6 design studies (settling time, modes, spectrum, lobes, modulation).
+    /// The design studies: Section 6 (settling time, modes, spectrum, lobes, modulation) and the impact gap.
     #[command(subcommand)]
     Study(StudyCommand),
     /// Every figure of the paper's results, fig3.png to fig17.png, into --out DIR.
     Figures(FiguresArgs),
-    /// The gap study of the impact effect (`--gap A:B:N`): CSV
-    /// gap,regime,impacts_per_period,period,impact_velocity,impacts_per_second,delivered_power,max_multiplier.
-    ImpactStudy(Box<impact_study::ImpactStudyArgs>),
     #[cfg(feature = "app")]
     #[command(flatten)]
     App(AppCommand),
@@ -71,7 +67,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Analysis(cmd)) => analysis::run(*cmd),
         Some(Command::Study(cmd)) => study::run(cmd),
         Some(Command::Figures(args)) => figures::run(&args),
-        Some(Command::ImpactStudy(a)) => impact_study::run(&a),
         #[cfg(feature = "app")]
         Some(Command::App(cmd)) => app::run(cmd),
         None => open_default(cli.scene, cli.exit_after, cli.paused),

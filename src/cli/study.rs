@@ -7,6 +7,7 @@
 //! `Args` struct and a `run`, and one arm in [`StudyCommand`].
 
 mod common;
+mod impact;
 mod lobes;
 mod modes;
 mod modulation;
@@ -33,6 +34,9 @@ pub enum StudyCommand {
     Lobes(Box<lobes::LobesArgs>),
     /// Amplitude modulation of the body (Fig. 17): envelope depth and frequency.
     Modulation(Box<modulation::ModulationArgs>),
+    /// The gap study of the impact effect (`--gap A:B:N`): CSV
+    /// gap,regime,impacts_per_period,period,impact_velocity,impacts_per_second,delivered_power,max_multiplier.
+    Impact(Box<impact::ImpactStudyArgs>),
 }
 
 pub fn run(cmd: StudyCommand) -> Result<(), CliError> {
@@ -42,5 +46,6 @@ pub fn run(cmd: StudyCommand) -> Result<(), CliError> {
         StudyCommand::Spectrum(a) => spectrum::run(&a),
         StudyCommand::Lobes(a) => lobes::run(&a),
         StudyCommand::Modulation(a) => modulation::run(&a),
+        StudyCommand::Impact(a) => impact::run(&a),
     }
 }

@@ -6,7 +6,7 @@ use clap::Args;
 
 use crate::analysis::{gap_sweep, AnalysisOptions, GapSweep};
 
-use super::{parse_range, CliError, ParamArgs, Range};
+use crate::cli::{parse_range, CliError, ParamArgs, Range};
 
 #[derive(Debug, Clone, Args)]
 pub struct ImpactStudyArgs {

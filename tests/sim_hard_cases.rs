@@ -446,7 +446,6 @@ fn zeno_sequence_is_reported() {
     #[derive(Clone)]
     struct Bouncer(Params);
     impl Flow<2> for Bouncer {
-        const NAME: &'static str = "bouncer";
         fn params(&self) -> &Params {
             &self.0
         }
@@ -466,9 +465,6 @@ fn zeno_sequence_is_reported() {
         }
         fn lift(&self, x: &State) -> [f64; 2] {
             [x[0], x[1]]
-        }
-        fn has_striker(&self) -> bool {
-            false
         }
         fn spring_force(&self, _x: &State) -> f64 {
             1e9

@@ -47,9 +47,6 @@ pub struct Jump {
 
 /// A composition of effects integrated by the Filippov driver.
 pub trait Flow<const N: usize>: Clone + Send {
-    /// Short name of the composition, for reports.
-    const NAME: &'static str;
-
     fn params(&self) -> &Params;
 
     /// Replaces the parameters (already validated by the caller); the
@@ -65,9 +62,6 @@ pub trait Flow<const N: usize>: Clone + Send {
 
     /// The full state for a mechanical initial condition.
     fn lift(&self, x: &State) -> [f64; N];
-
-    /// Whether the striker subsystem is part of this composition.
-    fn has_striker(&self) -> bool;
 
     /// The force the friction must balance for the body to stick, F_s (N),
     /// from the mechanical state.

@@ -65,8 +65,6 @@ impl BodyStriker {
 }
 
 impl Flow<4> for BodyStriker {
-    const NAME: &'static str = "body+striker";
-
     fn params(&self) -> &Params {
         &self.p
     }
@@ -87,10 +85,6 @@ impl Flow<4> for BodyStriker {
 
     fn lift(&self, x: &State) -> [f64; 4] {
         *x
-    }
-
-    fn has_striker(&self) -> bool {
-        true
     }
 
     #[inline]
@@ -128,8 +122,6 @@ impl BodyAlone {
 }
 
 impl Flow<2> for BodyAlone {
-    const NAME: &'static str = "body";
-
     fn params(&self) -> &Params {
         &self.p
     }
@@ -161,10 +153,6 @@ impl Flow<2> for BodyAlone {
 
     fn lift(&self, x: &State) -> [f64; 2] {
         [x[0], x[1]]
-    }
-
-    fn has_striker(&self) -> bool {
-        false
     }
 
     #[inline]

@@ -54,8 +54,6 @@ fn on_head<R>(y: &mut [f64; 6], f: impl FnOnce(&mut State) -> R) -> R {
 }
 
 impl<F: Flow<4>> Flow<6> for EnergyAudit<F> {
-    const NAME: &'static str = "body+striker+energy";
-
     fn params(&self) -> &Params {
         self.inner.params()
     }
@@ -86,10 +84,6 @@ impl<F: Flow<4>> Flow<6> for EnergyAudit<F> {
 
     fn lift(&self, x: &State) -> [f64; 6] {
         [x[0], x[1], x[2], x[3], 0.0, 0.0]
-    }
-
-    fn has_striker(&self) -> bool {
-        true
     }
 
     #[inline]

@@ -297,8 +297,6 @@ impl Impacting {
 }
 
 impl Flow<4> for Impacting {
-    const NAME: &'static str = "body+striker+impact";
-
     fn params(&self) -> &Params {
         self.inner.params()
     }
@@ -338,10 +336,6 @@ impl Flow<4> for Impacting {
 
     fn lift(&self, x: &State) -> [f64; 4] {
         *x
-    }
-
-    fn has_striker(&self) -> bool {
-        true
     }
 
     #[inline]

@@ -120,8 +120,6 @@ impl ImpactVariational {
 }
 
 impl Flow<20> for ImpactVariational {
-    const NAME: &'static str = "body+striker+impact+variational";
-
     fn params(&self) -> &Params {
         self.inner.params()
     }
@@ -158,10 +156,6 @@ impl Flow<20> for ImpactVariational {
             y[4 + 5 * i] = 1.0;
         }
         y
-    }
-
-    fn has_striker(&self) -> bool {
-        true
     }
 
     fn spring_force(&self, x: &State) -> f64 {

@@ -113,8 +113,6 @@ pub fn mat_mul(a: &Mat4, b: &Mat4) -> Mat4 {
 }
 
 impl Flow<20> for Variational {
-    const NAME: &'static str = "body+striker+variational";
-
     fn params(&self) -> &Params {
         self.inner.params()
     }
@@ -151,10 +149,6 @@ impl Flow<20> for Variational {
             y[4 + 5 * i] = 1.0;
         }
         y
-    }
-
-    fn has_striker(&self) -> bool {
-        true
     }
 
     fn spring_force(&self, x: &State) -> f64 {

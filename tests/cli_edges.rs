@@ -2,20 +2,10 @@
 //! before anything is allocated, and figures that do not exist print as
 //! "none" with their unit elsewhere.
 
-use std::process::Command;
 use std::time::{Duration, Instant};
 
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_stickslip"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod cli_common;
+use cli_common::run;
 
 /// `map --v 0:3:100000 --mu 0:1:100000` (10^10 cells) used to abort on
 /// allocation (exit 134); it is refused with exit code 2 and a hint at once.

@@ -17,6 +17,10 @@ pub fn regime(r: Regime) -> Rgb {
         Regime::III => [150, 200, 255],
         Regime::IV => [170, 230, 160],
         Regime::Other => [230, 120, 200],
+        Regime::Impact1 => [255, 170, 120],
+        Regime::Impact2 => [240, 130, 90],
+        Regime::ImpactMany => [200, 100, 70],
+        Regime::ChatterContact => [150, 110, 220],
     }
 }
 
@@ -29,6 +33,7 @@ pub fn curve(k: CurveKind) -> Rgb {
         CurveKind::H => [200, 30, 30],
         CurveKind::GS => [20, 90, 200],
         CurveKind::SS => [20, 140, 40],
+        CurveKind::GI => [140, 40, 160],
     }
 }
 
@@ -38,6 +43,7 @@ pub fn curve_label(k: CurveKind) -> &'static str {
         CurveKind::H => "H (Hopf)",
         CurveKind::GS => "GS (grazing-sliding)",
         CurveKind::SS => "SS (switching-sliding)",
+        CurveKind::GI => "GI (grazing-impact)",
     }
 }
 

@@ -165,6 +165,9 @@ fn gap_never_entered() {
         (1.0, 0.3, PAPER_GAP, 1.0),
         (1.0, 0.3, 0.056, 0.5),
         (1.0, 0.3, 0.058, 0.9),
+        // A slow rebound (w+ = -1.5e-4 m/s) from a located zero a few
+        // ulps inside the gap once stalled in a Zeno run of grazes.
+        (1.0, 0.3, 0.00252, 0.1),
     ] {
         let p = Params::paper(v, mu);
         let l = law(gap, r);

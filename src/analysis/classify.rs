@@ -5,7 +5,8 @@
 //! section point then pins the cycle down and gives its multipliers. The
 //! equilibrium's eigenvalues decide area I; a stable cycle's segment
 //! sequence decides II (slip only), III (slip+, stick) and IV (a slip-
-//! excursion, y < 0, before it sticks).
+//! excursion, y < 0, before it sticks). With the impact effect on
+//! (`AnalysisOptions::impact`) the impacting classification decides.
 
 use crate::model::{Params, State};
 use crate::sim::effects::BodyStriker;
@@ -70,10 +71,14 @@ pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, An
 }
 
 /// [`classify`], with the stable cycle it found (the seed of a warm start).
+/// With `opts.impact` the impacting classification decides (no seed).
 pub(crate) fn classify_cold(
     p: &Params,
     opts: &AnalysisOptions,
 ) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
+    if let Some(law) = &opts.impact {
+        return super::impact_classify::classify_impacting(p, law, opts).map(|c| (c, None));
+    }
     classify_from_rest(p, opts, false)
 }
 
@@ -147,7 +152,7 @@ pub(crate) fn classify_warm(
     seed: Seed,
 ) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
     p.validate()?;
-    if p.v <= 0.0 {
+    if p.v <= 0.0 || opts.impact.is_some() {
         return classify_cold(p, opts);
     }
     let eq = equilibrium(p)?;

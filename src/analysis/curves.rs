@@ -6,6 +6,10 @@
 //! system of the extended slip+ field. SS starts where a scan in v at fixed
 //! mu sees F_s / (mu m1 g) - 1 at the first arrival on y = 0 change sign,
 //! and is continued both ways (it is U-shaped: it turns at its lowest mu).
+//! With the impact effect on, GI (grazing-impact, where the non-impacting
+//! cycle's largest x2 - x1 reaches the gap) starts where a scan in mu sees
+//! that largest x2 - x1 cross the gap, and is continued both ways on the
+//! augmented shooting system of [`GiProblem`] with the same step control.
 
 use std::cell::Cell;
 
@@ -15,6 +19,7 @@ use crate::model::{Params, State};
 
 use super::classify::attractor_orbit;
 use super::continuation::{trace, ChordTol, GsProblem, SsProblem, Steps};
+use super::grazing_impact::{max_gap, GiProblem};
 use super::hopf::hopf_cycle_guess;
 use super::{hopf_mu, AnalysisError, AnalysisOptions, Curve, CurveKind};
 
@@ -62,6 +67,12 @@ pub fn fig3_curves(p: &Params, opts: &AnalysisOptions) -> Result<Vec<Curve>, Ana
         kind: CurveKind::SS,
         points: ss_curve(p, opts).unwrap_or_default(),
     });
+    if let Some(law) = &opts.impact {
+        curves.push(Curve {
+            kind: CurveKind::GI,
+            points: gi_curve(p, law.gap, opts).unwrap_or_default(),
+        });
+    }
     Ok(curves)
 }
 
@@ -170,6 +181,102 @@ pub fn ss_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, Ana
     let mut pts: Vec<[f64; 2]> = clipped(p, &up);
     pts.reverse();
     pts.extend(clipped(p, &down).into_iter().skip(1));
+    Ok(pts)
+}
+
+/// Where the scan for the GI curve starts: the stable non-impacting
+/// cycle from the stuck start at (v, mu), with its largest x2 - x1.
+fn gi_sample(p: &Params, v: f64, mu: f64, opts: &AnalysisOptions) -> Option<(State, f64, f64)> {
+    let q = Params { v, mu, ..*p };
+    let eq = super::equilibrium(&q).ok()?;
+    let o = attractor_orbit(&q, opts).filter(|o| o.stable)?;
+    // A cycle, not the equilibrium itself (shooting can land on it).
+    if (o.x0[0] - eq.x[0]).abs() < 1e-6 * eq.x[0].abs().max(1e-6) {
+        return None;
+    }
+    let g = max_gap(&q, o.x0, o.period, opts.rtol).ok()?;
+    Some((o.x0, o.period, g))
+}
+
+/// The GI curve for the gap `gap` (m) as (v, mu) points along the curve.
+/// The largest x2 - x1 grows about in proportion to v and only slowly with
+/// mu, so a scan in v (24 points up to 0.96 vcr) at mu = p.mu, then at a
+/// few other mu, finds where it crosses the gap; the continuation starts
+/// there, mu held for the first correction, and goes both ways.
+pub fn gi_curve(
+    p: &Params,
+    gap: f64,
+    opts: &AnalysisOptions,
+) -> Result<Vec<[f64; 2]>, AnalysisError> {
+    p.validate()?;
+    if !(gap.is_finite() && gap > 0.0) {
+        return Err(AnalysisError::Setting {
+            name: "gap",
+            why: format!("the grazing-impact curve needs a gap > 0, got {gap}"),
+        });
+    }
+    let frictions = [p.mu, 0.3, 0.6, 0.9];
+    let mut start = None;
+    'scan: for mu in frictions.into_iter().filter(|m| *m > 0.0 && *m <= MU_MAX) {
+        let mut prev: Option<(f64, State, f64, f64)> = None;
+        for k in 1..=24 {
+            let v = 0.96 * p.vcr * k as f64 / 24.0;
+            let Some((x, t, g)) = gi_sample(p, v, mu, opts) else {
+                prev = None;
+                continue;
+            };
+            if let Some((v0, x0, t0, g0)) = prev {
+                if (g0 - gap) * (g - gap) <= 0.0 {
+                    // Start from the nearer end, v interpolated linearly.
+                    let v_s = v0 + (v - v0) * (gap - g0) / (g - g0);
+                    let (xs, ts) = if (g0 - gap).abs() < (g - gap).abs() {
+                        (x0, t0)
+                    } else {
+                        (x, t)
+                    };
+                    start = Some((v_s, mu, xs, ts));
+                    break 'scan;
+                }
+            }
+            prev = Some((v, x, t, g));
+        }
+    }
+    let (v, mu, x, t) = start.ok_or_else(|| {
+        AnalysisError::NotFound(format!(
+            "no non-impacting cycle whose largest x2 - x1 crosses the gap {gap} m"
+        ))
+    })?;
+    let prob = GiProblem {
+        p: *p,
+        gap,
+        rtol: opts.rtol,
+        t_guess: Cell::new(t),
+    };
+    let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v, mu]);
+    let w = curve_weights(&x);
+    let fix = DVector::from_vec(vec![0.0, 0.0, 0.0, 0.0, 1.0]);
+    let steps = curve_steps(opts);
+    let up = trace(
+        &prob,
+        z0.clone(),
+        fix.clone(),
+        fix.clone(),
+        &w,
+        steps,
+        &mut |z| in_window(p, z),
+    );
+    if up.is_empty() {
+        return Err(AnalysisError::NoConvergence {
+            what: "grazing-impact continuation",
+            why: format!("no grazing-impact cycle near v = {v}, mu = {mu:.3}"),
+        });
+    }
+    let down = trace(&prob, z0, fix.clone(), -fix, &w, steps, &mut |z| {
+        in_window(p, z)
+    });
+    let mut pts: Vec<[f64; 2]> = clipped(p, &down);
+    pts.reverse();
+    pts.extend(clipped(p, &up).into_iter().skip(1));
     Ok(pts)
 }
 

@@ -314,14 +314,23 @@ impl ImpactRegime {
     }
 }
 
-/// Watches the attractor: impacts (pre-impact states) and contacts.
+/// Watches the attractor: impacts (pre-impact states), contacts, releases,
+/// the smallest y = x1' + v and the time stuck.
 #[derive(Default)]
 struct Attractor {
+    v: f64,
     pre: Vec<(f64, State)>,
     contacts: usize,
+    releases: usize,
+    min_y: f64,
+    stick_since: Option<f64>,
+    stick_time: f64,
 }
 
 impl Observer for Attractor {
+    fn sample(&mut self, s: &crate::sim::Sample) {
+        self.min_y = self.min_y.min(s.x[1] + self.v);
+    }
     fn event(&mut self, e: &Event) {
         match e.kind {
             EventKind::Impact => {
@@ -330,9 +339,33 @@ impl Observer for Attractor {
                 }
             }
             EventKind::Contact => self.contacts += 1,
+            EventKind::Release => self.releases += 1,
+            EventKind::Stick => {
+                self.min_y = self.min_y.min(0.0);
+                self.stick_since = Some(e.t);
+            }
+            EventKind::Unstick { .. } => {
+                if let Some(t0) = self.stick_since.take() {
+                    self.stick_time += e.t - t0;
+                }
+            }
             _ => {}
         }
     }
+}
+
+/// What the window after the transient showed besides the regime.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct WindowStats {
+    /// Smallest y = x1' + v seen (samples every 1/40 fast period, and 0 at a stick).
+    pub min_y: f64,
+    /// Time stuck / window length.
+    pub stick_fraction: f64,
+    /// Contacts entered and released in the window.
+    pub contacts: usize,
+    pub releases: usize,
+    /// Length of the window (s).
+    pub window: f64,
 }
 
 /// Simulates from the machine's start (stuck to the belt at rest) past the
@@ -343,6 +376,15 @@ pub fn impact_regime(
     law: &ImpactLaw,
     opts: &AnalysisOptions,
 ) -> Result<ImpactRegime, AnalysisError> {
+    impact_attractor(p, law, opts).map(|(r, _)| r)
+}
+
+/// [`impact_regime`] with what the window saw besides the impacts.
+pub(crate) fn impact_attractor(
+    p: &Params,
+    law: &ImpactLaw,
+    opts: &AnalysisOptions,
+) -> Result<(ImpactRegime, WindowStats), AnalysisError> {
     p.validate()?;
     law.validate()?;
     let cfg = SimConfig {
@@ -351,28 +393,54 @@ pub fn impact_regime(
     };
     let mut sim = Simulator::new(Impacting::new(*p, *law), default_initial_state(p.v), cfg)?;
     sim.advance_to(opts.transient, &mut ())?;
+    sim.set_config(SimConfig {
+        output_dt: Some(p.fast_period() / 40.0),
+        ..cfg
+    })?;
     let before = sim.flow().tally();
     let window = 40.0 * p.fast_period() * opts.returns as f64;
-    let mut seen = Attractor::default();
+    let mut seen = Attractor {
+        v: p.v,
+        min_y: f64::INFINITY,
+        stick_since: (sim.mode() == Mode::Stick).then_some(opts.transient),
+        ..Attractor::default()
+    };
     sim.advance_to(opts.transient + window, &mut seen)?;
+    if let Some(t0) = seen.stick_since {
+        seen.stick_time += sim.t() - t0;
+        seen.min_y = seen.min_y.min(0.0);
+    }
+    let stats = WindowStats {
+        min_y: if seen.min_y.is_finite() {
+            seen.min_y
+        } else {
+            p.v
+        },
+        stick_fraction: (seen.stick_time / window).clamp(0.0, 1.0),
+        contacts: seen.contacts,
+        releases: seen.releases,
+        window,
+    };
     let after = sim.flow().tally();
     let rate = (after.impacts - before.impacts) as f64 / window;
     let power = (after.delivered - before.delivered) / window;
     let count = (after.impacts - before.impacts).max(1) as f64;
     let velocity = (after.sum_w - before.sum_w) / count;
     if seen.pre.is_empty() {
-        return Ok(if sim.flow().in_contact() {
+        let r = if sim.flow().in_contact() {
             ImpactRegime::ContactHeld
         } else {
             ImpactRegime::NoImpacts
-        });
+        };
+        return Ok((r, stats));
     }
     if seen.contacts > 0 {
-        return Ok(ImpactRegime::ChatterContact {
+        let r = ImpactRegime::ChatterContact {
             impacts_per_second: rate,
             impact_velocity: velocity,
             delivered_power: power,
-        });
+        };
+        return Ok((r, stats));
     }
     // The smallest k with which the last impacts nearly repeat.
     let n = seen.pre.len();
@@ -382,17 +450,19 @@ pub fn impact_regime(
         let gap = (0..4).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
         if gap < 1e-4 * scale(&b) {
             if let Ok(orbit) = find_impact_orbit(p, law, b, k, opts) {
-                return Ok(ImpactRegime::Periodic {
+                let r = ImpactRegime::Periodic {
                     orbit: Box::new(orbit),
-                });
+                };
+                return Ok((r, stats));
             }
         }
     }
-    Ok(ImpactRegime::Irregular {
+    let r = ImpactRegime::Irregular {
         impacts_per_second: rate,
         impact_velocity: velocity,
         delivered_power: power,
-    })
+    };
+    Ok((r, stats))
 }
 
 /// The gap at which impacts begin: max(x2 - x1) over the non-impacting

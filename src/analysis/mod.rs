@@ -14,8 +14,10 @@ mod curves;
 mod equilibrium;
 mod error;
 pub mod figure;
+mod grazing_impact;
 mod hopf;
 mod impact;
+mod impact_classify;
 mod map;
 mod options;
 mod shooting;
@@ -26,7 +28,7 @@ mod types;
 pub use adaptive_map::{refined_map, MapResult, MapStrategy};
 pub use classify::{attractor_orbit_for, classify, cycle_regime};
 pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
-pub use curves::{fig3_curves, gs_curve, gs_mu, ss_curve, CURVE_TOL};
+pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibrium::{equilibrium, Equilibrium};
 pub use error::AnalysisError;
 pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
@@ -34,6 +36,7 @@ pub use impact::{
     find_impact_orbit, gap_sweep, grazing_gap, impact_regime, GapPoint, GapSweep, ImpactOrbit,
     ImpactRegime,
 };
+pub use impact_classify::{classify_impacting, impact_class};
 pub use map::{regime_map, regime_map_rows, MapCell, MapGrid, Progress, MAX_MAP_CELLS};
 pub use options::AnalysisOptions;
 pub use shooting::{find_orbit, PeriodicOrbit};

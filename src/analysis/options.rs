@@ -20,6 +20,10 @@ pub struct AnalysisOptions {
     /// Relative tolerance of warm-start shooting in maps (only the cycle's
     /// stability and segments decide a cell; the figures keep ~1e-8).
     pub warm_rtol: f64,
+    /// The impact effect the analyses include (None: the paper's model
+    /// without impacts). With it, [`classify`](super::classify) and the
+    /// maps give the impacting regimes and the curve set adds GI.
+    pub impact: Option<crate::sim::effects::ImpactLaw>,
 }
 
 impl Default for AnalysisOptions {
@@ -33,6 +37,7 @@ impl Default for AnalysisOptions {
             newton_max: 30,
             curve_points: 40,
             warm_rtol: 1e-8,
+            impact: None,
         }
     }
 }

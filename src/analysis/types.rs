@@ -23,9 +23,37 @@ pub enum Regime {
     /// Period-k, quasi-periodic, coexisting attractors (see the detail).
     #[serde(rename = "other")]
     Other,
+    /// With impacts: a stable periodic orbit with one impact per period.
+    #[serde(rename = "impact-1")]
+    Impact1,
+    /// With impacts: a stable periodic orbit with two impacts per period.
+    #[serde(rename = "impact-2")]
+    Impact2,
+    /// With impacts: a stable periodic orbit with 3 to 8 impacts per
+    /// period (the detail gives k).
+    #[serde(rename = "impact-3+")]
+    ImpactMany,
+    /// With impacts: chattering summed to its accumulation point, a held
+    /// contact and a release on the attractor.
+    #[serde(rename = "chatter-contact")]
+    ChatterContact,
 }
 
 impl Regime {
+    /// Every regime, in legend order (the legends and parsers read this).
+    pub const ALL: [Regime; 9] = [
+        Regime::I,
+        Regime::II,
+        Regime::III,
+        Regime::IV,
+        Regime::Other,
+        Regime::Impact1,
+        Regime::Impact2,
+        Regime::ImpactMany,
+        Regime::ChatterContact,
+    ];
+
+    /// The name in CSV files and JSON (the serde name).
     pub fn as_str(self) -> &'static str {
         match self {
             Regime::I => "I",
@@ -33,7 +61,24 @@ impl Regime {
             Regime::III => "III",
             Regime::IV => "IV",
             Regime::Other => "other",
+            Regime::Impact1 => "impact-1",
+            Regime::Impact2 => "impact-2",
+            Regime::ImpactMany => "impact-3+",
+            Regime::ChatterContact => "chatter-contact",
         }
+    }
+
+    /// The regime named `s` ([`Regime::as_str`]), if any.
+    pub fn parse(s: &str) -> Option<Regime> {
+        Regime::ALL.into_iter().find(|r| r.as_str() == s)
+    }
+
+    /// Whether the regime exists only with the impact effect on.
+    pub fn is_impacting(self) -> bool {
+        matches!(
+            self,
+            Regime::Impact1 | Regime::Impact2 | Regime::ImpactMany | Regime::ChatterContact
+        )
     }
 }
 
@@ -71,14 +116,21 @@ pub enum CurveKind {
     GS,
     /// Switching-sliding: the cycle reaches y = 0 at |F_s| = mu m1 g.
     SS,
+    /// Grazing-impact: the non-impacting cycle's largest x2 - x1 equals
+    /// the gap (impacts begin); only with the impact effect on.
+    GI,
 }
 
 impl CurveKind {
+    /// Every curve kind, in legend order.
+    pub const ALL: [CurveKind; 4] = [CurveKind::H, CurveKind::GS, CurveKind::SS, CurveKind::GI];
+
     pub fn as_str(self) -> &'static str {
         match self {
             CurveKind::H => "H",
             CurveKind::GS => "GS",
             CurveKind::SS => "SS",
+            CurveKind::GI => "GI",
         }
     }
 }

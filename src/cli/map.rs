@@ -10,6 +10,8 @@ use crate::analysis::{
     self, AnalysisError, AnalysisOptions, MapCell, MapGrid, MapStrategy, Progress, Regime,
 };
 
+use crate::sim::effects::ImpactLaw;
+
 use super::{parse_range, CliError, Range, ShapeArgs};
 
 /// The columns of a brute-force map; adaptive maps add `computed`.
@@ -42,6 +44,19 @@ pub struct MapArgs {
     /// cycle (shooting) instead of a transient from rest.
     #[arg(long, conflicts_with = "adaptive")]
     pub warm: bool,
+    /// Switch impacts on: the gap delta (m) between striker and body. The
+    /// cells then give the impacting regimes (impact-1, impact-2,
+    /// impact-3+, chatter-contact) and the PNG adds the grazing-impact curve.
+    #[arg(long, allow_hyphen_values = true)]
+    pub impact_gap: Option<f64>,
+    /// Coefficient of restitution r in [0, 1] of the impacts.
+    #[arg(
+        long,
+        default_value_t = 0.5,
+        allow_hyphen_values = true,
+        requires = "impact_gap"
+    )]
+    pub restitution: f64,
     #[command(flatten)]
     pub shape: ShapeArgs,
 }
@@ -138,8 +153,13 @@ fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
         .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))
 }
 
-fn draw_png(path: &Path, p: &crate::model::Params, cells: &[MapCell]) -> Result<(), CliError> {
-    let curves = analysis::fig3_curves(p, &AnalysisOptions::default()).unwrap_or_default();
+fn draw_png(
+    path: &Path,
+    p: &crate::model::Params,
+    cells: &[MapCell],
+    opts: &AnalysisOptions,
+) -> Result<(), CliError> {
+    let curves = analysis::fig3_curves(p, opts).unwrap_or_default();
     analysis::figure::draw_diagram(path, p, &curves, cells, &LABELS).map_err(cli_err)
 }
 
@@ -174,7 +194,18 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
         return Err(CliError::Usage("map needs --v, --mu and --out".into()));
     };
     let p = args.shape.params()?;
-    let opts = AnalysisOptions::default();
+    let impact = args.impact_gap.map(|gap| ImpactLaw {
+        gap,
+        restitution: args.restitution,
+    });
+    if let Some(law) = impact {
+        law.validate()
+            .map_err(|e| CliError::Usage(format!("--impact-gap / --restitution: {e}")))?;
+    }
+    let opts = AnalysisOptions {
+        impact,
+        ..AnalysisOptions::default()
+    };
     let (i, n) = args.tile.unwrap_or((1, 1));
     let rows = mu.count;
     let (r0, r1) = ((i - 1) * rows / n, i * rows / n);
@@ -225,7 +256,7 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     }
     write_file(&out, &map_csv(&cells, computed.as_deref(), i == 1))?;
     if let Some(path) = &args.png {
-        draw_png(path, &p, &cells)?;
+        draw_png(path, &p, &cells, &opts)?;
     }
     Ok(())
 }
@@ -270,13 +301,7 @@ fn key(line: &str, path: &Path, cols: usize) -> Result<(f64, f64), CliError> {
 fn cell_of(line: &str) -> Option<MapCell> {
     let f: Vec<&str> = line.split(',').collect();
     let num = |s: &str| s.parse::<f64>().ok();
-    let regime = match *f.get(2)? {
-        "I" => Regime::I,
-        "II" => Regime::II,
-        "III" => Regime::III,
-        "IV" => Regime::IV,
-        _ => Regime::Other,
-    };
+    let regime = Regime::parse(f.get(2)?).unwrap_or(Regime::Other);
     Some(MapCell {
         v: num(f[0])?,
         mu: num(f[1])?,
@@ -381,7 +406,7 @@ fn merge(
             .iter()
             .flat_map(|(_, r)| r.iter().filter_map(|(_, l)| cell_of(l)))
             .collect();
-        draw_png(path, p, &cells)?;
+        draw_png(path, p, &cells, &AnalysisOptions::default())?;
     }
     eprintln!(
         "map merge: {} tiles, {} rows of {} cells",

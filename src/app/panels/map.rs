@@ -138,19 +138,13 @@ impl MapPanel {
         );
         ui.horizontal_wrapped(|ui| {
             ui.spacing_mut().item_spacing.x = 6.0;
-            for r in [
-                Regime::I,
-                Regime::II,
-                Regime::III,
-                Regime::IV,
-                Regime::Other,
-            ] {
+            for r in Regime::ALL {
                 let text = egui::RichText::new(format!(" {r} "))
                     .background_color(regime_colour(r))
                     .color(colour(crate::theme::ON_REGIME));
                 ui.label(text);
             }
-            for k in [CurveKind::H, CurveKind::GS, CurveKind::SS] {
+            for k in CurveKind::ALL {
                 let (col, name) = curve_colour(k);
                 // On the regime I shade, as the curves are seen on the map.
                 let on = regime_colour(Regime::I);

@@ -227,6 +227,33 @@ impl Impacting {
         }
     }
 
+    /// Already separating at g = 0 (a slow rebound, w < 0): the rounding of
+    /// the located zero can leave g a few ulps negative, and with |w| that
+    /// small the next steps would find the same "touch" again and again
+    /// (a Zeno stall of grazes). Moves the pair apart to g = 4 ulps of the
+    /// positions (about 1e-17 m, keeping the centre of mass; a stuck body
+    /// stays on the belt), so the opening motion shows at once.
+    fn open_gap(&self, mode: Mode, x: &mut State) {
+        let (m1, m2, m) = self.masses();
+        let margin = 4.0 * f64::EPSILON * (self.law.gap + x[0].abs() + x[2].abs());
+        let s = margin - self.gap(x);
+        if s <= 0.0 {
+            return;
+        }
+        if mode == Mode::Stick {
+            x[2] -= s;
+        } else {
+            x[0] += m2 * s / m;
+            x[2] -= m1 * s / m;
+        }
+        for _ in 0..4 {
+            if self.gap(x) > 0.0 {
+                break;
+            }
+            x[2] -= f64::EPSILON * x[2].abs().max(f64::MIN_POSITIVE);
+        }
+    }
+
     /// Newton's law and the chattering check at g = 0 in free flight.
     fn impact(&mut self, mode: Mode, x: &mut State) -> Jump {
         let w = x[3] - x[1];
@@ -239,6 +266,8 @@ impl Impacting {
                     x[1] += m2 * w / m;
                     x[3] -= m1 * w / m;
                 }
+            } else {
+                self.open_gap(mode, x);
             }
             self.tally.grazes += 1;
             return Jump {

@@ -1,0 +1,83 @@
+//! The regime of a parameter point with the impact effect on: the
+//! attractor reached from the stuck start with impacts, as a
+//! [`Classification`] the maps and the readout show like the areas I-IV.
+//!
+//! A stable impacting orbit is [`Regime::Impact1`], [`Regime::Impact2`] or
+//! [`Regime::ImpactMany`] by its impacts per period (k in the detail); a
+//! window with contacts is [`Regime::ChatterContact`]. Where no impact is
+//! left after the transient the gap is wider than the motion, and the
+//! regime is the one without impacts (I-IV, the detail says so).
+
+use crate::model::Params;
+use crate::sim::effects::ImpactLaw;
+
+use super::impact::{impact_attractor, ImpactRegime};
+use super::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
+
+/// The regime with impacts for `k` impacts per period of a stable orbit.
+pub fn impact_class(k: usize) -> Regime {
+    match k {
+        1 => Regime::Impact1,
+        2 => Regime::Impact2,
+        _ => Regime::ImpactMany,
+    }
+}
+
+/// Classifies `p` with the impacts of `law` (see the module docs).
+pub fn classify_impacting(
+    p: &Params,
+    law: &ImpactLaw,
+    opts: &AnalysisOptions,
+) -> Result<Classification, AnalysisError> {
+    let (regime, stats) = impact_attractor(p, law, opts)?;
+    let base = |regime: Regime, detail: String| Classification {
+        regime,
+        detail,
+        period: None,
+        min_y: stats.min_y,
+        stick_fraction: stats.stick_fraction,
+        multipliers: vec![],
+        segments: vec![],
+    };
+    Ok(match &regime {
+        ImpactRegime::NoImpacts => {
+            let plain = AnalysisOptions {
+                impact: None,
+                ..opts.clone()
+            };
+            let mut c = classify(p, &plain)?;
+            c.detail = format!("{}; no impacts (gap wider than the motion)", c.detail);
+            c
+        }
+        ImpactRegime::ContactHeld => base(
+            Regime::Other,
+            "contact held (striker resting on the body)".into(),
+        ),
+        ImpactRegime::Periodic { orbit } if orbit.stable => Classification {
+            period: Some(orbit.period),
+            multipliers: orbit
+                .multipliers
+                .iter()
+                .map(|&[re, im]| nalgebra::Complex::new(re, im))
+                .collect(),
+            ..base(impact_class(orbit.impacts), regime.label())
+        },
+        ImpactRegime::Periodic { orbit } => base(
+            Regime::Other,
+            format!(
+                "impacting, the orbit found ({} impacts per period) is unstable",
+                orbit.impacts
+            ),
+        ),
+        ImpactRegime::ChatterContact {
+            impacts_per_second, ..
+        } => base(
+            Regime::ChatterContact,
+            format!(
+                "chattering and contact: {} contacts, {} releases in {:.2} s, {:.1} impacts/s",
+                stats.contacts, stats.releases, stats.window, impacts_per_second
+            ),
+        ),
+        ImpactRegime::Irregular { .. } => base(Regime::Other, "irregular impacting".into()),
+    })
+}

@@ -7,6 +7,7 @@ use stickslip::analysis::studies::modes::{linear_modes, ModeKind};
 use stickslip::analysis::studies::modulation::measure as modulation;
 use stickslip::analysis::studies::settle::{cycle_envelope, measure as settled};
 use stickslip::analysis::studies::signal::{envelope, lag_and_ratio, spectrum};
+use stickslip::analysis::studies::spectrum::motion_period;
 use stickslip::analysis::studies::{periodicity, Periodicity};
 use stickslip::model::Params;
 
@@ -150,6 +151,26 @@ fn period_detector_on_the_logistic_map() {
             .collect();
         assert_eq!(periodicity(&pts, 1e-9, 16), expect, "r = {r}");
     }
+}
+
+/// A known period-2 stick-slip motion in cycles: the section is crossed
+/// once per period (0.3 s) but the body sticks twice in it, so the motion
+/// is period-2 in cycles and 0.3 s long; a motion that never sticks counts
+/// one cycle per return; too few crossings give no period.
+#[test]
+fn motion_period_counts_cycles_not_only_returns() {
+    let sections: Vec<f64> = (0..20).map(|i| 1.0 + 0.3 * i as f64).collect();
+    let sticks: Vec<f64> = (0..40).map(|i| 1.05 + 0.15 * i as f64).collect();
+    let m = motion_period(&sections, 1, &sticks).unwrap();
+    assert_eq!((m.returns, m.cycles), (1, 2));
+    assert!((m.seconds - 0.3).abs() < 1e-12, "{}", m.seconds);
+    // Period-2 in returns with one stick per return: still 2 cycles, 0.6 s.
+    let m = motion_period(&sections, 2, &sticks[..20]).map(|m| m.cycles);
+    assert_eq!(m, Some(2));
+    let slip_only = motion_period(&sections, 3, &[]).unwrap();
+    assert_eq!(slip_only.cycles, 3);
+    assert!((slip_only.seconds - 0.9).abs() < 1e-12);
+    assert_eq!(motion_period(&sections[..2], 2, &sticks), None);
 }
 
 /// (1 + m cos(W t)) cos(w t): the depth is m times the attenuation of the

@@ -92,3 +92,88 @@ fn modes_json_fields() {
         assert_eq!(r["linear_modes"].as_array().unwrap().len(), 2);
     }
 }
+
+/// `spectrum --continue gamma` honours --out (the branch as CSV) and --png
+/// (a non-empty PNG), and reports the doubling on stderr; --json prints
+/// the scan with its period-doubling intervals.
+#[test]
+fn spectrum_continue_writes_out_and_png() {
+    let dir = std::env::temp_dir().join(format!("stickslip-cont-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, png) = (dir.join("branch.csv"), dir.join("branch.png"));
+    let base = [
+        "study",
+        "spectrum",
+        "--v",
+        "0.45",
+        "--mu",
+        "0.95",
+        "--beta",
+        "0.4",
+        "--gamma",
+        "1.2",
+        "--continue",
+        "gamma",
+        "--down",
+        "--steps",
+        "3",
+    ];
+    let mut args = base.to_vec();
+    args.extend([
+        "--out",
+        csv.to_str().unwrap(),
+        "--png",
+        png.to_str().unwrap(),
+    ]);
+    let (code, out, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.is_empty(), "{out}");
+    assert!(err.contains("passes through -1"), "{err}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("lambda,period,most_negative_multiplier,largest_modulus,segments,crossed")
+    );
+    assert_eq!(lines.clone().count(), 3, "{text}");
+    assert!(lines.any(|l| l.ends_with(",period-doubling")), "{text}");
+    assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
+    let mut args = base.to_vec();
+    args.push("--json");
+    let (code, out, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["param"], "Gamma");
+    assert!(!v["period_doublings"].as_array().unwrap().is_empty(), "{v}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `figures --only 3` and `curves --png` draw Fig. 3 with the same
+/// function from the same curves: the files are byte for byte the same.
+#[test]
+fn figures_fig3_is_curves_png() {
+    let dir = std::env::temp_dir().join(format!("stickslip-fig3-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let curves = dir.join("curves.png");
+    let (code, _, err) = run(&["figures", "--out", dir.to_str().unwrap(), "--only", "3"]);
+    assert_eq!(code, 0, "{err}");
+    let csv = dir.join("curves.csv");
+    let (code, _, err) = run(&[
+        "curves",
+        "--png",
+        curves.to_str().unwrap(),
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let a = std::fs::read(dir.join("fig3.png")).unwrap();
+    let b = std::fs::read(&curves).unwrap();
+    assert!(a.len() > 10_000);
+    assert!(
+        a == b,
+        "fig3.png ({} bytes) differs from curves --png ({} bytes)",
+        a.len(),
+        b.len()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

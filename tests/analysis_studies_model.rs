@@ -4,6 +4,7 @@
 use stickslip::analysis::studies::modes::{modes, ModeKind};
 use stickslip::analysis::studies::settle::{settle, SettleOptions};
 use stickslip::analysis::studies::spectrum::{doubling_scan, spectrum, SpectrumOptions};
+use stickslip::analysis::studies::RunSpec;
 use stickslip::analysis::{attractor_orbit_for, AnalysisOptions, ContinuationParam};
 use stickslip::model::Params;
 use stickslip::scene::Scene;
@@ -107,4 +108,62 @@ fn period_doubling_at_beta_04_gamma_12() {
         "{:?} vs {half}",
         r.peaks
     );
+}
+
+/// A doubled orbit that crosses the section x1' = 0 rising once per
+/// period (beta 0.4, gamma 1.2, v 0.45, mu 1.05, past the doubling at
+/// mu ~ 0.97) reads period-2: two stick-slip cycles per period, one section
+/// return. Its period in seconds is twice that of the parent period-1 cycle
+/// at mu 0.8 to within 2%, and matches the strongest spectral line (the
+/// subharmonic) to the resolution.
+#[test]
+fn doubled_orbit_reads_period_2() {
+    let o = SpectrumOptions {
+        run: RunSpec {
+            transient: 100.0,
+            window: 20.0,
+            ..RunSpec::default()
+        },
+        ..SpectrumOptions::default()
+    };
+    let at = |mu: f64| spectrum(&Params::paper(0.45, mu).with_ratios(0.4, 1.2), &o).unwrap();
+    let parent = at(0.8);
+    assert_eq!(parent.period_count, Some(1), "{}", parent.period);
+    let doubled = at(1.05);
+    assert_eq!(doubled.period, "period-2");
+    assert_eq!(doubled.section_returns, Some(1));
+    let (t1, t2) = (parent.period_s.unwrap(), doubled.period_s.unwrap());
+    assert!((t2 / t1 - 2.0).abs() < 0.04, "{t1} s, {t2} s");
+    let f = 1.0 / t2;
+    assert!(
+        (doubled.peaks[0].freq_hz - f).abs() < doubled.resolution_hz,
+        "{:?} vs {f}",
+        doubled.peaks
+    );
+}
+
+/// The continuation in gamma (beta 0.4, v 0.45, mu 0.95, from gamma 1.2
+/// down) finds a multiplier through -1 between gamma 1.14 and 1.2. Cross-
+/// check along another path: continuing in mu at the gamma just past that
+/// crossing, the doubling comes at a mu below 0.95 (the cycle at
+/// (mu 0.95, that gamma) is past it, as the gamma branch says).
+#[test]
+fn continuation_in_gamma_finds_the_doubling() {
+    let opts = AnalysisOptions::default();
+    let p = Params::paper(0.45, 0.95).with_ratios(0.4, 1.2);
+    let scan = doubling_scan(&p, ContinuationParam::Gamma, -1.0, 3, &opts).unwrap();
+    let [a, b] = *scan.period_doublings.first().expect("a doubling");
+    assert!(b > 1.14 && a <= 1.2 + 1e-9, "{a}..{b}: {scan:?}");
+    // b: the first branch point past the crossing.
+    let past = b;
+    let mu_pd = |gamma: f64| {
+        let q = Params::paper(0.45, 0.8).with_ratios(0.4, gamma);
+        let s = doubling_scan(&q, ContinuationParam::Mu, 1.0, 6, &opts).unwrap();
+        s.period_doublings
+            .first()
+            .copied()
+            .expect("a doubling in mu")
+    };
+    let [_, hi] = mu_pd(past);
+    assert!(hi < 0.95, "at gamma {past}: doubling below mu {hi}");
 }

@@ -6,7 +6,7 @@
 //! the unit tangent (null vector of DF) in scaled coordinates z / w.
 //! Three problems use it:
 //!
-//! * [`CycleProblem`]: limit cycles in one parameter (v or mu), orbit block
+//! * [`CycleProblem`]: limit cycles in one parameter (v, mu or gamma), orbit block
 //!   of DF from the saltation-corrected monodromy; folds and
 //!   period-doublings are read off the return-map multipliers;
 //! * GS (two parameters): slip cycles of the extended slip+ field with the
@@ -34,6 +34,34 @@ pub(crate) trait Problem {
 pub enum ContinuationParam {
     V,
     Mu,
+    /// The frequency ratio omega2 / omega1 (k2 varies; m1, m2, k1 stay).
+    Gamma,
+}
+
+impl ContinuationParam {
+    /// The parameter's value in `p`.
+    pub fn value(self, p: &Params) -> f64 {
+        match self {
+            ContinuationParam::V => p.v,
+            ContinuationParam::Mu => p.mu,
+            ContinuationParam::Gamma => p.gamma(),
+        }
+    }
+
+    /// `p` with the parameter set to `lambda`, validated.
+    pub fn params_at(self, p: &Params, lambda: f64) -> Result<Params, AnalysisError> {
+        match self {
+            ContinuationParam::V => params_at(p, lambda, p.mu),
+            ContinuationParam::Mu => params_at(p, p.v, lambda),
+            ContinuationParam::Gamma => {
+                if !(lambda.is_finite() && lambda > 0.0) {
+                    return Err(AnalysisError::NotFound("gamma must stay positive".into()));
+                }
+                let q = p.with_ratios(p.beta(), lambda);
+                params_at(&q, q.v, q.mu)
+            }
+        }
+    }
 }
 
 fn params_at(p: &Params, v: f64, mu: f64) -> Result<Params, AnalysisError> {
@@ -245,10 +273,7 @@ pub struct CycleProblem {
 
 impl CycleProblem {
     fn params(&self, lambda: f64) -> Result<Params, AnalysisError> {
-        match self.param {
-            ContinuationParam::V => params_at(&self.p, lambda, self.p.mu),
-            ContinuationParam::Mu => params_at(&self.p, self.p.v, lambda),
-        }
+        self.param.params_at(&self.p, lambda)
     }
     fn residual(
         &self,
@@ -325,10 +350,7 @@ pub fn continue_cycles(
     opts: &AnalysisOptions,
 ) -> Result<(Vec<BranchPoint>, Vec<SpecialPoint>), AnalysisError> {
     p.validate()?;
-    let lambda0 = match param {
-        ContinuationParam::V => p.v,
-        ContinuationParam::Mu => p.mu,
-    };
+    let lambda0 = param.value(p);
     let orbit = super::find_orbit(p, start, t_guess, opts)?;
     let prob = CycleProblem {
         p: *p,

@@ -1,8 +1,9 @@
 //! Period doubling and spectrum (Fig. 14): the amplitude spectrum of the
 //! steady body velocity x1' (Hann window, stated resolution), its peaks,
-//! the period of the motion from the Poincare section x1' = 0 rising, and a
-//! continuation of the period-1 cycle in mu or v that reports where a
-//! Floquet multiplier of the return map passes through -1.
+//! the period of the motion from the Poincare section x1' = 0 rising (in
+//! section returns, seconds and stick-slip cycles), and a continuation of
+//! the period-1 cycle in mu, v or gamma that reports where a Floquet
+//! multiplier of the return map passes through -1.
 
 use serde::Serialize;
 
@@ -57,10 +58,13 @@ pub struct SpectrumResult {
     pub resolution_hz: f64,
     pub window: &'static str,
     pub peaks: Vec<Peak>,
-    /// "period-k" or "not periodic".
+    /// "period-k" (k cycles of the body, see [`motion_period`]) or "not periodic".
     pub period: String,
     /// k for period-k; None when not periodic.
     pub period_count: Option<usize>,
+    /// The period in seconds and in section returns (None when not periodic).
+    pub period_s: Option<f64>,
+    pub section_returns: Option<usize>,
     /// Distinct section points among those recorded.
     pub distinct_section_points: usize,
     pub section_points: usize,
@@ -90,6 +94,51 @@ pub fn distinct<const D: usize>(points: &[[f64; D]], tol: f64) -> usize {
     reps.len()
 }
 
+/// The period of a periodic motion, three ways.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MotionPeriod {
+    /// Section returns per period (what the Poincare points repeat after).
+    pub returns: usize,
+    /// The period (s): the mean over the whole periods recorded.
+    pub seconds: f64,
+    /// Cycles of the body per period: stick-slip cycles (stick events),
+    /// or section returns for a motion that never sticks.
+    pub cycles: usize,
+}
+
+/// The period of a motion whose section points repeat every `returns`
+/// crossings (at `section_times`), counted in seconds and in cycles of the
+/// body. Why cycles: a period-doubled stick-slip orbit may cross the section
+/// x1' = 0 rising only once per period, its second stick-slip cycle staying
+/// below x1' = 0 (beta 0.4, gamma 1.2, v 0.45, mu 1.05 does), so counting
+/// returns alone calls it period-1; counting its two stick events per
+/// period calls it period-2, as the doubling from the parent cycle is.
+/// None when fewer than `returns + 1` crossings were recorded.
+pub fn motion_period(
+    section_times: &[f64],
+    returns: usize,
+    stick_times: &[f64],
+) -> Option<MotionPeriod> {
+    let n = section_times.len();
+    if returns == 0 || n < returns + 1 {
+        return None;
+    }
+    let whole = (n - 1) / returns;
+    let (t0, t1) = (section_times[n - 1 - whole * returns], section_times[n - 1]);
+    let seconds = (t1 - t0) / whole as f64;
+    let sticks = stick_times.iter().filter(|&&t| t >= t0 && t < t1).count();
+    let cycles = if sticks == 0 {
+        returns
+    } else {
+        ((sticks as f64 / whole as f64).round() as usize).max(1)
+    };
+    Some(MotionPeriod {
+        returns,
+        seconds,
+        cycles,
+    })
+}
+
 /// The spectrum study at `p`, from the machine's start.
 pub fn spectrum(p: &Params, o: &SpectrumOptions) -> Result<SpectrumResult, AnalysisError> {
     let trace = record_from_start(p, &o.run)?;
@@ -106,6 +155,11 @@ pub fn spectrum(p: &Params, o: &SpectrumOptions) -> Result<SpectrumResult, Analy
         });
     let tol = o.section_tol * (size.1 - size.0).max(1e-9);
     let per = periodicity(&pts, tol, o.max_period);
+    let section_times: Vec<f64> = trace.sections.iter().map(|(t, _)| *t).collect();
+    let motion = match per {
+        Periodicity::Period(k) => motion_period(&section_times, k, &trace.stick_times),
+        Periodicity::NotPeriodic => None,
+    };
     let mut note = String::new();
     let amp = v.iter().map(|x| x.abs()).fold(0.0, f64::max);
     if amp < 1e-6 {
@@ -121,11 +175,10 @@ pub fn spectrum(p: &Params, o: &SpectrumOptions) -> Result<SpectrumResult, Analy
         resolution_hz: s.resolution_hz,
         window: "hann",
         peaks,
-        period: per.to_string(),
-        period_count: match per {
-            Periodicity::Period(k) => Some(k),
-            Periodicity::NotPeriodic => None,
-        },
+        period: motion.map_or_else(|| per.to_string(), |m| format!("period-{}", m.cycles)),
+        period_count: motion.map(|m| m.cycles),
+        period_s: motion.map(|m| m.seconds),
+        section_returns: motion.map(|m| m.returns),
         distinct_section_points: distinct(&pts, tol),
         section_points: pts.len(),
         note,
@@ -160,6 +213,9 @@ pub struct BranchSummary {
     pub most_negative_multiplier: Option<f64>,
     pub largest_modulus: f64,
     pub segments: Vec<String>,
+    /// What was crossed between the previous point and this one:
+    /// "period-doubling", "fold" or "sliding" (None: nothing).
+    pub crossed: Option<&'static str>,
 }
 
 fn summary(b: &BranchPoint) -> BranchSummary {
@@ -178,6 +234,7 @@ fn summary(b: &BranchPoint) -> BranchSummary {
             .map(|m| m[0].hypot(m[1]))
             .fold(0.0, f64::max),
         segments: b.segments.clone(),
+        crossed: None,
     }
 }
 
@@ -208,13 +265,101 @@ pub fn doubling_scan(
         sliding: vec![],
     };
     for s in special {
-        match s {
-            SpecialPoint::PeriodDoubling { index } => scan.period_doublings.push(interval(index)),
-            SpecialPoint::Fold { index } => scan.folds.push(interval(index)),
-            SpecialPoint::Sliding { index, .. } => scan.sliding.push(interval(index)),
+        let (index, name) = match s {
+            SpecialPoint::PeriodDoubling { index } => {
+                scan.period_doublings.push(interval(index));
+                (index, "period-doubling")
+            }
+            SpecialPoint::Fold { index } => {
+                scan.folds.push(interval(index));
+                (index, "fold")
+            }
+            SpecialPoint::Sliding { index, .. } => {
+                scan.sliding.push(interval(index));
+                (index, "sliding")
+            }
+        };
+        // A doubling and a sliding change at the same step: the doubling shows.
+        let row = &mut scan.branch[index];
+        if row.crossed.is_none() || name == "period-doubling" {
+            row.crossed = Some(name);
         }
     }
     Ok(scan)
+}
+
+/// The continuation's figure: the most negative real multiplier of the
+/// return map against the parameter (a doubling where it passes -1,
+/// marked) and the period of the cycle.
+pub fn draw_scan(
+    path: &std::path::Path,
+    p: &Params,
+    scan: &DoublingScan,
+) -> Result<(), AnalysisError> {
+    use super::plots::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
+    let name = match scan.param {
+        ContinuationParam::V => "v (m/s)",
+        ContinuationParam::Mu => "mu",
+        ContinuationParam::Gamma => "gamma",
+    };
+    let lam: Vec<f64> = scan.branch.iter().map(|b| b.lambda).collect();
+    let (lo, hi) = lam
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let neg: Vec<(f64, f64)> = scan
+        .branch
+        .iter()
+        .filter_map(|b| b.most_negative_multiplier.map(|m| (b.lambda, m)))
+        .collect();
+    let marks: Vec<(f64, f64)> = scan
+        .period_doublings
+        .iter()
+        .map(|[a, b]| (0.5 * (a + b), -1.0))
+        .collect();
+    let multipliers = Panel {
+        title: format!(
+            "most negative real multiplier; period doublings: {}",
+            if marks.is_empty() {
+                "none".to_string()
+            } else {
+                scan.period_doublings
+                    .iter()
+                    .map(|[a, b]| format!("{a:.3}..{b:.3}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            }
+        ),
+        x: name.into(),
+        y: "multiplier".into(),
+        series: vec![
+            Series::line("-1", vec![(lo, -1.0), (hi, -1.0)], GREY_, 1),
+            Series::line("multiplier", neg, BLUE_, 2),
+            Series::line("period doubling", marks, RED_, 1).styled(Style::Markers),
+        ],
+        ..Panel::default()
+    };
+    let period = Panel {
+        title: "period of the continued cycle".into(),
+        x: name.into(),
+        y: "period (s)".into(),
+        series: vec![Series::line(
+            "",
+            scan.branch.iter().map(|b| (b.lambda, b.period)).collect(),
+            BLUE_,
+            2,
+        )],
+        ..Panel::default()
+    };
+    let title = format!(
+        "Continuation in {name}: beta = {:.2}, gamma = {:.2}, v = {} m/s, mu = {}",
+        p.beta(),
+        p.gamma(),
+        p.v,
+        p.mu
+    );
+    draw_panels(path, &title, &[multipliers, period], 1, (900, 900))
 }
 
 /// Fig. 14: (a, b) the time-contained diagram (x1, x1', t) from two sides,

@@ -73,8 +73,8 @@ pub struct Trace {
     pub x: Vec<State>,
     /// Crossings of x1' = 0 rising (one per cycle of the body).
     pub sections: Vec<(f64, State)>,
-    /// Stick events recorded.
-    pub sticks: usize,
+    /// Times of the stick events recorded (one per stick-slip cycle).
+    pub stick_times: Vec<f64>,
 }
 
 impl Trace {
@@ -92,7 +92,7 @@ impl Observer for Trace {
     fn event(&mut self, e: &Event) {
         match e.kind {
             EventKind::Section => self.sections.push((e.t, e.x)),
-            EventKind::Stick => self.sticks += 1,
+            EventKind::Stick => self.stick_times.push(e.t),
             _ => {}
         }
     }

@@ -3,7 +3,7 @@
 use clap::{Args, ValueEnum};
 
 use crate::analysis::studies::spectrum::{
-    doubling_scan, draw, spectrum, SpectrumOptions, SpectrumResult,
+    doubling_scan, draw, draw_scan, spectrum, BranchSummary, SpectrumOptions, SpectrumResult,
 };
 use crate::analysis::{AnalysisOptions, ContinuationParam};
 
@@ -16,6 +16,7 @@ use super::common::{
 pub enum ContinueIn {
     Mu,
     V,
+    Gamma,
 }
 
 #[derive(Debug, Clone, Args)]
@@ -28,7 +29,9 @@ pub struct SpectrumArgs {
     #[arg(long, default_value_t = 8, allow_hyphen_values = true)]
     pub peaks: usize,
     /// Continue the attracting period-1 cycle in this parameter and report
-    /// where a Floquet multiplier passes through -1 (period doubling).
+    /// where a Floquet multiplier passes through -1 (period doubling): CSV
+    /// lambda,period,most_negative_multiplier,largest_modulus,segments,crossed
+    /// (or the whole scan with --json); --png draws the multiplier.
     #[arg(long = "continue", value_enum)]
     pub continue_in: Option<ContinueIn>,
     /// Continuation steps.
@@ -46,7 +49,7 @@ pub struct SpectrumArgs {
 
 impl CsvRow for SpectrumResult {
     fn header() -> &'static str {
-        "v,mu,beta,gamma,resolution_hz,peak1_hz,peak1_amplitude,peak2_hz,peak2_amplitude,period,distinct_section_points,note"
+        "v,mu,beta,gamma,resolution_hz,peak1_hz,peak1_amplitude,peak2_hz,peak2_amplitude,period,period_s,section_returns,distinct_section_points,note"
     }
     fn row(&self) -> String {
         let pk = |k: usize| {
@@ -55,7 +58,7 @@ impl CsvRow for SpectrumResult {
             })
         };
         format!(
-            "{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{}",
             self.v,
             self.mu,
             self.beta,
@@ -64,8 +67,29 @@ impl CsvRow for SpectrumResult {
             pk(0),
             pk(1),
             self.period,
+            self.period_s.map_or(String::new(), |t| t.to_string()),
+            self.section_returns
+                .map_or(String::new(), |k| k.to_string()),
             self.distinct_section_points,
             text(&self.note)
+        )
+    }
+}
+
+impl CsvRow for BranchSummary {
+    fn header() -> &'static str {
+        "lambda,period,most_negative_multiplier,largest_modulus,segments,crossed"
+    }
+    fn row(&self) -> String {
+        format!(
+            "{},{},{},{},{},{}",
+            self.lambda,
+            self.period,
+            self.most_negative_multiplier
+                .map_or(String::new(), |m| m.to_string()),
+            self.largest_modulus,
+            self.segments.join(" "),
+            self.crossed.unwrap_or("")
         )
     }
 }
@@ -93,22 +117,36 @@ pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
         let param = match c {
             ContinueIn::Mu => ContinuationParam::Mu,
             ContinueIn::V => ContinuationParam::V,
+            ContinueIn::Gamma => ContinuationParam::Gamma,
         };
         let dir = if a.down { -1.0 } else { 1.0 };
         eprintln!(
             "spectrum: continuing the cycle in {c:?} ({} steps)",
             a.steps
         );
-        let scan = doubling_scan(
-            &pts.params[0],
-            param,
-            dir,
-            a.steps,
-            &AnalysisOptions::default(),
-        )?;
-        let text =
-            serde_json::to_string_pretty(&scan).map_err(|e| CliError::Failed(e.to_string()))?;
-        println!("{text}");
+        let p = &pts.params[0];
+        let scan = doubling_scan(p, param, dir, a.steps, &AnalysisOptions::default())?;
+        if let Some(path) = &a.output.png {
+            draw_scan(path, p, &scan)?;
+        }
+        // CSV of the branch to --out (or stdout); --json prints the scan.
+        if a.output.json {
+            if a.output.out.is_some() {
+                let file_only = OutputArgs {
+                    json: false,
+                    ..a.output.clone()
+                };
+                emit(&scan.branch, true, &file_only)?;
+            }
+            let text =
+                serde_json::to_string_pretty(&scan).map_err(|e| CliError::Failed(e.to_string()))?;
+            println!("{text}");
+        } else {
+            emit(&scan.branch, true, &a.output)?;
+        }
+        for [x, y] in &scan.period_doublings {
+            eprintln!("spectrum: a multiplier passes through -1 between {x} and {y}");
+        }
         return Ok(());
     }
     let o = SpectrumOptions {

@@ -3,6 +3,7 @@
 //! renderer and the UI tests alike; the per-frame logic (draining the
 //! channels, starting analysis) is [`App::update`], apart from drawing.
 
+use super::panels::tabs::AnalysisTab;
 use super::panels::{Panel, Panels};
 use super::session::{Drive, Session};
 use crate::scene::Scene;
@@ -80,9 +81,12 @@ impl App {
                 .default_size(sizes.analysis)
                 .size_range(MIN_ANALYSIS..=(0.45 * full.x).max(MIN_ANALYSIS))
                 .show(ui, |ui| {
+                    p.tab.ui(ui, shown.map);
                     egui::ScrollArea::vertical().show(ui, |ui| {
-                        if shown.map {
-                            p.map.ui(ui, s);
+                        match p.tab {
+                            AnalysisTab::Map => p.map.ui(ui, s),
+                            AnalysisTab::Studies => p.studies.ui(ui, s),
+                            AnalysisTab::Spectrum => p.spectrum.ui(ui, s),
                         }
                         if shown.readout {
                             p.readout.ui(ui, s);

@@ -7,6 +7,9 @@ pub mod map;
 pub mod mechanism;
 pub mod phase;
 pub mod readout;
+pub mod spectrum;
+pub mod studies;
+pub mod tabs;
 pub mod top_bar;
 pub mod traces;
 
@@ -29,6 +32,9 @@ pub struct Panels {
     pub striker_phase: phase::Phase,
     pub traces: traces::Traces,
     pub mechanism: mechanism::MechanismPanel,
+    pub tab: tabs::AnalysisTab,
+    pub studies: studies::StudiesPanel,
+    pub spectrum: spectrum::LiveSpectrum,
 }
 
 impl Panels {

@@ -71,6 +71,9 @@ fn figures(app: &Session, ui: &mut egui::Ui) {
                 ui.label("classifying…");
             }
         }
+        if let Some((lag, mode)) = super::spectrum::live_lag(app) {
+            ui.label(format!("x2 behind x1: {lag:.0} deg ({})", mode.as_str()));
+        }
         ui.label(format!(
             "switches: {}",
             quantity(Some(app.history.switch_rate(t_now, 5.0)), "/s")

@@ -1,0 +1,633 @@
+//! The Studies panel: one of the Section 6 studies (settle, modes,
+//! spectrum, lobes, modulation) at the current parameters, or swept in one
+//! of v, mu, beta, gamma, on a background [`Worker`] (newest request only,
+//! progress, cancel). A single run shows the study's own plot; a sweep
+//! plots the study's figure against the swept parameter, and clicking a
+//! point of it sets that parameter in the session. Bad input (no points,
+//! gamma <= 0) and studies without an answer (no steady state within the
+//! time limit) show as an error line.
+
+use egui::Color32;
+use egui_plot::{Line, Plot, PlotPoints, Points};
+
+use super::map::colour;
+use super::Panel;
+use crate::analysis::studies::lobes::{lobes, LobeOptions};
+use crate::analysis::studies::modes::modes;
+use crate::analysis::studies::modulation::{modulation, ModulationOptions};
+use crate::analysis::studies::settle::{settle, SettleOptions};
+use crate::analysis::studies::spectrum::{spectrum, SpectrumOptions};
+use crate::analysis::studies::RunSpec;
+use crate::analysis::AnalysisError;
+use crate::app::session::Session;
+use crate::app::worker::{Job, Worker};
+use crate::model::Params;
+
+/// Most points of a sweep (each is a full study).
+pub const MAX_SWEEP_POINTS: usize = 200;
+
+/// Which study.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StudyKind {
+    Settle,
+    Modes,
+    Spectrum,
+    Lobes,
+    Modulation,
+}
+
+impl StudyKind {
+    pub const ALL: [StudyKind; 5] = [
+        StudyKind::Settle,
+        StudyKind::Modes,
+        StudyKind::Spectrum,
+        StudyKind::Lobes,
+        StudyKind::Modulation,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            StudyKind::Settle => "settle",
+            StudyKind::Modes => "modes",
+            StudyKind::Spectrum => "spectrum",
+            StudyKind::Lobes => "lobes",
+            StudyKind::Modulation => "modulation",
+        }
+    }
+
+    /// What a sweep plots against the swept parameter.
+    pub fn figure(self) -> &'static str {
+        match self {
+            StudyKind::Settle => "settling time (s)",
+            StudyKind::Modes => "lag of x2 behind x1 (deg)",
+            StudyKind::Spectrum => "strongest line of x1' (Hz)",
+            StudyKind::Lobes => "lobes per cycle",
+            StudyKind::Modulation => "modulation depth",
+        }
+    }
+}
+
+/// The parameter a sweep varies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SweepParam {
+    V,
+    Mu,
+    Beta,
+    Gamma,
+}
+
+impl SweepParam {
+    pub const ALL: [SweepParam; 4] = [
+        SweepParam::V,
+        SweepParam::Mu,
+        SweepParam::Beta,
+        SweepParam::Gamma,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            SweepParam::V => "v",
+            SweepParam::Mu => "mu",
+            SweepParam::Beta => "beta",
+            SweepParam::Gamma => "gamma",
+        }
+    }
+
+    pub fn get(self, p: &Params) -> f64 {
+        match self {
+            SweepParam::V => p.v,
+            SweepParam::Mu => p.mu,
+            SweepParam::Beta => p.beta(),
+            SweepParam::Gamma => p.gamma(),
+        }
+    }
+
+    /// `p` with this parameter at `x` (beta and gamma through the
+    /// Section 6 ratios, keeping m1 and k1), not yet validated.
+    pub fn set(self, p: &Params, x: f64) -> Params {
+        match self {
+            SweepParam::V => Params { v: x, ..*p },
+            SweepParam::Mu => Params { mu: x, ..*p },
+            SweepParam::Beta => p.with_ratios(x, p.gamma()),
+            SweepParam::Gamma => p.with_ratios(p.beta(), x),
+        }
+    }
+}
+
+/// A sweep as the user sets it up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepSpec {
+    pub param: SweepParam,
+    pub from: f64,
+    pub to: f64,
+    pub points: usize,
+}
+
+impl SweepSpec {
+    /// The parameter sets of the sweep, or why it cannot run.
+    pub fn params(&self, p: &Params) -> Result<Vec<Params>, AnalysisError> {
+        let bad = |why: String| AnalysisError::Setting { name: "sweep", why };
+        if self.points == 0 {
+            return Err(bad("a sweep needs at least one point, got 0".into()));
+        }
+        if self.points > MAX_SWEEP_POINTS {
+            return Err(bad(format!(
+                "at most {MAX_SWEEP_POINTS} points, got {}",
+                self.points
+            )));
+        }
+        if !(self.from.is_finite() && self.to.is_finite()) {
+            return Err(bad("the sweep's ends must be finite numbers".into()));
+        }
+        let n = self.points;
+        let name = self.param.name();
+        (0..n)
+            .map(|i| {
+                let f = if n == 1 {
+                    0.0
+                } else {
+                    i as f64 / (n - 1) as f64
+                };
+                let x = self.from + (self.to - self.from) * f;
+                if x <= 0.0 && self.param != SweepParam::Mu {
+                    return Err(bad(format!("{name} must be positive, got {x}")));
+                }
+                let q = self.param.set(p, x);
+                q.validate()
+                    .map_err(|e| bad(format!("{name} = {x}: {e}")))?;
+                Ok(q)
+            })
+            .collect()
+    }
+}
+
+/// What the worker is asked for.
+#[derive(Debug, Clone)]
+pub struct StudyRequest {
+    pub kind: StudyKind,
+    /// One set for a single run, several for a sweep.
+    pub params: Vec<Params>,
+    pub sweep: Option<SweepParam>,
+}
+
+/// A finished study, ready to draw.
+#[derive(Debug, Clone, Default)]
+pub struct StudyOutcome {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    /// The curves of the plot: name and points.
+    pub curves: Vec<(String, Vec<[f64; 2]>)>,
+    /// A sweep's points (parameter, figure): the clickable ones.
+    pub points: Vec<[f64; 2]>,
+    pub sweep: Option<SweepParam>,
+    /// Lines of text under the plot.
+    pub summary: Vec<String>,
+    /// Why the study has no answer (shown as the error line), if so.
+    pub problem: Option<String>,
+}
+
+/// One study at one point: its figure, a line of text, a plot, and why
+/// the figure is missing.
+struct PointResult {
+    figure: Option<f64>,
+    text: String,
+    note: String,
+    plot: (String, String, Vec<(String, Vec<[f64; 2]>)>),
+}
+
+fn mm(x: f64) -> f64 {
+    x * 1e3
+}
+
+/// The last `span` seconds of the recorded motion, component by component.
+fn tail(t: &[f64], x: &[[f64; 4]], span: f64, f: impl Fn(&[f64; 4]) -> f64) -> Vec<[f64; 2]> {
+    let t_end = t.last().copied().unwrap_or(0.0);
+    t.iter()
+        .zip(x)
+        .filter(|(s, _)| **s >= t_end - span)
+        .map(|(s, q)| [*s, f(q)])
+        .collect()
+}
+
+fn run_one(kind: StudyKind, p: &Params) -> Result<PointResult, AnalysisError> {
+    let fmt = |x: Option<f64>, unit: &str| x.map_or("none".into(), |v| format!("{v:.3} {unit}"));
+    Ok(match kind {
+        StudyKind::Settle => {
+            let r = settle(p, &SettleOptions::default())?;
+            PointResult {
+                figure: r.settling_time,
+                text: format!(
+                    "settling time {}, linear prediction {}, growth rate {}",
+                    fmt(r.settling_time, "s"),
+                    fmt(r.predicted_time, "s"),
+                    fmt(r.growth_rate, "1/s")
+                ),
+                note: r.note,
+                plot: (
+                    "t (s)".into(),
+                    "x1' (m/s)".into(),
+                    vec![("x1'".into(), r.trace)],
+                ),
+            }
+        }
+        StudyKind::Modes => {
+            let r = modes(p, &RunSpec::default())?;
+            let tr = &r.trace;
+            PointResult {
+                figure: r.phase_lag_deg,
+                text: format!(
+                    "lag of x2 behind x1 {}, amplitude ratio {}, mode {}",
+                    fmt(r.phase_lag_deg, "deg"),
+                    fmt(r.amplitude_ratio, ""),
+                    r.mode.map_or("none", |m| m.as_str())
+                ),
+                note: r.note.clone(),
+                plot: (
+                    "t (s)".into(),
+                    "x (mm)".into(),
+                    vec![
+                        ("x1".into(), tail(&tr.t, &tr.x, 2.0, |q| mm(q[0]))),
+                        ("x2".into(), tail(&tr.t, &tr.x, 2.0, |q| mm(q[2]))),
+                    ],
+                ),
+            }
+        }
+        StudyKind::Spectrum => {
+            let r = spectrum(p, &SpectrumOptions::default())?;
+            let fmax = r.peaks.iter().map(|q| q.freq_hz).fold(10.0, f64::max) * 1.5;
+            let peaks: Vec<String> = r
+                .peaks
+                .iter()
+                .take(3)
+                .map(|q| format!("{:.2} Hz", q.freq_hz))
+                .collect();
+            PointResult {
+                figure: r.peaks.first().map(|q| q.freq_hz),
+                text: format!(
+                    "{}, {}; lines {} (resolution {:.3} Hz)",
+                    r.period,
+                    r.period_s
+                        .map_or("no period".into(), |t| format!("{t:.4} s")),
+                    peaks.join(", "),
+                    r.resolution_hz
+                ),
+                note: r.note.clone(),
+                plot: (
+                    "frequency (Hz)".into(),
+                    "amplitude of x1' (m/s)".into(),
+                    vec![(
+                        "spectrum".into(),
+                        r.spectrum
+                            .iter()
+                            .filter(|q| q.0 <= fmax)
+                            .map(|q| [q.0, q.1])
+                            .collect(),
+                    )],
+                ),
+            }
+        }
+        StudyKind::Lobes => {
+            let r = lobes(p, &LobeOptions::default())?;
+            PointResult {
+                figure: r.lobes.map(|k| k as f64),
+                text: format!(
+                    "{} lobes (floor(gamma) = {}), {}, {}",
+                    r.lobes.map_or("no".into(), |k| k.to_string()),
+                    r.floor_gamma,
+                    match r.symmetric {
+                        Some(true) => "symmetric",
+                        Some(false) => "not symmetric",
+                        None => "symmetry unknown",
+                    },
+                    r.period
+                ),
+                note: r.note.clone(),
+                plot: (
+                    "x2 (mm)".into(),
+                    "x2' (m/s)".into(),
+                    vec![(
+                        "striker".into(),
+                        r.portrait.iter().map(|q| [mm(q.0), q.1]).collect(),
+                    )],
+                ),
+            }
+        }
+        StudyKind::Modulation => {
+            let r = modulation(p, &ModulationOptions::default())?;
+            let tr = &r.trace;
+            PointResult {
+                figure: r.depth,
+                text: format!(
+                    "depth {}, modulation {}, carrier {}",
+                    r.depth
+                        .map_or("none".into(), |d| format!("{:.2} %", 100.0 * d)),
+                    fmt(r.mod_freq_hz, "Hz"),
+                    fmt(r.carrier_hz, "Hz")
+                ),
+                note: r.note.clone(),
+                plot: (
+                    "t (s)".into(),
+                    "x1' (m/s)".into(),
+                    vec![
+                        ("x1'".into(), tail(&tr.t, &tr.x, 1e9, |q| q[1])),
+                        (
+                            "envelope".into(),
+                            r.envelope.iter().map(|q| [q.0, q.1]).collect(),
+                        ),
+                    ],
+                ),
+            }
+        }
+    })
+}
+
+/// The worker's job: every point of the request, counting progress and
+/// stopping when a newer request cancels it.
+pub fn run_study(req: StudyRequest, job: &Job) -> Option<Result<StudyOutcome, AnalysisError>> {
+    use std::sync::atomic::Ordering;
+    job.progress
+        .total
+        .store(req.params.len(), Ordering::Relaxed);
+    let mut rows = Vec::with_capacity(req.params.len());
+    for p in &req.params {
+        if job.cancelled() {
+            return None;
+        }
+        rows.push(run_one(req.kind, p));
+        job.progress.done.fetch_add(1, Ordering::Relaxed);
+    }
+    Some(outcome(&req, rows))
+}
+
+fn outcome(
+    req: &StudyRequest,
+    rows: Vec<Result<PointResult, AnalysisError>>,
+) -> Result<StudyOutcome, AnalysisError> {
+    let kind = req.kind;
+    let Some(param) = req.sweep else {
+        let r = rows
+            .into_iter()
+            .next()
+            .ok_or_else(|| AnalysisError::NotFound("no parameter set".into()))??;
+        let (x_label, y_label, curves) = r.plot;
+        let problem = r.figure.is_none().then(|| {
+            if r.note.is_empty() {
+                format!("{}: no answer at this point", kind.name())
+            } else {
+                format!("{}: {}", kind.name(), r.note)
+            }
+        });
+        return Ok(StudyOutcome {
+            title: format!("{} at the current parameters", kind.name()),
+            x_label,
+            y_label,
+            curves,
+            points: vec![],
+            sweep: None,
+            summary: vec![r.text],
+            problem,
+        });
+    };
+    let mut points = Vec::new();
+    let mut missing = Vec::new();
+    for (p, r) in req.params.iter().zip(rows) {
+        let x = param.get(p);
+        match r {
+            Ok(PointResult {
+                figure: Some(y), ..
+            }) if y.is_finite() => points.push([x, y]),
+            Ok(r) => missing.push(format!("{} = {x:.3}: {}", param.name(), r.note)),
+            Err(e) => missing.push(format!("{} = {x:.3}: {e}", param.name())),
+        }
+    }
+    let problem = (!missing.is_empty()).then(|| {
+        format!(
+            "{} of {} points have no {}; first: {}",
+            missing.len(),
+            req.params.len(),
+            kind.figure(),
+            missing[0]
+        )
+    });
+    Ok(StudyOutcome {
+        title: format!("{} swept in {}", kind.name(), param.name()),
+        x_label: param.name().into(),
+        y_label: kind.figure().into(),
+        curves: vec![(kind.figure().into(), points.clone())],
+        points,
+        sweep: Some(param),
+        summary: vec!["click a point to set the parameter there".into()],
+        problem,
+    })
+}
+
+type StudyReply = Result<StudyOutcome, AnalysisError>;
+
+/// The panel's own state.
+pub struct StudiesPanel {
+    pub kind: StudyKind,
+    /// Sweep instead of a single run.
+    pub sweeping: bool,
+    pub sweep: SweepSpec,
+    /// The refused input or the failed study, shown as the error line.
+    pub error: Option<String>,
+    /// The plot's last transform (tests click through it).
+    pub transform: Option<egui_plot::PlotTransform>,
+    pub worker: Worker<StudyRequest, StudyReply>,
+}
+
+impl Default for StudiesPanel {
+    fn default() -> Self {
+        Self {
+            kind: StudyKind::Spectrum,
+            sweeping: false,
+            sweep: SweepSpec {
+                param: SweepParam::Gamma,
+                from: 0.8,
+                to: 1.4,
+                points: 7,
+            },
+            error: None,
+            transform: None,
+            worker: Worker::spawn("stickslip-studies", run_study),
+        }
+    }
+}
+
+impl Panel for StudiesPanel {
+    fn ui(&mut self, ui: &mut egui::Ui, session: &mut Session) {
+        self.show(ui, session);
+    }
+}
+
+impl StudiesPanel {
+    /// Starts the study set up in the panel at `p` (what the Run button
+    /// does); a refused input becomes the error line.
+    pub fn start(&mut self, p: &Params) {
+        self.error = None;
+        let params = if self.sweeping {
+            self.sweep.params(p)
+        } else {
+            p.validate().map(|()| vec![*p]).map_err(AnalysisError::from)
+        };
+        let req = match params {
+            Ok(params) => StudyRequest {
+                kind: self.kind,
+                params,
+                sweep: self.sweeping.then_some(self.sweep.param),
+            },
+            Err(e) => {
+                self.error = Some(e.to_string());
+                return;
+            }
+        };
+        if let Err(e) = self.worker.request(req) {
+            self.error = Some(e);
+        }
+    }
+
+    /// The newest finished outcome, if it succeeded.
+    pub fn outcome(&self) -> Option<&StudyOutcome> {
+        self.worker.latest().and_then(|r| r.value.as_ref().ok())
+    }
+
+    /// The error line: refused input, a failed study or one with no answer.
+    pub fn error_line(&self) -> Option<String> {
+        if let Some(e) = &self.error {
+            return Some(e.clone());
+        }
+        match self.worker.latest().map(|r| &r.value) {
+            Some(Err(e)) => Some(format!("the study failed: {e}")),
+            Some(Ok(o)) => o.problem.clone(),
+            None => None,
+        }
+    }
+
+    fn show(&mut self, ui: &mut egui::Ui, session: &mut Session) {
+        self.worker.poll();
+        ui.heading("Studies (Section 6)");
+        ui.horizontal_wrapped(|ui| {
+            egui::ComboBox::from_label("study")
+                .selected_text(self.kind.name())
+                .show_ui(ui, |ui| {
+                    for k in StudyKind::ALL {
+                        ui.selectable_value(&mut self.kind, k, k.name());
+                    }
+                });
+            ui.checkbox(&mut self.sweeping, "sweep");
+        });
+        if self.sweeping {
+            ui.horizontal_wrapped(|ui| {
+                egui::ComboBox::from_label("in")
+                    .selected_text(self.sweep.param.name())
+                    .show_ui(ui, |ui| {
+                        for q in SweepParam::ALL {
+                            ui.selectable_value(&mut self.sweep.param, q, q.name());
+                        }
+                    });
+                ui.add(
+                    egui::DragValue::new(&mut self.sweep.from)
+                        .speed(0.01)
+                        .prefix("from "),
+                );
+                ui.add(
+                    egui::DragValue::new(&mut self.sweep.to)
+                        .speed(0.01)
+                        .prefix("to "),
+                );
+                ui.add(
+                    egui::DragValue::new(&mut self.sweep.points)
+                        .range(0..=MAX_SWEEP_POINTS)
+                        .suffix(" points"),
+                );
+            });
+        }
+        ui.horizontal(|ui| {
+            if ui.button("Run study").clicked() {
+                self.start(&session.params());
+            }
+            if self.worker.busy() {
+                if ui.button("Cancel").clicked() {
+                    self.worker.cancel();
+                }
+                let (done, total) = self.worker.progress();
+                let frac = if total > 0 {
+                    done as f32 / total as f32
+                } else {
+                    0.0
+                };
+                ui.add(egui::ProgressBar::new(frac).text(format!("{done}/{total}")));
+                ui.ctx().request_repaint();
+            }
+        });
+        if let Some(e) = self.error_line() {
+            ui.colored_label(colour(crate::theme::ERROR), e);
+        }
+        let Some(o) = self.outcome().cloned() else {
+            ui.label("pick a study and press Run");
+            return;
+        };
+        ui.label(&o.title);
+        self.plot(ui, session, &o);
+        for line in &o.summary {
+            ui.small(line);
+        }
+    }
+
+    fn plot(&mut self, ui: &mut egui::Ui, session: &mut Session, o: &StudyOutcome) {
+        let height = (ui.available_width() * 0.75).clamp(140.0, 320.0);
+        let response = Plot::new("study_plot")
+            .height(height)
+            .allow_drag(o.sweep.is_none())
+            .allow_zoom(o.sweep.is_none())
+            .allow_scroll(false)
+            .allow_boxed_zoom(false)
+            .x_axis_label(o.x_label.as_str())
+            .y_axis_label(o.y_label.as_str())
+            .show(ui, |plot| {
+                for (k, (name, pts)) in o.curves.iter().enumerate() {
+                    plot.line(
+                        Line::new(name.as_str(), PlotPoints::new(pts.clone()))
+                            .color(series_colour(k))
+                            .width(1.5),
+                    );
+                }
+                if !o.points.is_empty() {
+                    plot.points(
+                        Points::new("sweep points", PlotPoints::new(o.points.clone()))
+                            .color(series_colour(0))
+                            .radius(4.0),
+                    );
+                }
+            });
+        self.transform = Some(response.transform);
+        let r = &response.response;
+        let (Some(param), Some(pos)) = (o.sweep, r.interact_pointer_pos()) else {
+            return;
+        };
+        if !r.clicked() {
+            return;
+        }
+        // The sweep point nearest on screen, within 12 points.
+        let t = response.transform;
+        let nearest = o
+            .points
+            .iter()
+            .map(|q| {
+                let s = t.position_from_point(&egui_plot::PlotPoint::new(q[0], q[1]));
+                (s.distance(pos), q[0])
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((_, x)) = nearest.filter(|(d, _)| *d <= 12.0) {
+            session.apply_params(param.set(&session.params(), x));
+        }
+    }
+}
+
+/// The plot's series colours: the palette's curve colours.
+fn series_colour(k: usize) -> Color32 {
+    use crate::analysis::CurveKind;
+    let kinds = [CurveKind::GS, CurveKind::H, CurveKind::SS];
+    colour(crate::theme::curve(kinds[k % kinds.len()]))
+}

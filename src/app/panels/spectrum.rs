@@ -83,7 +83,7 @@ pub fn live_lag(s: &Session) -> Option<(f64, ModeKind)> {
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
             (a.min(v), b.max(v))
         });
-    if !(hi - lo > 1e-7) {
+    if hi - lo <= 1e-7 || !(hi - lo).is_finite() {
         return None;
     }
     let (lag, _, _) = lag_and_ratio(&sig.x1, &sig.x2, sig.dt)?;

@@ -177,7 +177,7 @@ pub struct StudyOutcome {
     pub x_label: String,
     pub y_label: String,
     /// The curves of the plot: name and points.
-    pub curves: Vec<(String, Vec<[f64; 2]>)>,
+    pub curves: Curves,
     /// A sweep's points (parameter, figure): the clickable ones.
     pub points: Vec<[f64; 2]>,
     pub sweep: Option<SweepParam>,
@@ -187,13 +187,17 @@ pub struct StudyOutcome {
     pub problem: Option<String>,
 }
 
+/// Named curves of a plot.
+type Curves = Vec<(String, Vec<[f64; 2]>)>;
+
 /// One study at one point: its figure, a line of text, a plot, and why
 /// the figure is missing.
 struct PointResult {
     figure: Option<f64>,
     text: String,
     note: String,
-    plot: (String, String, Vec<(String, Vec<[f64; 2]>)>),
+    /// x label, y label and the curves.
+    plot: (String, String, Curves),
 }
 
 fn mm(x: f64) -> f64 {

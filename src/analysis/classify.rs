@@ -162,7 +162,11 @@ pub(crate) fn classify_warm(
             .filter(|o| o.stable && distance(p, &eq, &o.x0) > 1e-3 * scale)
     };
     if !eq.stable {
-        if let Some(o) = cycle() {
+        let found = cycle();
+        if opts.cancel.is_cancelled() {
+            return Err(AnalysisError::Cancelled);
+        }
+        if let Some(o) = found {
             let (regime, detail) = cycle_regime(&o);
             return Ok((from_orbit(&o, regime, detail.into()), Some(o)));
         }
@@ -175,7 +179,11 @@ pub(crate) fn classify_warm(
     if c.regime != Regime::I {
         return Ok((c, orbit));
     }
-    match cycle() {
+    let found = cycle();
+    if opts.cancel.is_cancelled() {
+        return Err(AnalysisError::Cancelled);
+    }
+    match found {
         Some(o) => {
             let (_, detail) = cycle_regime(&o);
             let c = from_orbit(
@@ -228,6 +236,9 @@ fn classify_after(
         _ => fast_period(p) * 3.0,
     };
     let orbit = find_orbit(p, x_last, t_guess, opts).ok();
+    if opts.cancel.is_cancelled() {
+        return Err(AnalysisError::Cancelled);
+    }
     match orbit {
         Some(o) if o.stable && distance(p, &eq, &o.x0) > 1e-3 * scale => {
             let (regime, detail) = cycle_regime(&o);
@@ -364,20 +375,19 @@ fn simulate_attractor(
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(BodyStriker::new(*p), default_initial_state(p.v), cfg)?;
-    if let Some(done) = settled {
-        while sim.t() < transient {
-            sim.advance_to((sim.t() + 1.0).min(transient), &mut ())?;
-            if done(&sim.state()) {
-                return Ok(Attractor {
-                    v: p.v,
-                    min_y: p.v,
-                    settled: true,
-                    ..Attractor::default()
-                });
-            }
+    // 1 s slices (the stepper carries on across them, so the result is the
+    // same as one call) let a cancel or `settled` stop the transient.
+    while sim.t() < transient {
+        opts.cancel.check()?;
+        sim.advance_to((sim.t() + 1.0).min(transient), &mut ())?;
+        if settled.is_some_and(|done| done(&sim.state())) {
+            return Ok(Attractor {
+                v: p.v,
+                min_y: p.v,
+                settled: true,
+                ..Attractor::default()
+            });
         }
-    } else {
-        sim.advance_to(transient, &mut ())?;
     }
     let dt = fast_period(p) / 40.0;
     sim.set_config(SimConfig {
@@ -391,6 +401,7 @@ fn simulate_attractor(
     };
     let t_stop = transient + 40.0 * fast_period(p) * opts.returns as f64 + 5.0;
     while att.sections.len() < opts.returns && sim.t() < t_stop {
+        opts.cancel.check()?;
         let t = sim.t() + 10.0 * fast_period(p);
         sim.advance_to(t, &mut att)?;
     }

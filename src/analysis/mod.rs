@@ -35,7 +35,7 @@ pub use impact::{
     ImpactRegime,
 };
 pub use map::{regime_map, regime_map_rows, MapCell, MapGrid, Progress, MAX_MAP_CELLS};
-pub use options::AnalysisOptions;
+pub use options::{AnalysisOptions, Cancel};
 pub use shooting::{find_orbit, PeriodicOrbit};
 pub use smooth::{slip_cycle, SlipCycle};
 pub use types::{Classification, Curve, CurveKind, Regime};

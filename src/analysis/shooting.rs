@@ -248,6 +248,7 @@ pub fn find_orbit(
     let mut x = [start[0], 0.0, start[2], start[3]];
     let mut t_guess = t_guess;
     for it in 0..opts.newton_max {
+        opts.cancel.check()?;
         let r = return_map(p, x, opts.rtol, t_guess)?;
         t_guess = r.t;
         let res = nalgebra::Vector3::new(r.x[0] - x[0], r.x[2] - x[2], r.x[3] - x[3]);

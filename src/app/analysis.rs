@@ -7,7 +7,7 @@ use std::sync::{Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
 use crate::analysis::{
-    self, AnalysisError, AnalysisOptions, Classification, Curve, MapCell, MapGrid,
+    self, AnalysisError, AnalysisOptions, Cancel, Classification, Curve, MapCell, MapGrid,
 };
 use crate::model::Params;
 use crate::scene::MapExtent;
@@ -77,9 +77,17 @@ impl Default for Analysis {
 
 impl Analysis {
     pub fn new() -> Self {
+        Self::with_options(AnalysisOptions::default())
+    }
+
+    /// With the classification's options `opts` (tests slow it down to
+    /// show that closing the app does not wait for it).
+    pub fn with_options(opts: AnalysisOptions) -> Self {
         Self {
             map: Worker::spawn("stickslip-map", map_job),
-            classify: Worker::spawn("stickslip-classify", classify_job),
+            classify: Worker::spawn("stickslip-classify", move |p, job| {
+                classify_job(p, &opts, job)
+            }),
             map_key: None,
             classified: None,
         }
@@ -141,6 +149,12 @@ impl Analysis {
         self.map.progress()
     }
 
+    /// The stop token of the newest classification request (its check
+    /// counter shows how much work ran after a cancel).
+    pub fn classify_token(&self) -> Cancel {
+        self.classify.cancel_token()
+    }
+
     /// The newest finished classification (it may belong to another point
     /// than the current one: compare its `params`).
     pub fn classification(&self) -> Option<&ClassifyResult> {
@@ -186,7 +200,15 @@ fn map_job((p, extent): (Params, MapExtent), job: &Job) -> Option<MapReply> {
     Some(Ok(m))
 }
 
-fn classify_job(p: Params, _job: &Job) -> Option<ClassifyResult> {
-    let result = analysis::classify(&p, &AnalysisOptions::default());
-    Some(ClassifyResult { params: p, result })
+/// Classifies `p`; a cancelled run (a newer point, or the app closing)
+/// stops at its next check and sends nothing.
+fn classify_job(p: Params, opts: &AnalysisOptions, job: &Job) -> Option<ClassifyResult> {
+    let opts = AnalysisOptions {
+        cancel: job.cancel.clone(),
+        ..opts.clone()
+    };
+    match analysis::classify(&p, &opts) {
+        Err(AnalysisError::Cancelled) => None,
+        result => Some(ClassifyResult { params: p, result }),
+    }
 }

@@ -14,7 +14,7 @@ use std::sync::Arc;
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use crate::analysis::Progress;
+use crate::analysis::{Cancel, Progress};
 
 /// What the job function gets beside its request: cancellation and
 /// progress (shared with the UI, which shows `done / total`).
@@ -23,12 +23,15 @@ pub struct Job {
     pub generation: u64,
     /// Set `total` and count `done`; stop soon after `cancel` is set.
     pub progress: Arc<Progress>,
+    /// The same stop request as a token an analysis checks as it goes
+    /// (put it in [`AnalysisOptions::cancel`](crate::analysis::AnalysisOptions)).
+    pub cancel: Cancel,
 }
 
 impl Job {
     /// Whether a newer request (or dropping the worker) cancelled this one.
     pub fn cancelled(&self) -> bool {
-        self.progress.cancel.load(Ordering::Relaxed)
+        self.cancel.is_cancelled() || self.progress.cancel.load(Ordering::Relaxed)
     }
 }
 
@@ -43,6 +46,7 @@ struct Request<Q> {
     generation: u64,
     input: Q,
     progress: Arc<Progress>,
+    cancel: Cancel,
 }
 
 /// Handle to one latest-request-wins background thread.
@@ -56,6 +60,8 @@ pub struct Worker<Q, T> {
     generation: u64,
     /// The newest request's progress (also its cancel flag).
     progress: Arc<Progress>,
+    /// The newest request's stop token.
+    cancel: Cancel,
     pending: bool,
     latest: Option<Reply<T>>,
     /// The thread could not start: every request is refused with this.
@@ -77,6 +83,7 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
                     let ctx = Job {
                         generation: r.generation,
                         progress: r.progress,
+                        cancel: r.cancel,
                     };
                     if ctx.cancelled() {
                         continue;
@@ -102,6 +109,7 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
             handle,
             generation: 0,
             progress: Arc::new(Progress::default()),
+            cancel: Cancel::new(),
             pending: false,
             latest: None,
             spawn_error,
@@ -111,9 +119,10 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
     /// Asks for `input`, cancelling whatever ran before; returns the
     /// request's number, or the reason it cannot run.
     pub fn request(&mut self, input: Q) -> Result<u64, String> {
-        self.progress.cancel.store(true, Ordering::Relaxed);
+        self.stop_running();
         self.generation += 1;
         self.progress = Arc::new(Progress::default());
+        self.cancel = Cancel::new();
         let Some(tx) = &self.tx else {
             return Err(self
                 .spawn_error
@@ -124,6 +133,7 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
             generation: self.generation,
             input,
             progress: self.progress.clone(),
+            cancel: self.cancel.clone(),
         };
         self.pending = tx.send(req).is_ok();
         if self.pending {
@@ -135,9 +145,20 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
 
     /// Cancels the newest request (its reply, if any, is dropped).
     pub fn cancel(&mut self) {
-        self.progress.cancel.store(true, Ordering::Relaxed);
+        self.stop_running();
         self.generation += 1;
         self.pending = false;
+    }
+
+    fn stop_running(&self) {
+        self.progress.cancel.store(true, Ordering::Relaxed);
+        self.cancel.cancel();
+    }
+
+    /// The newest request's stop token (its check counter tells how much
+    /// work the job did after a cancel).
+    pub fn cancel_token(&self) -> Cancel {
+        self.cancel.clone()
     }
 
     /// Takes in finished replies without blocking; true when the newest
@@ -212,6 +233,7 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
 impl<Q, T> Drop for Worker<Q, T> {
     fn drop(&mut self) {
         self.progress.cancel.store(true, Ordering::Relaxed);
+        self.cancel.cancel();
         self.tx = None;
         if let Some(h) = self.handle.take() {
             let _ = h.join();

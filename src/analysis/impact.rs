@@ -392,7 +392,12 @@ pub(crate) fn impact_attractor(
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(Impacting::new(*p, *law), default_initial_state(p.v), cfg)?;
-    sim.advance_to(opts.transient, &mut ())?;
+    // In 1 s slices, so a cancelled request stops soon.
+    while sim.t() < opts.transient {
+        opts.cancel.check()?;
+        sim.advance_to((sim.t() + 1.0).min(opts.transient), &mut ())?;
+    }
+    opts.cancel.check()?;
     sim.set_config(SimConfig {
         output_dt: Some(p.fast_period() / 40.0),
         ..cfg

@@ -36,8 +36,14 @@ fn wait_checks(token: &Cancel, n: u64) {
 #[test]
 fn dropping_the_app_stops_a_running_classification() {
     let mut a = slow();
-    a.request(&Params::paper(1.2, 0.5), &MapExtent::default(), false, true)
-        .unwrap();
+    a.request(
+        &Params::paper(1.2, 0.5),
+        None,
+        &MapExtent::default(),
+        false,
+        true,
+    )
+    .unwrap();
     let token = a.classify_token();
     wait_checks(&token, 3);
     drop(a); // cancels and joins the worker thread
@@ -54,11 +60,11 @@ fn dropping_the_app_stops_a_running_classification() {
 fn a_newer_point_stops_the_running_classification() {
     let mut a = slow();
     let extent = MapExtent::default();
-    a.request(&Params::paper(1.2, 0.5), &extent, false, true)
+    a.request(&Params::paper(1.2, 0.5), None, &extent, false, true)
         .unwrap();
     let first = a.classify_token();
     wait_checks(&first, 3);
-    a.request(&Params::paper(0.3, 0.5), &extent, false, true)
+    a.request(&Params::paper(0.3, 0.5), None, &extent, false, true)
         .unwrap();
     let second = a.classify_token();
     assert!(first.is_cancelled() && !second.is_cancelled());

@@ -11,6 +11,7 @@ use crate::analysis::{
 };
 use crate::model::Params;
 use crate::scene::MapExtent;
+use crate::sim::effects::ImpactLaw;
 
 use super::worker::{Job, Worker};
 
@@ -28,24 +29,29 @@ pub struct MapResult {
 #[derive(Debug, Clone)]
 pub struct ClassifyResult {
     pub params: Params,
+    /// The impact effect it was classified with (None: without impacts).
+    pub impact: Option<ImpactLaw>,
     pub result: Result<Classification, AnalysisError>,
 }
 
-/// What a map depends on: every parameter but v and mu, and the extent.
+/// What a map depends on: every parameter but v and mu, the impact
+/// effect and the extent.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MapKey {
     shape: Params,
+    impact: Option<ImpactLaw>,
     extent: MapExtent,
 }
 
 impl MapKey {
-    pub fn new(p: &Params, extent: &MapExtent) -> Self {
+    pub fn new(p: &Params, impact: Option<ImpactLaw>, extent: &MapExtent) -> Self {
         Self {
             shape: Params {
                 v: 0.0,
                 mu: 0.0,
                 ..*p
             },
+            impact,
             extent: *extent,
         }
     }
@@ -63,10 +69,10 @@ type MapReply = Result<MapResult, AnalysisError>;
 
 /// The two analysis workers and what they were last asked.
 pub struct Analysis {
-    map: Worker<(Params, MapExtent), MapReply>,
-    classify: Worker<Params, ClassifyResult>,
+    map: Worker<(Params, Option<ImpactLaw>, MapExtent), MapReply>,
+    classify: Worker<(Params, Option<ImpactLaw>), ClassifyResult>,
     map_key: Option<MapKey>,
-    classified: Option<Params>,
+    classified: Option<(Params, Option<ImpactLaw>)>,
 }
 
 impl Default for Analysis {
@@ -95,24 +101,26 @@ impl Analysis {
 
     /// Asks for what the visible panels need at `p` (nothing when it was
     /// asked already); an error if a worker thread is gone.
+    /// With `impact` the map and the classification include the impacts.
     pub fn request(
         &mut self,
         p: &Params,
+        impact: Option<ImpactLaw>,
         extent: &MapExtent,
         map: bool,
         classify: bool,
     ) -> Result<(), String> {
         if map {
-            let key = MapKey::new(p, extent);
+            let key = MapKey::new(p, impact, extent);
             if self.map_key != Some(key) {
                 self.map_key = Some(key);
                 self.map.clear();
-                self.map.request((*p, *extent))?;
+                self.map.request((*p, impact, *extent))?;
             }
         }
-        if classify && self.classified != Some(*p) {
-            self.classified = Some(*p);
-            self.classify.request(*p)?;
+        if classify && self.classified != Some((*p, impact)) {
+            self.classified = Some((*p, impact));
+            self.classify.request((*p, impact))?;
         }
         Ok(())
     }
@@ -162,8 +170,11 @@ impl Analysis {
     }
 }
 
-fn map_job((p, extent): (Params, MapExtent), job: &Job) -> Option<MapReply> {
-    let key = MapKey::new(&p, &extent);
+fn map_job(
+    (p, impact, extent): (Params, Option<ImpactLaw>, MapExtent),
+    job: &Job,
+) -> Option<MapReply> {
+    let key = MapKey::new(&p, impact, &extent);
     let cached = map_cache()
         .lock()
         .ok()
@@ -171,7 +182,10 @@ fn map_job((p, extent): (Params, MapExtent), job: &Job) -> Option<MapReply> {
     if let Some(m) = cached {
         return Some(Ok(m));
     }
-    let opts = AnalysisOptions::default();
+    let opts = AnalysisOptions {
+        impact,
+        ..AnalysisOptions::default()
+    };
     let grid = MapGrid {
         v: extent.v,
         mu: extent.mu,
@@ -202,13 +216,22 @@ fn map_job((p, extent): (Params, MapExtent), job: &Job) -> Option<MapReply> {
 
 /// Classifies `p`; a cancelled run (a newer point, or the app closing)
 /// stops at its next check and sends nothing.
-fn classify_job(p: Params, opts: &AnalysisOptions, job: &Job) -> Option<ClassifyResult> {
+fn classify_job(
+    (p, impact): (Params, Option<ImpactLaw>),
+    opts: &AnalysisOptions,
+    job: &Job,
+) -> Option<ClassifyResult> {
     let opts = AnalysisOptions {
         cancel: job.cancel.clone(),
+        impact,
         ..opts.clone()
     };
     match analysis::classify(&p, &opts) {
         Err(AnalysisError::Cancelled) => None,
-        result => Some(ClassifyResult { params: p, result }),
+        result => Some(ClassifyResult {
+            params: p,
+            impact,
+            result,
+        }),
     }
 }

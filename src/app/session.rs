@@ -11,6 +11,7 @@ use std::time::{Duration, Instant};
 
 use crate::model::{Params, State};
 use crate::scene::Scene;
+use crate::sim::effects::Effects;
 use crate::sim::{Mode, SceneSimulator, SimConfig, SimError, Stats};
 
 use super::analysis::Analysis;
@@ -46,6 +47,10 @@ pub struct Live {
     pub generation: u64,
     /// Wall-clock time the simulation last said it fell behind.
     pub behind_at: Option<Instant>,
+    /// Striker and body held together (impact effect, contact mode).
+    pub in_contact: bool,
+    /// The effects the simulator runs with (confirmed).
+    pub effects: Effects,
 }
 
 /// What the UI has asked the simulation for.
@@ -204,6 +209,21 @@ impl Session {
         }
     }
 
+    /// Switches the effects (the Parameters panel's impact switch, gap and
+    /// restitution): validated first, then the simulation continues from
+    /// its state with them (from the scene's start where the striker would
+    /// be inside the new gap), and the analysis follows the scene's effects.
+    pub fn apply_effects(&mut self, effects: Effects) {
+        match effects.validate() {
+            Ok(()) => {
+                self.scene.effects = effects;
+                let fallback = self.scene.initial_state();
+                self.send(SimCommand::SetEffects { effects, fallback });
+            }
+            Err(e) => self.error = Some(e.into()),
+        }
+    }
+
     pub fn apply_config(&mut self, cfg: SimConfig) {
         match cfg.validate() {
             Ok(()) => {
@@ -262,10 +282,13 @@ impl Session {
     fn request_analysis(&mut self) {
         let panels = self.scene.panels;
         let p = self.requested.params;
-        if let Err(e) = self
-            .analysis
-            .request(&p, &self.scene.map, panels.map, panels.readout)
-        {
+        if let Err(e) = self.analysis.request(
+            &p,
+            self.scene.effects.impact,
+            &self.scene.map,
+            panels.map,
+            panels.readout,
+        ) {
             self.error = Some(AppError::Thread(e));
         }
     }
@@ -304,6 +327,8 @@ impl Session {
             paused: u.paused,
             generation: u.generation,
             behind_at,
+            in_contact: u.in_contact,
+            effects: u.effects,
         });
     }
 

@@ -45,6 +45,13 @@ pub enum SimCommand {
         cfg: SimConfig,
         speed: f64,
     },
+    /// Switch the effects (the impacts on or off, a new gap or
+    /// restitution), keeping the state; where the striker would start inside
+    /// the new gap, the run restarts from `fallback`. The history restarts.
+    SetEffects {
+        effects: Effects,
+        fallback: State,
+    },
     /// Advance, as fast as possible, to this time and pause there
     /// (the headless path: deterministic, independent of the clock).
     RunTo(f64),
@@ -71,6 +78,10 @@ pub struct SimUpdate {
     pub busy: f64,
     /// Wall seconds since the last update.
     pub wall: f64,
+    /// Striker and body held together (the impact effect's contact mode).
+    pub in_contact: bool,
+    /// The effects the simulator runs with.
+    pub effects: Effects,
     /// Set after a `Reset` or `Load`: the history before is stale.
     pub restarted: bool,
     /// A refused command or a failed step.
@@ -314,6 +325,20 @@ impl Worker {
                 }
                 Err(e) => self.error = Some(e),
             },
+            SimCommand::SetEffects { effects, fallback } => {
+                let (p, x) = (*self.sim.params(), self.sim.state());
+                let built = SceneSimulator::new(p, effects, x, self.base_cfg)
+                    .or_else(|_| SceneSimulator::new(p, effects, fallback, self.base_cfg));
+                match built {
+                    Ok(sim) => {
+                        self.sim = sim;
+                        self.apply_output_dt();
+                        self.batch = Batch::default();
+                        self.restarted = true;
+                    }
+                    Err(e) => self.error = Some(e),
+                }
+            }
             SimCommand::RunTo(t) => {
                 let start = Instant::now();
                 if t.is_finite() && t > self.sim.t() {
@@ -371,6 +396,8 @@ impl Worker {
             behind: std::mem::take(&mut self.behind),
             busy: std::mem::take(&mut self.busy).as_secs_f64(),
             wall: (now - self.last_send).as_secs_f64(),
+            in_contact: self.sim.in_contact(),
+            effects: self.sim.effects(),
             restarted: std::mem::take(&mut self.restarted),
             error: self.error.take(),
             generation: self.generation,

@@ -8,6 +8,11 @@
 //! The body moves by x1 and the lever's arms (of equal length) move their
 //! ends by x2, horizontally (lower arm) and vertically (upper arm), both
 //! magnified by [`MechanismInput::magnification`] so that millimetres show.
+//!
+//! With impacts on, the body carries an anvil (a plate on an arm) above
+//! the striker, placed where the striker is when x2 - x1 equals the gap:
+//! the visible space between striker and plate is the magnified gap g, the
+//! plate flashes at an impact and stays red while the two are held in contact.
 
 use glam::Vec2;
 
@@ -27,6 +32,19 @@ pub struct MechanismInput {
     pub magnification: f64,
     /// Whether the striker subsystem is simulated (drawn greyed if not).
     pub striker: bool,
+    /// The impact effect's gap and state, when it is on.
+    pub impact: Option<ImpactView>,
+}
+
+/// What the mechanism shows of the impacts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ImpactView {
+    /// delta (m).
+    pub gap: f64,
+    /// 1 at an impact, fading to 0 (the flash).
+    pub flash: f32,
+    /// Striker and body held together (contact mode).
+    pub contact: bool,
 }
 
 /// The shapes of one frame and where the labels go (world coordinates).
@@ -58,6 +76,12 @@ const SPRING1: Rgba = rgb(40, 150, 90);
 const SPRING2: Rgba = rgb(170, 90, 190);
 const LEVER: Rgba = rgb(90, 110, 140);
 const STRIKER: Rgba = rgb(200, 170, 60);
+const ANVIL: Rgba = rgb(120, 126, 140);
+const CONTACT: Rgba = rgb(225, 60, 50);
+const FLASH: Rgba = rgb(255, 250, 200);
+/// The striker's drawn size.
+const STRIKER_SIZE: Vec2 = Vec2::new(0.26, 0.2);
+const ANVIL_SIZE: Vec2 = Vec2::new(0.34, 0.06);
 
 /// Body colour per mode (the palette's, see [`crate::theme::mode`]).
 pub fn mode_colour(mode: Mode) -> Rgba {
@@ -120,21 +144,51 @@ impl MechanismFrame {
             .push(Shape::segment(PIN, upper, 0.07, faded(LEVER)));
         self.shapes.push(Shape::disc(PIN, 0.06, STEEL, 0.015, INK));
         self.labels.push((PIN + Vec2::new(-0.12, 0.12), "pin"));
+        if let Some(imp) = input.impact {
+            self.anvil(&imp, d1, mag, upper, body_c);
+        }
         // Striker m2 at the upper end.
-        let striker = Shape::rect(
-            upper,
-            Vec2::new(0.26, 0.2),
-            0.04,
-            faded(STRIKER),
-            0.015,
-            INK,
-        );
+        let striker = Shape::rect(upper, STRIKER_SIZE, 0.04, faded(STRIKER), 0.015, INK);
         self.shapes.push(striker);
         self.labels.push((upper + Vec2::new(0.0, 0.2), "m2"));
         // The body m1, coloured by mode.
         let body = Shape::rect(body_c, BODY_SIZE, 0.05, mode_colour(input.mode), 0.018, INK);
         self.shapes.push(body);
         self.labels.push((body_c, "m1"));
+    }
+
+    /// The body's anvil above the striker at x2 = x1 + gap (magnified like
+    /// x2), on an arm from the body; flash and contact colour it.
+    fn anvil(&mut self, imp: &ImpactView, d1: f32, mag: f64, striker: Vec2, body_c: Vec2) {
+        let reach = finite(d1 + (imp.gap * mag) as f32).clamp(-0.85 * ARM, 0.95 * ARM);
+        let s = reach / ARM;
+        let y = PIN.y + ARM * s + 0.5 * (STRIKER_SIZE.y + ANVIL_SIZE.y);
+        let at = Vec2::new(striker.x, y);
+        let flash = finite(imp.flash).clamp(0.0, 1.0);
+        let base = if imp.contact { CONTACT } else { ANVIL };
+        let fill: Rgba = std::array::from_fn(|k| base[k] + (FLASH[k] - base[k]) * flash);
+        let corner = Vec2::new(
+            body_c.x - 0.5 * BODY_SIZE.x + 0.05,
+            body_c.y + 0.5 * BODY_SIZE.y,
+        );
+        let elbow = Vec2::new(corner.x, at.y + 0.02);
+        self.shapes
+            .push(Shape::segment(corner, elbow, 0.035, ANVIL));
+        self.shapes.push(Shape::segment(
+            elbow,
+            at + Vec2::new(0.5 * ANVIL_SIZE.x, 0.0),
+            0.035,
+            ANVIL,
+        ));
+        self.shapes
+            .push(Shape::rect(at, ANVIL_SIZE, 0.01, fill, 0.012, INK));
+        if flash > 0.0 {
+            let hit = at - Vec2::new(0.0, 0.5 * ANVIL_SIZE.y);
+            let glow = [FLASH[0], FLASH[1], FLASH[2], 0.8 * flash];
+            self.shapes
+                .push(Shape::disc(hit, 0.05 + 0.1 * flash, glow, 0.0, glow));
+        }
+        self.labels.push((at + Vec2::new(0.32, 0.0), "gap"));
     }
 
     fn frame_and_belt(&mut self, input: &MechanismInput) {
@@ -276,7 +330,42 @@ mod tests {
             t: 0.3,
             magnification: 10.0,
             striker: true,
+            impact: None,
         }
+    }
+
+    /// The anvil's plate sits the magnified gap above the striker's top:
+    /// at x2 - x1 = gap they touch, and a flash or a contact recolours it.
+    #[test]
+    fn anvil_marks_the_gap() {
+        let plate = |x1: f64, x2: f64, flash: f32, contact: bool| {
+            let mut f = MechanismFrame::default();
+            let mut i = input(x1, x2);
+            i.impact = Some(ImpactView {
+                gap: 0.01,
+                flash,
+                contact,
+            });
+            f.build(&i);
+            let striker = f.shapes[f.shapes.len() - 2];
+            let plate = f
+                .shapes
+                .iter()
+                .find(|s| (s.half_size[0] - 0.5 * ANVIL_SIZE.x).abs() < 1e-6)
+                .copied()
+                .unwrap();
+            let space =
+                (plate.center[1] - plate.half_size[1]) - (striker.center[1] + striker.half_size[1]);
+            (space, plate.fill)
+        };
+        let (touch, calm) = plate(0.002, 0.012, 0.0, false);
+        assert!(touch.abs() < 1e-4, "touching: {touch}");
+        let (open, _) = plate(0.002, 0.007, 0.0, false);
+        assert!(open > 0.03, "half the gap open: {open}");
+        let (_, flashed) = plate(0.002, 0.012, 1.0, false);
+        let (_, held) = plate(0.002, 0.012, 0.0, true);
+        assert_ne!(calm, flashed);
+        assert_ne!(calm, held);
     }
 
     /// The body moves by the magnified x1 (it is the shape labelled m1).

@@ -18,7 +18,7 @@ pub mod shape;
 pub mod view;
 
 pub use callback::MechanismCallback;
-pub use mechanism::{MechanismFrame, MechanismInput};
+pub use mechanism::{ImpactView, MechanismFrame, MechanismInput};
 pub use pipeline::MechanismPipeline;
 pub use shape::Shape;
 pub use view::View;

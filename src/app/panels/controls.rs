@@ -4,11 +4,21 @@
 use super::Panel;
 use crate::app::session::Session;
 use crate::model::Params;
+use crate::sim::effects::ImpactLaw;
 use crate::sim::{Method, Tolerance};
 
 /// Slider ranges (the numeric field accepts the same range).
 pub const V_RANGE: (f64, f64) = (0.0, 4.0);
 pub const MU_RANGE: (f64, f64) = (0.0, 1.5);
+/// The impact gap's slider (m, logarithmic) and the restitution's.
+pub const GAP_RANGE: (f64, f64) = (1e-4, 0.2);
+pub const RESTITUTION_RANGE: (f64, f64) = (0.0, 1.0);
+/// The gap and restitution the switch turns the impacts on with when the
+/// scene has none (the impact-regime scene's values).
+pub const DEFAULT_LAW: ImpactLaw = ImpactLaw {
+    gap: 0.03,
+    restitution: 0.5,
+};
 
 /// The controls hold no state of their own: every value is the session's.
 #[derive(Debug, Default)]
@@ -86,13 +96,7 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
             on_off(effects.striker),
             on_off(effects.energy_audit)
         ));
-        if let Some(law) = effects.impact {
-            ui.label(format!(
-                "impacts: gap {}, restitution {}",
-                crate::units::quantity(Some(law.gap), "m"),
-                law.restitution
-            ));
-        }
+        impact_controls(app, ui);
         ui.separator();
         ui.heading("View");
         ui.add(
@@ -106,6 +110,30 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
                 .text("trace window (s)"),
         );
     });
+}
+
+/// The impact switch (needs the striker) and, when on, the gap and
+/// restitution sliders; a change reaches the simulation and the analysis.
+fn impact_controls(app: &mut Session, ui: &mut egui::Ui) {
+    let mut effects = app.scene.effects;
+    let mut on = effects.impact.is_some();
+    let switch = ui.add_enabled(effects.striker, egui::Checkbox::new(&mut on, "impacts"));
+    let mut changed = switch.changed();
+    let mut law = effects.impact.unwrap_or(DEFAULT_LAW);
+    if on {
+        changed |= slider(ui, "gap (m)", &mut law.gap, GAP_RANGE, true);
+        changed |= slider(
+            ui,
+            "restitution",
+            &mut law.restitution,
+            RESTITUTION_RANGE,
+            false,
+        );
+    }
+    effects.impact = on.then_some(law);
+    if changed && effects != app.scene.effects {
+        app.apply_effects(effects);
+    }
 }
 
 fn on_off(b: bool) -> &'static str {

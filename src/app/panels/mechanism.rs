@@ -5,8 +5,31 @@ use glam::Vec2;
 
 use super::Panel;
 use crate::app::session::Session;
-use crate::render::{MechanismCallback, MechanismFrame, MechanismInput, View};
-use crate::sim::Mode;
+use crate::render::{ImpactView, MechanismCallback, MechanismFrame, MechanismInput, View};
+use crate::sim::{EventKind, Mode};
+
+/// How long an impact's flash lasts on screen (wall seconds at the
+/// playback speed: a slowed-down scene keeps it visible).
+const FLASH_WALL: f64 = 0.15;
+
+/// The anvil's state at time t: the gap, a flash fading over FLASH_WALL
+/// after the last impact, and whether the two are held in contact.
+fn impact_view(app: &Session, t: f64) -> Option<ImpactView> {
+    let law = app.scene.effects.impact?;
+    let span = FLASH_WALL * app.requested().speed.max(1e-6);
+    let last = app
+        .history
+        .events
+        .iter()
+        .rev()
+        .find(|e| e.kind == EventKind::Impact && e.t <= t);
+    let flash = last.map_or(0.0, |e| (1.0 - (t - e.t) / span).clamp(0.0, 1.0)) as f32;
+    Some(ImpactView {
+        gap: law.gap,
+        flash,
+        contact: app.live.is_some_and(|l| l.in_contact),
+    })
+}
 
 /// The mechanism panel keeps its shape buffers between frames.
 #[derive(Default)]
@@ -34,6 +57,7 @@ fn show(frame: &mut MechanismFrame, app: &Session, ui: &mut egui::Ui) {
         t,
         magnification: app.view.magnification,
         striker: app.scene.effects.striker,
+        impact: impact_view(app, t),
     };
     frame.build(&input);
     let view = View::fit(
@@ -57,12 +81,18 @@ fn show(frame: &mut MechanismFrame, app: &Session, ui: &mut egui::Ui) {
             egui::Color32::WHITE,
         );
     }
-    let legend = format!(
+    let mut legend = format!(
         "displacements drawn x{:.0}   body: blue stick, orange slip+, red slip-   x1 = {}, x2 = {}",
         app.view.magnification,
         crate::units::quantity(Some(x[0]), "m"),
         crate::units::quantity(Some(x[2]), "m")
     );
+    if let Some(law) = app.scene.effects.impact {
+        legend += &format!(
+            "\nanvil on the body: the striker hits it at x2 - x1 = {} (flash), red while held in contact",
+            crate::units::quantity(Some(law.gap), "m")
+        );
+    }
     painter.text(
         rect.left_top() + egui::vec2(8.0, 8.0),
         egui::Align2::LEFT_TOP,

@@ -48,8 +48,13 @@ fn figures(app: &Session, ui: &mut egui::Ui) {
         match classification {
             Some(c) => match &c.result {
                 Ok(k) => {
-                    if app.scene.effects.impact.is_some() {
-                        ui.small("without impacts:");
+                    // The classification follows the impact effect; one
+                    // made before a switch says which model it is of.
+                    if c.impact != app.scene.effects.impact {
+                        ui.small(match c.impact {
+                            Some(_) => "with the previous impact settings:",
+                            None => "without impacts:",
+                        });
                     }
                     ui.label(format!("regime {} ({})", k.regime, k.detail));
                     ui.label(format!("period: {}", quantity(k.period, "s")));

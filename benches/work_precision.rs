@@ -3,8 +3,12 @@
 //! alternative, plus per-step cost against ode_solvers' Dop853 and the cost
 //! of each effect. Prints tables, writes `target/bench/work_precision.csv`
 //! (copied to `assets/figures/`) and `assets/figures/work_precision.png`.
+//! With the feature `peers`, also the diffsol peers (peers.rs): smoothed
+//! friction with diffsol's BDF and ESDIRK34, and the switched model with
+//! diffsol's root finding as its event handling.
 //!
-//! Run: `cargo bench --no-default-features --bench work_precision`.
+//! Run: `cargo bench --no-default-features --bench work_precision`, or with
+//! the peers `cargo bench --bench work_precision --features peers`.
 
 #[path = "work_precision/event_driven.rs"]
 mod event_driven;
@@ -12,6 +16,9 @@ mod event_driven;
 mod extras;
 #[path = "work_precision/impact.rs"]
 mod impact;
+#[cfg(feature = "peers")]
+#[path = "work_precision/peers.rs"]
+mod peers;
 #[path = "work_precision/plot.rs"]
 mod plot;
 #[path = "work_precision/smooth.rs"]
@@ -38,6 +45,7 @@ const EPS_EXTENDED: [f64; 3] = [1e-6, 1e-7, 1e-8];
 /// One row of the work-precision table.
 #[derive(Debug, Clone)]
 struct Row {
+    /// "event", "smoothed" (ours), "diffsol-tanh" or "diffsol-roots".
     family: &'static str,
     method: &'static str,
     eps: Option<f64>,
@@ -58,9 +66,11 @@ struct Row {
 
 impl Row {
     fn label(&self) -> String {
-        match self.eps {
-            None => format!("event-driven {}", self.method),
-            Some(e) => format!("tanh eps={e:.0e} {}", self.method),
+        match (self.family, self.eps) {
+            ("diffsol-roots", _) => format!("diffsol roots {}", self.method),
+            ("diffsol-tanh", Some(e)) => format!("diffsol tanh eps={e:.0e} {}", self.method),
+            (_, None) => format!("event-driven {}", self.method),
+            (_, Some(e)) => format!("tanh eps={e:.0e} {}", self.method),
         }
     }
 }
@@ -103,6 +113,13 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     print_smooth_table(&smooth_rows);
     rows.extend(smooth_rows);
 
+    #[cfg(feature = "peers")]
+    {
+        let peer_rows = peer_rows(&reference);
+        print_peer_table(&peer_rows);
+        rows.extend(peer_rows);
+    }
+
     let targets = print_targets(&rows);
     print_dop853();
     print_effects();
@@ -110,11 +127,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
 
     write_outputs(&rows)?;
     println!("\n== Summary ==");
-    for line in targets
-        .lines()
-        .skip(1)
-        .filter(|l| !l.starts_with("event-driven") && !l.starts_with("tanh"))
-    {
+    for line in targets.lines().skip(1).filter(|l| {
+        !l.starts_with("event-driven") && !l.starts_with("tanh") && !l.starts_with("diffsol")
+    }) {
         println!("{line}");
     }
     println!("load average at end: {}", load());
@@ -237,19 +252,7 @@ fn smoothed_rows(reference: &Measured) -> Vec<Row> {
     let span = T_SETTLE + T_MEASURE;
     let mut rows = Vec::new();
     for (eps, method, rtol) in smoothed_grid() {
-        let (first, result) =
-            timing::median_time(1, 1, 0.0, || smooth::run(method, &p, eps, rtol, x0));
-        let (wall, note) = match &result {
-            Ok(_) if first.median < 0.1 => {
-                let t = timing::median_time(3, 25, 0.5, || {
-                    smooth::run(method, &p, eps, rtol, x0).map(|r| r.accepted)
-                })
-                .0;
-                ((t.median, t.cpu), String::new())
-            }
-            Ok(_) => ((first.median, first.cpu), "single run".to_string()),
-            Err(e) => ((f64::NAN, f64::NAN), e.clone()),
-        };
+        let (wall, result, note) = time_fallible(|| smooth::run(method, &p, eps, rtol, x0));
         let r = result.unwrap_or(smooth::SmoothRun {
             period: f64::NAN,
             accepted: 0,
@@ -276,6 +279,133 @@ fn smoothed_rows(reference: &Measured) -> Vec<Row> {
         });
     }
     rows
+}
+
+/// Times a run that may fail: once, and when that took under 0.1 s, the
+/// median of repeats. Returns (wall, CPU) seconds, the result and a note.
+fn time_fallible<R>(
+    mut f: impl FnMut() -> Result<R, String>,
+) -> ((f64, f64), Result<R, String>, String) {
+    let (first, result) = timing::median_time(1, 1, 0.0, &mut f);
+    let (wall, note) = match &result {
+        Ok(_) if first.median < 0.1 => {
+            let t = timing::median_time(3, 25, 0.5, || f().is_ok()).0;
+            ((t.median, t.cpu), String::new())
+        }
+        Ok(_) => ((first.median, first.cpu), "single run".to_string()),
+        Err(e) => ((f64::NAN, f64::NAN), e.clone()),
+    };
+    (wall, result, note)
+}
+
+/// The diffsol runs: smoothed friction with BDF and ESDIRK34 over RODAS4's
+/// (eps, rtol) grid, and the switched model with diffsol's roots over the
+/// event-driven simulator's rtol sweep.
+#[cfg(feature = "peers")]
+fn peer_rows(reference: &Measured) -> Vec<Row> {
+    use peers::PeerMethod;
+    let p = event_driven::params();
+    let x0 = reference
+        .sections
+        .first()
+        .map_or([0.0, 0.0, 0.0, 0.0], |s| s.1);
+    let span = T_SETTLE + T_MEASURE;
+    let mut grid: Vec<(Option<f64>, PeerMethod, f64)> = Vec::new();
+    for method in [PeerMethod::Bdf, PeerMethod::Esdirk34] {
+        for (eps, _, rtol) in smoothed_grid()
+            .into_iter()
+            .filter(|g| g.1 == SmoothMethod::Rodas4)
+        {
+            grid.push((Some(eps), method, rtol));
+        }
+    }
+    for method in [PeerMethod::Bdf, PeerMethod::Esdirk34, PeerMethod::Tsit45] {
+        for k in 3..=12 {
+            grid.push((None, method, 10f64.powi(-k)));
+        }
+    }
+    let mut rows = Vec::new();
+    for (eps, method, rtol) in grid {
+        let (wall, result, note) = time_fallible(|| match eps {
+            Some(e) => peers::smoothed(method, &p, e, rtol, x0),
+            None => peers::switched(method, &p, rtol, x0),
+        });
+        let r = result.unwrap_or(peers::PeerRun {
+            period: f64::NAN,
+            ..Default::default()
+        });
+        rows.push(Row {
+            family: if eps.is_some() {
+                "diffsol-tanh"
+            } else {
+                "diffsol-roots"
+            },
+            method: method.name(),
+            eps,
+            rtol,
+            period_err: ((r.period - reference.period) / reference.period).abs(),
+            stick_err: f64::NAN,
+            event_err: f64::NAN,
+            section_err: f64::NAN,
+            cost: wall.0 / span,
+            cost_cpu: wall.1 / span,
+            accepted: r.steps,
+            rejected: r.rejected,
+            evals: r.evals,
+            jacobians: r.jacobians,
+            note: if eps.is_none() && note.is_empty() {
+                format!("{} switches, {} unsticks", r.switches, r.crossings)
+            } else if note.is_empty() {
+                format!("{} crossings", r.crossings)
+            } else {
+                note
+            },
+        });
+    }
+    rows
+}
+
+#[cfg(feature = "peers")]
+fn print_peer_table(rows: &[Row]) {
+    println!(
+        "\n== 2b. diffsol 0.19 peers: period error against the event-driven reference ==\n   \
+         same start and window as table 2; cost over all {} s; located by diffsol's root finder;\n   \
+         tanh: smoothed friction, period from the crossings of x1' = 0;\n   \
+         roots: the switched model, diffsol's root finding stops at y = 0 / |F_s| = mu m1 g and the field is switched; period from the unsticks;\n   \
+         jac: Jacobian-vector calls / 4 (diffsol forms the dense Jacobian column by column)",
+        T_SETTLE + T_MEASURE
+    );
+    println!(
+        "{:>7} {:<14} {:>7} {:>10} {:>11} {:>9} {:>9} {:>9} {:>7} {:>10} {:>8}  note",
+        "eps",
+        "method",
+        "rtol",
+        "period",
+        "wall/sim-s",
+        "x RT med",
+        "x RT cpu",
+        "steps",
+        "rej",
+        "RHS",
+        "jac"
+    );
+    for r in rows {
+        println!(
+            "{:>7} {:<14} {:>7.0e} {:>10.2e} {:>11.3e} {:>9.0} {:>9.0} {:>9} {:>7} {:>10} {:>8}  {}",
+            r.eps.map_or("roots".into(), |e| format!("{e:.0e}")),
+            r.method,
+            r.rtol,
+            r.period_err,
+            r.cost,
+            1.0 / r.cost,
+            1.0 / r.cost_cpu,
+            r.accepted,
+            r.rejected,
+            r.evals,
+            r.jacobians,
+            r.note
+        );
+    }
 }
 
 fn print_smooth_table(rows: &[Row]) {
@@ -381,9 +511,11 @@ fn floor_exponent(rows: &[Row]) -> f64 {
 /// The equal-error comparison for one timing basis (median or fastest).
 fn compare(rows: &[Row], basis: &str, cost: impl Fn(&Row) -> f64, s: &mut String) {
     let all = curves(rows, cost);
-    let (event, smoothed): (Vec<_>, Vec<_>) = all.iter().partition(|c| c.0.starts_with("event"));
+    let event: Vec<_> = all.iter().filter(|c| c.0.starts_with("event")).collect();
+    let smoothed: Vec<_> = all.iter().filter(|c| c.0.starts_with("tanh")).collect();
+    let diffsol: Vec<_> = all.iter().filter(|c| c.0.starts_with("diffsol")).collect();
     let _ = writeln!(s, "-- timing basis: {basis} --");
-    for c in event.iter().chain(&smoothed) {
+    for c in event.iter().chain(&smoothed).chain(&diffsol) {
         let at = cost_at(&c.1, TARGET_ERROR);
         let min =
             c.1.iter()
@@ -462,6 +594,101 @@ fn compare(rows: &[Row], basis: &str, cost: impl Fn(&Row) -> f64, s: &mut String
                 "beyond the issue's range (eps 1e-6..1e-8): no run reaches 1e-8 either"
             );
         }
+    }
+    if !diffsol.is_empty() {
+        compare_peers(rows, &event, &diffsol, &all, (ce, &ne), s);
+    }
+}
+
+/// The diffsol peers against the event-driven simulator (at 1e-8, or at
+/// the best error a peer reaches) and, per eps, against our RODAS4 on the
+/// same smoothed model: its error floor and what reaching it costs.
+fn compare_peers(
+    rows: &[Row],
+    event: &[&(String, Vec<(f64, f64)>)],
+    diffsol: &[&(String, Vec<(f64, f64)>)],
+    all: &[(String, Vec<(f64, f64)>)],
+    (ce, ne): (f64, &str),
+    s: &mut String,
+) {
+    let best = |c: &(String, Vec<(f64, f64)>)| {
+        c.1.iter()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .copied()
+    };
+    let roots: Vec<_> = diffsol
+        .iter()
+        .filter(|c| c.0.starts_with("diffsol roots"))
+        .copied()
+        .collect();
+    for c in &roots {
+        match cost_at(&c.1, TARGET_ERROR) {
+            Some(v) => {
+                let _ = writeln!(
+                    s,
+                    "{}: period error 1e-8 at {v:.3e} s/s = {:.1}x the best event-driven ({ne})",
+                    c.0,
+                    v / ce
+                );
+            }
+            None => {
+                if let Some((cost, err)) = best(c) {
+                    let there = cheapest_at(event, err)
+                        .map_or("-".into(), |(e, n)| format!("{:.1}x {n}", cost / e));
+                    let _ = writeln!(
+                        s,
+                        "{}: never reaches 1e-8; best {err:.2e} at {cost:.3e} s/s = {there} at that error",
+                        c.0
+                    );
+                }
+            }
+        }
+    }
+    let tanh: Vec<_> = diffsol
+        .iter()
+        .filter(|c| c.0.starts_with("diffsol tanh"))
+        .copied()
+        .collect();
+    match cheapest_at(&tanh, TARGET_ERROR) {
+        Some((v, n)) => {
+            let _ = writeln!(
+                s,
+                "diffsol smoothed: cheapest at 1e-8 is {n}, {v:.3e} s/s = {:.1}x the best event-driven",
+                v / ce
+            );
+        }
+        None => {
+            let _ = writeln!(s, "diffsol smoothed: no run reaches 1e-8");
+        }
+    }
+    // Per eps: each method's error floor (its error at the tightest rtol,
+    // the smoothing error) and the cost to get within 1.5x of RODAS4's.
+    let mut eps_list: Vec<f64> = rows.iter().filter_map(|r| r.eps).collect();
+    eps_list.sort_by(|a, b| b.total_cmp(a));
+    eps_list.dedup();
+    for eps in eps_list {
+        let curve = |m: &str| {
+            all.iter().find(|c| {
+                c.0 == format!("tanh eps={eps:.0e} {m}")
+                    || c.0 == format!("diffsol tanh eps={eps:.0e} {m}")
+            })
+        };
+        let tightest = |c: &(String, Vec<(f64, f64)>)| c.1.last().map_or(f64::NAN, |p| p.1);
+        let Some(rodas) = curve("rodas4").map(tightest) else {
+            continue;
+        };
+        let target = 1.5 * rodas;
+        let mut line = format!(
+            "eps {eps:.0e}: floor (error at the tightest rtol) / cost to reach 1.5x RODAS4's floor {rodas:.2e}:"
+        );
+        for m in ["rodas4", "bdf", "esdirk34"] {
+            let Some(c) = curve(m) else { continue };
+            let floor = tightest(c);
+            let at = cost_at(&c.1, target).map_or("not reached".into(), |v| format!("{v:.3e} s/s"));
+            let _ = write!(line, "  {m} {floor:.2e} / {at}");
+        }
+        let _ = writeln!(s, "{line}");
     }
 }
 
@@ -611,20 +838,36 @@ fn write_outputs(rows: &[Row]) -> Result<(), Box<dyn std::error::Error>> {
         Some(7) => RGBColor(0, 170, 190),
         _ => RGBColor(220, 30, 30),
     };
-    let plot_curves: Vec<plot::Curve> = curves(rows, |r| r.cost_cpu)
+    // With the diffsol peers, our RODAS4 leaves the figure: diffsol's BDF
+    // reaches the same smoothing floors at a similar cost (README); its rows
+    // stay in the tables and the CSV as the evidence.
+    let drawn: Vec<Row> = rows
+        .iter()
+        .filter(|r| !(cfg!(feature = "peers") && r.method == "rodas4"))
+        .cloned()
+        .collect();
+    let plot_curves: Vec<plot::Curve> = curves(&drawn, |r| r.cost_cpu)
         .into_iter()
         .map(|(label, points)| {
             let row = rows.iter().find(|r| r.label() == label);
             let eps = row.and_then(|r| r.eps);
             let method = row.map_or("", |r| r.method);
-            let marker = match (eps, method) {
-                (None, _) => 0,
-                (_, "dp5") => 1,
-                (_, "dp8") => 2,
+            let family = row.map_or("", |r| r.family);
+            let marker = match (family, eps, method) {
+                ("diffsol-roots", _, _) => 6,
+                ("diffsol-tanh", _, "bdf") => 4,
+                ("diffsol-tanh", _, _) => 5,
+                (_, None, _) => 0,
+                (_, _, "dp5") => 1,
+                (_, _, "dp8") => 2,
                 _ => 3,
             };
-            let color = match (eps, method) {
-                (None, "dp5") => RGBColor(120, 120, 120),
+            // The diffsol switched runs: dark colours no eps uses.
+            let color = match (family, eps, method) {
+                ("diffsol-roots", _, "bdf") => RGBColor(120, 0, 160),
+                ("diffsol-roots", _, "esdirk34") => RGBColor(0, 110, 110),
+                ("diffsol-roots", _, _) => RGBColor(150, 130, 0),
+                (_, None, "dp5") => RGBColor(120, 120, 120),
                 _ => palette(eps),
             };
             plot::Curve {

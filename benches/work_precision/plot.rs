@@ -11,7 +11,8 @@ use plotters::prelude::*;
 pub struct Curve {
     pub label: String,
     pub color: RGBColor,
-    /// 0: filled circle (event-driven), 1: circle, 2: triangle, 3: cross.
+    /// 0: filled circle (event-driven), 1: circle, 2: triangle, 3: cross,
+    /// 4: square, 5: filled triangle, 6: filled square.
     pub marker: u8,
     pub width: u32,
     pub points: Vec<(f64, f64)>,
@@ -19,6 +20,29 @@ pub struct Curve {
 
 /// Errors below this are drawn at it (exact agreement with the reference).
 pub const ERROR_FLOOR: f64 = 1e-15;
+
+const HEIGHT: u32 = 1000;
+
+fn marker_style(c: &Curve) -> ShapeStyle {
+    match c.marker {
+        0 | 5 | 6 => c.color.filled(),
+        _ => c.color.stroke_width(2),
+    }
+}
+
+/// Draws one marker of kind `$kind` (see [`Curve::marker`]) at `$at` on
+/// the drawing area `$area` (sizes in pixels, whatever the coordinates).
+macro_rules! draw_marker {
+    ($area:expr, $at:expr, $kind:expr, $style:expr) => {{
+        let at = EmptyElement::at($at);
+        match $kind {
+            0 | 1 => $area.draw(&(at + Circle::new((0, 0), 5, $style)))?,
+            2 | 5 => $area.draw(&(at + TriangleMarker::new((0, 0), 6, $style)))?,
+            4 | 6 => $area.draw(&(at + Rectangle::new([(-4, -4), (4, 4)], $style)))?,
+            _ => $area.draw(&(at + Cross::new((0, 0), 5, $style)))?,
+        }
+    }};
+}
 
 pub fn draw(
     path: &Path,
@@ -45,7 +69,7 @@ pub fn draw(
     );
     let yr = (ERROR_FLOOR / 2.0, 10f64.powf(y1.max(1e-3).log10().ceil()));
 
-    let root = BitMapBackend::new(path, (1400, 900)).into_drawing_area();
+    let root = BitMapBackend::new(path, (1400, HEIGHT)).into_drawing_area();
     root.fill(&WHITE)?;
     let (plot_area, legend_area) = root.split_horizontally(1040);
     let mut chart = ChartBuilder::on(&plot_area)
@@ -90,63 +114,48 @@ pub fn draw(
             .collect();
         let style = ShapeStyle::from(&c.color).stroke_width(c.width);
         chart.draw_series(LineSeries::new(points.clone(), style))?;
-        let color = c.color;
-        match c.marker {
-            0 => chart.draw_series(points.iter().map(|&p| Circle::new(p, 5, color.filled())))?,
-            1 => chart.draw_series(
-                points
-                    .iter()
-                    .map(|&p| Circle::new(p, 5, color.stroke_width(2))),
-            )?,
-            2 => chart.draw_series(
-                points
-                    .iter()
-                    .map(|&p| TriangleMarker::new(p, 6, color.stroke_width(2))),
-            )?,
-            _ => chart.draw_series(
-                points
-                    .iter()
-                    .map(|&p| Cross::new(p, 5, color.stroke_width(2))),
-            )?,
-        };
+        let style = marker_style(c);
+        let area = chart.plotting_area();
+        for &p in &points {
+            draw_marker!(area, p, c.marker, style);
+        }
     }
 
     // Legend in its own panel, so it never hides data.
-    let text = ("sans-serif", 16).into_font();
+    let notes = [
+        "red dashed, horizontal: period error 1e-8",
+        "red dashed, vertical: 1e-4 s/s = 10,000x real time",
+        "left = faster",
+        "each line: rtol 1e-3 ... 1e-12 (event-driven, diffsol roots),",
+        "  1e-3 ... 1e-11 (smoothed), in that order",
+        "eps < 1e-5: beyond the issue's range",
+        "errors below 1e-15 drawn at 1e-15",
+    ];
+    // Rows shrink with the number of curves so that the legend fits.
+    let room = HEIGHT as i32 - 75 - 20 - 18 * notes.len() as i32 - 10;
+    let row = (room / curves.len().max(1) as i32).clamp(12, 26);
+    let text = ("sans-serif", if row >= 20 { 16 } else { 13 }).into_font();
     legend_area.draw(&Text::new(
         "Legend",
         (20, 40),
         ("sans-serif", 20).into_font(),
     ))?;
     for (i, c) in curves.iter().enumerate() {
-        let y = 75 + 26 * i as i32;
+        let y = 75 + row * i as i32;
         let style = ShapeStyle::from(&c.color).stroke_width(c.width.max(2));
         legend_area.draw(&PathElement::new(vec![(20, y), (60, y)], style))?;
-        let color = c.color;
-        match c.marker {
-            0 => legend_area.draw(&Circle::new((40, y), 5, color.filled()))?,
-            1 => legend_area.draw(&Circle::new((40, y), 5, color.stroke_width(2)))?,
-            2 => legend_area.draw(&TriangleMarker::new((40, y), 6, color.stroke_width(2)))?,
-            _ => legend_area.draw(&Cross::new((40, y), 5, color.stroke_width(2)))?,
-        }
-        legend_area.draw(&Text::new(c.label.clone(), (70, y - 8), text.clone()))?;
+        draw_marker!(legend_area, (40, y), c.marker, marker_style(c));
+        legend_area.draw(&Text::new(
+            c.label.clone(),
+            (70, y - row.min(16) / 2),
+            text.clone(),
+        ))?;
     }
-    let y = 75 + 26 * curves.len() as i32 + 20;
-    for (k, line) in [
-        "red dashed, horizontal: period error 1e-8",
-        "red dashed, vertical: 1e-4 s/s = 10,000x real time",
-        "left = faster",
-        "each line: rtol 1e-3 ... 1e-12 (event-driven),",
-        "  1e-3 ... 1e-11 (smoothed), in that order",
-        "eps < 1e-5: beyond the issue's range",
-        "errors below 1e-15 drawn at 1e-15",
-    ]
-    .iter()
-    .enumerate()
-    {
+    let y = 75 + row * curves.len() as i32 + 20;
+    for (k, line) in notes.iter().enumerate() {
         legend_area.draw(&Text::new(
             *line,
-            (20, y + 22 * k as i32),
+            (20, y + 18 * k as i32),
             ("sans-serif", 14).into_font(),
         ))?;
     }

@@ -1,6 +1,11 @@
 //! Analysis costs: the Fig. 3 curve set, brute-force against warm-started
 //! and adaptive regime maps (ratios measured in this run).
 //!
+//! Also the first coarse picture after a parameter change, as the app's
+//! map panel gets it: from the analysis (time to the quadtree's first
+//! level) and, with the `app` feature, from the map worker (request to
+//! picture in hand).
+//!
 //! `cargo bench --no-default-features --bench analysis`. ANALYSIS_BENCH_MAX
 //! caps the brute/warm map side (default 200), ANALYSIS_BENCH_ADAPTIVE the
 //! adaptive map side (default 1024).
@@ -8,8 +13,8 @@
 use std::time::Instant;
 
 use stickslip::analysis::{
-    fig3_curves, refined_map, regime_map, AnalysisOptions, MapCell, MapGrid, MapResult,
-    MapStrategy, Progress,
+    fig3_curves, refined_map, refined_map_levels, regime_map, AnalysisOptions, MapCell, MapExtent,
+    MapResult, MapStrategy, Progress,
 };
 use stickslip::model::Params;
 
@@ -21,8 +26,8 @@ fn env(name: &str, default: usize) -> usize {
 }
 
 /// The paper's (v, mu) range at n x n.
-fn grid(n: usize) -> MapGrid {
-    MapGrid {
+fn grid(n: usize) -> MapExtent {
+    MapExtent {
         v: (0.05, 2.75, n),
         mu: (0.02, 1.2, n),
     }
@@ -68,10 +73,85 @@ fn classified(m: &MapResult) -> usize {
     m.computed.iter().filter(|c| **c).count()
 }
 
+/// The map panel's grid at the default window (264 x 223 plot pixels).
+fn panel_grid() -> MapExtent {
+    MapExtent {
+        v: (0.105, 2.895, 264),
+        mu: (0.0022, 0.9978, 223),
+    }
+}
+
+/// Seconds to the first (coarse) picture and to the whole refinement.
+fn first_picture(p: &Params) -> (f64, f64) {
+    let g = panel_grid();
+    let t = Instant::now();
+    let mut first = None;
+    let s = MapStrategy {
+        adaptive: true,
+        warm: true,
+    };
+    let opts = AnalysisOptions::default();
+    let progress = Progress::default();
+    refined_map_levels(p, &g, 0..g.mu.2, &opts, s, &progress, &mut |_| {
+        first.get_or_insert(t.elapsed().as_secs_f64());
+    })
+    .unwrap();
+    (first.unwrap_or(f64::NAN), t.elapsed().as_secs_f64())
+}
+
+/// The app's map worker: a finished map, then a parameter change; seconds
+/// from the new request to its first picture and to the finished map.
+#[cfg(feature = "app")]
+fn worker_first_picture(p: &Params, q: &Params) -> (f64, f64) {
+    use std::time::Duration;
+    use stickslip::app::analysis::Analysis;
+    let g = panel_grid();
+    let mut a = Analysis::new();
+    a.request(p, &g, true, false).unwrap();
+    assert!(a.wait_map(Duration::from_secs(600)));
+    let t = Instant::now();
+    a.request(q, &g, true, false).unwrap();
+    let mut first = None;
+    loop {
+        a.poll();
+        if let Some(Ok(m)) = a.map() {
+            if a.map_is_current() {
+                first.get_or_insert(t.elapsed().as_secs_f64());
+                if m.complete {
+                    break;
+                }
+            }
+        }
+        std::thread::sleep(Duration::from_micros(200));
+    }
+    (first.unwrap_or(f64::NAN), t.elapsed().as_secs_f64())
+}
+
 fn main() {
     let p = Params::default();
     let opts = AnalysisOptions::default();
     println!("threads: {}", rayon::current_num_threads());
+    println!("\nFirst coarse picture after a parameter change, panel grid 264x223 (target < 1 s)");
+    println!("{:>24} {:>10} {:>10}", "change", "first s", "whole s");
+    for (name, q) in [
+        ("beta 0.4 -> 0.5", p.with_ratios(0.5, p.gamma())),
+        ("gamma 0.75 -> 1.0", p.with_ratios(p.beta(), 1.0)),
+        (
+            "c2 x 2",
+            Params {
+                c2: 2.0 * p.c2,
+                ..p
+            },
+        ),
+    ] {
+        let (f, w) = first_picture(&q);
+        println!("{:>24} {f:>10.3} {w:>10.3}  (analysis)", name);
+        #[cfg(feature = "app")]
+        {
+            let (f, w) = worker_first_picture(&p, &q);
+            println!("{:>24} {f:>10.3} {w:>10.3}  (app map worker)", name);
+        }
+    }
     println!("\nFig. 3 curve set (H, GS, SS) with step control, default options");
     println!(
         "{:>6} {:>10} {:>8} {:>8} {:>8}",

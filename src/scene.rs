@@ -123,24 +123,9 @@ impl Default for Panels {
     }
 }
 
-/// The (v, mu) window of the regime map and its resolution.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct MapExtent {
-    /// (start, end, count) of the belt speed axis.
-    pub v: (f64, f64, usize),
-    /// (start, end, count) of the friction coefficient axis.
-    pub mu: (f64, f64, usize),
-}
-
-impl Default for MapExtent {
-    fn default() -> Self {
-        Self {
-            v: (0.2, 2.8, 14),
-            mu: (0.05, 0.95, 10),
-        }
-    }
-}
+/// The (v, mu) window of the regime map (the analysis' own type, so that
+/// scene files, the CLI and the app share one).
+pub use crate::analysis::MapExtent;
 
 /// A scene as written in its file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -2,7 +2,7 @@
 //! the window's panels and in the PNG figures (plain sRGB triples, so the
 //! physics-side figures need no GUI type).
 
-use crate::analysis::{CurveKind, Regime};
+use crate::analysis::{CurveKind, MapClass, Regime};
 use crate::sim::Mode;
 
 /// An sRGB colour, 0..=255 per channel.
@@ -17,6 +17,20 @@ pub fn regime(r: Regime) -> Rgb {
         Regime::III => [150, 200, 255],
         Regime::IV => [170, 230, 160],
         Regime::Other => [230, 120, 200],
+    }
+}
+
+/// Fill of a map cell's class: its regime's, and for the kinds of
+/// `Other` shades of their own.
+pub fn map_class(c: MapClass) -> Rgb {
+    match c {
+        MapClass::Regime(r) => regime(r),
+        MapClass::PeriodK => [230, 120, 200],
+        MapClass::QuasiPeriodic => [150, 50, 140],
+        MapClass::Coexisting => [245, 235, 90],
+        MapClass::SlipCrossing => [110, 215, 215],
+        MapClass::Stuck => [150, 150, 150],
+        MapClass::Failed => [70, 70, 70],
     }
 }
 

@@ -50,7 +50,7 @@ fn map_agrees_with_curves() {
     let p = Params::default();
     let opts = AnalysisOptions::default();
     let curves = fig3_curves(&p, &opts).unwrap();
-    let grid = MapGrid {
+    let grid = MapExtent {
         v: (0.1, 2.6, 11),
         mu: (0.05, 1.1, 8),
     };
@@ -122,7 +122,7 @@ fn map_cancel_and_bad_input() {
     progress
         .cancel
         .store(true, std::sync::atomic::Ordering::Relaxed);
-    let grid = MapGrid {
+    let grid = MapExtent {
         v: (0.1, 2.0, 4),
         mu: (0.1, 1.0, 4),
     };
@@ -130,7 +130,7 @@ fn map_cancel_and_bad_input() {
         regime_map(&p, &grid, &AnalysisOptions::default(), &progress),
         Err(AnalysisError::Cancelled)
     ));
-    let bad = MapGrid {
+    let bad = MapExtent {
         v: (f64::NAN, 2.0, 4),
         mu: (0.1, 1.0, 0),
     };

@@ -22,7 +22,7 @@ use crate::model::Params;
 
 use super::classify::{classify_cold, classify_warm, Seed};
 use super::shooting::PeriodicOrbit;
-use super::{AnalysisError, AnalysisOptions, MapCell, MapGrid, Progress, Regime};
+use super::{AnalysisError, AnalysisOptions, MapCell, MapExtent, Progress, Regime};
 
 /// How [`refined_map`] covers the grid.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -118,11 +118,38 @@ type Point = Box<(MapCell, Option<PeriodicOrbit>)>;
 /// `strategy`. Cancelling through `progress` returns `Err(Cancelled)`.
 pub fn refined_map(
     p: &Params,
-    grid: &MapGrid,
+    grid: &MapExtent,
     rows: Range<usize>,
     opts: &AnalysisOptions,
     strategy: MapStrategy,
     progress: &Progress,
+) -> Result<MapResult, AnalysisError> {
+    refined_map_levels(p, grid, rows, opts, strategy, progress, &mut |_| {})
+}
+
+/// A picture of a map being refined: every cell, the ones not classified
+/// yet filled from the nearest computed corner of their block.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapLevel {
+    pub map: MapResult,
+    /// 0 for the coarse grid, then one per refinement of the quadtree.
+    pub level: usize,
+    /// How many levels the quadtree has at most (its depth plus one).
+    pub levels: usize,
+}
+
+/// [`refined_map`], handing `on_level` a whole picture after the coarse
+/// grid and after each refinement level (coarse first, then finer), so a
+/// window can show the map at once and sharpen it while it is computed.
+/// The final map is the one [`refined_map`] returns.
+pub fn refined_map_levels(
+    p: &Params,
+    grid: &MapExtent,
+    rows: Range<usize>,
+    opts: &AnalysisOptions,
+    strategy: MapStrategy,
+    progress: &Progress,
+    on_level: &mut dyn FnMut(MapLevel),
 ) -> Result<MapResult, AnalysisError> {
     grid.validate_rows(&rows)?;
     p.validate()?;
@@ -176,7 +203,23 @@ pub fn refined_map(
     let done = compute(first.into_iter().map(|k| (k, Seed::None)).collect());
     store(&mut points, done)?;
 
+    let depth = |iv: Vec<(usize, usize)>| {
+        let w = iv.iter().map(|(a, b)| b - a).max().unwrap_or(1).max(1);
+        (usize::BITS - (w - 1).leading_zeros()) as usize
+    };
+    let levels = depth(coarse_intervals(nv)).max(depth(coarse_intervals(nr))) + 1;
+    let mut level = 0;
     while !blocks.is_empty() {
+        let mut shown = filled.clone();
+        for b in &blocks {
+            fill(b, nv, &points, &mut shown);
+        }
+        on_level(MapLevel {
+            map: assemble(grid, &rows, &points, &shown)?,
+            level,
+            levels,
+        });
+        level += 1;
         let cell = |k: usize| points[k].as_ref().map(|p| &p.0);
         let differs = |b: &Block| {
             let c = b.corners().map(|q| cell(idx(q)));
@@ -240,6 +283,20 @@ pub fn refined_map(
         blocks = next;
     }
 
+    let map = assemble(grid, &rows, &points, &filled)?;
+    progress.done.store(n, Ordering::Relaxed);
+    Ok(map)
+}
+
+/// The cells of the map: computed points, the others from their fill source.
+fn assemble(
+    grid: &MapExtent,
+    rows: &Range<usize>,
+    points: &[Option<Point>],
+    filled: &[Option<usize>],
+) -> Result<MapResult, AnalysisError> {
+    let nv = grid.v.2;
+    let n = points.len();
     let mut cells = Vec::with_capacity(n);
     let mut computed = Vec::with_capacity(n);
     for k in 0..n {
@@ -267,7 +324,6 @@ pub fn refined_map(
             }
         }
     }
-    progress.done.store(n, Ordering::Relaxed);
     Ok(MapResult { cells, computed })
 }
 

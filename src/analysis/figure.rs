@@ -77,7 +77,7 @@ pub fn draw_diagram(
                         (c.v - dv / 2.0, c.mu - dm / 2.0),
                         (c.v + dv / 2.0, c.mu + dm / 2.0),
                     ],
-                    regime_color(c.regime).filled(),
+                    rgb(crate::theme::map_class(c.class())).filled(),
                 )
             }))
             .map_err(fig_err)?;

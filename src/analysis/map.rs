@@ -6,7 +6,7 @@ use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::model::Params;
 
@@ -16,14 +16,29 @@ use super::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
 /// the CSV); larger maps are computed as tiles of mu rows and merged.
 pub const MAX_MAP_CELLS: usize = 1024 * 1024;
 
-/// A grid: (start, end, count) per axis, both ends included.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct MapGrid {
+/// The (v, mu) window of a regime map and its resolution: (start, end,
+/// count) per axis, both ends included (cell centres). The one type of the
+/// scene files (`[map]`), the CLI's `--v/--mu` and the app's map panel.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MapExtent {
+    /// (start, end, count) of the belt speed axis.
     pub v: (f64, f64, usize),
+    /// (start, end, count) of the friction coefficient axis.
     pub mu: (f64, f64, usize),
 }
 
-impl MapGrid {
+impl Default for MapExtent {
+    /// The scenes' default: the paper's range, coarse.
+    fn default() -> Self {
+        Self {
+            v: (0.2, 2.8, 14),
+            mu: (0.05, 0.95, 10),
+        }
+    }
+}
+
+impl MapExtent {
     fn axis((a, b, n): (f64, f64, usize), i: usize) -> f64 {
         if n <= 1 {
             a
@@ -36,6 +51,38 @@ impl MapGrid {
     }
     pub fn mu_at(&self, i: usize) -> f64 {
         Self::axis(self.mu, i)
+    }
+    /// Spacing of the cell centres per axis (v, mu); 0 for one point.
+    pub fn steps(&self) -> (f64, f64) {
+        let step = |(a, b, n): (f64, f64, usize)| {
+            if n <= 1 {
+                0.0
+            } else {
+                (b - a) / (n - 1) as f64
+            }
+        };
+        (step(self.v), step(self.mu))
+    }
+    /// The extent with the same count per axis over new ends.
+    pub fn with_ends(&self, v: (f64, f64), mu: (f64, f64)) -> Self {
+        Self {
+            v: (v.0, v.1, self.v.2),
+            mu: (mu.0, mu.1, self.mu.2),
+        }
+    }
+    /// The row-major index (i_mu * n_v + i_v) of the cell holding (v, mu),
+    /// if it lies within half a step of the grid.
+    pub fn cell_index(&self, v: f64, mu: f64) -> Option<usize> {
+        let (dv, dm) = self.steps();
+        let index = |x: f64, (a, _, n): (f64, f64, usize), d: f64| -> Option<usize> {
+            let k = if n <= 1 || d == 0.0 {
+                0.0
+            } else {
+                ((x - a) / d).round()
+            };
+            (k.is_finite() && k >= 0.0 && (k as usize) < n).then_some(k as usize)
+        };
+        Some(index(mu, self.mu, dm)? * self.v.2 + index(v, self.v, dv)?)
     }
     /// Checks the axes and a row range `rows` (of mu indices) within them.
     pub(crate) fn validate_rows(&self, rows: &Range<usize>) -> Result<(), AnalysisError> {
@@ -71,6 +118,41 @@ impl MapGrid {
         }
         Ok(())
     }
+}
+
+/// The columns of a brute-force map's CSV; adaptive maps add `computed`.
+pub const MAP_HEADER: &str = "v,mu,regime,period,min_y,stick_fraction";
+
+/// A map as CSV text, one line per cell (`{}` formatting: shortest
+/// round-trip digits), with the header if `header`; with `computed`, the
+/// column of that name (the CLI's `map` and the app's export write this).
+pub fn map_csv(cells: &[MapCell], computed: Option<&[bool]>, header: bool) -> String {
+    use std::fmt::Write;
+    let mut csv = String::new();
+    if header {
+        csv += MAP_HEADER;
+        if computed.is_some() {
+            csv += ",computed";
+        }
+        csv += "\n";
+    }
+    for (k, c) in cells.iter().enumerate() {
+        let period = c.period.map_or(String::new(), |v| format!("{v}"));
+        let _ = write!(
+            csv,
+            "{},{},{},{},{},{}",
+            c.v, c.mu, c.regime, period, c.min_y, c.stick_fraction
+        );
+        if let Some(comp) = computed {
+            csv += if comp.get(k).copied().unwrap_or(true) {
+                ",true"
+            } else {
+                ",false"
+            };
+        }
+        csv += "\n";
+    }
+    csv
 }
 
 /// One cell of a map.
@@ -122,10 +204,97 @@ impl MapCell {
         }
     }
 
+    /// The class the map shows for this cell (its colour and legend entry).
+    pub fn class(&self) -> MapClass {
+        MapClass::of(self.regime, &self.detail)
+    }
+
     /// Whether two cells show the same class on a map: the regime, and for
     /// `Other` also its kind (period-k, quasi-periodic, coexisting, ...).
     pub fn same_class(&self, other: &MapCell) -> bool {
         self.regime == other.regime && (self.regime != Regime::Other || self.detail == other.detail)
+    }
+}
+
+/// What a map cell shows: its regime, and for [`Regime::Other`] the kind
+/// of behaviour the classifier saw (the legend lists [`MapClass::all`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MapClass {
+    /// A regime of its own (every one but `Other`), or `Other` when the
+    /// detail names none of the kinds below.
+    Regime(Regime),
+    /// A periodic orbit that returns after k > 1 section crossings.
+    PeriodK,
+    /// No period found: quasi-periodic or chaotic.
+    QuasiPeriodic,
+    /// A stable equilibrium and a stable cycle, both reached.
+    Coexisting,
+    /// A slip cycle that crosses y = 0 without sticking.
+    SlipCrossing,
+    /// The belt at rest: stuck.
+    Stuck,
+    /// The analysis failed there (the detail says why).
+    Failed,
+}
+
+/// Every regime, in legend order.
+fn regimes() -> impl Iterator<Item = Regime> {
+    [Regime::I, Regime::II, Regime::III, Regime::IV].into_iter()
+}
+
+impl MapClass {
+    /// The class of a classifier's (regime, detail).
+    pub fn of(regime: Regime, detail: &str) -> Self {
+        if regime != Regime::Other {
+            return MapClass::Regime(regime);
+        }
+        let kinds = [
+            ("period-", MapClass::PeriodK),
+            ("quasi-periodic", MapClass::QuasiPeriodic),
+            ("coexisting", MapClass::Coexisting),
+            ("slip cycle crossing", MapClass::SlipCrossing),
+            ("stuck", MapClass::Stuck),
+            ("analysis failed", MapClass::Failed),
+        ];
+        kinds
+            .into_iter()
+            .find(|(prefix, _)| detail.starts_with(prefix))
+            .map_or(MapClass::Regime(Regime::Other), |(_, c)| c)
+    }
+
+    /// Every class a map can show, in legend order: the regimes, then the
+    /// kinds of `Other`, then `Other` itself.
+    pub fn all() -> Vec<MapClass> {
+        regimes()
+            .filter(|r| *r != Regime::Other)
+            .map(MapClass::Regime)
+            .chain([
+                MapClass::PeriodK,
+                MapClass::QuasiPeriodic,
+                MapClass::Coexisting,
+                MapClass::SlipCrossing,
+                MapClass::Stuck,
+                MapClass::Failed,
+                MapClass::Regime(Regime::Other),
+            ])
+            .collect()
+    }
+
+    /// The legend's name.
+    pub fn label(self) -> String {
+        match self {
+            MapClass::Regime(Regime::I) => "I equilibrium".into(),
+            MapClass::Regime(Regime::II) => "II slip".into(),
+            MapClass::Regime(Regime::III) => "III stick-slip".into(),
+            MapClass::Regime(Regime::IV) => "IV stick-slip, y < 0".into(),
+            MapClass::Regime(r) => r.as_str().into(),
+            MapClass::PeriodK => "period-k".into(),
+            MapClass::QuasiPeriodic => "quasi-periodic".into(),
+            MapClass::Coexisting => "coexisting".into(),
+            MapClass::SlipCrossing => "slip crossing y = 0".into(),
+            MapClass::Stuck => "stuck".into(),
+            MapClass::Failed => "failed".into(),
+        }
     }
 }
 
@@ -134,7 +303,7 @@ impl MapCell {
 /// simulation) becomes `Regime::Other` with NaN figures.
 pub fn regime_map(
     p: &Params,
-    grid: &MapGrid,
+    grid: &MapExtent,
     opts: &AnalysisOptions,
     progress: &Progress,
 ) -> Result<Vec<MapCell>, AnalysisError> {
@@ -145,7 +314,7 @@ pub fn regime_map(
 /// are bit for bit those of the whole map.
 pub fn regime_map_rows(
     p: &Params,
-    grid: &MapGrid,
+    grid: &MapExtent,
     rows: Range<usize>,
     opts: &AnalysisOptions,
     progress: &Progress,

@@ -23,7 +23,7 @@ mod smooth;
 pub mod studies;
 mod types;
 
-pub use adaptive_map::{refined_map, MapResult, MapStrategy};
+pub use adaptive_map::{refined_map, refined_map_levels, MapLevel, MapResult, MapStrategy};
 pub use classify::{attractor_orbit_for, classify, cycle_regime};
 pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
 pub use curves::{fig3_curves, gs_curve, gs_mu, ss_curve, CURVE_TOL};
@@ -34,7 +34,10 @@ pub use impact::{
     find_impact_orbit, gap_sweep, grazing_gap, impact_regime, GapPoint, GapSweep, ImpactOrbit,
     ImpactRegime,
 };
-pub use map::{regime_map, regime_map_rows, MapCell, MapGrid, Progress, MAX_MAP_CELLS};
+pub use map::{
+    map_csv, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress, MAP_HEADER,
+    MAX_MAP_CELLS,
+};
 pub use options::AnalysisOptions;
 pub use shooting::{find_orbit, PeriodicOrbit};
 pub use smooth::{slip_cycle, SlipCycle};

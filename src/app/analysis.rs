@@ -1,27 +1,44 @@
 //! The background analysis the map and the readout show, on two
-//! [`Worker`]s: the regime map with the Fig. 3 curves (slow, with progress;
-//! cached per parameter set, as the map does not depend on the point's own
-//! v and mu) and the classification of the current point (quick).
+//! [`Worker`]s: the regime map with the Fig. 3 curves (slow; filled in
+//! progressively, coarse first, and cached per parameter set and extent, as
+//! the map does not depend on the point's own v and mu) and the
+//! classification of the current point (quick).
+//!
+//! The map worker hands every picture of the refinement (the adaptive
+//! quadtree's levels, see [`analysis::refined_map_levels`]) to the UI as it
+//! is made; a picture of an older request is dropped, and the last picture
+//! shown stays until the new request's first one arrives.
 
-use std::sync::{Mutex, OnceLock};
+use std::sync::mpsc::{self, Receiver, Sender};
+use std::sync::{Arc, Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
 use crate::analysis::{
-    self, AnalysisError, AnalysisOptions, Classification, Curve, MapCell, MapGrid,
+    self, AnalysisError, AnalysisOptions, Classification, Curve, MapCell, MapExtent, MapLevel,
+    MapStrategy,
 };
 use crate::model::Params;
-use crate::scene::MapExtent;
 
 use super::worker::{Job, Worker};
 
-/// A finished map: cells (row-major, mu rows of v columns) and curves.
+/// A picture of the map: cells (row-major, mu rows of v columns), whether
+/// each was classified or filled, and the curves once they are there.
 #[derive(Debug, Clone)]
 pub struct MapResult {
+    /// What it was computed for.
+    pub key: MapKey,
     pub extent: MapExtent,
     pub cells: Vec<MapCell>,
+    /// Per cell: classified (true) or filled from its block's corner.
+    pub computed: Vec<bool>,
     pub curves: Vec<Curve>,
     /// Why the curves are missing, if they are (the map itself is there).
     pub curves_error: Option<AnalysisError>,
+    /// Refinement level of this picture (0: coarse) and how many there are.
+    pub level: usize,
+    pub levels: usize,
+    /// The final picture (refinement finished).
+    pub complete: bool,
 }
 
 /// A classification and the point it belongs to.
@@ -51,19 +68,27 @@ impl MapKey {
     }
 }
 
-/// Most maps kept (a few parameter sets one goes back and forth between).
+/// Most maps kept (a few parameter sets and zooms one goes back and forth
+/// between).
 const CACHE_SIZE: usize = 8;
 
-fn map_cache() -> &'static Mutex<Vec<(MapKey, MapResult)>> {
-    static CACHE: OnceLock<Mutex<Vec<(MapKey, MapResult)>>> = OnceLock::new();
+/// The map as shown: a picture, or why the map failed.
+pub type MapReply = Result<Arc<MapResult>, AnalysisError>;
+
+/// The finished maps kept, oldest first.
+type MapCache = Mutex<Vec<(MapKey, Arc<MapResult>)>>;
+
+fn map_cache() -> &'static MapCache {
+    static CACHE: OnceLock<MapCache> = OnceLock::new();
     CACHE.get_or_init(Default::default)
 }
-
-type MapReply = Result<MapResult, AnalysisError>;
 
 /// The two analysis workers and what they were last asked.
 pub struct Analysis {
     map: Worker<(Params, MapExtent), MapReply>,
+    /// Pictures of the map being refined, tagged with their request.
+    pictures: Receiver<(u64, Arc<MapResult>)>,
+    shown: Option<MapReply>,
     classify: Worker<Params, ClassifyResult>,
     map_key: Option<MapKey>,
     classified: Option<Params>,
@@ -77,8 +102,11 @@ impl Default for Analysis {
 
 impl Analysis {
     pub fn new() -> Self {
+        let (tx, pictures) = mpsc::channel();
         Self {
-            map: Worker::spawn("stickslip-map", map_job),
+            map: Worker::spawn("stickslip-map", move |q, job| map_job(&tx, q, job)),
+            pictures,
+            shown: None,
             classify: Worker::spawn("stickslip-classify", classify_job),
             map_key: None,
             classified: None,
@@ -98,7 +126,6 @@ impl Analysis {
             let key = MapKey::new(p, extent);
             if self.map_key != Some(key) {
                 self.map_key = Some(key);
-                self.map.clear();
                 self.map.request((*p, *extent))?;
             }
         }
@@ -109,16 +136,35 @@ impl Analysis {
         Ok(())
     }
 
-    /// Takes in finished results; true if something new arrived.
+    /// Takes in finished results and map pictures; true if something new
+    /// arrived.
     pub fn poll(&mut self) -> bool {
-        let m = self.map.poll();
+        let mut new = false;
+        while let Ok((generation, picture)) = self.pictures.try_recv() {
+            if generation == self.map.generation() {
+                self.shown = Some(Ok(picture));
+                new = true;
+            }
+        }
+        new |= self.map.poll();
+        // The final reply comes after its request's pictures (and may have
+        // been taken in by a wait): it is what is shown once it is there.
+        let generation = self.map.generation();
+        if let Some(r) = self.map.latest().filter(|r| r.generation == generation) {
+            self.shown = Some(r.value.clone());
+        }
         let c = self.classify.poll();
-        m || c
+        new || c
     }
 
     /// Whether a requested result has not arrived yet.
     pub fn busy(&self) -> bool {
         self.map.busy() || self.classify.busy()
+    }
+
+    /// Whether the map asked for last is not finished yet.
+    pub fn map_busy(&self) -> bool {
+        self.map.busy()
     }
 
     /// Waits until nothing is pending (the headless path); false on timeout.
@@ -128,12 +174,30 @@ impl Analysis {
         let c = self
             .classify
             .wait(deadline.saturating_duration_since(Instant::now()));
+        self.poll();
         m && c
     }
 
-    /// The newest finished map (None while the first one is computed).
+    /// Waits until the map asked for last is finished; false on timeout.
+    pub fn wait_map(&mut self, timeout: Duration) -> bool {
+        let done = self.map.wait(timeout);
+        self.poll();
+        done
+    }
+
+    /// The newest map picture (None before the first one): it belongs to an
+    /// older request while [`Analysis::map_is_current`] is false.
     pub fn map(&self) -> Option<&MapReply> {
-        self.map.latest().map(|r| &r.value)
+        self.shown.as_ref()
+    }
+
+    /// Whether the picture shown is of the map asked for last.
+    pub fn map_is_current(&self) -> bool {
+        match &self.shown {
+            Some(Ok(m)) => Some(m.key) == self.map_key,
+            Some(Err(_)) => !self.map.busy(),
+            None => false,
+        }
     }
 
     /// (done, total) cells of the map being computed.
@@ -148,7 +212,14 @@ impl Analysis {
     }
 }
 
-fn map_job((p, extent): (Params, MapExtent), job: &Job) -> Option<MapReply> {
+/// The adaptive, warm-started refinement over the extent, every level
+/// sent to `tx` as it is done; the curves are computed after the coarse
+/// picture, so that picture comes first.
+fn map_job(
+    tx: &Sender<(u64, Arc<MapResult>)>,
+    (p, extent): (Params, MapExtent),
+    job: &Job,
+) -> Option<MapReply> {
     let key = MapKey::new(&p, &extent);
     let cached = map_cache()
         .lock()
@@ -158,25 +229,60 @@ fn map_job((p, extent): (Params, MapExtent), job: &Job) -> Option<MapReply> {
         return Some(Ok(m));
     }
     let opts = AnalysisOptions::default();
-    let grid = MapGrid {
-        v: extent.v,
-        mu: extent.mu,
+    let strategy = MapStrategy {
+        adaptive: true,
+        warm: true,
     };
-    let cells = match analysis::regime_map(&p, &grid, &opts, &job.progress) {
-        Ok(c) => c,
+    let mut curves: Option<(Vec<Curve>, Option<AnalysisError>)> = None;
+    let mut levels = 1;
+    let picture = |lv: MapLevel, curves: &Option<(Vec<Curve>, Option<AnalysisError>)>| {
+        let (c, e) = curves.clone().unwrap_or_default();
+        MapResult {
+            key,
+            extent,
+            cells: lv.map.cells,
+            computed: lv.map.computed,
+            curves: c,
+            curves_error: e,
+            level: lv.level,
+            levels: lv.levels,
+            complete: false,
+        }
+    };
+    let mut on_level = |lv: MapLevel| {
+        levels = lv.levels;
+        let _ = tx.send((job.generation, Arc::new(picture(lv, &curves))));
+        if curves.is_none() && !job.cancelled() {
+            curves = Some(match analysis::fig3_curves(&p, &opts) {
+                Ok(c) => (c, None),
+                Err(e) => (Vec::new(), Some(e)),
+            });
+        }
+    };
+    let rows = 0..extent.mu.2;
+    let map = analysis::refined_map_levels(
+        &p,
+        &extent,
+        rows,
+        &opts,
+        strategy,
+        &job.progress,
+        &mut on_level,
+    );
+    let map = match map {
+        Ok(m) => m,
         Err(AnalysisError::Cancelled) => return None,
         Err(e) => return Some(Err(e)),
     };
-    let (curves, curves_error) = match analysis::fig3_curves(&p, &opts) {
-        Ok(c) => (c, None),
-        Err(e) => (Vec::new(), Some(e)),
+    let last = MapLevel {
+        map,
+        level: levels,
+        levels,
     };
-    let m = MapResult {
-        extent,
-        cells,
-        curves,
-        curves_error,
-    };
+    let m = Arc::new(MapResult {
+        complete: true,
+        ..picture(last, &curves)
+    });
     if let Ok(mut c) = map_cache().lock() {
         if c.len() >= CACHE_SIZE {
             c.remove(0);

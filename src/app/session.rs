@@ -10,7 +10,7 @@
 use std::time::{Duration, Instant};
 
 use crate::model::{Params, State};
-use crate::scene::Scene;
+use crate::scene::{MapExtent, Scene};
 use crate::sim::{Mode, SceneSimulator, SimConfig, SimError, Stats};
 
 use super::analysis::Analysis;
@@ -84,8 +84,14 @@ pub struct Session {
     pub error: Option<AppError>,
     /// Counts scene loads, so panels with their own state can follow.
     pub scene_serial: u64,
+    /// The map the map panel shows (its zoom, at its pixel resolution);
+    /// None until the panel is laid out: the scene's extent.
+    pub map_view: Option<MapExtent>,
     sim: Option<SimThread>,
 }
+
+/// Longest a headless frame waits for the map it asked for.
+const HEADLESS_MAP_WAIT: Duration = Duration::from_secs(300);
 
 impl Session {
     /// Opens `scene`; the simulation thread starts paused when headless or
@@ -112,6 +118,7 @@ impl Session {
             analysis: Analysis::new(),
             error: None,
             scene_serial: 0,
+            map_view: None,
             sim: None,
         };
         s.start_sim();
@@ -190,6 +197,7 @@ impl Session {
         self.cost = CostMeter::default();
         self.error = None;
         self.scene_serial += 1;
+        self.map_view = None;
     }
 
     /// Applies edited parameters (validated first; a bad value is refused
@@ -254,6 +262,15 @@ impl Session {
         }
         changed |= self.analysis.poll();
         self.request_analysis();
+        // Headless frames are deterministic: they show the finished map.
+        if self.drive == Drive::Headless && self.analysis.map_busy() {
+            if !self.analysis.wait_map(HEADLESS_MAP_WAIT) {
+                self.error = Some(AppError::Thread(format!(
+                    "the regime map did not finish within {HEADLESS_MAP_WAIT:?}"
+                )));
+            }
+            changed = true;
+        }
         changed
     }
 
@@ -262,10 +279,12 @@ impl Session {
     fn request_analysis(&mut self) {
         let panels = self.scene.panels;
         let p = self.requested.params;
-        if let Err(e) = self
-            .analysis
-            .request(&p, &self.scene.map, panels.map, panels.readout)
-        {
+        if let Err(e) = self.analysis.request(
+            &p,
+            &self.map_view.unwrap_or(self.scene.map),
+            panels.map,
+            panels.readout,
+        ) {
             self.error = Some(AppError::Thread(e));
         }
     }

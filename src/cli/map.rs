@@ -7,13 +7,12 @@ use std::sync::atomic::Ordering;
 use clap::{Args, Subcommand};
 
 use crate::analysis::{
-    self, AnalysisError, AnalysisOptions, MapCell, MapGrid, MapStrategy, Progress, Regime,
+    self, AnalysisError, AnalysisOptions, MapCell, MapExtent, MapStrategy, Progress, Regime,
 };
 
 use super::{parse_range, CliError, Range, ShapeArgs};
 
-/// The columns of a brute-force map; adaptive maps add `computed`.
-pub const MAP_HEADER: &str = "v,mu,regime,period,min_y,stick_fraction";
+pub use crate::analysis::MAP_HEADER;
 
 #[derive(Debug, Args)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -89,10 +88,6 @@ fn cli_err(e: AnalysisError) -> CliError {
     }
 }
 
-fn fmt_opt(x: Option<f64>) -> String {
-    x.map_or(String::new(), |v| format!("{v}"))
-}
-
 /// The points I-IV of Fig. 3 (see the analysis report) for labels.
 pub const LABELS: [(f64, f64, &str); 4] = [
     (2.45, 0.2, "I"),
@@ -100,38 +95,6 @@ pub const LABELS: [(f64, f64, &str); 4] = [
     (0.3, 0.5, "III"),
     (1.2, 0.5, "IV"),
 ];
-
-/// One CSV line per cell (`{}` formatting: shortest round-trip digits).
-fn map_csv(cells: &[MapCell], computed: Option<&[bool]>, header: bool) -> String {
-    let mut csv = String::new();
-    if header {
-        csv += MAP_HEADER;
-        if computed.is_some() {
-            csv += ",computed";
-        }
-        csv += "\n";
-    }
-    for (k, c) in cells.iter().enumerate() {
-        csv += &format!(
-            "{},{},{},{},{},{}",
-            c.v,
-            c.mu,
-            c.regime,
-            fmt_opt(c.period),
-            c.min_y,
-            c.stick_fraction
-        );
-        if let Some(comp) = computed {
-            csv += if comp.get(k).copied().unwrap_or(true) {
-                ",true"
-            } else {
-                ",false"
-            };
-        }
-        csv += "\n";
-    }
-    csv
-}
 
 fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
     std::fs::write(path, text)
@@ -184,7 +147,7 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
             "tile {i}/{n} of {rows} mu rows is empty"
         )));
     }
-    let grid = MapGrid {
+    let grid = MapExtent {
         v: (v.start, v.end, v.count),
         mu: (mu.start, mu.end, mu.count),
     };
@@ -223,7 +186,10 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
             100.0 * k as f64 / c.len().max(1) as f64
         );
     }
-    write_file(&out, &map_csv(&cells, computed.as_deref(), i == 1))?;
+    write_file(
+        &out,
+        &analysis::map_csv(&cells, computed.as_deref(), i == 1),
+    )?;
     if let Some(path) = &args.png {
         draw_png(path, &p, &cells)?;
     }

@@ -1,0 +1,35 @@
+//! Export of the map shown: CSV (the columns of `stickslip map --adaptive`)
+//! and PNG (the CLI's figure, same palette).
+
+use std::path::{Path, PathBuf};
+
+use crate::analysis::{self, figure};
+use crate::app::analysis::MapResult;
+use crate::model::Params;
+
+/// `typed` with the extension `ext`; an error for an empty name.
+pub fn target(typed: &str, ext: &str) -> Result<PathBuf, String> {
+    let typed = typed.trim();
+    if typed.is_empty() {
+        return Err("type a file name to export to".into());
+    }
+    Ok(Path::new(typed).with_extension(ext))
+}
+
+/// Writes the map's CSV to `path`; what was written, or why not.
+pub fn write_csv(map: &MapResult, path: &Path) -> Result<String, String> {
+    let csv = analysis::map_csv(&map.cells, Some(&map.computed), true);
+    std::fs::write(path, csv).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(format!(
+        "wrote {} ({} cells)",
+        path.display(),
+        map.cells.len()
+    ))
+}
+
+/// Draws the map with its curves to the PNG `path`.
+pub fn write_png(map: &MapResult, p: &Params, path: &Path) -> Result<String, String> {
+    figure::draw_diagram(path, p, &map.curves, &map.cells, &[])
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(format!("wrote {}", path.display()))
+}

@@ -1,0 +1,420 @@
+//! The (v, mu) bifurcation map: regime areas at the panel's pixel
+//! resolution (filled in coarse first, then refined where the regimes
+//! change), the curves of the curve set and the current point. Click to
+//! set (v, mu), drag a box to zoom (recomputed there), back / forward /
+//! reset through the zoom history, hover to read a cell, export CSV / PNG.
+
+mod export;
+mod picture;
+mod zoom;
+
+use std::sync::Arc;
+
+use egui::Color32;
+use egui_plot::{Line, Plot, PlotBounds, PlotPoint, PlotPoints, Points, Polygon};
+
+use super::Panel;
+use crate::analysis::{CurveKind, MapClass, MapExtent, Regime};
+use crate::app::analysis::MapResult;
+use crate::app::session::Session;
+
+pub use zoom::{ViewBox, ZoomHistory};
+
+/// Most cells per axis the panel asks for (its pixels, up to this).
+pub const MAX_SIDE: usize = 400;
+/// Fewest cells per axis (a tiny panel still gets a map).
+const MIN_SIDE: usize = 8;
+/// A drag shorter than this (points, either way) is a click, not a box.
+const MIN_BOX: f32 = 6.0;
+
+/// An egui colour of the palette.
+pub fn colour([r, g, b]: crate::theme::Rgb) -> Color32 {
+    Color32::from_rgb(r, g, b)
+}
+
+/// Shading of each regime (the figures' too, see [`crate::theme`]).
+pub fn regime_colour(r: Regime) -> Color32 {
+    colour(crate::theme::regime(r))
+}
+
+/// Shading of a map class (the figures' too).
+pub fn class_colour(c: MapClass) -> Color32 {
+    colour(crate::theme::map_class(c))
+}
+
+fn curve_colour(k: CurveKind) -> (Color32, &'static str) {
+    (colour(crate::theme::curve(k)), crate::theme::curve_label(k))
+}
+
+/// The map panel's own state.
+#[derive(Default)]
+pub struct MapPanel {
+    /// Hover read-out (the cell under the pointer).
+    pub hover: Option<String>,
+    /// The plot's last transform (screen <-> (v, mu)), for tests and tools.
+    pub transform: Option<egui_plot::PlotTransform>,
+    /// Zooms visited.
+    pub zoom: ZoomHistory,
+    /// Where the box being dragged started and where it is now (screen).
+    drag: Option<(egui::Pos2, egui::Pos2)>,
+    picture: picture::Picture,
+    /// The path the export buttons write to (extension replaced).
+    pub export_path: String,
+    /// What the last export did, or why it failed.
+    pub export_status: Option<Result<String, String>>,
+}
+
+/// The plot box of an extent: its cells' edges.
+fn view_of(e: &MapExtent) -> ViewBox {
+    let (dv, dm) = e.steps();
+    ViewBox {
+        v: (e.v.0 - 0.5 * dv, e.v.1 + 0.5 * dv),
+        mu: (e.mu.0 - 0.5 * dm, e.mu.1 + 0.5 * dm),
+    }
+}
+
+/// The extent of `nv` x `nm` cells that tile the box `b`.
+fn extent_of(b: &ViewBox, nv: usize, nm: usize) -> MapExtent {
+    let axis = |(lo, hi): (f64, f64), n: usize| {
+        let h = (hi - lo) / n as f64;
+        (lo + 0.5 * h, hi - 0.5 * h, n)
+    };
+    MapExtent {
+        v: axis(b.v, nv),
+        mu: axis(b.mu, nm),
+    }
+}
+
+impl Panel for MapPanel {
+    fn ui(&mut self, ui: &mut egui::Ui, app: &mut Session) {
+        self.show(app, ui);
+    }
+}
+
+impl MapPanel {
+    /// The box shown: the zoom, or the scene's extent.
+    pub fn view(&self, app: &Session) -> ViewBox {
+        self.zoom
+            .current()
+            .unwrap_or_else(|| view_of(&app.scene.map))
+    }
+
+    fn show(&mut self, app: &mut Session, ui: &mut egui::Ui) {
+        ui.heading("Regime map (v, mu)");
+        let shown: Option<Arc<MapResult>> = match app.analysis.map() {
+            Some(Ok(m)) => Some(m.clone()),
+            _ => None,
+        };
+        let map_error = match app.analysis.map() {
+            Some(Err(e)) => Some(format!("regime map failed: {e}")),
+            _ => None,
+        };
+        let current = app.analysis.map_is_current();
+        self.toolbar(ui, shown.as_deref(), current);
+        let view = self.view(app);
+        let here = [app.params().v, app.params().mu];
+        let texture = shown
+            .as_ref()
+            .map(|m| self.picture.texture(ui.ctx(), m.clone()));
+        // The box being dragged, in (v, mu) by the last frame's transform.
+        let drag = self.drag.zip(self.transform).map(|((a, b), t)| {
+            let at = |p: egui::Pos2| {
+                let q = t.value_from_position(p);
+                [q.x, q.y]
+            };
+            (at(a), at(b))
+        });
+        // Near square, within what a small or a large window leaves.
+        let height = (ui.available_width() * 0.83).clamp(160.0, 420.0);
+        let response = Plot::new("regime_map")
+            .height(height)
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .allow_boxed_zoom(false)
+            .allow_double_click_reset(false)
+            .x_axis_label("v (m/s)")
+            .y_axis_label("mu")
+            .show(ui, |plot| {
+                plot.set_plot_bounds(PlotBounds::from_min_max(
+                    [view.v.0, view.mu.0],
+                    [view.v.1, view.mu.1],
+                ));
+                if let (Some(m), Some(tex)) = (&shown, texture) {
+                    let b = view_of(&m.extent);
+                    let centre = PlotPoint::new(0.5 * (b.v.0 + b.v.1), 0.5 * (b.mu.0 + b.mu.1));
+                    let size = egui::vec2((b.v.1 - b.v.0) as f32, (b.mu.1 - b.mu.0) as f32);
+                    // An older map (other parameters or zoom) shows dimmed
+                    // until the new one's first picture arrives.
+                    let tint = if current {
+                        Color32::WHITE
+                    } else {
+                        Color32::from_gray(150)
+                    };
+                    plot.image(
+                        egui_plot::PlotImage::new("regime areas", tex, centre, size)
+                            .tint(tint)
+                            .allow_hover(false),
+                    );
+                    for curve in &m.curves {
+                        let (col, name) = curve_colour(curve.kind);
+                        plot.line(
+                            Line::new(name, PlotPoints::new(curve.points.clone()))
+                                .color(col)
+                                .width(2.0)
+                                .allow_hover(false),
+                        );
+                    }
+                }
+                if let Some((a, b)) = drag {
+                    let quad = vec![a, [b[0], a[1]], b, [a[0], b[1]]];
+                    plot.polygon(
+                        Polygon::new("zoom box", PlotPoints::new(quad))
+                            .fill_color(Color32::from_rgba_unmultiplied(40, 40, 40, 40))
+                            .stroke(egui::Stroke::new(1.5, Color32::BLACK))
+                            .allow_hover(false),
+                    );
+                }
+                plot.points(
+                    Points::new("current (v, mu)", PlotPoints::new(vec![here]))
+                        .color(colour(crate::theme::ON_REGIME))
+                        .radius(5.0)
+                        .shape(egui_plot::MarkerShape::Diamond),
+                );
+            });
+        let transform = response.transform;
+        self.transform = Some(transform);
+        self.request(app, ui, &transform, &view);
+        self.interact(app, ui, &response.response, &transform);
+        self.hover = response.response.hover_pos().map(|pos| {
+            let PlotPoint { x, y } = transform.value_from_position(pos);
+            hover_text(shown.as_deref(), x, y)
+        });
+        ui.label(
+            self.hover
+                .clone()
+                .unwrap_or_else(|| "click: set (v, mu); drag a box: zoom".into()),
+        );
+        legend(ui, shown.as_deref());
+        let note = match (&map_error, shown.as_deref()) {
+            (Some(e), _) => Some(e.clone()),
+            (None, Some(m)) => m
+                .curves_error
+                .as_ref()
+                .map(|e| format!("bifurcation curves failed: {e}")),
+            _ => None,
+        };
+        if let Some(note) = note {
+            ui.small(note);
+        }
+        self.export_row(ui, app, shown.as_deref());
+    }
+
+    /// Back / forward / reset and the progress of the refinement.
+    fn toolbar(&mut self, ui: &mut egui::Ui, shown: Option<&MapResult>, current: bool) {
+        ui.horizontal(|ui| {
+            if ui
+                .add_enabled(self.zoom.can_back(), egui::Button::new("< back"))
+                .clicked()
+            {
+                self.zoom.back();
+            }
+            if ui
+                .add_enabled(self.zoom.can_forward(), egui::Button::new("forward >"))
+                .clicked()
+            {
+                self.zoom.forward();
+            }
+            if ui
+                .add_enabled(self.zoom.current().is_some(), egui::Button::new("reset"))
+                .clicked()
+            {
+                self.zoom.reset();
+            }
+            let status = match shown {
+                None => "computing the map...".to_string(),
+                Some(_) if !current => "recomputing...".to_string(),
+                Some(m) if m.complete => {
+                    let k = m.computed.iter().filter(|c| **c).count();
+                    format!("{} x {}, {k} cells classified", m.extent.v.2, m.extent.mu.2)
+                }
+                Some(m) => format!("refining: level {} of {}", m.level + 1, m.levels),
+            };
+            ui.small(status);
+        });
+        if let Some(m) = shown.filter(|m| !m.complete && current) {
+            let frac = (m.level + 1) as f32 / (m.levels + 1) as f32;
+            ui.add(egui::ProgressBar::new(frac).desired_height(4.0));
+        }
+    }
+
+    /// Asks for the map of the box shown at the plot's pixel resolution.
+    fn request(
+        &self,
+        app: &mut Session,
+        ui: &egui::Ui,
+        transform: &egui_plot::PlotTransform,
+        view: &ViewBox,
+    ) {
+        let ppp = ui.ctx().pixels_per_point();
+        let frame = transform.frame();
+        let side = |points: f32| ((points * ppp).round() as usize).clamp(MIN_SIDE, MAX_SIDE);
+        let extent = extent_of(view, side(frame.width()), side(frame.height()));
+        if app.map_view != Some(extent) {
+            app.map_view = Some(extent);
+        }
+    }
+
+    /// Click: set (v, mu); drag: a zoom box, applied when released (a
+    /// drag shorter than [`MIN_BOX`] either way is a click).
+    fn interact(
+        &mut self,
+        app: &mut Session,
+        ui: &egui::Ui,
+        r: &egui::Response,
+        transform: &egui_plot::PlotTransform,
+    ) {
+        let at = |pos: egui::Pos2| {
+            let PlotPoint { x, y } = transform.value_from_position(pos);
+            [x, y]
+        };
+        let set_point = |app: &mut Session, [x, y]: [f64; 2]| {
+            let mut p = app.params();
+            p.v = x.max(0.0);
+            p.mu = y.max(0.0);
+            app.apply_params(p);
+        };
+        let pointer = r.interact_pointer_pos();
+        if r.dragged() {
+            let origin = ui.input(|i| i.pointer.press_origin());
+            let from = self.drag.map(|(o, _)| o).or(origin);
+            if let (Some(o), Some(pos)) = (from, pointer) {
+                self.drag = Some((o, pos));
+            }
+        }
+        if r.drag_stopped() {
+            match self.drag.take() {
+                Some((o, last)) => {
+                    let pos = pointer.unwrap_or(last);
+                    let big = (pos.x - o.x).abs() >= MIN_BOX && (pos.y - o.y).abs() >= MIN_BOX;
+                    match ViewBox::from_corners(at(o), at(pos)).filter(|_| big) {
+                        Some(b) => self.zoom.push(Some(b)),
+                        None => set_point(app, at(pos)),
+                    }
+                }
+                None => {
+                    if let Some(pos) = pointer {
+                        set_point(app, at(pos));
+                    }
+                }
+            }
+        } else if r.clicked() {
+            if let Some(pos) = pointer {
+                set_point(app, at(pos));
+            }
+        }
+        if !r.dragged() {
+            self.drag = None;
+        }
+    }
+
+    fn export_row(&mut self, ui: &mut egui::Ui, app: &Session, shown: Option<&MapResult>) {
+        if self.export_path.is_empty() {
+            self.export_path = "stickslip-map".into();
+        }
+        ui.horizontal(|ui| {
+            ui.label("export");
+            ui.add(
+                egui::TextEdit::singleline(&mut self.export_path)
+                    .desired_width(140.0)
+                    .hint_text("file name"),
+            );
+            let csv = ui.add_enabled(shown.is_some(), egui::Button::new("CSV"));
+            let png = ui.add_enabled(shown.is_some(), egui::Button::new("PNG"));
+            if let Some(m) = shown {
+                if csv.clicked() {
+                    self.export_status = Some(
+                        export::target(&self.export_path, "csv")
+                            .and_then(|p| export::write_csv(m, &p)),
+                    );
+                }
+                if png.clicked() {
+                    self.export_status = Some(
+                        export::target(&self.export_path, "png")
+                            .and_then(|p| export::write_png(m, &app.params(), &p)),
+                    );
+                }
+            }
+        });
+        match &self.export_status {
+            Some(Ok(s)) => {
+                ui.small(s);
+            }
+            Some(Err(e)) => {
+                ui.colored_label(Color32::from_rgb(200, 30, 30), e);
+            }
+            None => {}
+        }
+    }
+}
+
+/// What the cell under (x, y) holds.
+fn hover_text(map: Option<&MapResult>, x: f64, y: f64) -> String {
+    let at = format!("v = {x:.3}, mu = {y:.3}");
+    let Some(m) = map else {
+        return at;
+    };
+    let Some(k) = m.extent.cell_index(x, y) else {
+        return at;
+    };
+    let (Some(c), Some(&computed)) = (m.cells.get(k), m.computed.get(k)) else {
+        return at;
+    };
+    let period = c
+        .period
+        .map_or("no period".to_string(), |p| format!("period {p:.4} s"));
+    let how = if computed {
+        "computed"
+    } else {
+        "filled from its block"
+    };
+    format!(
+        "{at}: {} ({}), {period}, stick {:.0}%, min y {:.3} m/s; {how}",
+        c.class().label(),
+        c.detail,
+        100.0 * c.stick_fraction,
+        c.min_y
+    )
+}
+
+/// Every class the classifier has and every curve of the set shown.
+fn legend(ui: &mut egui::Ui, shown: Option<&MapResult>) {
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 6.0;
+        for c in MapClass::all() {
+            let fill = class_colour(c);
+            let light = fill.r() as u32 + fill.g() as u32 + fill.b() as u32 > 330;
+            let text = egui::RichText::new(format!(" {} ", c.label()))
+                .background_color(fill)
+                .color(if light {
+                    colour(crate::theme::ON_REGIME)
+                } else {
+                    Color32::WHITE
+                });
+            // One chip a class, never broken across lines.
+            ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend));
+        }
+        let mut kinds: Vec<CurveKind> = Vec::new();
+        for c in shown.map_or(&[][..], |m| &m.curves[..]) {
+            if !kinds.contains(&c.kind) {
+                kinds.push(c.kind);
+            }
+        }
+        for k in kinds {
+            let (col, name) = curve_colour(k);
+            // On the regime I shade, as the curves are seen on the map.
+            let on = regime_colour(Regime::I);
+            ui.label(egui::RichText::new(name).color(col).background_color(on));
+        }
+    });
+}

@@ -38,7 +38,7 @@ pub use map::{
     map_csv, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress, MAP_HEADER,
     MAX_MAP_CELLS,
 };
-pub use options::AnalysisOptions;
+pub use options::{AnalysisOptions, Cancel};
 pub use shooting::{find_orbit, PeriodicOrbit};
 pub use smooth::{slip_cycle, SlipCycle};
 pub use types::{Classification, Curve, CurveKind, Regime};

@@ -14,8 +14,8 @@ use std::sync::{Arc, Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
 use crate::analysis::{
-    self, AnalysisError, AnalysisOptions, Classification, Curve, MapCell, MapExtent, MapLevel,
-    MapStrategy,
+    self, AnalysisError, AnalysisOptions, Cancel, Classification, Curve, MapCell, MapExtent,
+    MapLevel, MapStrategy,
 };
 use crate::model::Params;
 
@@ -102,12 +102,20 @@ impl Default for Analysis {
 
 impl Analysis {
     pub fn new() -> Self {
+        Self::with_options(AnalysisOptions::default())
+    }
+
+    /// With the classification's options `opts` (tests slow it down to
+    /// show that closing the app does not wait for it).
+    pub fn with_options(opts: AnalysisOptions) -> Self {
         let (tx, pictures) = mpsc::channel();
         Self {
             map: Worker::spawn("stickslip-map", move |q, job| map_job(&tx, q, job)),
             pictures,
             shown: None,
-            classify: Worker::spawn("stickslip-classify", classify_job),
+            classify: Worker::spawn("stickslip-classify", move |p, job| {
+                classify_job(p, &opts, job)
+            }),
             map_key: None,
             classified: None,
         }
@@ -205,6 +213,12 @@ impl Analysis {
         self.map.progress()
     }
 
+    /// The stop token of the newest classification request (its check
+    /// counter shows how much work ran after a cancel).
+    pub fn classify_token(&self) -> Cancel {
+        self.classify.cancel_token()
+    }
+
     /// The newest finished classification (it may belong to another point
     /// than the current one: compare its `params`).
     pub fn classification(&self) -> Option<&ClassifyResult> {
@@ -228,7 +242,10 @@ fn map_job(
     if let Some(m) = cached {
         return Some(Ok(m));
     }
-    let opts = AnalysisOptions::default();
+    let opts = AnalysisOptions {
+        cancel: job.cancel.clone(),
+        ..AnalysisOptions::default()
+    };
     let strategy = MapStrategy {
         adaptive: true,
         warm: true,
@@ -292,7 +309,17 @@ fn map_job(
     Some(Ok(m))
 }
 
-fn classify_job(p: Params, _job: &Job) -> Option<ClassifyResult> {
-    let result = analysis::classify(&p, &AnalysisOptions::default());
-    Some(ClassifyResult { params: p, result })
+/// Classifies `p`; a cancelled run (a newer point, or the app closing)
+/// stops at its next check and sends nothing.
+/// Classifies `p`; a cancelled run (a newer point, or the app closing)
+/// stops at its next check and sends nothing.
+fn classify_job(p: Params, opts: &AnalysisOptions, job: &Job) -> Option<ClassifyResult> {
+    let opts = AnalysisOptions {
+        cancel: job.cancel.clone(),
+        ..opts.clone()
+    };
+    match analysis::classify(&p, &opts) {
+        Err(AnalysisError::Cancelled) => None,
+        result => Some(ClassifyResult { params: p, result }),
+    }
 }

@@ -414,7 +414,8 @@ fn legend(ui: &mut egui::Ui, shown: Option<&MapResult>) {
             let (col, name) = curve_colour(k);
             // On the regime I shade, as the curves are seen on the map.
             let on = regime_colour(Regime::I);
-            ui.label(egui::RichText::new(name).color(col).background_color(on));
+            let text = egui::RichText::new(name).color(col).background_color(on);
+            ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend));
         }
     });
 }

@@ -25,7 +25,7 @@ mod smooth;
 pub mod studies;
 mod types;
 
-pub use adaptive_map::{refined_map, MapResult, MapStrategy};
+pub use adaptive_map::{refined_map, refined_map_levels, MapLevel, MapResult, MapStrategy};
 pub use classify::{attractor_orbit_for, classify, cycle_regime};
 pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
@@ -37,7 +37,10 @@ pub use impact::{
     ImpactRegime,
 };
 pub use impact_classify::{classify_impacting, impact_class};
-pub use map::{regime_map, regime_map_rows, MapCell, MapGrid, Progress, MAX_MAP_CELLS};
+pub use map::{
+    map_csv, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress, MAP_HEADER,
+    MAX_MAP_CELLS,
+};
 pub use options::{AnalysisOptions, Cancel};
 pub use shooting::{find_orbit, PeriodicOrbit};
 pub use smooth::{slip_cycle, SlipCycle};

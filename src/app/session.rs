@@ -299,13 +299,23 @@ impl Session {
     fn request_analysis(&mut self) {
         let panels = self.scene.panels;
         let p = self.requested.params;
-        if let Err(e) = self.analysis.request_with(
-            &p,
-            self.scene.effects.impact,
-            &self.map_view.unwrap_or(self.scene.map),
-            panels.map,
-            panels.readout,
-        ) {
+        let extent = self.map_view.unwrap_or(self.scene.map);
+        // The map stays the model without impacts: an impacting map at the
+        // panel's pixel resolution takes minutes (`stickslip map
+        // --impact-gap` draws one); the point's classification has them.
+        let asked = self
+            .analysis
+            .request(&p, &extent, panels.map, false)
+            .and_then(|()| {
+                self.analysis.request_with(
+                    &p,
+                    self.scene.effects.impact,
+                    &extent,
+                    false,
+                    panels.readout,
+                )
+            });
+        if let Err(e) = asked {
             self.error = Some(AppError::Thread(e));
         }
     }

@@ -38,7 +38,12 @@ fn run(display: &str, scene: &std::path::Path, paused: bool, secs: u32) -> (f64,
     let mut cmd = Command::new(binary());
     cmd.arg("--scene")
         .arg(scene)
-        .args(["--exit-after", &secs.to_string()]);
+        .args(["--exit-after", &secs.to_string()])
+        // A layout of its own: the user's saved panel sizes play no part.
+        .env(
+            "XDG_CONFIG_HOME",
+            std::env::temp_dir().join("stickslip-bench-config"),
+        );
     if paused {
         cmd.arg("--paused");
     }

@@ -15,6 +15,7 @@
 
 use std::time::Duration;
 
+use egui_kittest::kittest::Queryable;
 use egui_kittest::{Harness, SnapshotOptions, SnapshotResults};
 use stickslip::app::{App, Drive, WINDOW_SIZE};
 use stickslip::render::headless::create_render_state;
@@ -74,8 +75,37 @@ fn layout_at_a_small_and_a_large_window() {
         }
         let mut h = harness_sized(app, size);
         h.run();
+        if size == [900.0, 600.0] {
+            small_window_fits(&h);
+        }
         let name = format!("default-{}x{}", size[0], size[1]);
         results.add(h.try_snapshot_options(&name, &options));
     }
     results.unwrap();
+}
+
+/// At 900 x 600 the readout's last lines are on screen without scrolling,
+/// the last trace-window button is not cut off by the analysis panel, and
+/// the plots get over 40 % of the height.
+fn small_window_fits(h: &Harness<'static, App>) {
+    let rect = |label: &str| {
+        h.query_by_label_contains(label)
+            .unwrap_or_else(|| panic!("no `{label}` on screen"))
+            .rect()
+    };
+    for label in ["sim CPU", "Floquet |z|"] {
+        let r = rect(label);
+        assert!(
+            r.bottom() <= 600.0,
+            "`{label}` scrolled out of sight: {r:?}"
+        );
+    }
+    let thirty = rect("30 s");
+    let map = rect("Regime map");
+    assert!(
+        thirty.right() <= map.left(),
+        "the 30 s button {thirty:?} runs under the analysis panel {map:?}"
+    );
+    let plots = h.state().panel_sizes().expect("drawn").plots;
+    assert!(plots >= 0.4 * 600.0, "plots only {plots} points high");
 }

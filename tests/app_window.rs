@@ -55,8 +55,11 @@ fn field(line: &str, key: &str) -> u64 {
 #[test]
 fn window_runs_survives_surface_events_and_exits() {
     let x = display();
+    let config = std::env::temp_dir().join(format!("stickslip-config-{}", std::process::id()));
+    std::fs::remove_dir_all(&config).ok();
     let out = Command::new(env!("CARGO_BIN_EXE_stickslip"))
         .args(["--scene", "default", "--exit-after", "7"])
+        .env("XDG_CONFIG_HOME", &config)
         .env("DISPLAY", &x.1)
         .env("STICKSLIP_WINDOW_SELFTEST", "1")
         .env_remove("WAYLAND_DISPLAY")
@@ -83,6 +86,14 @@ fn window_runs_survives_surface_events_and_exits() {
         field(selftest, "frames_after") >= 1,
         "no frame after the surface loss: {selftest}"
     );
+    // The panel sizes were saved for the next run.
+    let saved = config.join("stickslip/ui.toml");
+    assert!(
+        stickslip::app::ui_config::load(&saved).is_some(),
+        "no usable {}",
+        saved.display()
+    );
+    std::fs::remove_dir_all(&config).ok();
 }
 
 /// Paused and untouched, the window draws on demand only: a scene without
@@ -96,6 +107,9 @@ fn paused_window_draws_on_demand_only() {
     std::fs::create_dir_all(&dir).unwrap();
     let scene = dir.join("no-analysis.toml");
     std::fs::write(&scene, "[panels]\nmap = false\nreadout = false\n").unwrap();
+    // A broken layout file is ignored with a line on stderr, not fatal.
+    std::fs::create_dir_all(dir.join("stickslip")).unwrap();
+    std::fs::write(dir.join("stickslip/ui.toml"), "controls = [broken").unwrap();
     let run = |paused: bool| {
         let mut cmd = Command::new(env!("CARGO_BIN_EXE_stickslip"));
         cmd.arg("--scene").arg(&scene).args(["--exit-after", "6"]);
@@ -103,6 +117,7 @@ fn paused_window_draws_on_demand_only() {
             cmd.arg("--paused");
         }
         let out = cmd
+            .env("XDG_CONFIG_HOME", &dir)
             .env("DISPLAY", &x.1)
             .env_remove("WAYLAND_DISPLAY")
             .output()
@@ -114,12 +129,16 @@ fn paused_window_draws_on_demand_only() {
             .find(|l| l.starts_with("window closed:"))
             .expect("frame statistics")
             .to_string();
-        (field(&closed, "frames"), closed)
+        (field(&closed, "frames"), closed, stderr)
     };
-    let (paused, line) = run(true);
+    let (paused, line, stderr) = run(true);
+    assert!(
+        stderr.contains("ignoring") && stderr.contains("ui.toml"),
+        "{stderr}"
+    );
     assert!(paused >= 1, "nothing drawn: {line}");
     assert!(paused <= 10, "paused window drew {paused} frames: {line}");
-    let (running, line) = run(false);
+    let (running, line, _) = run(false);
     assert!(
         running >= paused + 5,
         "running window drew {running} frames, paused {paused}: {line}"

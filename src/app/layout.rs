@@ -15,6 +15,11 @@ pub struct App {
     pub session: Session,
     pub panels: Panels,
     scene_serial: u64,
+    /// Panel sizes from the last run (see [`super::ui_config`]): the first
+    /// sizes instead of the window's proportions.
+    restored: Option<PanelSizes>,
+    /// The panel sizes drawn in the last frame (what is saved at exit).
+    drawn: Option<PanelSizes>,
 }
 
 impl App {
@@ -29,6 +34,8 @@ impl App {
             session: Session::new(scene, name, drive, paused),
             panels: Panels::new(),
             scene_serial: 0,
+            restored: None,
+            drawn: None,
         };
         app.update();
         app
@@ -44,6 +51,19 @@ impl App {
         changed
     }
 
+    /// Starts the panels at `sizes` (the layout saved by an earlier run)
+    /// instead of the window's proportions; each is still kept within its
+    /// range for the window.
+    pub fn restore_panel_sizes(&mut self, sizes: PanelSizes) {
+        self.restored = Some(sizes);
+    }
+
+    /// The panel sizes of the last frame drawn (None before the first);
+    /// a hidden panel keeps its last size.
+    pub fn panel_sizes(&self) -> Option<PanelSizes> {
+        self.drawn
+    }
+
     /// One frame: [`App::update`], then [`App::ui`].
     pub fn frame(&mut self, ui: &mut egui::Ui) {
         self.update();
@@ -54,28 +74,33 @@ impl App {
     /// changes it only through what the user does.
     ///
     /// Panels are resizable (drag their edges; egui keeps the sizes while
-    /// the app runs, across scene loads); their first sizes are fractions of
-    /// the window with minimums, so a small window still shows every panel
-    /// and a large one gives the room to the mechanism and the plots.
+    /// the app runs, across scene loads, and the window saves them for the
+    /// next run); their first sizes are fractions of the window with
+    /// minimums, so a small window still shows every panel and a large one
+    /// gives the room to the mechanism and the plots.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         let s = &mut self.session;
         let p = &mut self.panels;
         let shown = s.scene.panels;
         let full = ui.max_rect().size();
-        let sizes = PanelSizes::for_window(full);
+        let sizes = self
+            .restored
+            .unwrap_or_else(|| PanelSizes::for_window(full));
+        let mut drawn = self.drawn.unwrap_or(sizes);
         egui::Panel::top("top_bar").show(ui, |ui| p.top_bar.ui(ui, s));
         if s.error.is_some() {
             egui::Panel::top("error_bar").show(ui, |ui| p.error_bar.ui(ui, s));
         }
         if shown.controls {
-            egui::Panel::left("controls")
+            let r = egui::Panel::left("controls")
                 .resizable(true)
                 .default_size(sizes.controls)
                 .size_range(MIN_SIDE..=(0.4 * full.x).max(MIN_SIDE))
                 .show(ui, |ui| p.controls.ui(ui, s));
+            drawn.controls = r.response.rect.width();
         }
         if shown.map || shown.readout {
-            egui::Panel::right("analysis")
+            let r = egui::Panel::right("analysis")
                 .resizable(true)
                 .default_size(sizes.analysis)
                 .size_range(MIN_ANALYSIS..=(0.45 * full.x).max(MIN_ANALYSIS))
@@ -89,9 +114,10 @@ impl App {
                         }
                     });
                 });
+            drawn.analysis = r.response.rect.width();
         }
         if shown.phase || shown.traces {
-            egui::Panel::bottom("plots")
+            let r = egui::Panel::bottom("plots")
                 .resizable(true)
                 .default_size(sizes.plots)
                 .size_range(MIN_PLOTS..=(0.65 * full.y).max(MIN_PLOTS))
@@ -118,8 +144,10 @@ impl App {
                         }
                     });
                 });
+            drawn.plots = r.response.rect.height();
         }
         egui::CentralPanel::default().show(ui, |ui| p.mechanism.ui(ui, s));
+        self.drawn = Some(drawn);
     }
 }
 
@@ -130,8 +158,10 @@ const MIN_ANALYSIS: f32 = 240.0;
 /// Lowest plot panel: three stacked traces of 40 points and their labels.
 const MIN_PLOTS: f32 = 170.0;
 
-/// First sizes of the panels for a window of `size` points.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// First sizes of the panels for a window of `size` points (also what
+/// `ui.toml` keeps between runs).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PanelSizes {
     pub controls: f32,
     pub analysis: f32,
@@ -140,12 +170,16 @@ pub struct PanelSizes {
 
 impl PanelSizes {
     /// Fractions of the window within sensible bounds (at 1280 x 800:
-    /// 270, 330 and 280 points).
+    /// 270, 330 and 280 points). The plots take 35 % of a tall window and
+    /// more of a low one (270 of 600 points), where the three stacked
+    /// traces would otherwise be slivers beside a roomy mechanism.
     pub fn for_window(size: egui::Vec2) -> Self {
         Self {
             controls: (size.x * 27.0 / 128.0).clamp(MIN_SIDE + 20.0, 340.0),
             analysis: (size.x * 33.0 / 128.0).clamp(MIN_ANALYSIS + 20.0, 460.0),
-            plots: (0.35 * size.y).clamp(240.0, 520.0),
+            plots: (0.35 * size.y)
+                .max(240.0 + 0.05 * size.y)
+                .clamp(240.0, 520.0),
         }
     }
 }

@@ -20,6 +20,7 @@ pub mod layout;
 pub mod panels;
 pub mod session;
 pub mod sim_thread;
+pub mod ui_config;
 pub mod window;
 pub mod worker;
 

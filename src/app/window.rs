@@ -64,8 +64,13 @@ pub fn run(
     let event_loop = EventLoop::new().map_err(|e| WindowError::EventLoop(e.to_string()))?;
     event_loop.set_control_flow(ControlFlow::Wait);
     let selftest = std::env::var("STICKSLIP_WINDOW_SELFTEST").is_ok_and(|v| v == "1");
+    let ui_file = super::ui_config::path();
+    let mut app = App::with_paused(scene, name, Drive::Live, paused);
+    if let Some(sizes) = ui_file.as_deref().and_then(super::ui_config::load) {
+        app.restore_panel_sizes(sizes);
+    }
     let mut handler = Handler {
-        app: App::with_paused(scene, name, Drive::Live, paused),
+        app,
         ctx: egui::Context::default(),
         gfx: None,
         start: Instant::now(),
@@ -78,6 +83,15 @@ pub fn run(
     event_loop
         .run_app(&mut handler)
         .map_err(|e| WindowError::EventLoop(e.to_string()))?;
+    // The panel sizes for the next run (a failure costs only the layout).
+    if let (Some(path), Some(sizes)) = (&ui_file, handler.app.panel_sizes()) {
+        if let Err(e) = super::ui_config::save(path, &sizes) {
+            eprintln!(
+                "stickslip: cannot save the layout to {}: {e}",
+                path.display()
+            );
+        }
+    }
     if let Some(e) = handler.error {
         return Err(e);
     }

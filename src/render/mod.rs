@@ -14,6 +14,7 @@ pub mod frame;
 pub mod headless;
 pub mod mechanism;
 pub mod pipeline;
+pub mod sequence;
 pub mod shape;
 pub mod view;
 

@@ -28,93 +28,112 @@ fn show(app: &Session, ui: &mut egui::Ui) {
         });
     } else {
         figures(app, ui);
-        multipliers(app, ui);
+        // A low window gets the moduli as text, not a plot to scroll to.
+        if ui.ctx().content_rect().height() < 700.0 {
+            moduli(app, ui);
+        } else {
+            multipliers(app, ui);
+        }
     }
 }
 
-/// The classification and the cost, as text.
+/// The multipliers' moduli, largest first (below 1: a stable cycle).
+fn moduli(app: &Session, ui: &mut egui::Ui) {
+    let Some(Ok(k)) = app.analysis.classification().map(|c| &c.result) else {
+        return;
+    };
+    let mut m: Vec<f64> = k.multipliers.iter().map(|z| z.norm()).collect();
+    m.sort_by(|a, b| b.total_cmp(a));
+    let text = if m.is_empty() {
+        "none".to_string()
+    } else {
+        m.iter().map(|&x| plain(x)).collect::<Vec<_>>().join(", ")
+    };
+    ui.label(format!("Floquet |z|: {text}"));
+}
+
+/// The classification and the cost: a few lines of text, then a table of
+/// named figures.
 fn figures(app: &Session, ui: &mut egui::Ui) {
     let t_now = app.live.map_or(0.0, |l| l.t);
-    {
-        let here = app.params();
-        let classification = app.analysis.classification();
-        if let Some(c) = classification.filter(|c| c.params != here) {
-            ui.small(format!(
-                "for v = {}, mu = {} (the current point is being classified)",
-                quantity(Some(c.params.v), "m/s"),
-                plain(c.params.mu)
-            ));
-        }
-        match classification {
-            Some(c) => match &c.result {
-                Ok(k) => {
-                    if app.scene.effects.impact.is_some() {
-                        ui.small("without impacts:");
-                    }
-                    ui.label(format!("regime {} ({})", k.regime, k.detail));
-                    ui.label(format!("period: {}", quantity(k.period, "s")));
-                    ui.label(format!(
-                        "stick fraction: {}",
-                        quantity(Some(100.0 * k.stick_fraction), "%")
-                    ));
-                    ui.label(format!("min y: {}", quantity(Some(k.min_y), "m/s")));
-                    if !k.segments.is_empty() {
-                        let cycle: Vec<&str> = k.segments.iter().map(|m| m.name()).collect();
-                        ui.label(format!("cycle: {}", cycle.join(" -> ")));
-                    }
-                }
-                Err(e) => {
-                    ui.label(format!("classification failed: {e}"));
-                }
-            },
-            None => {
-                ui.label("classifying…");
-            }
-        }
-        ui.label(format!(
-            "switches: {}",
-            quantity(Some(app.history.switch_rate(t_now, 5.0)), "/s")
+    let mut rows: Vec<(&str, String)> = Vec::new();
+    let here = app.params();
+    let classification = app.analysis.classification();
+    if let Some(c) = classification.filter(|c| c.params != here) {
+        ui.small(format!(
+            "for v = {}, mu = {} (the current point is being classified)",
+            quantity(Some(c.params.v), "m/s"),
+            plain(c.params.mu)
         ));
-        if app.scene.effects.impact.is_some() {
-            let p = app.params();
-            let f = app
-                .history
-                .impact_figures(t_now, 5.0, p.m1 * p.m2 / (p.m1 + p.m2));
-            ui.label(format!(
-                "impacts: {}, last w-: {}",
-                quantity(Some(f.per_second), "/s"),
-                quantity(f.last_velocity, "m/s")
-            ));
-            ui.label(format!(
-                "delivered: {}",
-                quantity(Some(f.delivered_power), "W")
-            ));
-        }
-        match app.cost.cost() {
-            Some(c) => {
-                ui.label(format!(
-                    "steps: {}",
-                    quantity(Some(c.steps_per_s), "/sim s")
-                ));
-                ui.label(format!(
-                    "RHS evals: {}",
-                    quantity(Some(c.rhs_per_s), "/sim s")
-                ));
-                ui.label(format!(
-                    "rejected: {}",
-                    quantity(Some(100.0 * c.rejected_fraction), "%")
-                ));
-                let live = app.drive == Drive::Live;
-                let factor = c.real_time_factor.filter(|_| live);
-                ui.label(format!("real-time factor: {}", quantity(factor, "")));
-                let cpu = c.cpu.filter(|_| live).map(|f| 100.0 * f);
-                ui.label(format!("sim CPU: {}", quantity(cpu, "% of a core")));
+    }
+    match classification {
+        Some(c) => match &c.result {
+            Ok(k) => {
+                if app.scene.effects.impact.is_some() {
+                    ui.small("without impacts:");
+                }
+                ui.label(format!("regime {} ({})", k.regime, k.detail));
+                if !k.segments.is_empty() {
+                    let cycle: Vec<&str> = k.segments.iter().map(|m| m.name()).collect();
+                    ui.label(format!("cycle: {}", cycle.join(" -> ")));
+                }
+                rows.push(("period", quantity(k.period, "s")));
+                rows.push(("stick", quantity(Some(100.0 * k.stick_fraction), "%")));
+                rows.push(("min y", quantity(Some(k.min_y), "m/s")));
             }
-            None => {
-                ui.label("cost: none yet");
+            Err(e) => {
+                ui.label(format!("classification failed: {e}"));
             }
+        },
+        None => {
+            ui.label("classifying…");
         }
     }
+    rows.push((
+        "switches",
+        quantity(Some(app.history.switch_rate(t_now, 5.0)), "/s"),
+    ));
+    if app.scene.effects.impact.is_some() {
+        let p = app.params();
+        let f = app
+            .history
+            .impact_figures(t_now, 5.0, p.m1 * p.m2 / (p.m1 + p.m2));
+        rows.push(("impacts", quantity(Some(f.per_second), "/s")));
+        rows.push(("last w-", quantity(f.last_velocity, "m/s")));
+        rows.push(("delivered", quantity(Some(f.delivered_power), "W")));
+    }
+    match app.cost.cost() {
+        Some(c) => {
+            rows.push(("steps", quantity(Some(c.steps_per_s), "/sim s")));
+            rows.push(("RHS evals", quantity(Some(c.rhs_per_s), "/sim s")));
+            rows.push(("rejected", quantity(Some(100.0 * c.rejected_fraction), "%")));
+            let live = app.drive == Drive::Live;
+            let factor = c.real_time_factor.filter(|_| live);
+            rows.push(("real time x", quantity(factor, "")));
+            let cpu = c.cpu.filter(|_| live).map(|f| 100.0 * f);
+            rows.push(("sim CPU", quantity(cpu, "% core")));
+        }
+        None => rows.push(("cost", "none yet".into())),
+    }
+    table(ui, &rows);
+}
+
+/// Name-value rows, two pairs a row where the panel is wide enough (a
+/// small window's readout then fits without scrolling).
+fn table(ui: &mut egui::Ui, rows: &[(&str, String)]) {
+    let per_row = if ui.available_width() >= 240.0 { 2 } else { 1 };
+    egui::Grid::new("readout_figures")
+        .num_columns(2 * per_row)
+        .spacing([6.0, 2.0])
+        .show(ui, |ui| {
+            for chunk in rows.chunks(per_row) {
+                for (name, value) in chunk {
+                    ui.label(egui::RichText::new(*name).weak());
+                    ui.label(value);
+                }
+                ui.end_row();
+            }
+        });
 }
 
 /// The Floquet multipliers on the unit circle.

@@ -18,6 +18,7 @@ impl Panel for TopBar {
 
 fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
     // Wraps onto a second line in a narrow window rather than cutting off.
+    let narrow = ui.available_width() < 1000.0;
     ui.horizontal_wrapped(|ui| {
         ui.strong("stickslip");
         let mut picked = None;
@@ -38,7 +39,7 @@ fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
         ui.add(
             egui::TextEdit::singleline(scene_path)
                 .hint_text("scene file .toml")
-                .desired_width(120.0),
+                .desired_width(if narrow { 80.0 } else { 120.0 }),
         );
         if ui.button("Load").clicked() {
             picked = Some(scene_path.trim().to_string());
@@ -83,7 +84,8 @@ fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
         }
         ui.separator();
         if let Some(live) = app.live {
-            ui.monospace(format!("t = {}", crate::units::clock(live.t)));
+            let clock = egui::RichText::new(format!("t = {}", crate::units::clock(live.t)));
+            ui.add(egui::Label::new(clock.monospace()).wrap_mode(egui::TextWrapMode::Extend));
             ui.colored_label(colour(live.mode), live.mode.name());
         }
         if app.drive == Drive::Live && app.is_behind() {

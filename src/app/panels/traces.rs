@@ -84,22 +84,18 @@ impl Panel for Traces {
 }
 
 fn show(app: &mut Session, ui: &mut egui::Ui) {
-    ui.horizontal_wrapped(|ui| {
-        ui.label("traces");
+    // One short row (the legends sit in the plots' corners), so a low
+    // window leaves the height to the plots.
+    ui.horizontal(|ui| {
+        // The word goes first when the buttons alone just fit.
+        if ui.available_width() >= 200.0 {
+            ui.label("traces");
+        }
         for w in WINDOWS {
             let on = (app.view.trace_window - w).abs() < 1e-9;
             if ui.selectable_label(on, format!("{w} s")).clicked() {
                 app.view.trace_window = w;
             }
-        }
-        // One shared legend: the series' colours, stack by stack.
-        for stack in &STACKS {
-            ui.separator();
-            for s in stack.series {
-                let [r, g, b] = s.colour;
-                ui.colored_label(Color32::from_rgb(r, g, b), s.name);
-            }
-            ui.label(format!("({})", stack.unit));
         }
     });
     let t_now = app.live.map_or(0.0, |l| l.t);
@@ -129,7 +125,7 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
         } else {
             plot.show_axes([false, true])
         };
-        plot.show(ui, |plot| {
+        let shown = plot.show(ui, |plot| {
             plot.set_plot_bounds_x(t0..=t1);
             for s in stack.series {
                 let pts: Vec<[f64; 2]> = samples.iter().map(|x| [x.t, (s.value)(x)]).collect();
@@ -141,5 +137,26 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
                 );
             }
         });
+        legend(ui, shown.response.rect, stack.series);
+    }
+}
+
+/// The series' names in their colours, right-aligned in the plot's top
+/// corner (small, above the curves).
+fn legend(ui: &egui::Ui, rect: egui::Rect, series: &[Series]) {
+    // The visible part only: a plot wider than its panel is clipped.
+    let rect = rect.intersect(ui.clip_rect());
+    let painter = ui.painter_at(rect);
+    let font = egui::FontId::proportional(11.0);
+    let mut right = rect.right() - 6.0;
+    for s in series.iter().rev() {
+        let [r, g, b] = s.colour;
+        let galley =
+            painter.layout_no_wrap(s.name.into(), font.clone(), Color32::from_rgb(r, g, b));
+        let pos = egui::pos2(right - galley.size().x, rect.top() + 2.0);
+        let bg = egui::Rect::from_min_size(pos, galley.size()).expand(1.0);
+        painter.rect_filled(bg, 2.0, ui.visuals().extreme_bg_color.gamma_multiply(0.8));
+        right = pos.x - 8.0;
+        painter.galley(pos, galley, Color32::WHITE);
     }
 }

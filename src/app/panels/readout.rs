@@ -18,8 +18,15 @@ impl Panel for Readout {
 }
 
 fn show(app: &Session, ui: &mut egui::Ui) {
+    // A low window: a smaller heading and the multipliers as text, so the
+    // whole readout fits under the map without scrolling.
+    let low = ui.ctx().content_rect().height() < 700.0;
     ui.separator();
-    ui.heading("Readout");
+    if low {
+        ui.strong("Readout");
+    } else {
+        ui.heading("Readout");
+    }
     // Side by side where there is room, else the multipliers below.
     if ui.available_width() >= 320.0 {
         ui.columns(2, |cols| {
@@ -28,8 +35,7 @@ fn show(app: &Session, ui: &mut egui::Ui) {
         });
     } else {
         figures(app, ui);
-        // A low window gets the moduli as text, not a plot to scroll to.
-        if ui.ctx().content_rect().height() < 700.0 {
+        if low {
             moduli(app, ui);
         } else {
             multipliers(app, ui);
@@ -127,7 +133,7 @@ fn table(ui: &mut egui::Ui, rows: &[(&str, String)]) {
     let per_row = if ui.available_width() >= 240.0 { 2 } else { 1 };
     egui::Grid::new("readout_figures")
         .num_columns(2 * per_row)
-        .spacing([6.0, 2.0])
+        .spacing([6.0, 1.0])
         .show(ui, |ui| {
             for chunk in rows.chunks(per_row) {
                 for (name, value) in chunk {

@@ -47,7 +47,7 @@ fn restored_sizes_are_drawn_and_survive_a_save() {
 
     let wanted = PanelSizes {
         controls: 250.0,
-        analysis: 301.0,
+        analysis: 340.0,
         plots: 333.0,
     };
     let mut first = app();

@@ -87,6 +87,7 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
     // One short row (the legends sit in the plots' corners), so a low
     // window leaves the height to the plots.
     ui.horizontal(|ui| {
+        ui.spacing_mut().item_spacing.x = 4.0;
         // The word goes first when the buttons alone just fit.
         if ui.available_width() >= 200.0 {
             ui.label("traces");

@@ -127,9 +127,12 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
 
     write_outputs(&rows)?;
     println!("\n== Summary ==");
-    for line in targets.lines().skip(1).filter(|l| {
-        !l.starts_with("event-driven") && !l.starts_with("tanh") && !l.starts_with("diffsol")
-    }) {
+    // The per-curve lines and the per-eps lines stay in section 3 only.
+    for line in targets
+        .lines()
+        .skip(1)
+        .filter(|l| !l.contains(" cost at period error 1e-8: ") && !l.starts_with("eps "))
+    {
         println!("{line}");
     }
     println!("load average at end: {}", load());

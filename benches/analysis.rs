@@ -35,8 +35,31 @@ fn grid(n: usize) -> MapExtent {
 
 fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
     let t = Instant::now();
+    let c = cpu_seconds();
     let r = f();
-    (r, t.elapsed().as_secs_f64())
+    let wall = t.elapsed().as_secs_f64();
+    if let (Some(a), Some(b)) = (c, cpu_seconds()) {
+        // On a loaded machine the wall time says little; the CPU time
+        // over the cores used is what two idle cores would take.
+        let cores = rayon::current_num_threads() as f64;
+        println!(
+            "    (wall {wall:.2} s, CPU {:.2} s; / {cores} threads = {:.2} s if parallel)",
+            b - a,
+            (b - a) / cores
+        );
+    }
+    (r, wall)
+}
+
+/// CPU seconds (user + system) of this process so far, from /proc (Linux).
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the parenthesised command name; utime and stime are the
+    // 14th and 15th fields, in clock ticks (100 per second on Linux).
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
 }
 
 fn brute(p: &Params, n: usize) -> (Vec<MapCell>, f64) {

@@ -43,10 +43,11 @@ pub fn draw_diagram(
         .fold(0.0_f64, f64::max)
         .max(0.1)
         * 1.05;
-    let v_max = if cells.is_empty() {
-        v_max
-    } else {
-        cells.iter().map(|c| c.v).fold(0.0, f64::max) * 1.02
+    // A map is framed by its cells' edges (a zoomed map fills the figure);
+    // the curves alone by the paper's range from the origin.
+    let (v_range, mu_range) = match cell_edges(cells) {
+        Some(edges) => edges,
+        None => ((0.0, v_max), (0.0, mu_max)),
     };
     let root = BitMapBackend::new(path, figure_size(cells)).into_drawing_area();
     root.fill(&WHITE).map_err(fig_err)?;
@@ -58,7 +59,7 @@ pub fn draw_diagram(
         .margin(15)
         .x_label_area_size(50)
         .y_label_area_size(60)
-        .build_cartesian_2d(0.0..v_max, 0.0..mu_max)
+        .build_cartesian_2d(v_range.0..v_range.1, mu_range.0..mu_range.1)
         .map_err(fig_err)?;
     chart
         .configure_mesh()
@@ -82,20 +83,33 @@ pub fn draw_diagram(
             }))
             .map_err(fig_err)?;
     }
+    // plotters does not clip: draw only the runs of points inside the frame.
+    let inside = |v: f64, mu: f64| {
+        (v_range.0..=v_range.1).contains(&v) && (mu_range.0..=mu_range.1).contains(&mu)
+    };
     for c in curves {
         let color = curve_color(c.kind);
-        chart
-            .draw_series(LineSeries::new(
-                c.points.iter().map(|q| (q[0], q[1])),
-                color.stroke_width(3),
-            ))
-            .map_err(fig_err)?
-            .label(c.kind.as_str())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
-            });
+        let runs = c
+            .points
+            .split(|q| !inside(q[0], q[1]))
+            .filter(|r| r.len() >= 2);
+        let mut labelled = false;
+        for run in runs {
+            let series = chart
+                .draw_series(LineSeries::new(
+                    run.iter().map(|q| (q[0], q[1])),
+                    color.stroke_width(3),
+                ))
+                .map_err(fig_err)?;
+            if !labelled {
+                labelled = true;
+                series.label(c.kind.as_str()).legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
+                });
+            }
+        }
     }
-    for (v, mu, text) in labels {
+    for (v, mu, text) in labels.iter().filter(|(v, mu, _)| inside(*v, *mu)) {
         chart
             .draw_series(std::iter::once(Text::new(
                 text.to_string(),
@@ -132,6 +146,22 @@ fn figure_size(cells: &[MapCell]) -> (u32, u32) {
     let nm = count(cells.iter().map(|c| c.mu).collect());
     // The axes reach 2-5% past the cells: 10% spare keeps a pixel per cell.
     ((nv + nv / 10 + 110).max(900), (nm + nm / 10 + 140).max(700))
+}
+
+/// The (v, mu) ranges the cells cover, to their edges; None without cells.
+fn cell_edges(cells: &[MapCell]) -> Option<((f64, f64), (f64, f64))> {
+    if cells.is_empty() {
+        return None;
+    }
+    let range = |x: &dyn Fn(&MapCell) -> f64| {
+        let lo = cells.iter().map(x).fold(f64::INFINITY, f64::min);
+        let hi = cells.iter().map(x).fold(f64::NEG_INFINITY, f64::max);
+        let h = 0.5 * cell_step(cells.iter().map(x));
+        (lo - h, hi + h)
+    };
+    let (v, mu) = (range(&|c| c.v), range(&|c| c.mu));
+    let ok = |(a, b): (f64, f64)| a.is_finite() && b.is_finite() && b > a;
+    (ok(v) && ok(mu)).then_some((v, mu))
 }
 
 /// The grid spacing of a set of axis values.

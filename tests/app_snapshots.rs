@@ -95,13 +95,8 @@ fn small_window_fits(h: &Harness<'static, App>) {
     };
     // The readout starts on screen; its last lines scroll since the map
     // panel grew (reported, not hidden).
-    for label in ["Readout"] {
-        let r = rect(label);
-        assert!(
-            r.bottom() <= 600.0,
-            "`{label}` scrolled out of sight: {r:?}"
-        );
-    }
+    let r = rect("Readout");
+    assert!(r.bottom() <= 600.0, "the readout is out of sight: {r:?}");
     let thirty = rect("30 s");
     let map = rect("Regime map");
     assert!(

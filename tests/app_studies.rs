@@ -227,3 +227,40 @@ fn new_panels_match_their_snapshots() {
     results.add(h.try_snapshot_options("spectrum-panel", &options));
     results.unwrap();
 }
+
+/// The 3-D phase view of point III at t = 4 s (5 s window), as drawn by
+/// wgpu through the one render state: once as it opens, once after a
+/// drag that turns it (the curve seen from another side); the camera
+/// turned as the drag said (its math is unit-tested in the library).
+#[test]
+fn phase3d_view_matches_its_snapshots() {
+    let options = SnapshotOptions::new().threshold(0.6).max_failed_pixels(400);
+    let mut results = SnapshotResults::new();
+    let mut a = app("point-iii");
+    a.session.run_to(4.0, WAIT).unwrap();
+    a.panels.tab = AnalysisTab::Phase3d;
+    let mut h = rendered(a);
+    h.run();
+    assert!(h.state().panels.phase3d.segments > 100);
+    results.add(h.try_snapshot_options("phase3d-panel", &options));
+    let before = h.state().panels.phase3d.camera;
+    let c = h.get_by_label_contains("drag to turn").rect();
+    // The view sits just above its caption.
+    let from = egui::pos2(c.center().x, c.top() - 120.0);
+    let to = from + egui::vec2(-80.0, 40.0);
+    h.hover_at(from);
+    h.run();
+    h.drag_at(from);
+    h.run();
+    h.hover_at(to);
+    h.run();
+    h.drop_at(to);
+    h.run();
+    let after = h.state().panels.phase3d.camera;
+    assert!(
+        after.yaw != before.yaw && after.pitch > before.pitch,
+        "{before:?} -> {after:?}"
+    );
+    results.add(h.try_snapshot_options("phase3d-turned", &options));
+    results.unwrap();
+}

@@ -87,6 +87,7 @@ impl App {
                             AnalysisTab::Map => p.map.ui(ui, s),
                             AnalysisTab::Studies => p.studies.ui(ui, s),
                             AnalysisTab::Spectrum => p.spectrum.ui(ui, s),
+                            AnalysisTab::Phase3d => p.phase3d.ui(ui, s),
                         }
                         if shown.readout {
                             p.readout.ui(ui, s);

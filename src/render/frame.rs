@@ -8,7 +8,7 @@ use super::callback::MechanismCallback;
 
 /// The one render-state constructor, for the window (with its `surface`)
 /// and the headless path (none): the device, egui's renderer and the
-/// mechanism pipeline installed in it.
+/// mechanism and 3-D phase view pipelines installed in it.
 pub fn create_render_state(
     instance: &wgpu::Instance,
     setup: WgpuSetup,
@@ -21,6 +21,7 @@ pub fn create_render_state(
     };
     let state = pollster::block_on(RenderState::create(&config, instance, surface, options))?;
     MechanismCallback::install(&state);
+    super::phase3d::Phase3dCallback::install(&state);
     Ok(state)
 }
 

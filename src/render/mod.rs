@@ -6,6 +6,8 @@
 //! * [`view`]: the world-to-screen transform (glam);
 //! * [`pipeline`]: the wgpu pipeline and its buffers, created once;
 //! * [`callback`]: the egui paint callback that draws a copied frame;
+//! * [`phase3d`], [`phase3d_camera`]: the 3-D time-contained phase view
+//!   (x1, x1', t), its pipeline and its glam orbit camera;
 //! * [`frame`]: one egui frame into a colour target (window and headless);
 //! * [`headless`]: the same UI rendered into a texture and read back.
 
@@ -13,6 +15,8 @@ pub mod callback;
 pub mod frame;
 pub mod headless;
 pub mod mechanism;
+pub mod phase3d;
+pub mod phase3d_camera;
 pub mod pipeline;
 pub mod shape;
 pub mod view;

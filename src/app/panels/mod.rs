@@ -6,6 +6,7 @@ pub mod error_bar;
 pub mod map;
 pub mod mechanism;
 pub mod phase;
+pub mod phase3d;
 pub mod readout;
 pub mod spectrum;
 pub mod studies;
@@ -35,6 +36,7 @@ pub struct Panels {
     pub tab: tabs::AnalysisTab,
     pub studies: studies::StudiesPanel,
     pub spectrum: spectrum::LiveSpectrum,
+    pub phase3d: phase3d::Phase3dPanel,
 }
 
 impl Panels {

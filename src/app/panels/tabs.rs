@@ -1,5 +1,5 @@
-//! The tabs of the analysis area: the regime map, the Studies panel or the
-//! live spectrum above the readout (one at a time, so the 900x600 window
+//! The tabs of the analysis area: the regime map, the Studies panel, the
+//! live spectrum or the 3-D phase view above the readout (one at a time, so the 900x600 window
 //! keeps its layout).
 
 /// Which panel the analysis area shows above the readout.
@@ -9,14 +9,24 @@ pub enum AnalysisTab {
     Map,
     Studies,
     Spectrum,
+    /// The 3-D time-contained phase view.
+    Phase3d,
 }
 
 impl AnalysisTab {
+    pub const ALL: [AnalysisTab; 4] = [
+        AnalysisTab::Map,
+        AnalysisTab::Studies,
+        AnalysisTab::Spectrum,
+        AnalysisTab::Phase3d,
+    ];
+
     pub fn name(self) -> &'static str {
         match self {
             AnalysisTab::Map => "Map",
             AnalysisTab::Studies => "Studies",
             AnalysisTab::Spectrum => "Spectrum",
+            AnalysisTab::Phase3d => "3-D",
         }
     }
 
@@ -25,12 +35,8 @@ impl AnalysisTab {
         if !map && *self == AnalysisTab::Map {
             *self = AnalysisTab::Studies;
         }
-        ui.horizontal(|ui| {
-            for t in [
-                AnalysisTab::Map,
-                AnalysisTab::Studies,
-                AnalysisTab::Spectrum,
-            ] {
+        ui.horizontal_wrapped(|ui| {
+            for t in AnalysisTab::ALL {
                 if t == AnalysisTab::Map && !map {
                     continue;
                 }

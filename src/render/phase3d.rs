@@ -1,0 +1,352 @@
+//! The 3-D time-contained phase view (x1, x1', t) with wgpu: the curve of
+//! the trace window as line segments in the unit box (x1 across, x1' up,
+//! t along the third axis, newest at +1, so the curve scrolls along t as
+//! the simulation runs), the box's axes, and the pipeline and paint
+//! callback that draw them through an [`OrbitCamera`]'s matrix. The
+//! pipeline is installed with the mechanism's in the one render state, so
+//! the window and the headless path draw it alike.
+
+use bytemuck::{Pod, Zeroable};
+use egui_wgpu::{CallbackResources, CallbackTrait, ScreenDescriptor};
+use glam::Mat4;
+use wgpu::util::DeviceExt;
+
+/// One vertex: a point in the unit box and its shade (see `phase3d.wgsl`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
+pub struct Vertex {
+    pub pos: [f32; 3],
+    /// Age along the window (0 oldest, 1 newest); negative for the axes.
+    pub shade: f32,
+}
+
+// WGSL: vec3<f32> + f32 = 16 bytes per vertex; the uniform is one mat4x4.
+const _: () = assert!(std::mem::size_of::<Vertex>() == 16);
+const _: () = assert!(std::mem::size_of::<[f32; 16]>() == 64);
+
+/// One point of the motion: (t, x1, x1').
+pub type PhasePoint = (f64, f64, f64);
+
+/// Half-ranges below this are not stretched (a body at rest stays flat).
+const MIN_HALF: [f64; 2] = [1e-6, 1e-4];
+
+/// The box's three axes from the corner (-1, -1, -1), and the curve of
+/// `points` (sorted in t) within `[t_now - window, t_now]` as segments:
+/// x1 and x1' scaled to [-1, 1] over their range, t to [-1, 1] over the
+/// window. Returns the vertices and the ranges used (for axis labels).
+pub fn vertices(points: &[PhasePoint], t_now: f64, window: f64) -> (Vec<Vertex>, Ranges) {
+    let t0 = t_now - window;
+    let inside: Vec<&PhasePoint> = points
+        .iter()
+        .filter(|p| p.0 >= t0 && p.0 <= t_now)
+        .collect();
+    let range = |f: fn(&PhasePoint) -> f64, min_half: f64| {
+        let (lo, hi) = inside
+            .iter()
+            .map(|p| f(p))
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+        if lo.is_finite() {
+            (0.5 * (lo + hi), (0.5 * (hi - lo)).max(min_half))
+        } else {
+            (0.0, min_half)
+        }
+    };
+    let ranges = Ranges {
+        x1: range(|p| p.1, MIN_HALF[0]),
+        v1: range(|p| p.2, MIN_HALF[1]),
+        t: (t0, t_now),
+    };
+    let w = window.max(1e-9);
+    let at = |p: &PhasePoint| Vertex {
+        pos: [
+            ((p.1 - ranges.x1.0) / ranges.x1.1) as f32,
+            ((p.2 - ranges.v1.0) / ranges.v1.1) as f32,
+            (2.0 * (p.0 - t0) / w - 1.0) as f32,
+        ],
+        shade: ((p.0 - t0) / w) as f32,
+    };
+    let axis = |to: [f32; 3]| {
+        [
+            Vertex {
+                pos: [-1.0; 3],
+                shade: -1.0,
+            },
+            Vertex {
+                pos: to,
+                shade: -1.0,
+            },
+        ]
+    };
+    let mut out: Vec<Vertex> = [
+        axis([1.0, -1.0, -1.0]),
+        axis([-1.0, 1.0, -1.0]),
+        axis([-1.0, -1.0, 1.0]),
+    ]
+    .concat();
+    out.reserve(2 * inside.len());
+    for pair in inside.windows(2) {
+        let (a, b) = (at(pair[0]), at(pair[1]));
+        if a.pos.iter().chain(&b.pos).all(|v| v.is_finite()) {
+            out.push(a);
+            out.push(b);
+        }
+    }
+    (out, ranges)
+}
+
+/// The data ranges behind the unit box: (centre, half-range) of x1 and
+/// x1', and the window's (start, end) in t.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ranges {
+    pub x1: (f64, f64),
+    pub v1: (f64, f64),
+    pub t: (f64, f64),
+}
+
+const INITIAL_CAPACITY: usize = 8192;
+
+/// GPU resources of the 3-D view; lives in egui_wgpu's callback resources.
+pub struct Phase3dPipeline {
+    pipeline: wgpu::RenderPipeline,
+    uniform: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    vertices: wgpu::Buffer,
+    capacity: usize,
+    count: u32,
+}
+
+impl Phase3dPipeline {
+    /// A line-list pipeline for egui's render pass (its format, no depth).
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> Self {
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("phase3d.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/phase3d.wgsl").into()),
+        });
+        let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("phase3d view"),
+            contents: bytemuck::bytes_of(&[0.0f32; 16]),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("phase3d view"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("phase3d view"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("phase3d"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32];
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("phase3d"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: std::mem::size_of::<Vertex>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &attributes,
+                })],
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::LineList,
+                ..Default::default()
+            },
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState {
+                count: samples,
+                ..Default::default()
+            },
+            multiview_mask: None,
+            cache: None,
+        });
+        Self {
+            pipeline,
+            uniform,
+            bind_group,
+            vertices: Self::vertex_buffer(device, INITIAL_CAPACITY),
+            capacity: INITIAL_CAPACITY,
+            count: 0,
+        }
+    }
+
+    fn vertex_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("phase3d vertices"),
+            size: (capacity * std::mem::size_of::<Vertex>()) as u64,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    }
+
+    /// Uploads this frame's matrix and vertices (the buffer only grows).
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        clip: &Mat4,
+        vertices: &[Vertex],
+    ) {
+        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&clip.to_cols_array()));
+        if vertices.len() > self.capacity {
+            self.capacity = vertices.len().next_power_of_two();
+            self.vertices = Self::vertex_buffer(device, self.capacity);
+        }
+        queue.write_buffer(&self.vertices, 0, bytemuck::cast_slice(vertices));
+        self.count = vertices.len() as u32;
+    }
+
+    /// One draw call of the uploaded segments.
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'static>) {
+        if self.count == 0 {
+            return;
+        }
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_vertex_buffer(0, self.vertices.slice(..));
+        pass.draw(0..self.count, 0..1);
+    }
+}
+
+/// One frame of the 3-D view, handed to egui_wgpu; does nothing without
+/// an installed [`Phase3dPipeline`] (a UI test without a GPU).
+pub struct Phase3dCallback {
+    pub clip: Mat4,
+    pub vertices: Vec<Vertex>,
+}
+
+impl Phase3dCallback {
+    /// Installs the pipeline in a renderer's callback resources (once).
+    pub fn install(state: &egui_wgpu::RenderState) {
+        let mut renderer = state.renderer.write();
+        if renderer
+            .callback_resources
+            .get::<Phase3dPipeline>()
+            .is_none()
+        {
+            let p = Phase3dPipeline::new(&state.device, state.target_format, 1);
+            renderer.callback_resources.insert(p);
+        }
+    }
+}
+
+impl CallbackTrait for Phase3dCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &ScreenDescriptor,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(p) = resources.get_mut::<Phase3dPipeline>() {
+            p.prepare(device, queue, &self.clip, &self.vertices);
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &CallbackResources,
+    ) {
+        if let Some(p) = resources.get::<Phase3dPipeline>() {
+            p.paint(pass);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn circle(t_end: f64) -> Vec<PhasePoint> {
+        (0..=400)
+            .map(|i| {
+                let t = t_end - 4.0 + 0.01 * i as f64;
+                (t, 0.01 * (7.0 * t).sin(), 0.07 * (7.0 * t).cos())
+            })
+            .collect()
+    }
+
+    /// The curve fills the unit box (x1 and x1' reach +-1), its newest
+    /// point sits at t = +1 with shade 1, and the three axes come first.
+    #[test]
+    fn curve_in_the_unit_box() {
+        let (v, r) = vertices(&circle(10.0), 10.0, 2.0);
+        assert_eq!(v.len(), 6 + 2 * 200, "{}", v.len());
+        assert!(v[..6].iter().all(|q| q.shade < 0.0));
+        let curve = &v[6..];
+        for q in curve {
+            assert!(q.pos.iter().all(|c| c.abs() <= 1.0 + 1e-5), "{q:?}");
+        }
+        let max = |k: usize| curve.iter().map(|q| q.pos[k].abs()).fold(0.0, f32::max);
+        assert!(max(0) > 0.99 && max(1) > 0.99);
+        let last = curve.last().unwrap();
+        assert!((last.pos[2] - 1.0).abs() < 1e-6 && (last.shade - 1.0).abs() < 1e-6);
+        assert!((r.t.0 - 8.0).abs() < 1e-12 && (r.x1.1 - 0.01).abs() < 1e-4);
+    }
+
+    /// Scrolling: as the simulation advances by dt, a given sample moves
+    /// back along t by 2 dt / window in the box.
+    #[test]
+    fn curve_scrolls_along_t() {
+        let pts = circle(10.0);
+        let find = |v: &[Vertex], t: f64, t_now: f64| {
+            v.iter()
+                .find(|q| ((q.shade as f64) * 2.0 + t_now - 2.0 - t).abs() < 1e-4)
+                .map(|q| q.pos[2])
+        };
+        let (a, _) = vertices(&pts, 9.5, 2.0);
+        let (b, _) = vertices(&pts, 10.0, 2.0);
+        let (za, zb) = (find(&a, 9.0, 9.5).unwrap(), find(&b, 9.0, 10.0).unwrap());
+        assert!(((za - zb) - 0.5).abs() < 1e-4, "{za} -> {zb}");
+    }
+
+    /// No points, NaN or a motionless body: only the axes, or a flat curve,
+    /// never a non-finite vertex.
+    #[test]
+    fn degenerate_input() {
+        let (v, _) = vertices(&[], 1.0, 2.0);
+        assert_eq!(v.len(), 6);
+        let still: Vec<PhasePoint> = (0..10).map(|i| (0.1 * i as f64, 0.0, 0.0)).collect();
+        let (v, _) = vertices(&still, 1.0, 2.0);
+        assert!(v.iter().all(|q| q.pos.iter().all(|c| c.is_finite())));
+        let bad = vec![(0.5, f64::NAN, 0.0), (0.6, 0.0, 0.0)];
+        let (v, _) = vertices(&bad, 1.0, 2.0);
+        assert!(v.iter().all(|q| q.pos.iter().all(|c| c.is_finite())));
+    }
+}

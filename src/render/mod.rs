@@ -18,6 +18,7 @@ pub mod mechanism;
 pub mod phase3d;
 pub mod phase3d_camera;
 pub mod pipeline;
+pub mod sequence;
 pub mod shape;
 pub mod view;
 

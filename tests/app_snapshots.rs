@@ -84,7 +84,7 @@ fn layout_at_a_small_and_a_large_window() {
     results.unwrap();
 }
 
-/// At 900 x 600 the readout's first lines are on screen,
+/// At 900 x 600 the readout's heading and first figures are on screen,
 /// the last trace-window button is not cut off by the analysis panel, and
 /// the plots get over 40 % of the height.
 fn small_window_fits(h: &Harness<'static, App>) {
@@ -97,6 +97,16 @@ fn small_window_fits(h: &Harness<'static, App>) {
     // panel grew (reported, not hidden).
     let r = rect("Readout");
     assert!(r.bottom() <= 600.0, "the readout is out of sight: {r:?}");
+    // Its figures start on screen too: the map's legend folds away in a
+    // low window.
+    let period = h
+        .query_by_label("period")
+        .expect("no `period` row in the readout")
+        .rect();
+    assert!(
+        period.bottom() <= 600.0,
+        "the readout's period row is out of sight: {period:?}"
+    );
     let thirty = rect("30 s");
     let map = rect("Regime map");
     assert!(

@@ -85,6 +85,9 @@ fn extent_of(b: &ViewBox, nv: usize, nm: usize) -> MapExtent {
     }
 }
 
+/// Window height (points) below which the legend starts folded.
+const LOW_WINDOW: f32 = 700.0;
+
 impl Panel for MapPanel {
     fn ui(&mut self, ui: &mut egui::Ui, app: &mut Session) {
         self.show(app, ui);
@@ -195,7 +198,15 @@ impl MapPanel {
                 .clone()
                 .unwrap_or_else(|| "click: set (v, mu); drag a box: zoom".into()),
         );
-        legend(ui, shown.as_deref());
+        // A low window folds the legend and the export row away, so the
+        // readout below keeps its first figures on screen.
+        let low = ui.ctx().content_rect().height() < LOW_WINDOW;
+        egui::CollapsingHeader::new("legend and export")
+            .default_open(!low)
+            .show(ui, |ui| {
+                legend(ui, shown.as_deref());
+                self.export_row(ui, app, shown.as_deref());
+            });
         let note = match (&map_error, shown.as_deref()) {
             (Some(e), _) => Some(e.clone()),
             (None, Some(m)) => m
@@ -207,7 +218,6 @@ impl MapPanel {
         if let Some(note) = note {
             ui.small(note);
         }
-        self.export_row(ui, app, shown.as_deref());
     }
 
     /// Back / forward / reset and the progress of the refinement.

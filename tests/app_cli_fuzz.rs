@@ -167,8 +167,10 @@ fn case() -> impl Strategy<Value = Case> {
     })
 }
 
-fn scratch() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("stickslip-cli-fuzz-{}", std::process::id()));
+/// A folder of the test's own (`tag`): the tests run in parallel and each
+/// removes its folder at the end.
+fn scratch(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("stickslip-cli-fuzz-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     d
 }
@@ -189,7 +191,10 @@ fn run(c: &Case, dir: &std::path::Path) -> (Option<i32>, String) {
         args.push(f.clone());
         args.push(v.clone());
     }
-    let err_path = dir.join(format!("stderr-{}", c.sub));
+    // One file per run: cases of parallel tests must not share one.
+    static RUNS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = RUNS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let err_path = dir.join(format!("stderr-{}-{n}", c.sub));
     let mut child = Command::new(env!("CARGO_BIN_EXE_stickslip"))
         .args(&args)
         .current_dir(dir)
@@ -223,7 +228,7 @@ fn edge_values_end_cleanly() {
         rng_seed: RngSeed::Fixed(0x5717_c5e1),
         ..ProptestConfig::default()
     };
-    let dir = scratch();
+    let dir = scratch("edges");
     let seen = std::cell::RefCell::new([0usize; 3]);
     let mut runner = TestRunner::new(config);
     let result = runner.run(&case(), |c| {
@@ -256,16 +261,14 @@ fn edge_values_end_cleanly() {
     );
 }
 
-/// Found by this fuzzing and not fixed yet: valid but extreme parameters
-/// make the explicit integrators crawl (a damping rate c2/m2 of 1e306 /s, or
-/// a friction law as steep as 1/vcr = 1e300 s/m), so these run far past
-/// their budget (over 20 s each; when they would end is not known). The
-/// fix belongs in the model's validation (a bound on the fastest rate);
-/// run with `--ignored` to check it.
+/// Found by this fuzzing: valid but extreme parameters made the explicit
+/// integrators crawl (a damping rate c2/m2 of 1e306 /s, or a friction law as
+/// steep as 1/vcr = 1e300 s/m), running far past their budget. The model's
+/// validation now bounds the fastest rate (`Params::fastest_rate`), so each
+/// is refused at once with exit code 2 and the reason.
 #[test]
-#[ignore = "known: extreme c2 / vcr run past the budget"]
 fn extreme_rates_end_within_budget() {
-    let dir = scratch();
+    let dir = scratch("extreme");
     for (sub, flag, value) in [
         (1, "--c2", "1e308"),
         (1, "--vcr", "1e-300"),
@@ -276,7 +279,8 @@ fn extreme_rates_end_within_budget() {
             pairs: vec![(flag.into(), value.into())],
         };
         let (code, err) = run(&c, &dir);
-        assert!(matches!(code, Some(0..=2)), "{c:?}: {code:?} {err}");
+        assert_eq!(code, Some(2), "{c:?}: {err}");
+        assert!(err.contains("too stiff"), "{c:?}: {err}");
     }
     std::fs::remove_dir_all(&dir).ok();
 }

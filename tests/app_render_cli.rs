@@ -88,19 +88,18 @@ fn render_refuses_bad_input() {
 }
 
 /// A scene whose simulation fails at once (a non-finite state after the
-/// first step, or v = mu = 1e308) ends within seconds with the error and a
+/// first step) ends within seconds with the error and a
 /// non-zero exit code, and the PNG shows the error bar (red pixels in the
 /// band under the top bar) as the window does.
 #[test]
 fn render_of_a_failing_scene_ends_with_the_error() {
     let dir = std::env::temp_dir().join(format!("stickslip-render-fail-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    for (k, text) in [
-        "initial = [1e300, 0.0, 0.0, 0.0]\n",
-        "[params]\nv = 1e308\nmu = 1e308\n",
-    ]
-    .into_iter()
-    .enumerate()
+    // `v = mu = 1e308` was the second failing scene; it is now refused when
+    // the scene loads (too stiff), see `render_of_a_too_stiff_scene_is_refused`.
+    for (k, text) in ["initial = [1e300, 0.0, 0.0, 0.0]\n"]
+        .into_iter()
+        .enumerate()
     {
         let scene = dir.join(format!("fail{k}.toml"));
         std::fs::write(&scene, text).unwrap();
@@ -142,5 +141,29 @@ fn render_of_a_failing_scene_ends_with_the_error() {
             "{text}: no error bar in the image ({red} red pixels)"
         );
     }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A scene whose parameters are valid numbers but make the model too stiff
+/// to step (v = mu = 1e308: a friction slope of 1e308 /s) is refused when it
+/// loads, at once, with exit code 2 and the reason, and writes no PNG.
+#[test]
+fn render_of_a_too_stiff_scene_is_refused() {
+    let dir = std::env::temp_dir().join(format!("stickslip-render-stiff-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("stiff.toml");
+    std::fs::write(&scene, "[params]\nv = 1e308\nmu = 1e308\n").unwrap();
+    let out = dir.join("stiff.png");
+    let o = stickslip()
+        .args(["render", "--t", "2", "--size", "960x600", "--scene"])
+        .arg(&scene)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("too stiff"), "{err}");
+    assert!(!out.exists());
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -132,6 +132,24 @@ impl Params {
         std::f64::consts::TAU / self.fast_omega_squared().sqrt()
     }
 
+    /// The fastest rate (1/s) of the model's fields: the fastest natural
+    /// frequency, the damping rate c2/m2 and the friction law's steepest
+    /// slope per unit mass up to the belt speed (mu g phi'). An explicit
+    /// integrator needs steps of about 1/rate, so [`Params::validate`]
+    /// refuses a set past [`MAX_RATE`] instead of crawling for hours.
+    pub fn fastest_rate(&self) -> f64 {
+        let slope = match self.friction {
+            // |phi'(y)| = |y^2/vcr^3 - 1/vcr|, largest at y = 0 or y = v.
+            FrictionKind::Cubic => (1.0 / self.vcr).max(self.v * self.v / self.vcr.powi(3)),
+            FrictionKind::Coulomb => 0.0,
+            FrictionKind::Stribeck {
+                kinetic_ratio,
+                stribeck_velocity,
+            } => (1.0 - kinetic_ratio) / stribeck_velocity,
+        };
+        self.fast_omega_squared().sqrt() + self.c2 / self.m2 + self.mu * self.g * slope
+    }
+
     /// Largest integration step: a fifth of the fastest natural period
     /// (damping c2/m2 counted as a rate), so that no pair steps over a whole
     /// oscillation at loose tolerances.
@@ -223,9 +241,21 @@ impl Params {
             }
         }
         self.friction.validate()?;
+        let rate = self.fastest_rate();
+        if rate.is_nan() || rate > MAX_RATE {
+            return Err(ModelError::TooStiff {
+                rate,
+                limit: MAX_RATE,
+            });
+        }
         Ok(())
     }
 }
+
+/// The fastest rate (1/s) a parameter set may have, 27,000 times the
+/// paper's (37 /s): at 10^6 /s a second of simulated time is already about
+/// 10^6 steps, so classifying it takes tens of seconds.
+pub const MAX_RATE: f64 = 1e6;
 
 #[cfg(test)]
 mod tests {
@@ -238,6 +268,41 @@ mod tests {
         assert!((p.omega1() - 25.0).abs() < 1e-12);
         assert!((p.beta() - 0.4).abs() < 1e-15);
         assert!((p.gamma() - (35_156.0f64 / 100.0).sqrt() / 25.0).abs() < 1e-15);
+    }
+
+    /// The paper's fastest rate is about 37 /s (the bound 33.4 rad/s on
+    /// the natural frequencies, c2/m2 = 2.5 /s, friction slope mu g / vcr
+    /// = 1.05 /s); stiff sets past
+    /// MAX_RATE are refused, each term on its own, and a set just under
+    /// the limit is accepted.
+    #[test]
+    fn too_stiff_sets_are_refused() {
+        let p = Params::default();
+        let omega = p.fast_omega_squared().sqrt();
+        let expect = omega + 2.5 + 0.3 * 9.81 / 2.8;
+        assert!(
+            (p.fastest_rate() - expect).abs() < 1e-12,
+            "{}",
+            p.fastest_rate()
+        );
+        assert!(p.validate().is_ok());
+        let stiff = |f: &dyn Fn(&mut Params)| {
+            let mut q = Params::default();
+            f(&mut q);
+            matches!(q.validate(), Err(ModelError::TooStiff { .. }))
+        };
+        assert!(stiff(&|q| q.c2 = 1e308));
+        assert!(stiff(&|q| q.c2 = 2.0 * MAX_RATE * q.m2));
+        assert!(!stiff(&|q| q.c2 = 0.5 * MAX_RATE * q.m2));
+        assert!(stiff(&|q| q.vcr = 1e-300));
+        assert!(stiff(&|q| q.k1 = 1e15));
+        assert!(stiff(&|q| q.mu = 1e308));
+        // The cubic law's slope grows as v^2 / vcr^3 past vcr.
+        assert!(stiff(&|q| {
+            q.vcr = 0.01;
+            q.v = 4.0;
+        }));
+        assert!(!stiff(&|q| q.friction = FrictionKind::Coulomb));
     }
 
     /// Setting the ratios and reading them back round-trips.

@@ -17,8 +17,8 @@ pub enum ModelError {
     },
     #[error(
         "the parameters make the model too stiff: its fastest rate is {rate:.3e} /s, over the \
-         {limit:.0e} /s an explicit integrator can step in reasonable time (the paper's is 37 /s); \
-         lower k1, k2, c2, mu or g, or raise the masses or vcr"
+         {limit:.0e} /s an explicit integrator can step in reasonable time (the paper's is 39 /s); \
+         lower k1, k2, c2 or g, or raise the masses or vcr"
     )]
     TooStiff { rate: f64, limit: f64 },
     #[error("initial state component `{name}` must be finite, got {value}")]

@@ -134,9 +134,11 @@ impl Params {
 
     /// The fastest rate (1/s) of the model's fields: the fastest natural
     /// frequency, the damping rate c2/m2 and the friction law's steepest
-    /// slope per unit mass up to the belt speed (mu g phi'). An explicit
-    /// integrator needs steps of about 1/rate, so [`Params::validate`]
-    /// refuses a set past [`MAX_RATE`] instead of crawling for hours.
+    /// slope up to the belt speed (g phi', counted at mu = 1: a huge mu
+    /// sticks the body for good rather than stiffening its motion). An
+    /// explicit integrator needs steps of about 1/rate, so
+    /// [`Params::validate`] refuses a set past [`MAX_RATE`] instead of
+    /// crawling for hours.
     pub fn fastest_rate(&self) -> f64 {
         let slope = match self.friction {
             // |phi'(y)| = |y^2/vcr^3 - 1/vcr|, largest at y = 0 or y = v.
@@ -147,7 +149,7 @@ impl Params {
                 stribeck_velocity,
             } => (1.0 - kinetic_ratio) / stribeck_velocity,
         };
-        self.fast_omega_squared().sqrt() + self.c2 / self.m2 + self.mu * self.g * slope
+        self.fast_omega_squared().sqrt() + self.c2 / self.m2 + self.g * slope
     }
 
     /// Largest integration step: a fifth of the fastest natural period
@@ -252,8 +254,8 @@ impl Params {
     }
 }
 
-/// The fastest rate (1/s) a parameter set may have, 27,000 times the
-/// paper's (37 /s): at 10^6 /s a second of simulated time is already about
+/// The fastest rate (1/s) a parameter set may have, 25,000 times the
+/// paper's (39 /s): at 10^6 /s a second of simulated time is already about
 /// 10^6 steps, so classifying it takes tens of seconds.
 pub const MAX_RATE: f64 = 1e6;
 
@@ -270,16 +272,16 @@ mod tests {
         assert!((p.gamma() - (35_156.0f64 / 100.0).sqrt() / 25.0).abs() < 1e-15);
     }
 
-    /// The paper's fastest rate is about 37 /s (the bound 33.4 rad/s on
-    /// the natural frequencies, c2/m2 = 2.5 /s, friction slope mu g / vcr
-    /// = 1.05 /s); stiff sets past
+    /// The paper's fastest rate is about 39 /s (the bound 33.4 rad/s on
+    /// the natural frequencies, c2/m2 = 2.5 /s, friction slope g / vcr
+    /// = 3.5 /s); stiff sets past
     /// MAX_RATE are refused, each term on its own, and a set just under
     /// the limit is accepted.
     #[test]
     fn too_stiff_sets_are_refused() {
         let p = Params::default();
         let omega = p.fast_omega_squared().sqrt();
-        let expect = omega + 2.5 + 0.3 * 9.81 / 2.8;
+        let expect = omega + 2.5 + 9.81 / 2.8;
         assert!(
             (p.fastest_rate() - expect).abs() < 1e-12,
             "{}",
@@ -296,7 +298,8 @@ mod tests {
         assert!(!stiff(&|q| q.c2 = 0.5 * MAX_RATE * q.m2));
         assert!(stiff(&|q| q.vcr = 1e-300));
         assert!(stiff(&|q| q.k1 = 1e15));
-        assert!(stiff(&|q| q.mu = 1e308));
+        // A huge mu only sticks the body: accepted.
+        assert!(!stiff(&|q| q.mu = 1e308));
         // The cubic law's slope grows as v^2 / vcr^3 past vcr.
         assert!(stiff(&|q| {
             q.vcr = 0.01;

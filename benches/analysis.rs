@@ -150,10 +150,66 @@ fn worker_first_picture(p: &Params, q: &Params) -> (f64, f64) {
     (first.unwrap_or(f64::NAN), t.elapsed().as_secs_f64())
 }
 
+/// The app's map worker with impacts on (the panel grid capped at
+/// `IMPACT_MAP_SIDE`): seconds from the request to the first picture and
+/// to the finished map, and the cells classified.
+#[cfg(feature = "app")]
+fn impact_map(p: &Params, law: stickslip::sim::effects::ImpactLaw) -> (f64, f64, usize, usize) {
+    use std::time::Duration;
+    use stickslip::app::analysis::{map_extent, Analysis};
+    let g = map_extent(panel_grid(), true);
+    let mut a = Analysis::new();
+    let t = Instant::now();
+    a.request_with(p, Some(law), &g, true, false).unwrap();
+    let mut first = None;
+    loop {
+        a.poll();
+        if let Some(Ok(m)) = a.map() {
+            first.get_or_insert(t.elapsed().as_secs_f64());
+            if m.complete {
+                let k = m.computed.iter().filter(|c| **c).count();
+                return (
+                    first.unwrap_or(f64::NAN),
+                    t.elapsed().as_secs_f64(),
+                    k,
+                    m.cells.len(),
+                );
+            }
+        }
+        std::thread::sleep(Duration::from_micros(200));
+    }
+}
+
 fn main() {
     let p = Params::default();
     let opts = AnalysisOptions::default();
     println!("threads: {}", rayon::current_num_threads());
+    #[cfg(feature = "app")]
+    {
+        use stickslip::sim::effects::ImpactLaw;
+        println!("\nImpact map in the app (panel grid 264x223 capped at IMPACT_MAP_SIDE a side; target: first picture < 1 s)");
+        println!(
+            "{:>28} {:>10} {:>10} {:>12}",
+            "scene", "first s", "whole s", "classified"
+        );
+        for (name, q, gap, r) in [
+            ("paper, gap 30 mm, r 0.5", p, 0.03, 0.5),
+            ("paper, gap 3 mm, r 0.5", p, 0.003, 0.5),
+            (
+                "gamma 1.5, gap 3 mm, r 0.2",
+                p.with_ratios(p.beta(), 1.5),
+                0.003,
+                0.2,
+            ),
+        ] {
+            let law = ImpactLaw {
+                gap,
+                restitution: r,
+            };
+            let (f, w, k, n) = impact_map(&q, law);
+            println!("{name:>28} {f:>10.3} {w:>10.3} {k:>6}/{n}");
+        }
+    }
     println!("\nFirst coarse picture after a parameter change, panel grid 264x223 (target < 1 s)");
     println!("{:>24} {:>10} {:>10}", "change", "first s", "whole s");
     for (name, q) in [

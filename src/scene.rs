@@ -66,6 +66,10 @@ pub const SHIPPED: &[(&str, &str)] = &[
         "impact-regime",
         include_str!("../assets/scenes/impact-regime.toml"),
     ),
+    (
+        "impact-contact-cycle",
+        include_str!("../assets/scenes/impact-contact-cycle.toml"),
+    ),
 ];
 
 /// Why a scene could not be loaded.

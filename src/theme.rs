@@ -34,6 +34,8 @@ pub fn map_class(c: MapClass) -> Rgb {
         MapClass::Coexisting => [245, 235, 90],
         MapClass::SlipCrossing => [110, 215, 215],
         MapClass::Stuck => [150, 150, 150],
+        MapClass::IrregularImpacting => [130, 70, 50],
+        MapClass::ContactHeld => [90, 70, 160],
         MapClass::Failed => [70, 70, 70],
     }
 }

@@ -77,3 +77,92 @@ fn readout_classifies_with_impacts() {
     assert_eq!(k.regime, Regime::Impact1, "{k:?}");
     assert_eq!(c.impact, app.scene.effects.impact);
 }
+
+/// The map follows the impact effect. In the impact-regime scene the map
+/// shown is the impacting one: computed with the scene's impact law, over
+/// the panel's box at most `IMPACT_MAP_SIDE` cells a side, with impacting
+/// areas, and a computed cell's regime is what the classifier with
+/// impacts gives at its (v, mu). Switching the impacts off brings the map
+/// without impacts at the panel's pixel resolution (no impacting cell,
+/// the same box); switching them on again shows the first map (cached).
+#[test]
+fn map_follows_the_impact_effect() {
+    use stickslip::analysis::{classify, AnalysisOptions};
+    use stickslip::app::analysis::IMPACT_MAP_SIDE;
+    use stickslip::app::panels::map::MAX_SIDE;
+    let mut h = harness("impact-regime", Drive::Headless);
+    h.run_steps(2);
+    let law = h.state().session.scene.effects.impact.unwrap();
+    let map = |h: &Harness<'static, App>| match h.state().session.analysis.map() {
+        Some(Ok(m)) if h.state().session.analysis.map_is_current() => m.clone(),
+        other => panic!("no current map: {:?}", other.map(|r| r.is_ok())),
+    };
+    let edges = |e: &stickslip::analysis::MapExtent| {
+        let (dv, dm) = e.steps();
+        [
+            e.v.0 - 0.5 * dv,
+            e.v.1 + 0.5 * dv,
+            e.mu.0 - 0.5 * dm,
+            e.mu.1 + 0.5 * dm,
+        ]
+    };
+    let with = map(&h);
+    assert!(with.complete);
+    let (nv, nm) = (with.extent.v.2, with.extent.mu.2);
+    assert!(
+        nv <= IMPACT_MAP_SIDE && nm <= IMPACT_MAP_SIDE && nv >= 32,
+        "{:?}",
+        with.extent
+    );
+    let impacting = with
+        .cells
+        .iter()
+        .filter(|c| c.regime.is_impacting())
+        .count();
+    assert!(
+        impacting > with.cells.len() / 10,
+        "{impacting} impacting cells"
+    );
+    let k = with
+        .computed
+        .iter()
+        .zip(&with.cells)
+        .position(|(c, cell)| *c && cell.regime == Regime::Impact1)
+        .expect("a computed impact-1 cell");
+    let cell = &with.cells[k];
+    let p = stickslip::model::Params {
+        v: cell.v,
+        mu: cell.mu,
+        ..h.state().session.params()
+    };
+    let opts = AnalysisOptions {
+        impact: Some(law),
+        ..AnalysisOptions::default()
+    };
+    assert_eq!(classify(&p, &opts).unwrap().regime, cell.regime);
+
+    h.get_by_role_and_label(Role::CheckBox, "impacts").click();
+    h.run_steps(3);
+    let without = map(&h);
+    assert!(without.cells.iter().all(|c| !c.regime.is_impacting()));
+    let frame = h.state().panels.map.transform.unwrap().frame().size();
+    let side = |x: f32| (x.round() as usize).min(MAX_SIDE);
+    assert_eq!(
+        (without.extent.v.2, without.extent.mu.2),
+        (side(frame.x), side(frame.y))
+    );
+    assert!(without.extent.v.2 > IMPACT_MAP_SIDE);
+    for (a, b) in edges(&with.extent).iter().zip(edges(&without.extent)) {
+        assert!(
+            (a - b).abs() < 1e-9,
+            "{:?} against {:?}",
+            with.extent,
+            without.extent
+        );
+    }
+
+    h.get_by_role_and_label(Role::CheckBox, "impacts").click();
+    h.run_steps(3);
+    let again = map(&h);
+    assert!(std::sync::Arc::ptr_eq(&again, &with), "not the cached map");
+}

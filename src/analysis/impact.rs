@@ -22,11 +22,10 @@ use nalgebra::Matrix3;
 use serde::Serialize;
 
 use crate::model::{Mat4, Params, State};
-use crate::sim::effects::{ImpactLaw, ImpactVariational, Impacting};
-use crate::sim::{
-    default_initial_state, Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance,
-};
+use crate::sim::effects::{ImpactLaw, ImpactVariational};
+use crate::sim::{Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance};
 
+use super::impact_attractor::{impact_regime, ImpactRegime};
 use super::shooting::sort_by_modulus;
 use super::{AnalysisError, AnalysisOptions};
 
@@ -272,204 +271,6 @@ fn orbit_from(
     }
 }
 
-/// What the machine with impacts settles to.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
-pub enum ImpactRegime {
-    /// No impact after the transient (the gap is wider than the motion).
-    NoImpacts,
-    /// No impact after the transient, striker and body held in contact.
-    ContactHeld,
-    /// A periodic orbit with `impacts` impacts per period.
-    Periodic { orbit: Box<ImpactOrbit> },
-    /// Chattering summed to contact phases on the attractor.
-    ChatterContact {
-        impacts_per_second: f64,
-        impact_velocity: f64,
-        delivered_power: f64,
-    },
-    /// Impacts that no orbit with up to 8 impacts per period closes on.
-    Irregular {
-        impacts_per_second: f64,
-        impact_velocity: f64,
-        delivered_power: f64,
-    },
-}
-
-impl ImpactRegime {
-    /// Short label for tables.
-    pub fn label(&self) -> String {
-        match self {
-            Self::NoImpacts => "no impacts".into(),
-            Self::ContactHeld => "contact held".into(),
-            Self::Periodic { orbit } => format!(
-                "period-1 impacting, {} impact{} per period{}",
-                orbit.impacts,
-                if orbit.impacts == 1 { "" } else { "s" },
-                if orbit.sticks { ", with stick" } else { "" }
-            ),
-            Self::ChatterContact { .. } => "chattering and contact".into(),
-            Self::Irregular { .. } => "irregular impacting".into(),
-        }
-    }
-}
-
-/// Watches the attractor: impacts (pre-impact states), contacts, releases,
-/// the smallest y = x1' + v and the time stuck.
-#[derive(Default)]
-struct Attractor {
-    v: f64,
-    pre: Vec<(f64, State)>,
-    contacts: usize,
-    releases: usize,
-    min_y: f64,
-    stick_since: Option<f64>,
-    stick_time: f64,
-}
-
-impl Observer for Attractor {
-    fn sample(&mut self, s: &crate::sim::Sample) {
-        self.min_y = self.min_y.min(s.x[1] + self.v);
-    }
-    fn event(&mut self, e: &Event) {
-        match e.kind {
-            EventKind::Impact => {
-                if let Some([u1, u2]) = e.before {
-                    self.pre.push((e.t, [e.x[0], u1, e.x[2], u2]));
-                }
-            }
-            EventKind::Contact => self.contacts += 1,
-            EventKind::Release => self.releases += 1,
-            EventKind::Stick => {
-                self.min_y = self.min_y.min(0.0);
-                self.stick_since = Some(e.t);
-            }
-            EventKind::Unstick { .. } => {
-                if let Some(t0) = self.stick_since.take() {
-                    self.stick_time += e.t - t0;
-                }
-            }
-            _ => {}
-        }
-    }
-}
-
-/// What the window after the transient showed besides the regime.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct WindowStats {
-    /// Smallest y = x1' + v seen (samples every 1/40 fast period, and 0 at a stick).
-    pub min_y: f64,
-    /// Time stuck / window length.
-    pub stick_fraction: f64,
-    /// Contacts entered and released in the window.
-    pub contacts: usize,
-    pub releases: usize,
-    /// Length of the window (s).
-    pub window: f64,
-}
-
-/// Simulates from the machine's start (stuck to the belt at rest) past the
-/// transient and decides what the impacts do; a periodic attractor is
-/// pinned down by shooting with its multipliers.
-pub fn impact_regime(
-    p: &Params,
-    law: &ImpactLaw,
-    opts: &AnalysisOptions,
-) -> Result<ImpactRegime, AnalysisError> {
-    impact_attractor(p, law, opts).map(|(r, _)| r)
-}
-
-/// [`impact_regime`] with what the window saw besides the impacts.
-pub(crate) fn impact_attractor(
-    p: &Params,
-    law: &ImpactLaw,
-    opts: &AnalysisOptions,
-) -> Result<(ImpactRegime, WindowStats), AnalysisError> {
-    p.validate()?;
-    law.validate()?;
-    let cfg = SimConfig {
-        tol: Tolerance::new(opts.sim_rtol.min(1e-8)),
-        ..SimConfig::default()
-    };
-    let mut sim = Simulator::new(Impacting::new(*p, *law), default_initial_state(p.v), cfg)?;
-    // In 1 s slices, so a cancelled request stops soon.
-    while sim.t() < opts.transient {
-        opts.cancel.check()?;
-        sim.advance_to((sim.t() + 1.0).min(opts.transient), &mut ())?;
-    }
-    opts.cancel.check()?;
-    sim.set_config(SimConfig {
-        output_dt: Some(p.fast_period() / 40.0),
-        ..cfg
-    })?;
-    let before = sim.flow().tally();
-    let window = 40.0 * p.fast_period() * opts.returns as f64;
-    let mut seen = Attractor {
-        v: p.v,
-        min_y: f64::INFINITY,
-        stick_since: (sim.mode() == Mode::Stick).then_some(opts.transient),
-        ..Attractor::default()
-    };
-    sim.advance_to(opts.transient + window, &mut seen)?;
-    if let Some(t0) = seen.stick_since {
-        seen.stick_time += sim.t() - t0;
-        seen.min_y = seen.min_y.min(0.0);
-    }
-    let stats = WindowStats {
-        min_y: if seen.min_y.is_finite() {
-            seen.min_y
-        } else {
-            p.v
-        },
-        stick_fraction: (seen.stick_time / window).clamp(0.0, 1.0),
-        contacts: seen.contacts,
-        releases: seen.releases,
-        window,
-    };
-    let after = sim.flow().tally();
-    let rate = (after.impacts - before.impacts) as f64 / window;
-    let power = (after.delivered - before.delivered) / window;
-    let count = (after.impacts - before.impacts).max(1) as f64;
-    let velocity = (after.sum_w - before.sum_w) / count;
-    if seen.pre.is_empty() {
-        let r = if sim.flow().in_contact() {
-            ImpactRegime::ContactHeld
-        } else {
-            ImpactRegime::NoImpacts
-        };
-        return Ok((r, stats));
-    }
-    if seen.contacts > 0 {
-        let r = ImpactRegime::ChatterContact {
-            impacts_per_second: rate,
-            impact_velocity: velocity,
-            delivered_power: power,
-        };
-        return Ok((r, stats));
-    }
-    // The smallest k with which the last impacts nearly repeat.
-    let n = seen.pre.len();
-    let scale = |x: &State| 1e-3 + x.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
-    for k in 1..=8.min(n.saturating_sub(1)) {
-        let (a, b) = (seen.pre[n - 1 - k].1, seen.pre[n - 1].1);
-        let gap = (0..4).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
-        if gap < 1e-4 * scale(&b) {
-            if let Ok(orbit) = find_impact_orbit(p, law, b, k, opts) {
-                let r = ImpactRegime::Periodic {
-                    orbit: Box::new(orbit),
-                };
-                return Ok((r, stats));
-            }
-        }
-    }
-    let r = ImpactRegime::Irregular {
-        impacts_per_second: rate,
-        impact_velocity: velocity,
-        delivered_power: power,
-    };
-    Ok((r, stats))
-}
-
 /// The gap at which impacts begin: max(x2 - x1) over the non-impacting
 /// attractor's cycle (found by shooting), located as the section
 /// x2' - x1' = 0 falling on one period.
@@ -572,11 +373,18 @@ fn gap_point(gap: f64, regime: &ImpactRegime) -> GapPoint {
             point.multipliers = orbit.multipliers.clone();
         }
         ImpactRegime::ChatterContact {
+            period,
             impacts_per_second,
             impact_velocity,
             delivered_power,
+            ..
+        } => {
+            point.period = Some(*period);
+            point.impact_velocity = *impact_velocity;
+            point.impacts_per_second = *impacts_per_second;
+            point.delivered_power = *delivered_power;
         }
-        | ImpactRegime::Irregular {
+        ImpactRegime::Irregular {
             impacts_per_second,
             impact_velocity,
             delivered_power,

@@ -11,7 +11,7 @@
 use crate::model::Params;
 use crate::sim::effects::ImpactLaw;
 
-use super::impact::{impact_attractor, ImpactRegime};
+use super::impact_attractor::{impact_attractor, ImpactRegime};
 use super::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
 
 /// The regime with impacts for `k` impacts per period of a stable orbit.
@@ -70,14 +70,26 @@ pub fn classify_impacting(
             ),
         ),
         ImpactRegime::ChatterContact {
-            impacts_per_second, ..
-        } => base(
-            Regime::ChatterContact,
+            period,
+            contacts_per_period,
+            impacts_per_second,
+            ..
+        } => Classification {
+            period: Some(*period),
+            ..base(
+                Regime::ChatterContact,
+                format!(
+                    "chattering and contact, {contacts_per_period} per period: {} contacts, {} releases in the {:.2} s up to t = {:.1} s, {:.1} impacts/s",
+                    stats.contacts, stats.releases, stats.window, stats.end, impacts_per_second
+                ),
+            )
+        },
+        ImpactRegime::Irregular { .. } => base(
+            Regime::Other,
             format!(
-                "chattering and contact: {} contacts, {} releases in {:.2} s, {:.1} impacts/s",
-                stats.contacts, stats.releases, stats.window, impacts_per_second
+                "irregular impacting ({} contacts in the {:.2} s up to t = {:.1} s)",
+                stats.contacts, stats.window, stats.end
             ),
         ),
-        ImpactRegime::Irregular { .. } => base(Regime::Other, "irregular impacting".into()),
     })
 }

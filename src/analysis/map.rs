@@ -63,6 +63,25 @@ impl MapExtent {
         };
         (step(self.v), step(self.mu))
     }
+    /// The same box of cells (the cells' outer edges kept) with at most
+    /// `max_side` cells per axis: the resolution cap of a map whose cells
+    /// cost more (the impacting classification).
+    pub fn coarsened(&self, max_side: usize) -> Self {
+        let axis = |(a, b, n): (f64, f64, usize)| {
+            if n <= max_side.max(1) {
+                return (a, b, n);
+            }
+            let h = (b - a) / (n - 1) as f64;
+            let (lo, hi) = (a - 0.5 * h, b + 0.5 * h);
+            let m = max_side.max(1);
+            let k = (hi - lo) / m as f64;
+            (lo + 0.5 * k, hi - 0.5 * k, m)
+        };
+        Self {
+            v: axis(self.v),
+            mu: axis(self.mu),
+        }
+    }
     /// The extent with the same count per axis over new ends.
     pub fn with_ends(&self, v: (f64, f64), mu: (f64, f64)) -> Self {
         Self {
@@ -233,6 +252,12 @@ pub enum MapClass {
     SlipCrossing,
     /// The belt at rest: stuck.
     Stuck,
+    /// With impacts: impacting without a stable orbit of up to 8 impacts
+    /// per period (irregular, or only an unstable orbit found).
+    IrregularImpacting,
+    /// With impacts: no impact after the transient, striker resting on
+    /// the body.
+    ContactHeld,
     /// The analysis failed there (the detail says why).
     Failed,
 }
@@ -254,6 +279,9 @@ impl MapClass {
             ("coexisting", MapClass::Coexisting),
             ("slip cycle crossing", MapClass::SlipCrossing),
             ("stuck", MapClass::Stuck),
+            ("irregular impacting", MapClass::IrregularImpacting),
+            ("impacting, the orbit found", MapClass::IrregularImpacting),
+            ("contact held", MapClass::ContactHeld),
             ("analysis failed", MapClass::Failed),
         ];
         kinds
@@ -274,6 +302,8 @@ impl MapClass {
                 MapClass::Coexisting,
                 MapClass::SlipCrossing,
                 MapClass::Stuck,
+                MapClass::IrregularImpacting,
+                MapClass::ContactHeld,
                 MapClass::Failed,
                 MapClass::Regime(Regime::Other),
             ])
@@ -293,6 +323,8 @@ impl MapClass {
             MapClass::Coexisting => "coexisting".into(),
             MapClass::SlipCrossing => "slip crossing y = 0".into(),
             MapClass::Stuck => "stuck".into(),
+            MapClass::IrregularImpacting => "irregular impacting".into(),
+            MapClass::ContactHeld => "contact held".into(),
             MapClass::Failed => "failed".into(),
         }
     }

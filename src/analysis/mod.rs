@@ -17,6 +17,7 @@ pub mod figure;
 mod grazing_impact;
 mod hopf;
 mod impact;
+mod impact_attractor;
 mod impact_classify;
 mod map;
 mod options;
@@ -32,10 +33,8 @@ pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibrium::{equilibrium, Equilibrium};
 pub use error::AnalysisError;
 pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
-pub use impact::{
-    find_impact_orbit, gap_sweep, grazing_gap, impact_regime, GapPoint, GapSweep, ImpactOrbit,
-    ImpactRegime,
-};
+pub use impact::{find_impact_orbit, gap_sweep, grazing_gap, GapPoint, GapSweep, ImpactOrbit};
+pub use impact_attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
 pub use impact_classify::{classify_impacting, impact_class};
 pub use map::{
     map_csv, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress, MAP_HEADER,

@@ -72,6 +72,31 @@ impl MapKey {
             extent: *extent,
         }
     }
+
+    /// The impact effect the map was computed with (None: without).
+    pub fn impact(&self) -> Option<ImpactLaw> {
+        self.impact
+    }
+}
+
+/// Most cells per axis of the map with impacts on. An impacting cell
+/// costs several times a plain one (a 40 fast-period window of impacts,
+/// shooting on the impact section, more windows while a chattering
+/// transient settles), and its areas are ragged with irregular impacting
+/// cells the quadtree keeps refining: at the panel's full pixel resolution
+/// (264 x 223 at 1280 x 800) the map took over four CPU minutes, at this
+/// cap it is whole in seconds (`cargo bench --bench analysis`, "impact
+/// map"), and the coarse picture still comes within the second.
+pub const IMPACT_MAP_SIDE: usize = 96;
+
+/// The extent the map panel's view is computed at: the view itself, or
+/// with impacts on the same box at most [`IMPACT_MAP_SIDE`] cells a side.
+pub fn map_extent(view: MapExtent, impacts: bool) -> MapExtent {
+    if impacts {
+        view.coarsened(IMPACT_MAP_SIDE)
+    } else {
+        view
+    }
 }
 
 /// Most maps kept (a few parameter sets and zooms one goes back and forth

@@ -14,7 +14,7 @@ use crate::scene::{MapExtent, Scene};
 use crate::sim::effects::Effects;
 use crate::sim::{Mode, SceneSimulator, SimConfig, SimError, Stats};
 
-use super::analysis::Analysis;
+use super::analysis::{map_extent, Analysis};
 use super::cost::CostMeter;
 use super::error::AppError;
 use super::history::History;
@@ -299,22 +299,11 @@ impl Session {
     fn request_analysis(&mut self) {
         let panels = self.scene.panels;
         let p = self.requested.params;
-        let extent = self.map_view.unwrap_or(self.scene.map);
-        // The map stays the model without impacts: an impacting map at the
-        // panel's pixel resolution takes minutes (`stickslip map
-        // --impact-gap` draws one); the point's classification has them.
+        let impact = self.scene.effects.impact;
+        let extent = map_extent(self.map_view.unwrap_or(self.scene.map), impact.is_some());
         let asked = self
             .analysis
-            .request(&p, &extent, panels.map, false)
-            .and_then(|()| {
-                self.analysis.request_with(
-                    &p,
-                    self.scene.effects.impact,
-                    &extent,
-                    false,
-                    panels.readout,
-                )
-            });
+            .request_with(&p, impact, &extent, panels.map, panels.readout);
         if let Err(e) = asked {
             self.error = Some(AppError::Thread(e));
         }

@@ -10,7 +10,7 @@ use crate::analysis::{self, AnalysisError, AnalysisOptions, Criticality};
 use crate::analysis::{PeriodicOrbit, Regime};
 use crate::model::State;
 
-use super::{parse_range, CliError, ParamArgs, Range, ShapeArgs};
+use super::{parse_range, CliError, ImpactArgs, ParamArgs, Range, ShapeArgs};
 
 #[derive(Debug, Subcommand)]
 pub enum AnalysisCommand {
@@ -44,6 +44,8 @@ pub enum AnalysisCommand {
     Classify {
         #[command(flatten)]
         params: ParamArgs,
+        #[command(flatten)]
+        impact: ImpactArgs,
         #[arg(long)]
         json: bool,
     },
@@ -203,8 +205,16 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 Ok(())
             }
         }
-        AnalysisCommand::Classify { params, json } => {
+        AnalysisCommand::Classify {
+            params,
+            impact,
+            json,
+        } => {
             let p = params.params()?;
+            let opts = AnalysisOptions {
+                impact: impact.law()?,
+                ..opts
+            };
             let c = analysis::classify(&p, &opts).map_err(cli_err)?;
             if json {
                 print_json(&c)

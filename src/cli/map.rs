@@ -10,9 +10,7 @@ use crate::analysis::{
     self, AnalysisError, AnalysisOptions, MapCell, MapExtent, MapStrategy, Progress, Regime,
 };
 
-use crate::sim::effects::ImpactLaw;
-
-use super::{parse_range, CliError, Range, ShapeArgs};
+use super::{parse_range, CliError, ImpactArgs, Range, ShapeArgs};
 
 pub use crate::analysis::MAP_HEADER;
 
@@ -43,19 +41,8 @@ pub struct MapArgs {
     /// cycle (shooting) instead of a transient from rest.
     #[arg(long, conflicts_with = "adaptive")]
     pub warm: bool,
-    /// Switch impacts on: the gap delta (m) between striker and body. The
-    /// cells then give the impacting regimes (impact-1, impact-2,
-    /// impact-3+, chatter-contact) and the PNG adds the grazing-impact curve.
-    #[arg(long, allow_hyphen_values = true)]
-    pub impact_gap: Option<f64>,
-    /// Coefficient of restitution r in [0, 1] of the impacts.
-    #[arg(
-        long,
-        default_value_t = 0.5,
-        allow_hyphen_values = true,
-        requires = "impact_gap"
-    )]
-    pub restitution: f64,
+    #[command(flatten)]
+    pub impact: ImpactArgs,
     #[command(flatten)]
     pub shape: ShapeArgs,
 }
@@ -157,14 +144,7 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
         return Err(CliError::Usage("map needs --v, --mu and --out".into()));
     };
     let p = args.shape.params()?;
-    let impact = args.impact_gap.map(|gap| ImpactLaw {
-        gap,
-        restitution: args.restitution,
-    });
-    if let Some(law) = impact {
-        law.validate()
-            .map_err(|e| CliError::Usage(format!("--impact-gap / --restitution: {e}")))?;
-    }
+    let impact = args.impact.law()?;
     let opts = AnalysisOptions {
         impact,
         ..AnalysisOptions::default()

@@ -19,7 +19,7 @@ pub use analysis::AnalysisCommand;
 pub use app::AppCommand;
 pub use error::CliError;
 pub use figures::FiguresArgs;
-pub use params::{parse_range, BodyArgs, ParamArgs, Range, ShapeArgs};
+pub use params::{parse_range, BodyArgs, ImpactArgs, ParamArgs, Range, ShapeArgs};
 pub use simulate::SimulateArgs;
 pub use study::StudyCommand;
 

@@ -185,3 +185,38 @@ pub fn parse_range(s: &str) -> Result<Range, String> {
     }
     Ok(Range { start, end, count })
 }
+
+/// The impact effect's flags (`simulate`, `classify`, `map`): one place for
+/// their names, help and validation.
+#[derive(Debug, Clone, Default, Args)]
+pub struct ImpactArgs {
+    /// Switch impacts on: the gap delta (m) between striker and body,
+    /// g = delta - (x2 - x1). Classifications then give the impacting
+    /// regimes (impact-1, impact-2, impact-3+, chatter-contact).
+    #[arg(long, allow_hyphen_values = true)]
+    pub impact_gap: Option<f64>,
+    /// Coefficient of restitution r in [0, 1] of the impacts.
+    #[arg(
+        long,
+        default_value_t = 0.5,
+        allow_hyphen_values = true,
+        requires = "impact_gap"
+    )]
+    pub restitution: f64,
+}
+
+impl ImpactArgs {
+    /// The impact law asked for (None without `--impact-gap`), validated.
+    pub fn law(&self) -> Result<Option<crate::sim::effects::ImpactLaw>, CliError> {
+        let Some(gap) = self.impact_gap else {
+            return Ok(None);
+        };
+        let law = crate::sim::effects::ImpactLaw {
+            gap,
+            restitution: self.restitution,
+        };
+        law.validate()
+            .map_err(|e| CliError::Usage(format!("--impact-gap / --restitution: {e}")))?;
+        Ok(Some(law))
+    }
+}

@@ -6,13 +6,13 @@ use clap::Args;
 use serde::Serialize;
 
 use crate::model::State;
-use crate::sim::effects::{Effects, ImpactLaw, ImpactTally};
+use crate::sim::effects::{Effects, ImpactTally};
 use crate::sim::{
     default_initial_state, Event, Method, Observer, Sample, SceneSimulator, SimConfig, Stats,
     Tolerance,
 };
 
-use super::{CliError, ParamArgs};
+use super::{CliError, ImpactArgs, ParamArgs};
 
 #[derive(Debug, Clone, Args)]
 pub struct SimulateArgs {
@@ -40,13 +40,8 @@ pub struct SimulateArgs {
     /// Simulate the body alone (the striker effect off).
     #[arg(long, conflicts_with = "impact_gap")]
     pub no_striker: bool,
-    /// Switch impacts on: the gap delta (m) between striker and body,
-    /// g = delta - (x2 - x1).
-    #[arg(long, allow_hyphen_values = true)]
-    pub impact_gap: Option<f64>,
-    /// Coefficient of restitution r in [0, 1] of the impacts.
-    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
-    pub restitution: f64,
+    #[command(flatten)]
+    pub impact: ImpactArgs,
     /// Samples CSV: t,x1,dx1,x2,dx2,mode.
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
@@ -211,14 +206,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         output_dt: args.out.as_ref().map(|_| args.dt),
         ..SimConfig::default()
     };
-    let impact = args.impact_gap.map(|gap| ImpactLaw {
-        gap,
-        restitution: args.restitution,
-    });
-    if let Some(law) = impact {
-        law.validate()
-            .map_err(|e| CliError::Usage(format!("--impact-gap / --restitution: {e}")))?;
-    }
+    let impact = args.impact.law()?;
     let effects = Effects {
         striker: !args.no_striker,
         impact,

@@ -15,7 +15,7 @@ use egui_plot::{Line, Plot, PlotBounds, PlotPoint, PlotPoints, Points, Polygon};
 
 use super::Panel;
 use crate::analysis::{CurveKind, MapClass, MapExtent, Regime};
-use crate::app::analysis::MapResult;
+use crate::app::analysis::{MapResult, IMPACT_MAP_SIDE};
 use crate::app::session::Session;
 
 pub use zoom::{ViewBox, ZoomHistory};
@@ -246,7 +246,18 @@ impl MapPanel {
                 Some(_) if !current => "recomputing...".to_string(),
                 Some(m) if m.complete => {
                     let k = m.computed.iter().filter(|c| **c).count();
-                    format!("{} x {}, {k} cells classified", m.extent.v.2, m.extent.mu.2)
+                    let with = match m.key.impact() {
+                        Some(l) => format!(
+                            "; with impacts (gap {:.1} mm, r {:.2}; at most {IMPACT_MAP_SIDE} cells a side)",
+                            1e3 * l.gap,
+                            l.restitution
+                        ),
+                        None => String::new(),
+                    };
+                    format!(
+                        "{} x {}, {k} cells classified{with}",
+                        m.extent.v.2, m.extent.mu.2
+                    )
                 }
                 Some(m) => format!("refining: level {} of {}", m.level + 1, m.levels),
             };

@@ -1,0 +1,323 @@
+//! What the machine with impacts settles to from its start (stuck to the
+//! belt at rest): no impacts, a held contact, a periodic impacting orbit
+//! (pinned down by shooting on the impact section, with its multipliers),
+//! chattering-and-contact, or irregular impacting.
+//!
+//! # How it decides
+//! After the transient a window of `40 fast periods x returns` is watched
+//! and split in halves. The motion counts as settled when both halves
+//! agree: impacts in both or in neither, contacts in both or in neither, a
+//! window without impacts not growing (the largest |x2 - x1| over the last
+//! fifth of its second half not 1% above that of its first half), and, with contacts, the states at the
+//! releases repeating (the return map on the release section, contact
+//! force zero, at a fixed point: the period is the time between the
+//! repeating releases). An unsettled window is followed by another, up to
+//! [`MAX_WINDOWS`]: a chattering transient can die into a quiet spell of
+//! slowly growing motion and come back as periodic impacts a hundred
+//! seconds later, which one window would label chatter-contact or "no
+//! impacts". Irregular impacting without contacts is accepted at once (it
+//! is what chaotic impacting looks like; waiting would cost every such
+//! cell of a map four more windows).
+
+use serde::Serialize;
+
+use crate::model::{Params, State};
+use crate::sim::effects::{ImpactLaw, Impacting};
+use crate::sim::{
+    default_initial_state, Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance,
+};
+
+use super::impact::{find_impact_orbit, ImpactOrbit};
+use super::{AnalysisError, AnalysisOptions};
+
+/// Most windows watched before the last one decides, settled or not.
+pub const MAX_WINDOWS: usize = 5;
+
+/// Most returns (impacts, releases) over which a repeat is looked for.
+const MAX_REPEAT: usize = 8;
+
+/// What the machine with impacts settles to.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum ImpactRegime {
+    /// No impact after the transient (the gap is wider than the motion).
+    NoImpacts,
+    /// No impact after the transient, striker and body held in contact.
+    ContactHeld,
+    /// A periodic orbit with `impacts` impacts per period.
+    Periodic { orbit: Box<ImpactOrbit> },
+    /// Chattering summed to contact phases on a periodic attractor: the
+    /// releases repeat every `contacts_per_period` contacts, `period` s.
+    ChatterContact {
+        period: f64,
+        contacts_per_period: usize,
+        impacts_per_second: f64,
+        impact_velocity: f64,
+        delivered_power: f64,
+    },
+    /// Impacts that no orbit with up to 8 impacts per period closes on
+    /// (with or without contacts that do not repeat).
+    Irregular {
+        impacts_per_second: f64,
+        impact_velocity: f64,
+        delivered_power: f64,
+    },
+}
+
+impl ImpactRegime {
+    /// Short label for tables.
+    pub fn label(&self) -> String {
+        match self {
+            Self::NoImpacts => "no impacts".into(),
+            Self::ContactHeld => "contact held".into(),
+            Self::Periodic { orbit } => format!(
+                "period-1 impacting, {} impact{} per period{}",
+                orbit.impacts,
+                if orbit.impacts == 1 { "" } else { "s" },
+                if orbit.sticks { ", with stick" } else { "" }
+            ),
+            Self::ChatterContact {
+                contacts_per_period,
+                ..
+            } => format!(
+                "chattering and contact, {contacts_per_period} contact{} per period",
+                if *contacts_per_period == 1 { "" } else { "s" }
+            ),
+            Self::Irregular { .. } => "irregular impacting".into(),
+        }
+    }
+}
+
+/// What one half of a window saw.
+#[derive(Debug, Default, Clone, Copy)]
+struct Half {
+    impacts: usize,
+    contacts: usize,
+    /// Largest |x2 - x1| sampled over the last fifth of the half (the
+    /// envelope at its end: growing motion has a larger one in the second
+    /// half, decaying or steady motion not).
+    tail_z: f64,
+}
+
+/// Watches one window: impacts (pre-impact states), contacts, releases
+/// (their states), the smallest y = x1' + v and the time stuck.
+#[derive(Default)]
+struct Attractor {
+    v: f64,
+    /// The window's start and the length of its halves (s).
+    start: f64,
+    half_len: f64,
+    halves: [Half; 2],
+    pre: Vec<(f64, State)>,
+    released: Vec<(f64, State)>,
+    contacts: usize,
+    releases: usize,
+    min_y: f64,
+    stick_since: Option<f64>,
+    stick_time: f64,
+}
+
+impl Attractor {
+    fn half(&mut self, t: f64) -> &mut Half {
+        &mut self.halves[usize::from(t >= self.start + self.half_len)]
+    }
+
+    /// Whether the two halves agree (see the module docs).
+    fn settled(&self) -> bool {
+        let [a, b] = self.halves;
+        if (a.impacts > 0) != (b.impacts > 0) || (a.contacts > 0) != (b.contacts > 0) {
+            return false;
+        }
+        if a.impacts == 0 && b.impacts == 0 {
+            return b.tail_z <= a.tail_z * (1.0 + 1e-2) + 1e-12;
+        }
+        a.contacts == 0 || repeat(&self.released).is_some()
+    }
+}
+
+impl Observer for Attractor {
+    fn sample(&mut self, s: &crate::sim::Sample) {
+        self.min_y = self.min_y.min(s.x[1] + self.v);
+        let z = (s.x[2] - s.x[0]).abs();
+        let into = ((s.t - self.start) / self.half_len).fract();
+        if into >= 0.8 {
+            let h = self.half(s.t);
+            h.tail_z = h.tail_z.max(z);
+        }
+    }
+    fn event(&mut self, e: &Event) {
+        match e.kind {
+            EventKind::Impact => {
+                self.half(e.t).impacts += 1;
+                if let Some([u1, u2]) = e.before {
+                    self.pre.push((e.t, [e.x[0], u1, e.x[2], u2]));
+                }
+            }
+            EventKind::Contact => {
+                self.half(e.t).contacts += 1;
+                self.contacts += 1;
+            }
+            EventKind::Release => {
+                self.releases += 1;
+                self.released.push((e.t, e.x));
+            }
+            EventKind::Stick => {
+                self.min_y = self.min_y.min(0.0);
+                self.stick_since = Some(e.t);
+            }
+            EventKind::Unstick { .. } => {
+                if let Some(t0) = self.stick_since.take() {
+                    self.stick_time += e.t - t0;
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+/// The smallest k <= 8 with which the last states nearly repeat
+/// (1e-4 of their size, as the impact section's first guesses).
+fn repeats(states: &[(f64, State)]) -> impl Iterator<Item = usize> + '_ {
+    let n = states.len();
+    let scale = |x: &State| 1e-3 + x.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+    (1..=MAX_REPEAT.min(n.saturating_sub(1))).filter(move |&k| {
+        let (a, b) = (states[n - 1 - k].1, states[n - 1].1);
+        let gap = (0..4).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
+        gap < 1e-4 * scale(&b)
+    })
+}
+
+fn repeat(states: &[(f64, State)]) -> Option<usize> {
+    repeats(states).next()
+}
+
+/// What the window after the transient showed besides the regime.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct WindowStats {
+    /// Smallest y = x1' + v seen (samples every 1/40 fast period, and 0 at a stick).
+    pub min_y: f64,
+    /// Time stuck / window length.
+    pub stick_fraction: f64,
+    /// Contacts entered and released in the window.
+    pub contacts: usize,
+    pub releases: usize,
+    /// Length of the window (s) and when it ended.
+    pub window: f64,
+    pub end: f64,
+}
+
+/// Simulates from the machine's start (stuck to the belt at rest) past the
+/// transient and decides what the impacts do; a periodic attractor is
+/// pinned down by shooting with its multipliers.
+pub fn impact_regime(
+    p: &Params,
+    law: &ImpactLaw,
+    opts: &AnalysisOptions,
+) -> Result<ImpactRegime, AnalysisError> {
+    impact_attractor(p, law, opts).map(|(r, _)| r)
+}
+
+/// [`impact_regime`] with what the deciding window saw besides the impacts.
+pub(crate) fn impact_attractor(
+    p: &Params,
+    law: &ImpactLaw,
+    opts: &AnalysisOptions,
+) -> Result<(ImpactRegime, WindowStats), AnalysisError> {
+    p.validate()?;
+    law.validate()?;
+    let cfg = SimConfig {
+        tol: Tolerance::new(opts.sim_rtol.min(1e-8)),
+        ..SimConfig::default()
+    };
+    let mut sim = Simulator::new(Impacting::new(*p, *law), default_initial_state(p.v), cfg)?;
+    // In 1 s slices, so a cancelled request stops soon.
+    while sim.t() < opts.transient {
+        opts.cancel.check()?;
+        sim.advance_to((sim.t() + 1.0).min(opts.transient), &mut ())?;
+    }
+    sim.set_config(SimConfig {
+        output_dt: Some(p.fast_period() / 40.0),
+        ..cfg
+    })?;
+    let window = 40.0 * p.fast_period() * opts.returns as f64;
+    let mut start = sim.t();
+    let mut attempt = 1;
+    let (mut seen, before) = loop {
+        opts.cancel.check()?;
+        let before = sim.flow().tally();
+        let mut seen = Attractor {
+            v: p.v,
+            start,
+            half_len: 0.5 * window,
+            min_y: f64::INFINITY,
+            stick_since: (sim.mode() == Mode::Stick).then_some(start),
+            ..Attractor::default()
+        };
+        sim.advance_to(start + window, &mut seen)?;
+        if seen.settled() || attempt >= MAX_WINDOWS {
+            break (seen, before);
+        }
+        attempt += 1;
+        start = sim.t();
+    };
+    if let Some(t0) = seen.stick_since {
+        seen.stick_time += sim.t() - t0;
+        seen.min_y = seen.min_y.min(0.0);
+    }
+    let stats = WindowStats {
+        min_y: if seen.min_y.is_finite() {
+            seen.min_y
+        } else {
+            p.v
+        },
+        stick_fraction: (seen.stick_time / window).clamp(0.0, 1.0),
+        contacts: seen.contacts,
+        releases: seen.releases,
+        window,
+        end: sim.t(),
+    };
+    let after = sim.flow().tally();
+    let rate = (after.impacts - before.impacts) as f64 / window;
+    let power = (after.delivered - before.delivered) / window;
+    let count = (after.impacts - before.impacts).max(1) as f64;
+    let velocity = (after.sum_w - before.sum_w) / count;
+    let irregular = ImpactRegime::Irregular {
+        impacts_per_second: rate,
+        impact_velocity: velocity,
+        delivered_power: power,
+    };
+    if seen.pre.is_empty() {
+        let r = if sim.flow().in_contact() {
+            ImpactRegime::ContactHeld
+        } else {
+            ImpactRegime::NoImpacts
+        };
+        return Ok((r, stats));
+    }
+    if seen.contacts > 0 {
+        let r = match repeat(&seen.released) {
+            Some(k) => {
+                let n = seen.released.len();
+                ImpactRegime::ChatterContact {
+                    period: seen.released[n - 1].0 - seen.released[n - 1 - k].0,
+                    contacts_per_period: k,
+                    impacts_per_second: rate,
+                    impact_velocity: velocity,
+                    delivered_power: power,
+                }
+            }
+            None => irregular,
+        };
+        return Ok((r, stats));
+    }
+    let n = seen.pre.len();
+    for k in repeats(&seen.pre) {
+        if let Ok(orbit) = find_impact_orbit(p, law, seen.pre[n - 1].1, k, opts) {
+            let r = ImpactRegime::Periodic {
+                orbit: Box::new(orbit),
+            };
+            return Ok((r, stats));
+        }
+    }
+    Ok((irregular, stats))
+}

@@ -17,42 +17,27 @@ use crate::sim::{
 
 use super::equilibrium::{equilibrium, Equilibrium};
 use super::shooting::{fast_period, find_orbit, PeriodicOrbit};
+use super::stick_watch::StickWatch;
 use super::{AnalysisError, AnalysisOptions, Classification, Regime};
 
 /// What the simulation saw after the transient.
 #[derive(Default)]
 struct Attractor {
-    v: f64,
     sections: Vec<(f64, State)>,
-    min_y: f64,
-    stick_since: Option<f64>,
-    stick_time: f64,
+    stick: StickWatch,
     /// The transient stopped early on the stable equilibrium.
     settled: bool,
 }
 
 impl Observer for Attractor {
     fn sample(&mut self, s: &Sample) {
-        self.min_y = self.min_y.min(s.x[1] + self.v);
+        self.stick.sample(s);
     }
     fn event(&mut self, e: &Event) {
-        match e.kind {
-            EventKind::Section => self.sections.push((e.t, e.x)),
-            EventKind::Stick => {
-                self.min_y = self.min_y.min(0.0);
-                self.stick_since = Some(e.t);
-            }
-            EventKind::Unstick { .. } => {
-                if let Some(t0) = self.stick_since.take() {
-                    self.stick_time += e.t - t0;
-                }
-            }
-            EventKind::Cross { .. }
-            | EventKind::Impact
-            | EventKind::Graze
-            | EventKind::Contact
-            | EventKind::Release => {}
+        if e.kind == EventKind::Section {
+            self.sections.push((e.t, e.x));
         }
+        self.stick.event(e);
     }
 }
 
@@ -326,9 +311,9 @@ fn other(att: &Attractor, detail: &str) -> Classification {
         regime: Regime::Other,
         detail: detail.into(),
         period: None,
-        min_y: att.min_y,
+        min_y: att.stick.least_y(),
         stick_fraction: if span.is_finite() {
-            (att.stick_time / span).min(1.0)
+            (att.stick.stick_time / span).min(1.0)
         } else {
             0.0
         },
@@ -387,8 +372,7 @@ fn simulate_attractor(
         sim.advance_to((sim.t() + 1.0).min(transient), &mut ())?;
         if settled.is_some_and(|done| done(&sim.state())) {
             return Ok(Attractor {
-                v: p.v,
-                min_y: p.v,
+                stick: StickWatch::new(p.v, None),
                 settled: true,
                 ..Attractor::default()
             });
@@ -400,8 +384,7 @@ fn simulate_attractor(
         ..cfg
     })?;
     let mut att = Attractor {
-        v: p.v,
-        min_y: f64::INFINITY,
+        stick: StickWatch::new(p.v, None),
         ..Attractor::default()
     };
     let t_stop = transient + 40.0 * fast_period(p) * opts.returns as f64 + 5.0;
@@ -409,9 +392,6 @@ fn simulate_attractor(
         opts.cancel.check()?;
         let t = sim.t() + 10.0 * fast_period(p);
         sim.advance_to(t, &mut att)?;
-    }
-    if !att.min_y.is_finite() {
-        att.min_y = p.v;
     }
     Ok(att)
 }

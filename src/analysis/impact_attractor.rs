@@ -28,6 +28,7 @@ use crate::sim::{
 };
 
 use super::impact::{find_impact_orbit, ImpactOrbit};
+use super::stick_watch::StickWatch;
 use super::{AnalysisError, AnalysisOptions};
 
 /// Most windows watched before the last one decides, settled or not.
@@ -103,7 +104,6 @@ struct Half {
 /// (their states), the smallest y = x1' + v and the time stuck.
 #[derive(Default)]
 struct Attractor {
-    v: f64,
     /// The window's start and the length of its halves (s).
     start: f64,
     half_len: f64,
@@ -112,9 +112,7 @@ struct Attractor {
     released: Vec<(f64, State)>,
     contacts: usize,
     releases: usize,
-    min_y: f64,
-    stick_since: Option<f64>,
-    stick_time: f64,
+    stick: StickWatch,
 }
 
 impl Attractor {
@@ -137,7 +135,7 @@ impl Attractor {
 
 impl Observer for Attractor {
     fn sample(&mut self, s: &crate::sim::Sample) {
-        self.min_y = self.min_y.min(s.x[1] + self.v);
+        self.stick.sample(s);
         let z = (s.x[2] - s.x[0]).abs();
         let into = ((s.t - self.start) / self.half_len).fract();
         if into >= 0.8 {
@@ -146,6 +144,7 @@ impl Observer for Attractor {
         }
     }
     fn event(&mut self, e: &Event) {
+        self.stick.event(e);
         match e.kind {
             EventKind::Impact => {
                 self.half(e.t).impacts += 1;
@@ -160,15 +159,6 @@ impl Observer for Attractor {
             EventKind::Release => {
                 self.releases += 1;
                 self.released.push((e.t, e.x));
-            }
-            EventKind::Stick => {
-                self.min_y = self.min_y.min(0.0);
-                self.stick_since = Some(e.t);
-            }
-            EventKind::Unstick { .. } => {
-                if let Some(t0) = self.stick_since.take() {
-                    self.stick_time += e.t - t0;
-                }
             }
             _ => {}
         }
@@ -246,11 +236,9 @@ pub(crate) fn impact_attractor(
         opts.cancel.check()?;
         let before = sim.flow().tally();
         let mut seen = Attractor {
-            v: p.v,
             start,
             half_len: 0.5 * window,
-            min_y: f64::INFINITY,
-            stick_since: (sim.mode() == Mode::Stick).then_some(start),
+            stick: StickWatch::new(p.v, (sim.mode() == Mode::Stick).then_some(start)),
             ..Attractor::default()
         };
         sim.advance_to(start + window, &mut seen)?;
@@ -260,17 +248,10 @@ pub(crate) fn impact_attractor(
         attempt += 1;
         start = sim.t();
     };
-    if let Some(t0) = seen.stick_since {
-        seen.stick_time += sim.t() - t0;
-        seen.min_y = seen.min_y.min(0.0);
-    }
+    seen.stick.close(sim.t());
     let stats = WindowStats {
-        min_y: if seen.min_y.is_finite() {
-            seen.min_y
-        } else {
-            p.v
-        },
-        stick_fraction: (seen.stick_time / window).clamp(0.0, 1.0),
+        min_y: seen.stick.least_y(),
+        stick_fraction: (seen.stick.stick_time / window).clamp(0.0, 1.0),
         contacts: seen.contacts,
         releases: seen.releases,
         window,

@@ -23,6 +23,7 @@ mod map;
 mod options;
 mod shooting;
 mod smooth;
+mod stick_watch;
 pub mod studies;
 mod types;
 

@@ -22,31 +22,15 @@
 use crate::model::{Mat4, Mode, Params, State};
 use crate::sim::{EventKind, Flow, Jump, SimError, Switch};
 
-use super::variational::{identity, mat_mul};
+use super::variational::{
+    head, identity, lift_identity, mat_mul, phi_of, phi_rhs, set_phi, switch_saltation,
+};
 use super::{ImpactLaw, Impacting};
 
 /// [`Impacting`] plus the first variational equations.
 #[derive(Debug, Clone)]
 pub struct ImpactVariational {
     inner: Impacting,
-}
-
-fn head(y: &[f64; 20]) -> State {
-    [y[0], y[1], y[2], y[3]]
-}
-
-fn phi_of(y: &[f64; 20]) -> Mat4 {
-    let mut m = [[0.0; 4]; 4];
-    for (i, row) in m.iter_mut().enumerate() {
-        row.copy_from_slice(&y[4 + 4 * i..8 + 4 * i]);
-    }
-    m
-}
-
-fn set_phi(y: &mut [f64; 20], phi: &Mat4) {
-    for (i, row) in phi.iter().enumerate() {
-        y[4 + 4 * i..8 + 4 * i].copy_from_slice(row);
-    }
 }
 
 impl ImpactVariational {
@@ -133,16 +117,7 @@ impl Flow<20> for ImpactVariational {
         let mut dx = [0.0; 4];
         self.inner.rhs(mode, &x, &mut dx);
         dy[..4].copy_from_slice(&dx);
-        let j = self.jacobian(mode, &x);
-        for i in 0..4 {
-            for c in 0..4 {
-                let mut s = 0.0;
-                for k in 0..4 {
-                    s += j[i][k] * y[4 + 4 * k + c];
-                }
-                dy[4 + 4 * i + c] = s;
-            }
-        }
+        phi_rhs(&self.jacobian(mode, &x), y, dy);
     }
 
     fn mechanical(&self, y: &[f64; 20]) -> State {
@@ -150,12 +125,7 @@ impl Flow<20> for ImpactVariational {
     }
 
     fn lift(&self, x: &State) -> [f64; 20] {
-        let mut y = [0.0; 20];
-        y[..4].copy_from_slice(x);
-        for i in 0..4 {
-            y[4 + 5 * i] = 1.0;
-        }
-        y
+        lift_identity(x)
     }
 
     fn spring_force(&self, x: &State) -> f64 {
@@ -174,16 +144,7 @@ impl Flow<20> for ImpactVariational {
         let x = head(y);
         let fm = self.field(switch.from, &x);
         let fp = self.field(switch.to, &x);
-        let n = switch.normal;
-        let nf: f64 = (0..4).map(|k| n[k] * fm[k]).sum();
-        let mut s = identity();
-        if nf.abs() >= 1e-300 {
-            for (i, row) in s.iter_mut().enumerate() {
-                for (j, e) in row.iter_mut().enumerate() {
-                    *e += (fp[i] - fm[i]) * n[j] / nf;
-                }
-            }
-        }
+        let s = switch_saltation(&fm, &fp, &switch.normal);
         set_phi(y, &mat_mul(&s, &phi_of(y)));
     }
 

@@ -54,32 +54,77 @@ impl Variational {
 
     /// The fundamental matrix inside a full state.
     pub fn phi(y: &[f64; 20]) -> Mat4 {
-        let mut m = [[0.0; 4]; 4];
-        for (i, row) in m.iter_mut().enumerate() {
-            row.copy_from_slice(&y[4 + 4 * i..8 + 4 * i]);
-        }
-        m
+        phi_of(y)
     }
 
     /// The saltation matrix of a switch at mechanical state x.
     pub fn saltation(&self, switch: &Switch, x: &State) -> Mat4 {
         let fm = self.field(switch.from, x);
         let fp = self.field(switch.to, x);
-        let n = switch.normal;
-        let nf: f64 = (0..4).map(|k| n[k] * fm[k]).sum();
-        let mut s = identity();
-        if nf.abs() < 1e-300 {
-            // Grazing: the correction is singular; the caller sees a huge or
-            // non-finite monodromy only if it really passes here.
-            return s;
-        }
-        for (i, row) in s.iter_mut().enumerate() {
-            for (j, e) in row.iter_mut().enumerate() {
-                *e += (fp[i] - fm[i]) * n[j] / nf;
-            }
-        }
-        s
+        switch_saltation(&fm, &fp, &switch.normal)
     }
+}
+
+/// The mechanical state of a variational state (its first 4 components).
+pub fn head(y: &[f64; 20]) -> State {
+    [y[0], y[1], y[2], y[3]]
+}
+
+/// The fundamental matrix Phi of a variational state (row-major after x).
+pub fn phi_of(y: &[f64; 20]) -> Mat4 {
+    let mut m = [[0.0; 4]; 4];
+    for (i, row) in m.iter_mut().enumerate() {
+        row.copy_from_slice(&y[4 + 4 * i..8 + 4 * i]);
+    }
+    m
+}
+
+/// Writes Phi into a variational state.
+pub fn set_phi(y: &mut [f64; 20], phi: &Mat4) {
+    for (i, row) in phi.iter().enumerate() {
+        y[4 + 4 * i..8 + 4 * i].copy_from_slice(row);
+    }
+}
+
+/// The variational state of x with Phi = I.
+pub fn lift_identity(x: &State) -> [f64; 20] {
+    let mut y = [0.0; 20];
+    y[..4].copy_from_slice(x);
+    for i in 0..4 {
+        y[4 + 5 * i] = 1.0;
+    }
+    y
+}
+
+/// Phi' = J Phi into the Phi part of `dy`.
+pub fn phi_rhs(j: &Mat4, y: &[f64; 20], dy: &mut [f64; 20]) {
+    for i in 0..4 {
+        for c in 0..4 {
+            let mut s = 0.0;
+            for k in 0..4 {
+                s += j[i][k] * y[4 + 4 * k + c];
+            }
+            dy[4 + 4 * i + c] = s;
+        }
+    }
+}
+
+/// S = I + (f+ - f-) n^T / (n^T f-) of a switch with normal n, between
+/// the fields f- and f+ at the switching point. At a graze (n^T f- = 0)
+/// the correction is singular and I is returned: a caller sees a huge or
+/// non-finite monodromy only if it really passes there.
+pub fn switch_saltation(fm: &State, fp: &State, n: &State) -> Mat4 {
+    let nf: f64 = (0..4).map(|k| n[k] * fm[k]).sum();
+    let mut s = identity();
+    if nf.abs() < 1e-300 {
+        return s;
+    }
+    for (i, row) in s.iter_mut().enumerate() {
+        for (j, e) in row.iter_mut().enumerate() {
+            *e += (fp[i] - fm[i]) * n[j] / nf;
+        }
+    }
+    s
 }
 
 /// The 4x4 identity.
@@ -122,33 +167,19 @@ impl Flow<20> for Variational {
     }
 
     fn rhs(&self, mode: Mode, y: &[f64; 20], dy: &mut [f64; 20]) {
-        let x = [y[0], y[1], y[2], y[3]];
+        let x = head(y);
         let mut dx = [0.0; 4];
         self.inner.mech_rhs(mode, &x, &mut dx);
         dy[..4].copy_from_slice(&dx);
-        let j = self.jacobian(mode, &x);
-        for i in 0..4 {
-            for c in 0..4 {
-                let mut s = 0.0;
-                for k in 0..4 {
-                    s += j[i][k] * y[4 + 4 * k + c];
-                }
-                dy[4 + 4 * i + c] = s;
-            }
-        }
+        phi_rhs(&self.jacobian(mode, &x), y, dy);
     }
 
     fn mechanical(&self, y: &[f64; 20]) -> State {
-        [y[0], y[1], y[2], y[3]]
+        head(y)
     }
 
     fn lift(&self, x: &State) -> [f64; 20] {
-        let mut y = [0.0; 20];
-        y[..4].copy_from_slice(x);
-        for i in 0..4 {
-            y[4 + 5 * i] = 1.0;
-        }
-        y
+        lift_identity(x)
     }
 
     fn spring_force(&self, x: &State) -> f64 {
@@ -164,12 +195,8 @@ impl Flow<20> for Variational {
     }
 
     fn on_switch(&self, switch: &Switch, y: &mut [f64; 20]) {
-        let x = self.mechanical(y);
-        let s = self.saltation(switch, &x);
-        let phi = mat_mul(&s, &Self::phi(y));
-        for (i, row) in phi.iter().enumerate() {
-            y[4 + 4 * i..8 + 4 * i].copy_from_slice(row);
-        }
+        let s = self.saltation(switch, &head(y));
+        set_phi(y, &mat_mul(&s, &phi_of(y)));
     }
 }
 

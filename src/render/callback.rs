@@ -17,15 +17,9 @@ pub struct MechanismCallback {
 impl MechanismCallback {
     /// Installs the pipeline in a renderer's callback resources (once).
     pub fn install(state: &egui_wgpu::RenderState) {
-        let mut renderer = state.renderer.write();
-        if renderer
-            .callback_resources
-            .get::<MechanismPipeline>()
-            .is_none()
-        {
-            let pipeline = MechanismPipeline::new(&state.device, state.target_format, 1);
-            renderer.callback_resources.insert(pipeline);
-        }
+        super::overlay::install(state, |device, format| {
+            MechanismPipeline::new(device, format, 1)
+        });
     }
 }
 

@@ -4,7 +4,9 @@
 //! * [`shape`]: the one instanced primitive (a rotated rounded box);
 //! * [`mechanism`]: builds the shapes for one state (CPU only, no GPU);
 //! * [`view`]: the world-to-screen transform (glam);
-//! * [`pipeline`]: the wgpu pipeline and its buffers, created once;
+//! * [`overlay`]: the one kind of wgpu drawing inside egui's pass (a
+//!   uniform, a growable item buffer, one draw call), created once;
+//! * [`pipeline`]: the mechanism's overlay;
 //! * [`callback`]: the egui paint callback that draws a copied frame;
 //! * [`phase3d`], [`phase3d_camera`]: the 3-D time-contained phase view
 //!   (x1, x1', t), its pipeline and its glam orbit camera;
@@ -15,6 +17,7 @@ pub mod callback;
 pub mod frame;
 pub mod headless;
 pub mod mechanism;
+pub mod overlay;
 pub mod phase3d;
 pub mod phase3d_camera;
 pub mod pipeline;

@@ -9,7 +9,8 @@
 use bytemuck::{Pod, Zeroable};
 use egui_wgpu::{CallbackResources, CallbackTrait, ScreenDescriptor};
 use glam::Mat4;
-use wgpu::util::DeviceExt;
+
+use super::overlay::{Overlay, OverlaySpec};
 
 /// One vertex: a point in the unit box and its shade (see `phase3d.wgsl`).
 #[repr(C)]
@@ -110,108 +111,28 @@ const INITIAL_CAPACITY: usize = 8192;
 
 /// GPU resources of the 3-D view; lives in egui_wgpu's callback resources.
 pub struct Phase3dPipeline {
-    pipeline: wgpu::RenderPipeline,
-    uniform: wgpu::Buffer,
-    bind_group: wgpu::BindGroup,
-    vertices: wgpu::Buffer,
-    capacity: usize,
-    count: u32,
+    overlay: Overlay<Vertex>,
 }
 
 impl Phase3dPipeline {
     /// A line-list pipeline for egui's render pass (its format, no depth).
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> Self {
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("phase3d.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/phase3d.wgsl").into()),
-        });
-        let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("phase3d view"),
-            contents: bytemuck::bytes_of(&[0.0f32; 16]),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("phase3d view"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("phase3d view"),
-            layout: &layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniform.as_entire_binding(),
-            }],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("phase3d"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
         let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32];
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("phase3d"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<Vertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &attributes,
-                })],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            primitive: wgpu::PrimitiveState {
-                topology: wgpu::PrimitiveTopology::LineList,
-                ..Default::default()
-            },
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState {
-                count: samples,
-                ..Default::default()
-            },
-            multiview_mask: None,
-            cache: None,
-        });
+        let spec = OverlaySpec {
+            label: "phase3d",
+            wgsl: include_str!("../../shaders/phase3d.wgsl"),
+            uniform: bytemuck::bytes_of(&[0.0f32; 16]),
+            attributes: &attributes,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            topology: wgpu::PrimitiveTopology::LineList,
+            initial_capacity: INITIAL_CAPACITY,
+        };
         Self {
-            pipeline,
-            uniform,
-            bind_group,
-            vertices: Self::vertex_buffer(device, INITIAL_CAPACITY),
-            capacity: INITIAL_CAPACITY,
-            count: 0,
+            overlay: Overlay::new(device, &spec, format, samples),
         }
     }
 
-    fn vertex_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
-        device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("phase3d vertices"),
-            size: (capacity * std::mem::size_of::<Vertex>()) as u64,
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        })
-    }
-
-    /// Uploads this frame's matrix and vertices (the buffer only grows).
+    /// Uploads this frame's matrix and vertices.
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
@@ -219,24 +140,14 @@ impl Phase3dPipeline {
         clip: &Mat4,
         vertices: &[Vertex],
     ) {
-        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&clip.to_cols_array()));
-        if vertices.len() > self.capacity {
-            self.capacity = vertices.len().next_power_of_two();
-            self.vertices = Self::vertex_buffer(device, self.capacity);
-        }
-        queue.write_buffer(&self.vertices, 0, bytemuck::cast_slice(vertices));
-        self.count = vertices.len() as u32;
+        let m = clip.to_cols_array();
+        self.overlay
+            .prepare(device, queue, bytemuck::bytes_of(&m), vertices);
     }
 
     /// One draw call of the uploaded segments.
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'static>) {
-        if self.count == 0 {
-            return;
-        }
-        pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(0, &self.bind_group, &[]);
-        pass.set_vertex_buffer(0, self.vertices.slice(..));
-        pass.draw(0..self.count, 0..1);
+        self.overlay.paint(pass, 2);
     }
 }
 
@@ -250,15 +161,9 @@ pub struct Phase3dCallback {
 impl Phase3dCallback {
     /// Installs the pipeline in a renderer's callback resources (once).
     pub fn install(state: &egui_wgpu::RenderState) {
-        let mut renderer = state.renderer.write();
-        if renderer
-            .callback_resources
-            .get::<Phase3dPipeline>()
-            .is_none()
-        {
-            let p = Phase3dPipeline::new(&state.device, state.target_format, 1);
-            renderer.callback_resources.insert(p);
-        }
+        super::overlay::install(state, |device, format| {
+            Phase3dPipeline::new(device, format, 1)
+        });
     }
 }
 

@@ -5,23 +5,15 @@
 
 use std::time::Duration;
 
+#[path = "app_common/mod.rs"]
+mod app_common;
+use app_common::{click, drag, harness};
+
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
-use egui_kittest::Harness;
-use stickslip::app::{App, Drive, WINDOW_SIZE};
-use stickslip::scene::Scene;
+use stickslip::app::Drive;
 
 const WAIT: Duration = Duration::from_secs(20);
-
-fn harness(scene: &str, drive: Drive) -> Harness<'static, App> {
-    let app = App::new(Scene::load(scene).unwrap(), scene, drive);
-    let mut h = Harness::builder()
-        .with_size(WINDOW_SIZE)
-        .with_max_steps(16)
-        .build_ui_state(|ui, app: &mut App| app.frame(ui), app);
-    h.run_steps(3);
-    h
-}
 
 /// A click at the screen position of (v, mu) = (1.25, 0.45) on the map sets
 /// the UI's and the simulation's parameters to that point (within one pixel).
@@ -31,12 +23,7 @@ fn click_on_map_sets_v_and_mu() {
     let transform = h.state().panels.map.transform.expect("the map was drawn");
     let target = egui_plot::PlotPoint::new(1.25, 0.45);
     let pos = transform.position_from_point(&target);
-    h.hover_at(pos);
-    h.run_steps(1);
-    h.drag_at(pos);
-    h.run_steps(1);
-    h.drop_at(pos);
-    h.run_steps(2);
+    click(&mut h, pos);
     let [dv, dmu] = transform.dvalue_dpos();
     let p = h.state().session.params();
     assert!(
@@ -66,14 +53,7 @@ fn dragging_the_v_slider_changes_the_simulation() {
     let rect = h.get_by_role_and_label(Role::Slider, "v (m/s)").rect();
     let from = egui::pos2(rect.left() + rect.width() * 0.25, rect.center().y);
     let to = egui::pos2(rect.left() + rect.width() * 0.75, rect.center().y);
-    h.hover_at(from);
-    h.run_steps(1);
-    h.drag_at(from);
-    h.run_steps(1);
-    h.hover_at(to);
-    h.run_steps(1);
-    h.drop_at(to);
-    h.run_steps(2);
+    drag(&mut h, from, &[], to);
     let after = h.state().session.params().v;
     assert!(after > before + 0.5, "v went from {before} to {after}");
     let t_before = h.state().session.live.map_or(0.0, |l| l.t);

@@ -6,23 +6,19 @@
 
 use std::time::{Duration, Instant};
 
+#[path = "app_common/mod.rs"]
+mod app_common;
+
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use egui_plot::PlotPoint;
 use stickslip::analysis::{MapExtent, MAP_HEADER};
 use stickslip::app::analysis::Analysis;
-use stickslip::app::{App, Drive, WINDOW_SIZE};
+use stickslip::app::{App, Drive};
 use stickslip::model::Params;
-use stickslip::scene::Scene;
 
 fn harness() -> Harness<'static, App> {
-    let app = App::new(Scene::load("default").unwrap(), "default", Drive::Headless);
-    let mut h = Harness::builder()
-        .with_size(WINDOW_SIZE)
-        .with_max_steps(16)
-        .build_ui_state(|ui, app: &mut App| app.frame(ui), app);
-    h.run_steps(3);
-    h
+    app_common::harness("default", Drive::Headless)
 }
 
 fn screen(h: &Harness<'static, App>, v: f64, mu: f64) -> egui::Pos2 {
@@ -31,16 +27,9 @@ fn screen(h: &Harness<'static, App>, v: f64, mu: f64) -> egui::Pos2 {
 }
 
 fn drag(h: &mut Harness<'static, App>, from: egui::Pos2, to: egui::Pos2) {
-    h.hover_at(from);
+    let mid = egui::pos2(0.5 * (from.x + to.x), 0.5 * (from.y + to.y));
+    app_common::drag(h, from, &[mid], to);
     h.run_steps(1);
-    h.drag_at(from);
-    h.run_steps(1);
-    h.hover_at(egui::pos2(0.5 * (from.x + to.x), 0.5 * (from.y + to.y)));
-    h.run_steps(1);
-    h.hover_at(to);
-    h.run_steps(1);
-    h.drop_at(to);
-    h.run_steps(3);
 }
 
 /// The extent of the map shown (the newest picture).

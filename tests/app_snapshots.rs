@@ -15,10 +15,12 @@
 
 use std::time::Duration;
 
+#[path = "app_common/mod.rs"]
+mod app_common;
+
 use egui_kittest::kittest::Queryable;
 use egui_kittest::{Harness, SnapshotOptions, SnapshotResults};
 use stickslip::app::{App, Drive, WINDOW_SIZE};
-use stickslip::render::headless::create_render_state;
 use stickslip::scene::{Scene, SHIPPED};
 
 /// Simulated time of every snapshot (s).
@@ -29,18 +31,7 @@ fn harness(app: App) -> Harness<'static, App> {
 }
 
 fn harness_sized(app: App, size: [f32; 2]) -> Harness<'static, App> {
-    let state = create_render_state(
-        egui_kittest::wgpu::default_wgpu_setup(),
-        egui_wgpu::RendererOptions::PREDICTABLE,
-    )
-    .expect("a wgpu adapter (Mesa lavapipe on CI)");
-    Harness::builder()
-        .with_size(size)
-        .with_pixels_per_point(1.0)
-        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(
-            state,
-        ))
-        .build_ui_state(|ui, app: &mut App| app.frame(ui), app)
+    app_common::rendered(app, size)
 }
 
 /// Every shipped scene renders the mechanism and all its panels as in its golden image.

@@ -6,42 +6,27 @@
 
 use std::time::Duration;
 
+#[path = "app_common/mod.rs"]
+mod app_common;
+
 use egui_kittest::kittest::Queryable;
 use egui_kittest::{Harness, SnapshotOptions, SnapshotResults};
 use stickslip::app::panels::studies::{StudyKind, SweepParam, SweepSpec};
 use stickslip::app::panels::tabs::AnalysisTab;
 use stickslip::app::{App, Drive, WINDOW_SIZE};
-use stickslip::render::headless::create_render_state;
-use stickslip::scene::Scene;
 
 const WAIT: Duration = Duration::from_secs(120);
 
 fn app(scene: &str) -> App {
-    App::new(Scene::load(scene).unwrap(), scene, Drive::Headless)
+    app_common::app(scene, Drive::Headless)
 }
 
 fn harness(app: App) -> Harness<'static, App> {
-    let mut h = Harness::builder()
-        .with_size(WINDOW_SIZE)
-        .with_max_steps(16)
-        .build_ui_state(|ui, app: &mut App| app.frame(ui), app);
-    h.run_steps(2);
-    h
+    app_common::harness_of(app, 2)
 }
 
 fn rendered(app: App) -> Harness<'static, App> {
-    let state = create_render_state(
-        egui_kittest::wgpu::default_wgpu_setup(),
-        egui_wgpu::RendererOptions::PREDICTABLE,
-    )
-    .expect("a wgpu adapter (Mesa lavapipe on CI)");
-    Harness::builder()
-        .with_size(WINDOW_SIZE)
-        .with_pixels_per_point(1.0)
-        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(
-            state,
-        ))
-        .build_ui_state(|ui, app: &mut App| app.frame(ui), app)
+    app_common::rendered(app, WINDOW_SIZE)
 }
 
 /// Clicks the tab, then Run, and waits for the study.
@@ -101,12 +86,7 @@ fn click_on_a_sweep_point_sets_the_parameter() {
         .transform
         .expect("the plot was drawn");
     let pos = t.position_from_point(&egui_plot::PlotPoint::new(target[0], target[1]));
-    h.hover_at(pos);
-    h.run_steps(1);
-    h.drag_at(pos);
-    h.run_steps(1);
-    h.drop_at(pos);
-    h.run_steps(2);
+    app_common::click(&mut h, pos);
     let p = h.state().session.params();
     assert!((p.gamma() - 1.3).abs() < 1e-9, "gamma = {}", p.gamma());
     assert!((p.beta() - 0.3).abs() < 1e-9, "beta = {}", p.beta());

@@ -5,24 +5,17 @@
 
 use std::time::Duration;
 
+#[path = "app_common/mod.rs"]
+mod app_common;
+use app_common::{drag, harness};
+
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use stickslip::analysis::Regime;
-use stickslip::app::{App, Drive, WINDOW_SIZE};
-use stickslip::scene::Scene;
+use stickslip::app::{App, Drive};
 
 const WAIT: Duration = Duration::from_secs(30);
-
-fn harness(scene: &str, drive: Drive) -> Harness<'static, App> {
-    let app = App::new(Scene::load(scene).unwrap(), scene, drive);
-    let mut h = Harness::builder()
-        .with_size(WINDOW_SIZE)
-        .with_max_steps(16)
-        .build_ui_state(|ui, app: &mut App| app.frame(ui), app);
-    h.run_steps(3);
-    h
-}
 
 /// Dragging the gap slider (logarithmic, 0.1 mm to 0.2 m) from 10 % to 90 %
 /// of its width widens the gap from the scene's 30 mm to about 94 mm, and
@@ -35,14 +28,7 @@ fn gap_slider_and_switch_change_the_simulation() {
     let rect = h.get_by_role_and_label(Role::Slider, "gap (m)").rect();
     let from = egui::pos2(rect.left() + rect.width() * 0.1, rect.center().y);
     let to = egui::pos2(rect.left() + rect.width() * 0.9, rect.center().y);
-    h.hover_at(from);
-    h.run_steps(1);
-    h.drag_at(from);
-    h.run_steps(1);
-    h.hover_at(to);
-    h.run_steps(1);
-    h.drop_at(to);
-    h.run_steps(2);
+    drag(&mut h, from, &[], to);
     let after = h.state().session.scene.effects.impact.unwrap().gap;
     assert!(after > 0.05, "gap went from {before} to {after}");
     let app = &mut h.state_mut().session;

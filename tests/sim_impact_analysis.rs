@@ -2,7 +2,7 @@
 //! map's Jacobian against finite differences, regimes and the grazing gap.
 
 use stickslip::analysis::{
-    find_impact_orbit, grazing_gap, impact_regime, AnalysisOptions, ImpactRegime,
+    find_impact_orbit, grazing_gap, impact_regime, AnalysisError, AnalysisOptions, ImpactRegime,
 };
 use stickslip::model::{Params, State};
 use stickslip::sim::effects::{ImpactLaw, Impacting};
@@ -121,6 +121,26 @@ fn grazing_gap_and_regimes() {
     );
     let slip = impact_regime(&p, &law(0.03), &opts).unwrap();
     assert_eq!(slip.label(), "period-1 impacting, 1 impact per period");
+}
+
+/// Where the attractor without impacts is the slipping equilibrium (area
+/// I, and at gamma 1.5 above the Hopf curve's stable side), there is no
+/// cycle and so no grazing gap: an error, not the rounding-level "gap"
+/// (1e-18 to 1e-13 m) that shooting onto the equilibrium gave before.
+#[test]
+fn no_grazing_gap_at_the_equilibrium() {
+    let opts = AnalysisOptions::default();
+    for p in [
+        Params::paper(1.0, 0.1),
+        Params::paper(2.45, 0.2),
+        Params::paper(2.0, 0.05),
+        Params::paper(1.0, 0.3).with_ratios(0.4, 1.5),
+    ] {
+        match grazing_gap(&p, &opts) {
+            Err(AnalysisError::NotFound(_)) => {}
+            other => panic!("v {} mu {}: {other:?}", p.v, p.mu),
+        }
+    }
 }
 
 /// The gap study over three gaps: an impacting slip cycle, an impacting

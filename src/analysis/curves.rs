@@ -19,7 +19,7 @@ use crate::model::{Params, State};
 
 use super::classify::attractor_orbit;
 use super::continuation::{trace, ChordTol, GsProblem, SsProblem, Steps};
-use super::grazing_impact::{max_gap, GiProblem};
+use super::grazing_impact::{max_gap, on_equilibrium, GiProblem};
 use super::hopf::hopf_cycle_guess;
 use super::{hopf_mu, AnalysisError, AnalysisOptions, Curve, CurveKind};
 
@@ -190,8 +190,7 @@ fn gi_sample(p: &Params, v: f64, mu: f64, opts: &AnalysisOptions) -> Option<(Sta
     let q = Params { v, mu, ..*p };
     let eq = super::equilibrium(&q).ok()?;
     let o = attractor_orbit(&q, opts).filter(|o| o.stable)?;
-    // A cycle, not the equilibrium itself (shooting can land on it).
-    if (o.x0[0] - eq.x[0]).abs() < 1e-6 * eq.x[0].abs().max(1e-6) {
+    if on_equilibrium(&o.x0, &eq) {
         return None;
     }
     let g = max_gap(&q, o.x0, o.period, opts.rtol).ok()?;

@@ -50,6 +50,12 @@ pub(crate) fn max_gap(q: &Params, x: State, span: f64, rtol: f64) -> Result<f64,
         .ok_or_else(|| AnalysisError::NotFound("no maximum of x2 - x1 on the cycle".into()))
 }
 
+/// Whether a shooting result x0 is the equilibrium itself (shooting can
+/// land on it where the attractor is the equilibrium): no cycle there.
+pub(crate) fn on_equilibrium(x0: &State, eq: &super::Equilibrium) -> bool {
+    (x0[0] - eq.x[0]).abs() < 1e-6 * eq.x[0].abs().max(1e-6)
+}
+
 /// GI: z = (x1, x2, x2', v, mu); F = (P(x) - x, max (x2 - x1) / delta - 1).
 pub(crate) struct GiProblem {
     pub p: Params,

@@ -25,6 +25,7 @@ use crate::model::{Mat4, Params, State};
 use crate::sim::effects::{ImpactLaw, ImpactVariational};
 use crate::sim::{Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance};
 
+use super::grazing_impact::{max_gap, on_equilibrium};
 use super::impact_attractor::{impact_regime, ImpactRegime};
 use super::shooting::sort_by_modulus;
 use super::{AnalysisError, AnalysisOptions};
@@ -276,24 +277,12 @@ fn orbit_from(
 /// x2' - x1' = 0 falling on one period.
 pub fn grazing_gap(p: &Params, opts: &AnalysisOptions) -> Result<f64, AnalysisError> {
     let orbit = super::attractor_orbit_for(p, opts)?;
-    let cfg = SimConfig {
-        tol: Tolerance::new(opts.rtol),
-        section: Some(crate::sim::Section {
-            normal: [0.0, -1.0, 0.0, 1.0],
-            offset: 0.0,
-            direction: -1,
-        }),
-        ..SimConfig::default()
-    };
-    let mut sim = Simulator::new(crate::sim::effects::BodyStriker::new(*p), orbit.x0, cfg)?;
-    let mut log = crate::sim::EventLog::default();
-    sim.advance_to(orbit.period, &mut log)?;
-    log.events
-        .iter()
-        .filter(|e| e.kind == EventKind::Section)
-        .map(|e| e.x[2] - e.x[0])
-        .fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.max(d))))
-        .ok_or_else(|| AnalysisError::NotFound("no maximum of x2 - x1 on the cycle".into()))
+    if on_equilibrium(&orbit.x0, &super::equilibrium(p)?) {
+        return Err(AnalysisError::NotFound(
+            "the attractor is the equilibrium: no cycle, so no grazing gap".into(),
+        ));
+    }
+    max_gap(p, orbit.x0, orbit.period, opts.rtol)
 }
 
 /// One gap of the study `stickslip study impact`.

@@ -110,7 +110,32 @@ fn draw_png(
     opts: &AnalysisOptions,
 ) -> Result<(), CliError> {
     let curves = analysis::fig3_curves(p, opts).unwrap_or_default();
-    analysis::figure::draw_diagram(path, p, &curves, cells, &LABELS).map_err(cli_err)
+    let labels = labels_on(cells);
+    analysis::figure::draw_diagram(path, p, &curves, cells, &labels).map_err(cli_err)
+}
+
+/// The labels of [`LABELS`] whose nearest cell holds that area: other
+/// parameters (beta, gamma, the impacts) move or remove the areas, and a
+/// label must not name an area that is not there.
+fn labels_on(cells: &[MapCell]) -> Vec<(f64, f64, &'static str)> {
+    let span = |f: fn(&MapCell) -> f64| {
+        let (lo, hi) = cells
+            .iter()
+            .map(f)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                (a.min(x), b.max(x))
+            });
+        (hi - lo).max(1e-12)
+    };
+    let (sv, sm) = (span(|c| c.v), span(|c| c.mu));
+    LABELS
+        .into_iter()
+        .filter(|&(v, mu, text)| {
+            let d = |c: &&MapCell| ((c.v - v) / sv).powi(2) + ((c.mu - mu) / sm).powi(2);
+            let nearest = cells.iter().min_by(|a, b| d(a).total_cmp(&d(b)));
+            nearest.is_some_and(|c| Regime::parse(text) == Some(c.regime))
+        })
+        .collect()
 }
 
 /// Refuses a grid too large for one run, before anything is allocated
@@ -361,4 +386,46 @@ fn merge(
         vs.len()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod label_tests {
+    use super::*;
+
+    fn cell(v: f64, mu: f64, regime: Regime) -> MapCell {
+        MapCell {
+            v,
+            mu,
+            regime,
+            detail: String::new(),
+            period: None,
+            min_y: 0.0,
+            stick_fraction: 0.0,
+        }
+    }
+
+    /// A label stays only over its own area: on a map that is area I
+    /// everywhere but III around (0.3, 0.5), "I" (at 2.45, 0.2) and "III"
+    /// remain, "II" and "IV" go; on an impacting map none remains.
+    #[test]
+    fn labels_name_only_areas_that_are_there() {
+        let grid = |f: &dyn Fn(f64, f64) -> Regime| -> Vec<MapCell> {
+            (0..30)
+                .flat_map(|i| (0..20).map(move |j| (0.1 * i as f64, 0.05 * j as f64)))
+                .map(|(v, mu)| cell(v, mu, f(v, mu)))
+                .collect()
+        };
+        let some = grid(&|v, mu| {
+            if v < 0.6 && mu > 0.3 {
+                Regime::III
+            } else {
+                Regime::I
+            }
+        });
+        let names: Vec<&str> = labels_on(&some).iter().map(|l| l.2).collect();
+        assert_eq!(names, ["I", "III"]);
+        let impacting = grid(&|_, _| Regime::Impact1);
+        assert!(labels_on(&impacting).is_empty());
+        assert!(labels_on(&[]).is_empty());
+    }
 }

@@ -27,6 +27,42 @@ fn bad_input_exits_with_2() {
             "cannot be used",
         ),
         (&["figures", "--out", "/tmp", "--only", "2"], "no figure 2"),
+        (
+            &["study", "spectrum", "--span", "0"],
+            "--span must be positive",
+        ),
+        (
+            &["study", "lobes", "--symmetry-tol", "inf"],
+            "--symmetry-tol",
+        ),
+        // Refused before the sweep is computed (a 1e6 s window would take
+        // minutes per point).
+        (
+            &[
+                "study",
+                "spectrum",
+                "--gamma",
+                "1:2:3",
+                "--window",
+                "1e6",
+                "--png",
+                "/tmp/x.png",
+            ],
+            "--png draws a single parameter point",
+        ),
+        (
+            &[
+                "study",
+                "modulation",
+                "--v",
+                "1:2:3",
+                "--window",
+                "1e6",
+                "--png",
+                "/tmp/x.png",
+            ],
+            "--png draws a single parameter point",
+        ),
     ] {
         let (code, _, err) = run(args);
         assert_eq!(code, 2, "{args:?}: {err}");

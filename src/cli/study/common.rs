@@ -1,7 +1,7 @@
 //! What every study arm shares: parameter axes, output flags, sweeps.
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
@@ -259,6 +259,28 @@ pub fn collect<R>(
 
 /// A single point whose study gave no number: its note as a usage error
 /// (exit code 2), after the output was written.
+/// Refuses a non-finite or non-positive value of the flag `name`.
+pub fn positive(name: &str, value: f64) -> Result<(), CliError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(CliError::Usage(format!(
+            "{name} must be positive, got {value}"
+        )))
+    }
+}
+
+/// The `--png` of a study whose figure shows one parameter point: refused
+/// for a sweep, before anything is computed.
+pub fn single_point_png(out: &OutputArgs, sweep: bool) -> Result<Option<&Path>, CliError> {
+    match &out.png {
+        Some(_) if sweep => Err(CliError::Usage(
+            "--png draws a single parameter point".into(),
+        )),
+        png => Ok(png.as_deref()),
+    }
+}
+
 pub fn single_failure(sweep: bool, missing: bool, note: &str) -> Result<(), CliError> {
     if !sweep && missing {
         Err(CliError::Usage(note.to_string()))

@@ -6,7 +6,8 @@ use crate::analysis::studies::lobes::{draw, draw_sweep, lobes, LobeOptions, Lobe
 
 use super::super::CliError;
 use super::common::{
-    collect, emit, field, single_failure, sweep, text, CsvRow, OutputArgs, RunArgs, StudyParams,
+    collect, emit, field, positive, single_failure, sweep, text, CsvRow, OutputArgs, RunArgs,
+    StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -51,12 +52,7 @@ impl CsvRow for LobesResult {
 
 pub fn run(a: &LobesArgs) -> Result<(), CliError> {
     let pts = a.params.points(1)?;
-    if !(a.symmetry_tol.is_finite() && a.symmetry_tol > 0.0) {
-        return Err(CliError::Usage(format!(
-            "--symmetry-tol must be positive, got {}",
-            a.symmetry_tol
-        )));
-    }
+    positive("--symmetry-tol", a.symmetry_tol)?;
     let o = LobeOptions {
         run: a.run.spec(10.0)?,
         threshold: a.threshold,

@@ -6,7 +6,8 @@ use crate::analysis::studies::modes::{draw_map, draw_motion, draw_sweep, modes, 
 
 use super::super::CliError;
 use super::common::{
-    collect, emit, field, single_failure, sweep, text, CsvRow, OutputArgs, RunArgs, StudyParams,
+    collect, emit, field, positive, single_failure, sweep, text, CsvRow, OutputArgs, RunArgs,
+    StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -52,12 +53,7 @@ impl CsvRow for ModesResult {
 pub fn run(a: &ModesArgs) -> Result<(), CliError> {
     let pts = a.params.points(2)?;
     let spec = a.run.spec(10.0)?;
-    if !(a.span.is_finite() && a.span > 0.0) {
-        return Err(CliError::Usage(format!(
-            "--span must be positive, got {}",
-            a.span
-        )));
-    }
+    positive("--span", a.span)?;
     let results = collect(sweep("modes", &pts.params, |p| modes(p, &spec)))?;
     if let Some(path) = &a.output.png {
         match pts.axes.as_slice() {

@@ -6,7 +6,8 @@ use crate::analysis::studies::modulation::{draw, modulation, ModulationOptions, 
 
 use super::super::CliError;
 use super::common::{
-    collect, emit, field, single_failure, sweep, text, CsvRow, OutputArgs, RunArgs, StudyParams,
+    collect, emit, field, positive, single_failure, single_point_png, sweep, text, CsvRow,
+    OutputArgs, RunArgs, StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -53,23 +54,14 @@ pub fn run(a: &ModulationArgs) -> Result<(), CliError> {
             a.min_depth
         )));
     }
-    if !(a.span.is_finite() && a.span > 0.0) {
-        return Err(CliError::Usage(format!(
-            "--span must be positive, got {}",
-            a.span
-        )));
-    }
+    positive("--span", a.span)?;
+    let png = single_point_png(&a.output, pts.is_sweep())?;
     let o = ModulationOptions {
         run: a.run.spec(ModulationOptions::default().run.window)?,
         min_depth: a.min_depth,
     };
     let results = collect(sweep("modulation", &pts.params, |p| modulation(p, &o)))?;
-    if let Some(path) = &a.output.png {
-        if pts.is_sweep() {
-            return Err(CliError::Usage(
-                "--png draws a single parameter point".into(),
-            ));
-        }
+    if let Some(path) = png {
         draw(path, &results[0], a.span)?;
     }
     emit(&results, pts.is_sweep(), &a.output)?;

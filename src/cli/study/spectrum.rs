@@ -9,7 +9,8 @@ use crate::analysis::{AnalysisOptions, ContinuationParam};
 
 use super::super::CliError;
 use super::common::{
-    collect, emit, single_failure, sweep, text, CsvRow, OutputArgs, RunArgs, StudyParams,
+    collect, emit, positive, single_failure, single_point_png, sweep, text, CsvRow, OutputArgs,
+    RunArgs, StudyParams,
 };
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -102,12 +103,7 @@ pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
             a.peaks
         )));
     }
-    if !(a.span.is_finite() && a.span > 0.0) {
-        return Err(CliError::Usage(format!(
-            "--span must be positive, got {}",
-            a.span
-        )));
-    }
+    positive("--span", a.span)?;
     if let Some(c) = a.continue_in {
         if pts.is_sweep() {
             return Err(CliError::Usage(
@@ -149,18 +145,14 @@ pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
         }
         return Ok(());
     }
+    let png = single_point_png(&a.output, pts.is_sweep())?;
     let o = SpectrumOptions {
         run: a.run.spec(SpectrumOptions::default().run.window)?,
         max_peaks: a.peaks,
         ..SpectrumOptions::default()
     };
     let results = collect(sweep("spectrum", &pts.params, |p| spectrum(p, &o)))?;
-    if let Some(path) = &a.output.png {
-        if pts.is_sweep() {
-            return Err(CliError::Usage(
-                "--png draws a single parameter point".into(),
-            ));
-        }
+    if let Some(path) = png {
         draw(path, &results[0], a.span)?;
     }
     emit(&results, pts.is_sweep(), &a.output)?;

@@ -520,24 +520,40 @@ impl Problem for SsProblem {
         let (f, r, q) = self.f(z)?;
         self.t_guess.set(r.t);
         let dp = map_jacobian(&q, &r);
-        let mut j = DMatrix::zeros(4, 5);
-        for a in 0..3 {
-            for b in 0..3 {
-                j[(a, b)] = dp[(a, b)] - if a == b { 1.0 } else { 0.0 };
-            }
-        }
-        for c in 0..5 {
-            let h = 1e-6 * z[c].abs().max(if c < 3 { 1e-4 } else { 1e-3 });
-            let mut zh = z.clone();
-            zh[c] += h;
-            let (fh, _, _) = self.f(&zh)?;
-            let rows = if c < 3 { 3..4 } else { 0..4 };
-            for a in rows {
-                j[(a, c)] = (fh[a] - f[a]) / h;
-            }
-        }
+        let j = section_jacobian(&dp, &f, z, |_, zh| Ok(self.f(zh)?.0))?;
         Ok((f, j))
     }
+}
+
+/// DF of an augmented section system, z = (x1, x2, x2', v, mu) and
+/// F = (P(x) - x, condition) (SS, GI): the orbit block from the
+/// saltation-corrected monodromy `dp` of the return map, the rest by
+/// forward differences with steps 1e-6 |z_c| (floors 1e-4 m for the
+/// state, 1e-3 for the parameters). `at(c, zh)` is F at z moved along
+/// column c; for c < 3 only its last row (the condition) is read.
+pub(crate) fn section_jacobian(
+    dp: &nalgebra::Matrix3<f64>,
+    f: &DVector<f64>,
+    z: &DVector<f64>,
+    mut at: impl FnMut(usize, &DVector<f64>) -> Result<DVector<f64>, AnalysisError>,
+) -> Result<DMatrix<f64>, AnalysisError> {
+    let mut j = DMatrix::zeros(4, 5);
+    for a in 0..3 {
+        for b in 0..3 {
+            j[(a, b)] = dp[(a, b)] - if a == b { 1.0 } else { 0.0 };
+        }
+    }
+    for c in 0..5 {
+        let h = 1e-6 * z[c].abs().max(if c < 3 { 1e-4 } else { 1e-3 });
+        let mut zh = z.clone();
+        zh[c] += h;
+        let fh = at(c, &zh)?;
+        let rows = if c < 3 { 3..4 } else { 0..4 };
+        for a in rows {
+            j[(a, c)] = (fh[a] - f[a]) / h;
+        }
+    }
+    Ok(j)
 }
 
 #[cfg(test)]

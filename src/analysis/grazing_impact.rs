@@ -23,7 +23,7 @@ use crate::model::{Params, State};
 use crate::sim::effects::BodyStriker;
 use crate::sim::{EventKind, EventLog, Section, SimConfig, Simulator, Tolerance};
 
-use super::continuation::Problem;
+use super::continuation::{section_jacobian, Problem};
 use super::shooting::{map_jacobian, return_map, Return};
 use super::AnalysisError;
 
@@ -107,25 +107,16 @@ impl Problem for GiProblem {
         let t = r.t;
         self.t_guess.set(t);
         let dp = map_jacobian(&q, &r);
-        let mut j = DMatrix::zeros(4, 5);
-        for a in 0..3 {
-            for b in 0..3 {
-                j[(a, b)] = dp[(a, b)] - if a == b { 1.0 } else { 0.0 };
-            }
-        }
-        for c in 0..5 {
-            let h = 1e-6 * z[c].abs().max(if c < 3 { 1e-4 } else { 1e-3 });
-            let mut zh = z.clone();
-            zh[c] += h;
+        // The orbit columns move only the condition, over the same span.
+        let j = section_jacobian(&dp, &f, z, |c, zh| {
             if c < 3 {
-                j[(3, c)] = (self.condition(&zh, t)? - f[3]) / h;
+                let mut fh = f.clone();
+                fh[3] = self.condition(zh, t)?;
+                Ok(fh)
             } else {
-                let (fh, _, _) = self.f(&zh)?;
-                for a in 0..4 {
-                    j[(a, c)] = (fh[a] - f[a]) / h;
-                }
+                Ok(self.f(zh)?.0)
             }
-        }
+        })?;
         Ok((f, j))
     }
 }

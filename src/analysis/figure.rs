@@ -25,10 +25,25 @@ pub fn regime_color(r: Regime) -> RGBColor {
     rgb(crate::theme::regime(r))
 }
 
+/// The diagram's caption: the paper's Fig. 3, or with the impacts it was
+/// computed with (the areas are then the impacting regimes).
+pub fn diagram_title(impact: Option<&crate::sim::effects::ImpactLaw>) -> String {
+    match impact {
+        None => "Two-parameter bifurcation diagram (Fig. 3)".into(),
+        Some(l) => format!(
+            "Regime map with impacts (gap {:.3} mm, r = {:.2})",
+            1e3 * l.gap,
+            l.restitution
+        ),
+    }
+}
+
 /// Draws the curves (and optionally map cells under them) in (v, mu), with
-/// the areas I-IV labelled at `labels` (v, mu, text).
+/// the areas I-IV labelled at `labels` (v, mu, text), under `title`
+/// ([`diagram_title`]).
 pub fn draw_diagram(
     path: &Path,
+    title: &str,
     p: &Params,
     curves: &[Curve],
     cells: &[MapCell],
@@ -52,10 +67,7 @@ pub fn draw_diagram(
     let root = BitMapBackend::new(path, figure_size(cells)).into_drawing_area();
     root.fill(&WHITE).map_err(fig_err)?;
     let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "Two-parameter bifurcation diagram (Fig. 3)",
-            ("sans-serif", 26),
-        )
+        .caption(title, ("sans-serif", 26))
         .margin(15)
         .x_label_area_size(50)
         .y_label_area_size(60)
@@ -82,6 +94,18 @@ pub fn draw_diagram(
                 )
             }))
             .map_err(fig_err)?;
+        // A key entry for every class the map shows (in legend order).
+        for class in crate::analysis::MapClass::all() {
+            if !cells.iter().any(|c| c.class() == class) {
+                continue;
+            }
+            let fill = rgb(crate::theme::map_class(class));
+            chart
+                .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
+                .map_err(fig_err)?
+                .label(class.label())
+                .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 20, y + 6)], fill.filled()));
+        }
     }
     // plotters does not clip: draw only the runs of points inside the frame.
     let inside = |v: f64, mu: f64| {

@@ -245,7 +245,15 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 }
             }
             if let Some(path) = &png {
-                analysis::figure::draw_diagram(path, &p, &curves, &[], &LABELS).map_err(cli_err)?;
+                analysis::figure::draw_diagram(
+                    path,
+                    &analysis::figure::diagram_title(None),
+                    &p,
+                    &curves,
+                    &[],
+                    &LABELS,
+                )
+                .map_err(cli_err)?;
             }
             match out {
                 Some(path) => write_file(&path, &csv),

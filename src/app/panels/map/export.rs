@@ -29,7 +29,8 @@ pub fn write_csv(map: &MapResult, path: &Path) -> Result<String, String> {
 
 /// Draws the map with its curves to the PNG `path`.
 pub fn write_png(map: &MapResult, p: &Params, path: &Path) -> Result<String, String> {
-    figure::draw_diagram(path, p, &map.curves, &map.cells, &[])
+    let title = figure::diagram_title(map.key.impact().as_ref());
+    figure::draw_diagram(path, &title, p, &map.curves, &map.cells, &[])
         .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     Ok(format!("wrote {}", path.display()))
 }

@@ -12,9 +12,11 @@
 //! Run: `cargo build --release && cargo bench --bench window_cpu`
 //! (needs `Xvfb` on the PATH).
 
+#[path = "../tests/xvfb_common/mod.rs"]
+mod xvfb_common;
+
 use std::path::PathBuf;
-use std::process::{Command, Stdio};
-use std::time::Duration;
+use std::process::Command;
 
 fn children_cpu() -> f64 {
     let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
@@ -67,21 +69,8 @@ fn run(display: &str, scene: &std::path::Path, paused: bool, secs: u32) -> (f64,
 }
 
 fn main() {
-    let display = format!(":{}", 300 + std::process::id() % 300);
-    let mut xvfb = Command::new("Xvfb")
-        .args([
-            display.as_str(),
-            "-screen",
-            "0",
-            "1600x1000x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("Xvfb on the PATH");
-    std::thread::sleep(Duration::from_millis(1500));
+    let xvfb = xvfb_common::start_xvfb(300);
+    let display = xvfb.name().to_string();
     let dir = std::env::temp_dir().join(format!("stickslip-window-cpu-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let scene = dir.join("no-analysis.toml");
@@ -98,7 +87,6 @@ fn main() {
         let fps = f12.saturating_sub(f4) as f64 / 8.0;
         println!("{label:<10} {cpu:>18.1} {fps:>12.2}");
     }
-    let _ = xvfb.kill();
-    let _ = xvfb.wait();
     std::fs::remove_dir_all(&dir).ok();
+    drop(xvfb);
 }

@@ -6,43 +6,11 @@
 //!
 //! Needs a display: `DISPLAY` set, or `Xvfb` on the PATH (started here).
 
-use std::process::{Child, Command, Stdio};
-use std::time::Duration;
+use std::process::Command;
 
-struct Xvfb(Option<Child>, String);
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        if let Some(c) = self.0.as_mut() {
-            let _ = c.kill();
-            let _ = c.wait();
-        }
-    }
-}
-
-fn display() -> Xvfb {
-    if let Ok(d) = std::env::var("DISPLAY") {
-        if !d.is_empty() {
-            return Xvfb(None, d);
-        }
-    }
-    let d = format!(":{}", 90 + std::process::id() % 500);
-    let child = Command::new("Xvfb")
-        .args([
-            d.as_str(),
-            "-screen",
-            "0",
-            "1600x1000x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("no DISPLAY and no Xvfb on the PATH (install xvfb)");
-    std::thread::sleep(Duration::from_millis(1500));
-    Xvfb(Some(child), d)
-}
+#[path = "xvfb_common/mod.rs"]
+mod xvfb_common;
+use xvfb_common::display;
 
 fn field(line: &str, key: &str) -> u64 {
     line.split_whitespace()
@@ -60,7 +28,7 @@ fn window_runs_survives_surface_events_and_exits() {
     let out = Command::new(env!("CARGO_BIN_EXE_stickslip"))
         .args(["--scene", "default", "--exit-after", "7"])
         .env("XDG_CONFIG_HOME", &config)
-        .env("DISPLAY", &x.1)
+        .env("DISPLAY", x.name())
         .env("STICKSLIP_WINDOW_SELFTEST", "1")
         .env_remove("WAYLAND_DISPLAY")
         .output()
@@ -118,7 +86,7 @@ fn paused_window_draws_on_demand_only() {
         }
         let out = cmd
             .env("XDG_CONFIG_HOME", &dir)
-            .env("DISPLAY", &x.1)
+            .env("DISPLAY", x.name())
             .env_remove("WAYLAND_DISPLAY")
             .output()
             .unwrap();

@@ -473,21 +473,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 None
             }
         }?;
-        // First sign change on a fine grid, then refine.
-        let (mut ta, mut ga) = (t0, g0);
-        let (mut tb, mut gb) = right;
-        const GRID: usize = 4;
-        for j in 1..GRID {
-            let t = t0 + (right.0 - t0) * j as f64 / GRID as f64;
-            let g = self.guard_at(guard, bound, t);
-            if g < 0.0 {
-                (tb, gb) = (t, g);
-                break;
-            }
-            (ta, ga) = (t, g);
-        }
-        let tol = 4.0 * f64::EPSILON * tb.abs().max(1.0);
-        let (_, t_right) = bracket_root(|t| self.guard_at(guard, bound, t), ta, ga, tb, gb, tol);
+        let (_, t_right) = self.first_zero(guard, bound, (t0, g0), right);
         let mut y = [0.0; N];
         let mut rhs = ModeRhs {
             flow: &self.flow,
@@ -547,21 +533,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         } else {
             None
         }?;
-        let (mut ta, mut ga) = (ta, ga);
-        let (mut tb, mut gb) = right;
-        const GRID: usize = 4;
-        let t_left = ta;
-        for j in 1..GRID {
-            let t = t_left + (right.0 - t_left) * j as f64 / GRID as f64;
-            let g = self.guard_at(guard, bound, t);
-            if g < 0.0 {
-                (tb, gb) = (t, g);
-                break;
-            }
-            (ta, ga) = (t, g);
-        }
-        let tol = 4.0 * f64::EPSILON * tb.abs().max(1.0);
-        let (before, after) = bracket_root(|t| self.guard_at(guard, bound, t), ta, ga, tb, gb, tol);
+        let (before, after) = self.first_zero(guard, bound, (ta, ga), right);
         let t = if self.flow.guard_before(i) {
             before
         } else {
@@ -586,6 +558,31 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
     }
 
     /// The guard on the dense output of the last step.
+    /// The first zero of the guard between `left` (g >= 0) and `right`
+    /// (g < 0), as the bracket (last t with g >= 0, first with g < 0) to
+    /// 4 ulps: the first sign change on a grid of 4 points, then refined.
+    fn first_zero(
+        &mut self,
+        guard: Guard,
+        bound: f64,
+        left: (f64, f64),
+        right: (f64, f64),
+    ) -> (f64, f64) {
+        const GRID: usize = 4;
+        let ((mut ta, mut ga), (mut tb, mut gb)) = (left, right);
+        for j in 1..GRID {
+            let t = left.0 + (right.0 - left.0) * j as f64 / GRID as f64;
+            let g = self.guard_at(guard, bound, t);
+            if g < 0.0 {
+                (tb, gb) = (t, g);
+                break;
+            }
+            (ta, ga) = (t, g);
+        }
+        let tol = 4.0 * f64::EPSILON * tb.abs().max(1.0);
+        bracket_root(|t| self.guard_at(guard, bound, t), ta, ga, tb, gb, tol)
+    }
+
     fn guard_at(&mut self, guard: Guard, bound: f64, t: f64) -> f64 {
         let mut y = [0.0; N];
         let mut rhs = ModeRhs {

@@ -11,6 +11,9 @@
 //! paper's own gamma = 0.75 no such attractor turned up: even plastic
 //! impacts separate there at once.)
 
+#[path = "cli_common/mod.rs"]
+mod cli_common;
+
 use stickslip::analysis::{classify, impact_regime, AnalysisOptions, ImpactRegime, Regime};
 use stickslip::model::{Params, State};
 use stickslip::sim::effects::{ImpactLaw, Impacting};
@@ -195,4 +198,38 @@ fn the_contact_cycle_scene_is_this_point() {
     let (p, law) = chatter_point();
     assert_eq!(s.params, p);
     assert_eq!(s.effects.impact, Some(law));
+}
+
+/// `classify --impact-gap` reads the same attractor, with its period, in
+/// its JSON; impact flags without a gap or out of range are usage errors.
+#[test]
+fn classify_cli_with_impacts() {
+    let (code, out, err) = cli_common::run(&[
+        "classify",
+        "--gamma",
+        "1.5",
+        "--v",
+        "1",
+        "--mu",
+        "0.6",
+        "--impact-gap",
+        "0.003",
+        "--restitution",
+        "0.2",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(j["regime"], "chatter-contact", "{out}");
+    let t = j["period"].as_f64().unwrap();
+    assert!((t - 0.3097).abs() < 1e-4, "{t}");
+    for bad in [
+        &["classify", "--restitution", "0.5"][..],
+        &["classify", "--impact-gap", "0.003", "--restitution", "1.5"],
+        &["classify", "--impact-gap", "nan"],
+    ] {
+        let (code, _, err) = cli_common::run(bad);
+        assert_eq!(code, 2, "{bad:?}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
 }

@@ -378,37 +378,7 @@ fn print_peer_table(rows: &[Row]) {
          jac: Jacobian-vector calls / 4 (diffsol forms the dense Jacobian column by column)",
         T_SETTLE + T_MEASURE
     );
-    println!(
-        "{:>7} {:<14} {:>7} {:>10} {:>11} {:>9} {:>9} {:>9} {:>7} {:>10} {:>8}  note",
-        "eps",
-        "method",
-        "rtol",
-        "period",
-        "wall/sim-s",
-        "x RT med",
-        "x RT cpu",
-        "steps",
-        "rej",
-        "RHS",
-        "jac"
-    );
-    for r in rows {
-        println!(
-            "{:>7} {:<14} {:>7.0e} {:>10.2e} {:>11.3e} {:>9.0} {:>9.0} {:>9} {:>7} {:>10} {:>8}  {}",
-            r.eps.map_or("roots".into(), |e| format!("{e:.0e}")),
-            r.method,
-            r.rtol,
-            r.period_err,
-            r.cost,
-            1.0 / r.cost,
-            1.0 / r.cost_cpu,
-            r.accepted,
-            r.rejected,
-            r.evals,
-            r.jacobians,
-            r.note
-        );
-    }
+    print_cost_rows(rows, 14, "roots");
 }
 
 fn print_smooth_table(rows: &[Row]) {
@@ -418,8 +388,16 @@ fn print_smooth_table(rows: &[Row]) {
          cost over all {} s",
         T_SETTLE + T_MEASURE
     );
+    print_cost_rows(rows, 7, "NaN");
+}
+
+/// The rows of the smoothed and the peer tables: eps (`no_eps` when the
+/// run has none), method (`method_w` wide), rtol, period error, cost per
+/// simulated second, real-time factors, steps, rejections, RHS and
+/// Jacobian counts, note.
+fn print_cost_rows(rows: &[Row], method_w: usize, no_eps: &str) {
     println!(
-        "{:>7} {:<7} {:>7} {:>10} {:>11} {:>9} {:>9} {:>9} {:>7} {:>10} {:>8}  note",
+        "{:>7} {:<method_w$} {:>7} {:>10} {:>11} {:>9} {:>9} {:>9} {:>7} {:>10} {:>8}  note",
         "eps",
         "method",
         "rtol",
@@ -434,8 +412,8 @@ fn print_smooth_table(rows: &[Row]) {
     );
     for r in rows {
         println!(
-            "{:>7.0e} {:<7} {:>7.0e} {:>10.2e} {:>11.3e} {:>9.0} {:>9.0} {:>9} {:>7} {:>10} {:>8}  {}",
-            r.eps.unwrap_or(f64::NAN),
+            "{:>7} {:<method_w$} {:>7.0e} {:>10.2e} {:>11.3e} {:>9.0} {:>9.0} {:>9} {:>7} {:>10} {:>8}  {}",
+            r.eps.map_or(no_eps.to_string(), |e| format!("{e:.0e}")),
             r.method,
             r.rtol,
             r.period_err,

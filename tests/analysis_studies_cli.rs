@@ -35,39 +35,31 @@ fn bad_input_exits_with_2() {
             &["study", "lobes", "--symmetry-tol", "inf"],
             "--symmetry-tol",
         ),
-        // Refused before the sweep is computed (a 1e6 s window would take
-        // minutes per point).
-        (
-            &[
-                "study",
-                "spectrum",
-                "--gamma",
-                "1:2:3",
-                "--window",
-                "1e6",
-                "--png",
-                "/tmp/x.png",
-            ],
-            "--png draws a single parameter point",
-        ),
-        (
-            &[
-                "study",
-                "modulation",
-                "--v",
-                "1:2:3",
-                "--window",
-                "1e6",
-                "--png",
-                "/tmp/x.png",
-            ],
-            "--png draws a single parameter point",
-        ),
     ] {
         let (code, _, err) = run(args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(err.contains(says), "{args:?}: {err}");
         assert!(!err.contains("panicked"), "{err}");
+    }
+    // Refused before the sweep is computed (a 1e6 s window would take
+    // minutes per point).
+    for (study, swept) in [("spectrum", "--gamma"), ("modulation", "--v")] {
+        let args = [
+            "study",
+            study,
+            swept,
+            "1:2:3",
+            "--window",
+            "1e6",
+            "--png",
+            "/tmp/x.png",
+        ];
+        let (code, _, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(
+            err.contains("--png draws a single parameter point"),
+            "{err}"
+        );
     }
 }
 

@@ -18,7 +18,7 @@ use nalgebra::DVector;
 use crate::model::{Params, State};
 
 use super::classify::attractor_orbit;
-use super::continuation::{trace, ChordTol, GsProblem, SsProblem, Steps};
+use super::continuation::{trace, ChordTol, GsProblem, Problem, SsProblem, Steps};
 use super::grazing_impact::{max_gap, on_equilibrium, GiProblem};
 use super::hopf::hopf_cycle_guess;
 use super::{hopf_mu, AnalysisError, AnalysisOptions, Curve, CurveKind};
@@ -162,22 +162,7 @@ pub fn ss_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, Ana
         rtol: opts.rtol,
         t_guess: Cell::new(o.period),
     };
-    let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v, mu_s]);
-    let w = curve_weights(&x);
-    let fix = DVector::from_vec(vec![0.0, 0.0, 0.0, 0.0, 1.0]);
-    let steps = curve_steps(opts);
-    let up = trace(
-        &prob,
-        z0.clone(),
-        fix.clone(),
-        fix.clone(),
-        &w,
-        steps,
-        &mut |z| in_window(p, z),
-    );
-    let down = trace(&prob, z0, fix.clone(), -fix, &w, steps, &mut |z| {
-        in_window(p, z)
-    });
+    let (up, down) = both_ways(p, &prob, &x, v, mu_s, opts);
     let mut pts: Vec<[f64; 2]> = clipped(p, &up);
     pts.reverse();
     pts.extend(clipped(p, &down).into_iter().skip(1));
@@ -251,28 +236,13 @@ pub fn gi_curve(
         rtol: opts.rtol,
         t_guess: Cell::new(t),
     };
-    let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v, mu]);
-    let w = curve_weights(&x);
-    let fix = DVector::from_vec(vec![0.0, 0.0, 0.0, 0.0, 1.0]);
-    let steps = curve_steps(opts);
-    let up = trace(
-        &prob,
-        z0.clone(),
-        fix.clone(),
-        fix.clone(),
-        &w,
-        steps,
-        &mut |z| in_window(p, z),
-    );
+    let (up, down) = both_ways(p, &prob, &x, v, mu, opts);
     if up.is_empty() {
         return Err(AnalysisError::NoConvergence {
             what: "grazing-impact continuation",
             why: format!("no grazing-impact cycle near v = {v}, mu = {mu:.3}"),
         });
     }
-    let down = trace(&prob, z0, fix.clone(), -fix, &w, steps, &mut |z| {
-        in_window(p, z)
-    });
     let mut pts: Vec<[f64; 2]> = clipped(p, &down);
     pts.reverse();
     pts.extend(clipped(p, &up).into_iter().skip(1));
@@ -285,6 +255,36 @@ pub fn gs_mu(curve: &[[f64; 2]], v: f64) -> Option<f64> {
         let ([v0, m0], [v1, m1]) = (w[0], w[1]);
         ((v0 - v) * (v1 - v) <= 0.0 && v0 != v1).then(|| m0 + (m1 - m0) * (v - v0) / (v1 - v0))
     })
+}
+
+/// Continues an augmented section system (SS, GI) from the section point
+/// x at (v, mu) both ways, mu held for the first correction, with the
+/// curves' step control, while inside the window: the branch of rising mu
+/// first.
+fn both_ways(
+    p: &Params,
+    prob: &dyn Problem,
+    x: &State,
+    v: f64,
+    mu: f64,
+    opts: &AnalysisOptions,
+) -> (Vec<DVector<f64>>, Vec<DVector<f64>>) {
+    let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v, mu]);
+    let w = curve_weights(x);
+    let fix = DVector::from_vec(vec![0.0, 0.0, 0.0, 0.0, 1.0]);
+    let steps = curve_steps(opts);
+    let mut inside = |z: &DVector<f64>| in_window(p, z);
+    let up = trace(
+        prob,
+        z0.clone(),
+        fix.clone(),
+        fix.clone(),
+        &w,
+        steps,
+        &mut inside,
+    );
+    let down = trace(prob, z0, fix.clone(), -fix, &w, steps, &mut inside);
+    (up, down)
 }
 
 /// Largest distance (v in m/s, mu) of a curve's polyline from the curve.

@@ -1,7 +1,6 @@
 //! The egui paint callback that draws the mechanism in a UI rectangle.
 
-use egui_wgpu::{CallbackResources, CallbackTrait, ScreenDescriptor};
-
+use super::overlay::OverlayFrame;
 use super::pipeline::MechanismPipeline;
 use super::shape::Shape;
 use super::view::View;
@@ -23,35 +22,20 @@ impl MechanismCallback {
     }
 }
 
-impl CallbackTrait for MechanismCallback {
+impl OverlayFrame for MechanismCallback {
+    type Pipeline = MechanismPipeline;
+
     fn prepare(
         &self,
+        pipeline: &mut MechanismPipeline,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        screen: &ScreenDescriptor,
-        _encoder: &mut wgpu::CommandEncoder,
-        resources: &mut CallbackResources,
-    ) -> Vec<wgpu::CommandBuffer> {
-        if let Some(p) = resources.get_mut::<MechanismPipeline>() {
-            p.prepare(
-                device,
-                queue,
-                &self.view,
-                screen.pixels_per_point,
-                &self.shapes,
-            );
-        }
-        Vec::new()
+        pixels_per_point: f32,
+    ) {
+        pipeline.prepare(device, queue, &self.view, pixels_per_point, &self.shapes);
     }
 
-    fn paint(
-        &self,
-        _info: egui::PaintCallbackInfo,
-        pass: &mut wgpu::RenderPass<'static>,
-        resources: &CallbackResources,
-    ) {
-        if let Some(p) = resources.get::<MechanismPipeline>() {
-            p.paint(pass);
-        }
+    fn paint(pipeline: &MechanismPipeline, pass: &mut wgpu::RenderPass<'static>) {
+        pipeline.paint(pass);
     }
 }

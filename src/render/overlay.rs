@@ -8,7 +8,7 @@
 //! two), and draws them in one call.
 
 use bytemuck::Pod;
-use egui_wgpu::CallbackResources;
+use egui_wgpu::{CallbackResources, CallbackTrait, ScreenDescriptor};
 use wgpu::util::DeviceExt;
 
 /// What differs between the overlays.
@@ -186,5 +186,59 @@ pub fn install<P: Send + Sync + 'static>(
     if resources.get::<P>().is_none() {
         let p = make(&state.device, state.target_format);
         resources.insert(p);
+    }
+}
+
+/// One frame's copy of what an overlay draws (the mechanism's shapes, the
+/// 3-D view's segments): how it uploads itself into its pipeline and
+/// draws. [`OverlayFrame::paint_callback`] hands it to egui_wgpu; without
+/// an installed pipeline (a UI test without a GPU) it draws nothing.
+pub trait OverlayFrame: Send + Sync + Sized + 'static {
+    /// The pipeline in egui_wgpu's callback resources ([`install`]).
+    type Pipeline: Send + Sync + 'static;
+
+    fn prepare(
+        &self,
+        pipeline: &mut Self::Pipeline,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        pixels_per_point: f32,
+    );
+
+    fn paint(pipeline: &Self::Pipeline, pass: &mut wgpu::RenderPass<'static>);
+
+    /// The egui paint callback drawing this frame in `rect`.
+    fn paint_callback(self, rect: egui::Rect) -> egui::PaintCallback {
+        egui_wgpu::Callback::new_paint_callback(rect, OverlayCallback(self))
+    }
+}
+
+/// The egui_wgpu callback of an [`OverlayFrame`].
+struct OverlayCallback<F>(F);
+
+impl<F: OverlayFrame> CallbackTrait for OverlayCallback<F> {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        screen: &ScreenDescriptor,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(p) = resources.get_mut::<F::Pipeline>() {
+            self.0.prepare(p, device, queue, screen.pixels_per_point);
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &CallbackResources,
+    ) {
+        if let Some(p) = resources.get::<F::Pipeline>() {
+            F::paint(p, pass);
+        }
     }
 }

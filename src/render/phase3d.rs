@@ -7,10 +7,9 @@
 //! the window and the headless path draw it alike.
 
 use bytemuck::{Pod, Zeroable};
-use egui_wgpu::{CallbackResources, CallbackTrait, ScreenDescriptor};
 use glam::Mat4;
 
-use super::overlay::{Overlay, OverlaySpec};
+use super::overlay::{Overlay, OverlayFrame, OverlaySpec};
 
 /// One vertex: a point in the unit box and its shade (see `phase3d.wgsl`).
 #[repr(C)]
@@ -167,30 +166,21 @@ impl Phase3dCallback {
     }
 }
 
-impl CallbackTrait for Phase3dCallback {
+impl OverlayFrame for Phase3dCallback {
+    type Pipeline = Phase3dPipeline;
+
     fn prepare(
         &self,
+        pipeline: &mut Phase3dPipeline,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        _screen: &ScreenDescriptor,
-        _encoder: &mut wgpu::CommandEncoder,
-        resources: &mut CallbackResources,
-    ) -> Vec<wgpu::CommandBuffer> {
-        if let Some(p) = resources.get_mut::<Phase3dPipeline>() {
-            p.prepare(device, queue, &self.clip, &self.vertices);
-        }
-        Vec::new()
+        _pixels_per_point: f32,
+    ) {
+        pipeline.prepare(device, queue, &self.clip, &self.vertices);
     }
 
-    fn paint(
-        &self,
-        _info: egui::PaintCallbackInfo,
-        pass: &mut wgpu::RenderPass<'static>,
-        resources: &CallbackResources,
-    ) {
-        if let Some(p) = resources.get::<Phase3dPipeline>() {
-            p.paint(pass);
-        }
+    fn paint(pipeline: &Phase3dPipeline, pass: &mut wgpu::RenderPass<'static>) {
+        pipeline.paint(pass);
     }
 }
 

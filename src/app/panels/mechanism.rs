@@ -5,6 +5,7 @@ use glam::Vec2;
 
 use super::Panel;
 use crate::app::session::Session;
+use crate::render::overlay::OverlayFrame;
 use crate::render::{ImpactView, MechanismCallback, MechanismFrame, MechanismInput, View};
 use crate::sim::{EventKind, Mode};
 
@@ -69,7 +70,7 @@ fn show(frame: &mut MechanismFrame, app: &Session, ui: &mut egui::Ui) {
         shapes: frame.shapes.clone(),
     };
     let painter = ui.painter_at(rect);
-    painter.add(egui_wgpu::Callback::new_paint_callback(rect, callback));
+    painter.add(callback.paint_callback(rect));
     let font = egui::FontId::proportional(13.0);
     for (at, text) in &frame.labels {
         let p = view.to_screen(*at);

@@ -7,6 +7,7 @@ use glam::Vec3;
 
 use super::Panel;
 use crate::app::session::Session;
+use crate::render::overlay::OverlayFrame;
 use crate::render::phase3d::{vertices, Phase3dCallback, PhasePoint};
 use crate::render::phase3d_camera::OrbitCamera;
 
@@ -56,13 +57,13 @@ impl Phase3dPanel {
         let clip = self.camera.clip_from_world(aspect);
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 2.0, egui::Color32::from_gray(18));
-        painter.add(egui_wgpu::Callback::new_paint_callback(
-            rect,
+        painter.add(
             Phase3dCallback {
                 clip,
                 vertices: verts,
-            },
-        ));
+            }
+            .paint_callback(rect),
+        );
         // Axis names at the axes' far ends, projected like the curve.
         let font = egui::FontId::proportional(12.0);
         for (end, name) in [

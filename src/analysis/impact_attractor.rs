@@ -8,10 +8,10 @@
 //! and split in halves. The motion counts as settled when both halves
 //! agree: impacts in both or in neither, contacts in both or in neither, a
 //! window without impacts not growing (the largest |x2 - x1| over the last
-//! fifth of its second half not 1% above that of its first half), and, with contacts, the states at the
-//! releases repeating (the return map on the release section, contact
-//! force zero, at a fixed point: the period is the time between the
-//! repeating releases). An unsettled window is followed by another, up to
+//! fifth of its second half not 1% above that of its first half), and,
+//! with contacts, the states at the releases repeating (the return map
+//! on the release section, contact force zero, at a fixed point: the
+//! period is the time between the repeating releases). An unsettled window is followed by another, up to
 //! [`MAX_WINDOWS`]: a chattering transient can die into a quiet spell of
 //! slowly growing motion and come back as periodic impacts a hundred
 //! seconds later, which one window would label chatter-contact or "no
@@ -110,12 +110,14 @@ struct Attractor {
     halves: [Half; 2],
     pre: Vec<(f64, State)>,
     released: Vec<(f64, State)>,
-    contacts: usize,
-    releases: usize,
     stick: StickWatch,
 }
 
 impl Attractor {
+    fn contacts(&self) -> usize {
+        self.halves[0].contacts + self.halves[1].contacts
+    }
+
     fn half(&mut self, t: f64) -> &mut Half {
         &mut self.halves[usize::from(t >= self.start + self.half_len)]
     }
@@ -154,10 +156,8 @@ impl Observer for Attractor {
             }
             EventKind::Contact => {
                 self.half(e.t).contacts += 1;
-                self.contacts += 1;
             }
             EventKind::Release => {
-                self.releases += 1;
                 self.released.push((e.t, e.x));
             }
             _ => {}
@@ -165,7 +165,7 @@ impl Observer for Attractor {
     }
 }
 
-/// The smallest k <= 8 with which the last states nearly repeat
+/// The k <= 8, smallest first, with which the last states nearly repeat
 /// (1e-4 of their size, as the impact section's first guesses).
 fn repeats(states: &[(f64, State)]) -> impl Iterator<Item = usize> + '_ {
     let n = states.len();
@@ -177,6 +177,7 @@ fn repeats(states: &[(f64, State)]) -> impl Iterator<Item = usize> + '_ {
     })
 }
 
+/// The smallest such k.
 fn repeat(states: &[(f64, State)]) -> Option<usize> {
     repeats(states).next()
 }
@@ -252,8 +253,8 @@ pub(crate) fn impact_attractor(
     let stats = WindowStats {
         min_y: seen.stick.least_y(),
         stick_fraction: (seen.stick.stick_time / window).clamp(0.0, 1.0),
-        contacts: seen.contacts,
-        releases: seen.releases,
+        contacts: seen.contacts(),
+        releases: seen.released.len(),
         window,
         end: sim.t(),
     };
@@ -275,7 +276,7 @@ pub(crate) fn impact_attractor(
         };
         return Ok((r, stats));
     }
-    if seen.contacts > 0 {
+    if seen.contacts() > 0 {
         let r = match repeat(&seen.released) {
             Some(k) => {
                 let n = seen.released.len();

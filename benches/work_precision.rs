@@ -8,7 +8,8 @@
 //! diffsol's root finding as its event handling.
 //!
 //! Run: `cargo bench --no-default-features --bench work_precision`, or with
-//! the peers `cargo bench --bench work_precision --features peers`.
+//! the peers `cargo bench --bench work_precision --features peers`; append
+//! `-- impact` or `-- per-step` for one section alone.
 
 #[path = "work_precision/event_driven.rs"]
 mod event_driven;
@@ -101,6 +102,13 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     // `cargo bench --bench work_precision -- impact`: the impact section alone.
     if std::env::args().any(|a| a == "impact") {
         impact::report();
+        return Ok(());
+    }
+    // `cargo bench --bench work_precision -- per-step`: the per-step cost
+    // tables (sections 4 and 5) alone, to compare two builds.
+    if std::env::args().any(|a| a == "per-step") {
+        print_dop853();
+        print_effects();
         return Ok(());
     }
     let reference = event_driven::run(Method::Dp8, 1e-13)?;

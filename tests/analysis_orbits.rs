@@ -37,7 +37,7 @@ fn monodromy_matches_finite_differences() {
             let (fa, fb) = (flow(&p, a, t), flow(&p, b, t));
             for r in 0..4 {
                 let fd = (fa[r] - fb[r]) / (2.0 * h);
-                let m = o.monodromy[r][c];
+                let m = o.monodromy[(r, c)];
                 assert!(
                     (fd - m).abs() < 1e-6 * (1.0 + m.abs()),
                     "({v},{mu}) [{r}][{c}] fd {fd} vs {m}"

@@ -16,6 +16,7 @@ mod cli_common;
 
 use stickslip::analysis::{classify, impact_regime, AnalysisOptions, ImpactRegime, Regime};
 use stickslip::model::{Params, State};
+use stickslip::sim::effects::ImpactEvent;
 use stickslip::sim::effects::{ImpactLaw, Impacting};
 use stickslip::sim::{
     default_initial_state, Event, EventKind, Observer, Sample, SimConfig, Simulator, Tolerance,
@@ -80,7 +81,7 @@ fn run(p: &Params, law: ImpactLaw, t_end: f64, rtol: f64) -> Watch {
 fn times(w: &Watch, kind: EventKind, after: f64) -> Vec<(f64, State)> {
     w.events
         .iter()
-        .filter(|e| e.kind == kind && e.t > after)
+        .filter(|e| e.kind.same_kind(kind) && e.t > after)
         .map(|e| (e.t, e.x))
         .collect()
 }
@@ -100,7 +101,7 @@ fn chattering_and_contact_is_an_attractor() {
 
     let w = run(&p, law, 200.0, 1e-10);
     assert!(w.least >= -1e-12, "gap entered: g = {}", w.least);
-    let rel = times(&w, EventKind::Release, 150.0);
+    let rel = times(&w, EventKind::from(ImpactEvent::Release), 150.0);
     assert!(rel.len() >= 100, "{} releases", rel.len());
     let size = rel[0].1.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
     let periods: Vec<f64> = rel.windows(2).map(|r| r[1].0 - r[0].0).collect();
@@ -116,14 +117,14 @@ fn chattering_and_contact_is_an_attractor() {
         let within = |k: EventKind| {
             w.events
                 .iter()
-                .filter(|e| e.kind == k && e.t > pair[0].0 && e.t <= pair[1].0)
+                .filter(|e| e.kind.same_kind(k) && e.t > pair[0].0 && e.t <= pair[1].0)
                 .count()
         };
-        assert_eq!(within(EventKind::Contact), 1);
+        assert_eq!(within(EventKind::from(ImpactEvent::Contact)), 1);
         assert!(
-            within(EventKind::Impact) >= 3,
+            within(EventKind::from(ImpactEvent::Impact { before: [0.0; 2] })) >= 3,
             "{}",
-            within(EventKind::Impact)
+            within(EventKind::from(ImpactEvent::Impact { before: [0.0; 2] }))
         );
     }
 
@@ -134,7 +135,7 @@ fn chattering_and_contact_is_an_attractor() {
     assert!(c.detail.contains("1 per period"), "{}", c.detail);
 
     let loose = run(&p, law, 200.0, 1e-7);
-    let rel_loose = times(&loose, EventKind::Release, 150.0);
+    let rel_loose = times(&loose, EventKind::from(ImpactEvent::Release), 150.0);
     let t_loose =
         (rel_loose[rel_loose.len() - 1].0 - rel_loose[0].0) / (rel_loose.len() - 1) as f64;
     assert!(
@@ -165,17 +166,21 @@ fn a_long_transient_is_followed_to_its_attractor() {
     };
     let w = run(&p, law, 300.0, 1e-10);
     assert!(w.least >= -1e-12, "gap entered: g = {}", w.least);
-    let early = times(&w, EventKind::Contact, 20.0);
+    let early = times(&w, EventKind::from(ImpactEvent::Contact), 20.0);
     assert!(early.iter().any(|(t, _)| *t < 60.0), "no contacts early");
-    let late_contacts = times(&w, EventKind::Contact, 60.0);
+    let late_contacts = times(&w, EventKind::from(ImpactEvent::Contact), 60.0);
     assert!(late_contacts.is_empty(), "{late_contacts:?}");
     let quiet = w
         .events
         .iter()
-        .filter(|e| e.kind == EventKind::Impact && e.t > 60.0 && e.t < 100.0)
+        .filter(|e| e.kind.impact().is_some() && e.t > 60.0 && e.t < 100.0)
         .count();
     assert_eq!(quiet, 0, "impacts in the quiet spell");
-    let late = times(&w, EventKind::Impact, 250.0);
+    let late = times(
+        &w,
+        EventKind::from(ImpactEvent::Impact { before: [0.0; 2] }),
+        250.0,
+    );
     let gaps: Vec<f64> = late.windows(2).map(|i| i[1].0 - i[0].0).collect();
     let t = gaps.iter().sum::<f64>() / gaps.len() as f64;
     assert!(gaps.iter().all(|g| (g - t).abs() < 1e-7), "{gaps:?}");

@@ -4,6 +4,7 @@ mod sim_common;
 
 use sim_common::*;
 use stickslip::model::{energy, Params, State};
+use stickslip::sim::effects::ImpactEvent;
 use stickslip::sim::effects::{Effects, EnergyAudit, ImpactLaw, Impacting};
 use stickslip::sim::{
     default_initial_state, Event, EventKind, Method, Mode, Observer, Recorder, Sample,
@@ -23,7 +24,7 @@ fn gap_of(l: &ImpactLaw, x: &State) -> f64 {
 }
 
 fn count(events: &[Event], kind: EventKind) -> usize {
-    events.iter().filter(|e| e.kind == kind).count()
+    events.iter().filter(|e| e.kind.same_kind(kind)).count()
 }
 
 /// Frictionless (mu = 0) and undamped, with springs so soft that over the
@@ -58,13 +59,13 @@ fn two_free_masses_collide() {
         let impacts: Vec<&Event> = rec
             .events
             .iter()
-            .filter(|e| e.kind == EventKind::Impact)
+            .filter(|e| e.kind.impact().is_some())
             .collect();
         assert_eq!(impacts.len(), 1, "r {r}: {:?}", rec.events);
         let e = impacts[0];
         let w = 0.8;
         assert!((e.t - 1e-3 / w).abs() < 1e-14, "impact at {}", e.t);
-        let [u1, u2] = e.before.expect("velocities before");
+        let [u1, u2] = e.kind.impact().expect("velocities before");
         assert!((u1 + 0.3).abs() < 1e-14 && (u2 - 0.5).abs() < 1e-14);
         let v1 = -0.3 + m2 * (1.0 + r) * w / (m1 + m2);
         let v2 = 0.5 - m1 * (1.0 + r) * w / (m1 + m2);
@@ -184,7 +185,10 @@ fn gap_never_entered() {
             w.least
         );
         assert!(
-            count(&w.rec.events, EventKind::Impact) > 0,
+            count(
+                &w.rec.events,
+                EventKind::from(ImpactEvent::Impact { before: [0.0; 2] })
+            ) > 0,
             "v {v} mu {mu} gap {gap} r {r}: no impacts"
         );
     }
@@ -254,7 +258,7 @@ fn impacts_on_slice_ends() {
     let cuts: Vec<f64> = a
         .events
         .iter()
-        .filter(|e| e.kind == EventKind::Impact)
+        .filter(|e| e.kind.impact().is_some())
         .map(|e| e.t)
         .collect();
     assert!(cuts.len() > 3);
@@ -282,14 +286,20 @@ fn impact_at_time_zero() {
     let mut rec = Recorder::default();
     sim.advance_to(0.01, &mut rec).unwrap();
     let first = rec.events[0];
-    assert_eq!(first.kind, EventKind::Impact);
+    assert!(first.kind.impact().is_some());
     assert_eq!(first.t, 0.0);
-    assert_eq!(first.before, Some([0.1, 0.3]));
+    assert_eq!(first.kind.impact(), Some([0.1, 0.3]));
     let (m1, m2) = (p.m1, p.m2);
     let w = 0.2;
     assert!((first.x[1] - (0.1 + m2 * 1.5 * w / (m1 + m2))).abs() < 1e-15);
     assert!((first.x[3] - (0.3 - m1 * 1.5 * w / (m1 + m2))).abs() < 1e-15);
-    assert_eq!(count(&rec.events, EventKind::Impact), 1);
+    assert_eq!(
+        count(
+            &rec.events,
+            EventKind::from(ImpactEvent::Impact { before: [0.0; 2] })
+        ),
+        1
+    );
 
     let inside = [0.0, 0.0, 2.1e-3, 0.0];
     let err = Simulator::new(Impacting::new(p, l), inside, SimConfig::default())
@@ -309,8 +319,8 @@ fn impact_knocks_body_off_the_belt() {
     let mut rec = Recorder::default();
     sim.advance_to(0.01, &mut rec).unwrap();
     let first = rec.events[0];
-    assert_eq!(first.kind, EventKind::Impact);
-    let [u1, u2] = first.before.unwrap();
+    assert!(first.kind.impact().is_some());
+    let [u1, u2] = first.kind.impact().unwrap();
     assert_eq!(u1, -p.v, "stuck before");
     let y = first.x[1] + p.v;
     let expected = p.m2 * 1.5 * (u2 - u1) / (p.m1 + p.m2);
@@ -382,9 +392,9 @@ fn impact_and_stick_in_one_step() {
     let ev = &rec.events;
     assert_eq!(ev[0].kind, EventKind::Stick, "{ev:?}");
     assert_eq!(ev[0].t, stick.t);
-    assert_eq!(ev[1].kind, EventKind::Impact);
+    assert!(ev[1].kind.impact().is_some());
     assert!((ev[1].t - (stick.t + dt)).abs() < 1e-12, "{}", ev[1].t);
-    assert_eq!(ev[1].before.unwrap()[0], -p.v, "stuck at the impact");
+    assert_eq!(ev[1].kind.impact().unwrap()[0], -p.v, "stuck at the impact");
     assert!(ev[1].x[1] + p.v > 0.0);
     assert_eq!(sim.mode(), Mode::SlipPos);
 
@@ -394,7 +404,7 @@ fn impact_and_stick_in_one_step() {
     let mut rec = Recorder::default();
     sim.advance_to(stick.t + 1e-4, &mut rec).unwrap();
     let ev = &rec.events;
-    assert_eq!(ev[0].kind, EventKind::Impact, "{ev:?}");
+    assert!(ev[0].kind.impact().is_some(), "{ev:?}");
     assert!((ev[0].t - (stick.t - dt)).abs() < 1e-12);
     assert!(ev.iter().all(|e| e.kind != EventKind::Stick), "{ev:?}");
 }
@@ -423,10 +433,10 @@ fn chattering_accumulates_to_the_geometric_series() {
         let mut w = GapWatch::new(l.gap);
         sim.advance_to(0.2, &mut w).unwrap();
         let ev = &w.rec.events;
-        let impacts: Vec<&Event> = ev.iter().filter(|e| e.kind == EventKind::Impact).collect();
+        let impacts: Vec<&Event> = ev.iter().filter(|e| e.kind.impact().is_some()).collect();
         assert!(impacts.len() >= 3, "{ev:?}");
         let vel = |e: &Event| {
-            let [u1, u2] = e.before.unwrap();
+            let [u1, u2] = e.kind.impact().unwrap();
             u2 - u1
         };
         for k in 1..impacts.len() {
@@ -447,7 +457,7 @@ fn chattering_accumulates_to_the_geometric_series() {
         let tau = 2.0 * r * w1 / (a * (1.0 - r));
         let contact = ev
             .iter()
-            .find(|e| e.kind == EventKind::Contact)
+            .find(|e| e.kind == EventKind::from(ImpactEvent::Contact))
             .expect("contact after chattering");
         let err = (contact.t - (first.t + tau)).abs() / tau;
         errors.push(err);
@@ -457,12 +467,18 @@ fn chattering_accumulates_to_the_geometric_series() {
             contact.t,
             first.t + tau
         );
-        assert!(count(ev, EventKind::Release) == 1, "{ev:?}");
+        assert!(
+            count(ev, EventKind::from(ImpactEvent::Release)) == 1,
+            "{ev:?}"
+        );
         assert!(w.least >= -1e-12, "g = {}", w.least);
         // In contact the gap is held closed.
         let (tc, tr) = (
             contact.t,
-            ev.iter().find(|e| e.kind == EventKind::Release).unwrap().t,
+            ev.iter()
+                .find(|e| e.kind == EventKind::from(ImpactEvent::Release))
+                .unwrap()
+                .t,
         );
         for s in w.rec.samples.iter().filter(|s| s.t > tc && s.t < tr) {
             assert!(gap_of(&l, &s.x).abs() < 1e-12);
@@ -485,7 +501,8 @@ fn impact_flow(p: &Params, l: ImpactLaw, x0: State, t: f64) -> State {
 /// impact saltation matrix equals central differences of the flow map.
 #[test]
 fn monodromy_through_impacts_matches_finite_differences() {
-    use stickslip::sim::effects::ImpactVariational;
+    use stickslip::sim::effects::variational::phi_of;
+    use stickslip::sim::effects::{Impacting, Variational};
     // A 56 mm gap: the impacting stick-slip cycle (impact, cross-, stick,
     // slip+ each period).
     let p = Params::paper(1.0, 0.3);
@@ -497,12 +514,16 @@ fn monodromy_through_impacts_matches_finite_differences() {
     assert_eq!(warm.mode(), Mode::SlipPos);
     let x0 = warm.state();
     let t = 0.65;
-    let mut var =
-        Simulator::new(ImpactVariational::new(p, l), x0, cfg(1e-12, Method::Dp8)).unwrap();
+    let mut var = Simulator::new(
+        Variational::wrap(Impacting::new(p, l)),
+        x0,
+        cfg(1e-12, Method::Dp8),
+    )
+    .unwrap();
     let mut rec = Recorder::default();
     var.advance_to(t, &mut rec).unwrap();
     for kind in [
-        EventKind::Impact,
+        EventKind::from(ImpactEvent::Impact { before: [0.0; 2] }),
         EventKind::Stick,
         EventKind::Unstick { to: Mode::SlipPos },
     ] {
@@ -512,7 +533,7 @@ fn monodromy_through_impacts_matches_finite_differences() {
             rec.events
         );
     }
-    let phi = ImpactVariational::phi(var.full_state());
+    let phi = phi_of(var.full_state());
     for c in 0..4 {
         let h = 1e-7 * x0[c].abs().max(1e-3);
         let (mut a, mut b) = (x0, x0);
@@ -521,7 +542,7 @@ fn monodromy_through_impacts_matches_finite_differences() {
         let (fa, fb) = (impact_flow(&p, l, a, t), impact_flow(&p, l, b, t));
         for r in 0..4 {
             let fd = (fa[r] - fb[r]) / (2.0 * h);
-            let m = phi[r][c];
+            let m = phi[(r, c)];
             assert!(
                 (fd - m).abs() < 1e-5 * (1.0 + m.abs()),
                 "[{r}][{c}] fd {fd} vs {m}"
@@ -557,14 +578,14 @@ fn graze_is_an_event_of_its_own() {
         let t = sim.flow().tally();
         assert_eq!(t.impacts, 0, "{t:?}");
         assert_eq!(ev[0].t, 0.0);
-        assert_eq!(ev[0].before, None);
+        assert_eq!(ev[0].kind.impact(), None);
         if pushed {
-            assert_eq!(ev[0].kind, EventKind::Contact, "{ev:?}");
+            assert_eq!(ev[0].kind, EventKind::from(ImpactEvent::Contact), "{ev:?}");
             assert_eq!(t.contacts, 1);
             assert!(sim.flow().in_contact());
             assert_eq!(sim.state()[1], sim.state()[3]);
         } else {
-            assert_eq!(ev[0].kind, EventKind::Graze, "{ev:?}");
+            assert_eq!(ev[0].kind, EventKind::from(ImpactEvent::Graze), "{ev:?}");
             assert_eq!(t.grazes, 1);
             assert_eq!(ev.len(), 1, "{ev:?}");
             let mut plain = full(p, x0, c);
@@ -611,8 +632,8 @@ fn tangent_gap_gives_no_spurious_impact() {
     let mut sim = impacting(p, l, x0, c);
     let mut w = GapWatch::new(l.gap);
     sim.advance_to(0.2, &mut w).unwrap();
-    for e in w.rec.events.iter().filter(|e| e.kind == EventKind::Impact) {
-        let [u1, u2] = e.before.unwrap();
+    for e in w.rec.events.iter().filter(|e| e.kind.impact().is_some()) {
+        let [u1, u2] = e.kind.impact().unwrap();
         assert!(u2 - u1 < 1e-6, "spurious impact at w = {}", u2 - u1);
     }
     assert!(w.least >= -1e-12);
@@ -639,14 +660,14 @@ fn impact_scenes_show_what_they_say() {
     };
     let (ev, _) = run("impact-regime", 30.0);
     let late: Vec<&Event> = ev.iter().filter(|e| e.t > 20.0).collect();
-    assert!(late.iter().all(|e| e.kind == EventKind::Impact), "{late:?}");
+    assert!(late.iter().all(|e| e.kind.impact().is_some()), "{late:?}");
     let gaps: Vec<f64> = late.windows(2).map(|w| w[1].t - w[0].t).collect();
     assert!(gaps.iter().all(|g| (g - 0.626).abs() < 2e-3), "{gaps:?}");
 
     let (ev, _) = run("impact-stick-slip", 30.0);
     let late: Vec<&Event> = ev.iter().filter(|e| e.t > 20.0).collect();
     assert!(count(&ev, EventKind::Stick) > 10);
-    let impacts = late.iter().filter(|e| e.kind == EventKind::Impact).count();
+    let impacts = late.iter().filter(|e| e.kind.impact().is_some()).count();
     let sticks = late.iter().filter(|e| e.kind == EventKind::Stick).count();
     assert!(
         impacts.abs_diff(sticks) <= 1,
@@ -655,14 +676,20 @@ fn impact_scenes_show_what_they_say() {
 
     let (ev, tally) = run("impact-chatter", 0.4);
     assert_eq!(tally.chatter_sums, 1);
-    let contact = ev.iter().find(|e| e.kind == EventKind::Contact).unwrap();
-    let release = ev.iter().find(|e| e.kind == EventKind::Release).unwrap();
+    let contact = ev
+        .iter()
+        .find(|e| e.kind == EventKind::from(ImpactEvent::Contact))
+        .unwrap();
+    let release = ev
+        .iter()
+        .find(|e| e.kind == EventKind::from(ImpactEvent::Release))
+        .unwrap();
     assert!((contact.t - 0.2992).abs() < 1e-3, "{}", contact.t);
     assert!((release.t - contact.t - 0.030).abs() < 2e-3);
     let w: Vec<f64> = ev
         .iter()
-        .filter(|e| e.kind == EventKind::Impact && e.t > 0.27 && e.t < contact.t)
-        .map(|e| e.before.unwrap()[1] - e.before.unwrap()[0])
+        .filter(|e| e.kind.impact().is_some() && e.t > 0.27 && e.t < contact.t)
+        .map(|e| e.kind.impact().unwrap()[1] - e.kind.impact().unwrap()[0])
         .collect();
     assert!(w.len() >= 5, "{w:?}");
     for k in 2..w.len() {

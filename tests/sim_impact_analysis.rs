@@ -6,7 +6,7 @@ use stickslip::analysis::{
 };
 use stickslip::model::{Params, State};
 use stickslip::sim::effects::{ImpactLaw, Impacting};
-use stickslip::sim::{default_initial_state, EventKind, EventLog, SimConfig, Simulator, Tolerance};
+use stickslip::sim::{default_initial_state, EventLog, SimConfig, Simulator, Tolerance};
 
 fn law(gap: f64) -> ImpactLaw {
     ImpactLaw {
@@ -32,9 +32,9 @@ fn attractor_impact(p: Params, l: ImpactLaw, t: f64) -> State {
         .events
         .iter()
         .rev()
-        .find(|e| e.kind == EventKind::Impact)
+        .find(|e| e.kind.impact().is_some())
         .unwrap();
-    let [u1, u2] = e.before.unwrap();
+    let [u1, u2] = e.kind.impact().unwrap();
     [e.x[0], u1, e.x[2], u2]
 }
 
@@ -48,10 +48,10 @@ fn return_map(p: Params, l: ImpactLaw, u: [f64; 3], k: usize) -> [f64; 3] {
     let e = log
         .events
         .iter()
-        .filter(|e| e.kind == EventKind::Impact)
+        .filter(|e| e.kind.impact().is_some())
         .nth(k)
         .unwrap();
-    let [u1, u2] = e.before.unwrap();
+    let [u1, u2] = e.kind.impact().unwrap();
     [e.x[0], u1, u2]
 }
 

@@ -9,8 +9,9 @@ use stickslip::analysis::{
     ImpactRegime, Regime,
 };
 use stickslip::model::Params;
+use stickslip::sim::effects::ImpactEvent;
 use stickslip::sim::effects::{ImpactLaw, Impacting};
-use stickslip::sim::{EventKind, EventLog, SimConfig, Simulator, Tolerance};
+use stickslip::sim::{EventLog, SimConfig, Simulator, Tolerance};
 
 fn with_impacts(gap: f64, restitution: f64) -> AnalysisOptions {
     AnalysisOptions {
@@ -133,9 +134,12 @@ fn gi_curve_separates_impacts_from_none() {
         let mut sim = Simulator::new(Impacting::new(q, law), o.x0, cfg).unwrap();
         let mut log = EventLog::default();
         sim.advance_to(2.0 * o.period, &mut log).unwrap();
-        log.events
-            .iter()
-            .any(|e| matches!(e.kind, EventKind::Impact | EventKind::Graze))
+        log.events.iter().any(|e| {
+            matches!(
+                e.kind.impact_event(),
+                Some(ImpactEvent::Impact { .. } | ImpactEvent::Graze)
+            )
+        })
     };
     let (mut lo, mut hi) = (v_c - 0.02, v_c + 0.02);
     assert!(!from_cycle(lo) && from_cycle(hi), "no switch at mu {mu}");

@@ -5,7 +5,7 @@
 use stickslip::model::Params;
 use stickslip::sim::effects::{ImpactLaw, Impacting};
 use stickslip::sim::{
-    default_initial_state, EventKind, EventLog, Method, SimConfig, Simulator, Stats, Tolerance,
+    default_initial_state, EventLog, Method, SimConfig, Simulator, Stats, Tolerance,
 };
 
 use super::timing::median_time;
@@ -76,7 +76,7 @@ fn run(p: Params, law: ImpactLaw, method: Method, rtol: f64) -> Option<(Vec<f64>
     let times = log
         .events
         .iter()
-        .filter(|e| e.kind == EventKind::Impact)
+        .filter(|e| e.kind.impact().is_some())
         .map(|e| e.t)
         .collect();
     Some((times, sim.stats()))

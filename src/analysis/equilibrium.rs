@@ -4,7 +4,6 @@ use nalgebra::Matrix4;
 use serde::Serialize;
 
 use crate::model::{Params, State};
-use crate::sim::effects::variational::{mode_jacobian, Mat4};
 use crate::sim::Mode;
 
 use super::AnalysisError;
@@ -14,7 +13,8 @@ use super::AnalysisError;
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Equilibrium {
     pub x: State,
-    pub jacobian: Mat4,
+    #[serde(serialize_with = "crate::model::serialize_rows")]
+    pub jacobian: Matrix4<f64>,
     /// Eigenvalues [re, im], largest real part first.
     pub eigenvalues: Vec<[f64; 2]>,
     /// All real parts negative.
@@ -32,7 +32,7 @@ pub fn equilibrium(p: &Params) -> Result<Equilibrium, AnalysisError> {
     let fr = p.static_friction() * p.friction_law().magnitude(p.v);
     let x1 = -fr / p.k1;
     let x = [x1, 0.0, x1, 0.0];
-    let jacobian = mode_jacobian(p, Mode::SlipPos, &x);
+    let jacobian = p.jacobian(Mode::SlipPos, &x);
     let eigenvalues = eigenvalues4(&jacobian);
     let stable = eigenvalues.iter().all(|e| e[0] < 0.0);
     Ok(Equilibrium {
@@ -46,12 +46,11 @@ pub fn equilibrium(p: &Params) -> Result<Equilibrium, AnalysisError> {
 /// Eigenvalues of a 4x4 real matrix as [re, im], largest real part first.
 /// (NaN entries, e.g. from a grazing saltation, give NaN eigenvalues:
 /// nalgebra's Schur iteration would not terminate on them.)
-pub(crate) fn eigenvalues4(m: &Mat4) -> Vec<[f64; 2]> {
-    if m.iter().flatten().any(|v| !v.is_finite()) {
+pub(crate) fn eigenvalues4(m: &Matrix4<f64>) -> Vec<[f64; 2]> {
+    if m.iter().any(|v| !v.is_finite()) {
         return vec![[f64::NAN; 2]; 4];
     }
-    let a = Matrix4::from_fn(|i, j| m[i][j]);
-    let mut ev: Vec<[f64; 2]> = a
+    let mut ev: Vec<[f64; 2]> = m
         .complex_eigenvalues()
         .iter()
         .map(|c| [c.re, c.im])

@@ -18,7 +18,6 @@ use nalgebra::{Complex, Matrix4, Vector4};
 use serde::Serialize;
 
 use crate::model::Params;
-use crate::sim::effects::variational::Mat4;
 
 use super::equilibrium::{eigenvalues4, equilibrium};
 
@@ -54,13 +53,10 @@ pub struct HopfPoint {
 }
 
 /// The Jacobian with the friction slope term d = -dFr/dy / m1 given.
-fn jacobian_d(p: &Params, d: f64) -> Mat4 {
-    [
-        [0.0, 1.0, 0.0, 0.0],
-        [-(p.k1 + p.k2) / p.m1, d, p.k2 / p.m1, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-        [p.k2 / p.m2, 0.0, -p.k2 / p.m2, -p.c2 / p.m2],
-    ]
+fn jacobian_d(p: &Params, d: f64) -> Matrix4<f64> {
+    let mut j = p.jacobian_at_slope(Some(0.0));
+    j[(1, 1)] = d;
+    j
 }
 
 fn max_re(p: &Params, d: f64) -> f64 {
@@ -144,7 +140,7 @@ type C = Complex<f64>;
 /// Kuznetsov's first Lyapunov coefficient of the slip+ field at a Hopf
 /// point: the nonlinearity is the friction's Taylor remainder in u = x1',
 /// B(a, b) = -mu g phi''(v) a1 b1 e2 and C(a, b, c) = -mu g phi'''(v) a1 b1 c1 e2.
-fn first_lyapunov(p: &Params, j: &Mat4, omega: f64) -> Option<f64> {
+fn first_lyapunov(p: &Params, j: &Matrix4<f64>, omega: f64) -> Option<f64> {
     let law = p.friction_law();
     let h = 1e-4 * p.v.max(1e-3);
     let s = |a: f64| law.magnitude_slope(a);
@@ -152,7 +148,7 @@ fn first_lyapunov(p: &Params, j: &Mat4, omega: f64) -> Option<f64> {
     let d3 = (s(p.v + h) - 2.0 * s(p.v) + s(p.v - h)) / (h * h);
     let b2 = -p.mu * p.g * d2;
     let c3 = -p.mu * p.g * d3;
-    let a = Matrix4::from_fn(|r, c| C::new(j[r][c], 0.0));
+    let a = j.map(|e| C::new(e, 0.0));
     let i_omega = C::new(0.0, omega);
     let q = null_vector(&a, i_omega)?;
     let pt = null_vector(&a.transpose(), -i_omega)?;
@@ -278,7 +274,7 @@ pub(crate) fn hopf_cycle_guess(
     let h = hopf_point(p, v)?;
     let q0 = Params { v, mu: h.mu, ..*p };
     let eq = equilibrium(&q0).ok()?;
-    let a = Matrix4::from_fn(|r, c| C::new(eq.jacobian[r][c], 0.0));
+    let a = eq.jacobian.map(|e| C::new(e, 0.0));
     let q = null_vector(&a, C::new(0.0, h.omega))?;
     // Phase so that x1' = 0 and rising: multiply by -i |q1| / q1.
     let rot = C::new(0.0, -1.0) * (q[1].norm() / q[1]);

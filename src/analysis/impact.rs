@@ -6,7 +6,7 @@
 //! g = delta - (x2 - x1) = 0 with w = x2' - x1' > 0, in the coordinates
 //! u = (x1, x1', x2') (x2 = x1 + delta). The return map P takes it to the
 //! state just before the k-th following impact; with Phi the monodromy
-//! from [`ImpactVariational`] (the impact saltation at the first impact,
+//! from [`Variational`] over [`Impacting`] (the impact saltation at the first impact,
 //! friction saltations on the way) and f the field there,
 //!
 //! ```text
@@ -18,11 +18,12 @@
 //! accumulation point) have no regular saltation matrix: the shooting says
 //! so instead of returning multipliers.
 
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Matrix4, Vector4};
 use serde::Serialize;
 
-use crate::model::{Mat4, Params, State};
-use crate::sim::effects::{ImpactLaw, ImpactVariational};
+use crate::model::{Params, State};
+use crate::sim::effects::variational::phi_of;
+use crate::sim::effects::{ImpactEvent, ImpactLaw, Impacting, Variational};
 use crate::sim::{Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance};
 
 use super::grazing_impact::{max_gap, on_equilibrium};
@@ -40,7 +41,8 @@ pub struct ImpactOrbit {
     pub impacts: usize,
     /// Phi(T) from just before the first impact to just before the next
     /// period's, saltation-corrected.
-    pub monodromy: Mat4,
+    #[serde(serialize_with = "crate::model::serialize_rows")]
+    pub monodromy: Matrix4<f64>,
     /// The return map's Jacobian on (x1, x1', x2').
     pub map_jacobian: [[f64; 3]; 3],
     /// Its eigenvalues [re, im], largest modulus first.
@@ -67,15 +69,15 @@ struct Impacts {
 impl Observer for Impacts {
     fn event(&mut self, e: &Event) {
         match e.kind {
-            EventKind::Impact => {
-                self.times.push(e.t);
-                if let Some([u1, u2]) = e.before {
+            EventKind::Stick => self.sticks += 1,
+            kind => match kind.impact_event() {
+                Some(ImpactEvent::Impact { before: [u1, u2] }) => {
+                    self.times.push(e.t);
                     self.velocities.push(u2 - u1);
                 }
-            }
-            EventKind::Stick => self.sticks += 1,
-            EventKind::Contact => self.contact = true,
-            _ => {}
+                Some(ImpactEvent::Contact) => self.contact = true,
+                _ => {}
+            },
         }
     }
 }
@@ -84,7 +86,7 @@ impl Observer for Impacts {
 struct Return {
     x: State,
     t: f64,
-    phi: Mat4,
+    phi: Matrix4<f64>,
     mode: Mode,
     seen: Impacts,
 }
@@ -112,7 +114,7 @@ fn impact_return(
         tol: Tolerance::new(rtol),
         ..SimConfig::default()
     };
-    let mut sim = Simulator::new(ImpactVariational::new(*p, *law), x, cfg)?;
+    let mut sim = Simulator::new(Variational::wrap(Impacting::new(*p, *law)), x, cfg)?;
     let mut seen = Impacts::default();
     let chunk = p.fast_period();
     let t_max = 200.0 * chunk + 10.0;
@@ -141,7 +143,7 @@ fn impact_return(
     Ok(Return {
         x: sim.state(),
         t: sim.t(),
-        phi: ImpactVariational::phi(sim.full_state()),
+        phi: phi_of(sim.full_state()),
         mode: sim.mode(),
         seen,
     })
@@ -149,24 +151,18 @@ fn impact_return(
 
 /// The return map's Jacobian on u = (x1, x1', x2').
 fn map_jacobian(p: &Params, law: &ImpactLaw, r: &Return) -> Matrix3<f64> {
-    let f = ImpactVariational::new(*p, *law).field(r.mode, &r.x);
-    let n = [1.0, 0.0, -1.0, 0.0];
-    let nf: f64 = (0..4).map(|k| n[k] * f[k]).sum();
-    let mut full = r.phi;
-    for (i, row) in full.iter_mut().enumerate() {
-        for (j, e) in row.iter_mut().enumerate() {
-            let nphi: f64 = (0..4).map(|k| n[k] * r.phi[k][j]).sum();
-            *e = r.phi[i][j] - f[i] * nphi / nf;
-        }
-    }
+    let f = Vector4::from(Impacting::new(*p, *law).field_at(r.mode, &r.x));
+    let n = Vector4::new(1.0, 0.0, -1.0, 0.0);
+    // (I - f n^T / (n^T f)) Phi: remove the time-of-flight component.
+    let full = r.phi - f * (n.transpose() * r.phi) / n.dot(&f);
     // u -> x: x1 = u0, x1' = u1, x2 = u0 + delta, x2' = u2.
     const ROWS: [usize; 3] = [0, 1, 3];
     Matrix3::from_fn(|i, j| {
-        let row = &full[ROWS[i]];
+        let row = ROWS[i];
         match j {
-            0 => row[0] + row[2],
-            1 => row[1],
-            _ => row[3],
+            0 => full[(row, 0)] + full[(row, 2)],
+            1 => full[(row, 1)],
+            _ => full[(row, 3)],
         }
     })
 }

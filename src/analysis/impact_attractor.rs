@@ -22,10 +22,8 @@
 use serde::Serialize;
 
 use crate::model::{Params, State};
-use crate::sim::effects::{ImpactLaw, Impacting};
-use crate::sim::{
-    default_initial_state, Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance,
-};
+use crate::sim::effects::{ImpactEvent, ImpactLaw, Impacting};
+use crate::sim::{default_initial_state, Event, Mode, Observer, SimConfig, Simulator, Tolerance};
 
 use super::impact::{find_impact_orbit, ImpactOrbit};
 use super::stick_watch::StickWatch;
@@ -147,17 +145,15 @@ impl Observer for Attractor {
     }
     fn event(&mut self, e: &Event) {
         self.stick.event(e);
-        match e.kind {
-            EventKind::Impact => {
+        match e.kind.impact_event() {
+            Some(ImpactEvent::Impact { before: [u1, u2] }) => {
                 self.half(e.t).impacts += 1;
-                if let Some([u1, u2]) = e.before {
-                    self.pre.push((e.t, [e.x[0], u1, e.x[2], u2]));
-                }
+                self.pre.push((e.t, [e.x[0], u1, e.x[2], u2]));
             }
-            EventKind::Contact => {
+            Some(ImpactEvent::Contact) => {
                 self.half(e.t).contacts += 1;
             }
-            EventKind::Release => {
+            Some(ImpactEvent::Release) => {
                 self.released.push((e.t, e.x));
             }
             _ => {}

@@ -24,11 +24,13 @@
 //! perturbations is forgotten in one period). Leaving stick, friction is
 //! continuous (|F_s| = mu m1 g = Fr(0+)), so that saltation matrix is I.
 
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Matrix4};
 use serde::Serialize;
 
 use crate::model::{Params, State};
-use crate::sim::effects::variational::{Mat4, Variational};
+
+use crate::sim::effects::variational::phi_of;
+use crate::sim::effects::Variational;
 use crate::sim::SimError;
 use crate::sim::{
     Event, EventKind, Mode, Observer, Sample, Section, SimConfig, Simulator, Tolerance,
@@ -44,7 +46,8 @@ pub struct PeriodicOrbit {
     pub x0: State,
     pub period: f64,
     /// Phi(T), saltation-corrected.
-    pub monodromy: Mat4,
+    #[serde(serialize_with = "crate::model::serialize_rows")]
+    pub monodromy: Matrix4<f64>,
     /// Eigenvalues of the monodromy [re, im], largest modulus first
     /// (the trivial multiplier 1 included).
     pub multipliers: Vec<[f64; 2]>,
@@ -68,7 +71,7 @@ pub struct PeriodicOrbit {
 pub(crate) struct Return {
     pub x: State,
     pub t: f64,
-    pub phi: Mat4,
+    pub phi: Matrix4<f64>,
     pub segments: Vec<Mode>,
     pub min_y: f64,
     pub stick_time: f64,
@@ -113,7 +116,8 @@ impl Observer for Tracker {
                 self.modes.push((e.t, to));
             }
             EventKind::Unstick { to } => self.modes.push((e.t, to)),
-            EventKind::Impact | EventKind::Graze | EventKind::Contact | EventKind::Release => {}
+            // An effect's events do not end a friction segment.
+            EventKind::Effect(_) => {}
         }
     }
 }
@@ -203,7 +207,7 @@ pub(crate) fn return_map(
     Ok(Return {
         x: sim.state(),
         t,
-        phi: Variational::phi(&y),
+        phi: phi_of(&y),
         segments,
         min_y: obs.min_y,
         stick_time,
@@ -214,15 +218,10 @@ pub(crate) fn return_map(
 /// The return map's Jacobian on (x1, x2, x2'), from Phi(T) at the crossing.
 pub(crate) fn map_jacobian(p: &Params, r: &Return) -> Matrix3<f64> {
     let f = Variational::new(*p).field(Mode::SlipPos, &r.x);
-    let mut full = r.phi;
     // (I - f e2^T / f[1]) Phi: remove the time-of-flight component.
-    for (i, row) in full.iter_mut().enumerate() {
-        for (j, e) in row.iter_mut().enumerate() {
-            *e = r.phi[i][j] - f[i] * r.phi[1][j] / f[1];
-        }
-    }
+    let full = Matrix4::from_fn(|i, j| r.phi[(i, j)] - f[i] * r.phi[(1, j)] / f[1]);
     const IDX: [usize; 3] = [0, 2, 3];
-    Matrix3::from_fn(|i, j| full[IDX[i]][IDX[j]])
+    Matrix3::from_fn(|i, j| full[(IDX[i], IDX[j])])
 }
 
 /// Newton's method on P(x) = x from a state near the section (its x1' is

@@ -9,7 +9,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::model::{Params, State};
-use crate::sim::effects::variational::Variational;
+use crate::sim::effects::variational::{phi_of, Variational};
 use crate::sim::rk::{Dp8, Integrator, StepFailure};
 use crate::sim::{Flow, Mode, Tolerance};
 
@@ -84,8 +84,8 @@ pub(crate) fn smooth_return(
             int.dense(&mut rhs, 0.5 * (lo + hi), &mut out);
             if out[1] < min_x1dot {
                 min_x1dot = out[1];
-                let phi = Variational::phi(&out);
-                min_grad = [phi[1][0], phi[1][2], phi[1][3]];
+                let phi = phi_of(&out);
+                min_grad = [phi[(1, 0)], phi[(1, 2)], phi[(1, 3)]];
             }
         }
         let (s0, s1) = (int.y_prev()[1], int.y()[1]);
@@ -106,12 +106,12 @@ pub(crate) fn smooth_return(
             }
             int.dense(&mut rhs, hi, &mut out);
             let xs = flow.mechanical(&out);
-            let phi = Variational::phi(&out);
+            let phi = phi_of(&out);
             let f = flow.field(Mode::SlipPos, &xs);
             const IDX: [usize; 3] = [0, 2, 3];
             let jac = Matrix3::from_fn(|i, j| {
                 let (r, c) = (IDX[i], IDX[j]);
-                phi[r][c] - f[r] * phi[1][c] / f[1]
+                phi[(r, c)] - f[r] * phi[(1, c)] / f[1]
             });
             return Ok(SmoothReturn {
                 x: xs,

@@ -64,7 +64,7 @@ impl History {
         let mut f = ImpactFigures::default();
         let mut energy = 0.0;
         for e in self.events.iter().filter(|e| e.t > t_now - span) {
-            if let (EventKind::Impact, Some([u1, u2])) = (e.kind, e.before) {
+            if let Some([u1, u2]) = e.kind.impact() {
                 f.count += 1;
                 f.last_velocity = Some(u2 - u1);
                 energy += 0.5 * reduced_mass * (u2 - u1) * (u2 - u1);
@@ -107,6 +107,7 @@ pub struct ImpactFigures {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::effects::ImpactEvent;
     use crate::sim::Event;
 
     /// Two impacts in the last second: the rate, the last velocity and the
@@ -114,18 +115,18 @@ mod tests {
     #[test]
     fn impact_figures_from_events() {
         let mut h = History::default();
-        let ev = |t: f64, kind, before| Event {
+        let ev = |t: f64, kind| Event {
             t,
             kind,
             x: [0.0; 4],
-            before,
         };
+        let impact = |before| ImpactEvent::Impact { before }.into();
         h.extend(
             &[],
             &[
-                ev(0.2, EventKind::Impact, Some([0.0, 2.0])),
-                ev(0.5, EventKind::Stick, None),
-                ev(0.7, EventKind::Impact, Some([-1.0, 0.0])),
+                ev(0.2, impact([0.0, 2.0])),
+                ev(0.5, EventKind::Stick),
+                ev(0.7, impact([-1.0, 0.0])),
             ],
         );
         let f = h.impact_figures(1.0, 1.0, 0.5);

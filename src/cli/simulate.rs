@@ -98,7 +98,7 @@ impl Observer for CsvSink {
         self.event_count += 1;
         if let Some(w) = self.events.as_mut() {
             let [a, b, c, d] = e.x;
-            let before = match e.before {
+            let before = match e.kind.impact() {
                 Some([u, v]) => format!("{u},{v}"),
                 None => ",".into(),
             };

@@ -5,13 +5,15 @@
 //! striker subsystem (mass `m2`, spring `k2`, dashpot `c2`).
 
 mod error;
+mod field;
 mod friction;
 mod mechanics;
 mod mode;
 mod params;
 
 pub use error::ModelError;
+pub use field::Field;
 pub use friction::{Friction, FrictionKind, FrictionLaw};
-pub use mechanics::{energy, spring_force, Mat4, State, DIM};
+pub use mechanics::{energy, serialize_rows, spring_force, State, DIM};
 pub use mode::Mode;
 pub use params::{Params, PAPER_C2, PAPER_G, PAPER_K1, PAPER_K2, PAPER_M1, PAPER_M2, PAPER_VCR};

@@ -1,6 +1,8 @@
 use serde::{Deserialize, Serialize};
 
-use super::{Friction, FrictionKind, Mat4, Mode, ModelError, State};
+use nalgebra::{Matrix4, RowVector4};
+
+use super::{Friction, FrictionKind, Mode, ModelError, State};
 
 /// The paper's Section 5 values.
 pub const PAPER_K1: f64 = 156_250.0;
@@ -174,36 +176,52 @@ impl Params {
         }
     }
 
+    /// dFr/dy of a slip mode's smooth branch at relative velocity y: both
+    /// branches are mirror images of phi+, so the slope is n phi+'(|y|).
+    #[inline]
+    pub fn slip_friction_slope(&self, law: &Friction, mode: Mode, y: f64) -> f64 {
+        let a = if mode == Mode::SlipPos { y } else { -y };
+        self.static_friction() * law.magnitude_slope(a)
+    }
+
     /// The Jacobian of Eq. (1)'s field in `mode` at x (the slip modes'
     /// smooth branches; in stick x1' = -v is imposed so the x1, x1' rows
     /// vanish).
-    pub fn jacobian(&self, mode: Mode, x: &State) -> Mat4 {
-        let law = self.friction_law();
-        let n = self.static_friction();
-        let y = x[1] + self.v;
-        let mut j = [[0.0; 4]; 4];
-        match mode {
-            Mode::Stick => {}
-            Mode::SlipPos | Mode::SlipNeg => {
-                // Fr = n phi+(y) in slip+, -n phi+(-y) in slip-: dFr/dy = n phi+'(|y|).
-                let a = if mode == Mode::SlipPos { y } else { -y };
-                let dfr = n * law.magnitude_slope(a);
-                j[0] = [0.0, 1.0, 0.0, 0.0];
-                j[1] = [
+    pub fn jacobian(&self, mode: Mode, x: &State) -> Matrix4<f64> {
+        let slope = match mode {
+            Mode::Stick => None,
+            _ => Some(self.slip_friction_slope(&self.friction_law(), mode, x[1] + self.v)),
+        };
+        self.jacobian_at_slope(slope)
+    }
+
+    /// The Jacobian of Eq. (1)'s field for a friction slope dFr/dy (None:
+    /// stick). The rows are written here once; the Hopf analysis varies the
+    /// slope directly.
+    pub fn jacobian_at_slope(&self, slip_slope: Option<f64>) -> Matrix4<f64> {
+        let mut j = Matrix4::zeros();
+        if let Some(dfr) = slip_slope {
+            j.set_row(0, &RowVector4::new(0.0, 1.0, 0.0, 0.0));
+            j.set_row(
+                1,
+                &RowVector4::new(
                     -(self.k1 + self.k2) / self.m1,
                     -dfr / self.m1,
                     self.k2 / self.m1,
                     0.0,
-                ];
-            }
+                ),
+            );
         }
-        j[2] = [0.0, 0.0, 0.0, 1.0];
-        j[3] = [
-            self.k2 / self.m2,
-            0.0,
-            -self.k2 / self.m2,
-            -self.c2 / self.m2,
-        ];
+        j.set_row(2, &RowVector4::new(0.0, 0.0, 0.0, 1.0));
+        j.set_row(
+            3,
+            &RowVector4::new(
+                self.k2 / self.m2,
+                0.0,
+                -self.k2 / self.m2,
+                -self.c2 / self.m2,
+            ),
+        );
         j
     }
 

@@ -17,7 +17,7 @@
 
 use crate::model::{Params, State};
 
-use super::flow::Jump;
+use super::flow::{Deferred, Jump};
 
 use super::rk::Rhs;
 use super::roots::{bracket_root, min_or_negative};
@@ -206,7 +206,6 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 t,
                 kind,
                 x: self.flow.mechanical(y),
-                before: None,
             });
         }
     }
@@ -289,6 +288,17 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         self.stepper.forget_step_size();
         self.restart(t, y);
         Ok(())
+    }
+
+    /// Rewrites the integrated state at the current time through `f`,
+    /// keeping the mode and the layers' discrete state; the integrator
+    /// restarts there. For the components a layer only carries along (the
+    /// tangent frame the Lyapunov code re-orthonormalises): `f` must leave
+    /// the mechanical part as it is.
+    pub fn rewrite_state(&mut self, f: impl FnOnce(&mut [f64; N])) {
+        let mut y = self.y_now;
+        f(&mut y);
+        self.restart(self.t_now, y);
     }
 
     /// Changes tolerance, pair, outputs or guards, keeping the state.
@@ -410,7 +420,6 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                         t: c.t,
                         kind: EventKind::Section,
                         x: self.flow.mechanical(&c.y),
-                        before: None,
                     });
                 }
             }
@@ -679,7 +688,6 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             t: c.t,
             kind,
             x: self.flow.mechanical(&y),
-            before: None,
         });
         self.zeno_guard(c.t)?;
         self.settle(c.t, &mut y, obs);
@@ -696,22 +704,17 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         obs: &mut impl Observer,
     ) -> Result<(), SimError> {
         let mut y = c.y;
-        let Jump {
-            kind,
-            before,
-            accumulate,
-        } = self.flow.jump(i, self.mode, &mut y);
+        let Jump { event, then } = self.flow.jump(i, self.mode, &mut y);
         self.mode = self.classify(&mut y);
         self.switches += 1;
         obs.event(&Event {
             t: c.t,
-            kind,
+            kind: event,
             x: self.flow.mechanical(&y),
-            before,
         });
         self.zeno_guard(c.t)?;
         let mut t = c.t;
-        if let Some((tau, then)) = accumulate {
+        if let Some(Deferred { after: tau, event }) = then {
             // Second order (midpoint) along the new field: tau is below the
             // effect's chattering time, orders of magnitude under any step.
             let mode = self.mode;
@@ -734,9 +737,8 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             self.switches += 1;
             obs.event(&Event {
                 t,
-                kind: then,
+                kind: event,
                 x: self.flow.mechanical(&y),
-                before: None,
             });
         }
         self.settle(t, &mut y, obs);
@@ -759,7 +761,6 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 t,
                 kind,
                 x: self.flow.mechanical(y),
-                before: None,
             });
         }
     }

@@ -19,6 +19,7 @@
 
 use crate::model::{Params, State};
 
+use super::effects::EffectReport;
 use super::{EventKind, Mode, SimError};
 
 /// What happened at a switching point, for effects that transform their
@@ -35,14 +36,30 @@ pub struct Switch {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Jump {
     /// The event to report at the guard's zero (state: the one after the jump).
-    pub kind: EventKind,
-    /// Velocities (x1', x2') just before the jump, for impacts.
-    pub before: Option<[f64; 2]>,
-    /// A Zeno sequence summed in closed form: the rest of it lasts `tau`
-    /// seconds, the state is already the one the sequence converges to at
-    /// its start; the driver carries it `tau` along the (new) field and
-    /// reports the event there.
-    pub accumulate: Option<(f64, EventKind)>,
+    pub event: EventKind,
+    /// A second event after a stretch the layer summed in closed form (a
+    /// Zeno sequence: the state is already the one the sequence converges
+    /// to): the driver carries the state `after` seconds along the (new)
+    /// field and reports `event` there.
+    pub then: Option<Deferred>,
+}
+
+/// An event that a jump defers by a short summed stretch of motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Deferred {
+    /// Seconds from the jump.
+    pub after: f64,
+    pub event: EventKind,
+}
+
+impl Jump {
+    /// A jump reporting `event` and nothing after it.
+    pub fn now(event: impl Into<EventKind>) -> Self {
+        Self {
+            event: event.into(),
+            then: None,
+        }
+    }
 }
 
 /// A composition of effects integrated by the Filippov driver.
@@ -114,11 +131,7 @@ pub trait Flow<const N: usize>: Clone + Send {
     /// The jump map of guard `i` at its zero: transforms y and the effect's
     /// discrete state.
     fn jump(&mut self, _i: usize, _mode: Mode, _y: &mut [f64; N]) -> Jump {
-        Jump {
-            kind: EventKind::Section,
-            before: None,
-            accumulate: None,
-        }
+        Jump::now(EventKind::Section)
     }
 
     /// After the Filippov logic picked `mode` for y, lets the effect change
@@ -139,4 +152,9 @@ pub trait Flow<const N: usize>: Clone + Send {
     fn start(&mut self, _x: &State) -> Result<(), SimError> {
         Ok(())
     }
+
+    /// Writes what the layers observed about themselves (their tallies,
+    /// their extra state) into `r`; y is the full state now.
+    #[inline]
+    fn report(&self, _y: &[f64; N], _r: &mut EffectReport) {}
 }

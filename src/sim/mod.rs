@@ -45,11 +45,15 @@
 //!
 //! # Composition
 //!
-//! A [`Flow`] is one composition of [`effects`]; the driver
-//! [`Simulator`] is generic over it, so an effect that is off is not in the
-//! code that runs. Effects declare their own event functions and jump maps
-//! through the flow (see [`Flow::guard`], [`Flow::jump`]).
-//! [`SceneSimulator`] picks the composition a scene asks for.
+//! A [`Flow`] is one stack of effect layers ([`effects`]): each layer wraps
+//! an inner flow and brings its own part of the field, its Jacobian, event
+//! functions, jump maps and events ([`Flow::guard`], [`Flow::jump`],
+//! [`EventKind::Effect`]). The driver [`Simulator`] is generic over the
+//! stack, so an effect that is off is not in the code that runs;
+//! [`SceneSimulator`] stacks the layers a scene asks for. The variational
+//! equations ([`effects::Variational`]) are written once for any stack
+//! whose layers are [`effects::Linearised`]. The recipe for a new effect is
+//! in [`effects`].
 
 mod config;
 pub mod effects;
@@ -67,7 +71,7 @@ pub use crate::model::Mode;
 pub use config::{Section, SimConfig};
 pub use error::SimError;
 pub use filippov::Simulator;
-pub use flow::{Flow, Jump, Switch};
+pub use flow::{Deferred, Flow, Jump, Switch};
 pub use output::{Event, EventKind, EventLog, Observer, Recorder, Sample, Stats};
 pub use rk::{Method, Tolerance};
 pub use scene_sim::SceneSimulator;

@@ -4,6 +4,7 @@ use serde::Serialize;
 
 use crate::model::State;
 
+use super::effects::EffectEvent;
 use super::Mode;
 
 /// The state at one output time.
@@ -16,8 +17,10 @@ pub struct Sample {
     pub friction: f64,
 }
 
-/// Kinds of events the driver reports.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+/// Kinds of events the driver reports: its own (the friction switches and
+/// the Poincare section) and, generically, the events an effect layer
+/// declares ([`EffectEvent`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub enum EventKind {
     /// Slip ended on y = 0 inside the sticking region: the body sticks.
     Stick,
@@ -27,14 +30,8 @@ pub enum EventKind {
     Cross { to: Mode },
     /// A crossing of the configured Poincare section.
     Section,
-    /// The striker hit the body (g = 0 closing); the state is the one after.
-    Impact,
-    /// g = 0 reached with no closing velocity: a touch, no impact.
-    Graze,
-    /// Striker and body move together from here (g = 0 held).
-    Contact,
-    /// The contact force turned tensile: striker and body separate.
-    Release,
+    /// An event of an effect layer (an impact, a contact, ...).
+    Effect(EffectEvent),
 }
 
 impl EventKind {
@@ -46,23 +43,24 @@ impl EventKind {
             EventKind::Cross { to: Mode::SlipPos } => "cross+",
             EventKind::Cross { .. } => "cross-",
             EventKind::Section => "section",
-            EventKind::Impact => "impact",
-            EventKind::Graze => "graze",
-            EventKind::Contact => "contact",
-            EventKind::Release => "release",
+            EventKind::Effect(e) => e.name(),
         }
+    }
+
+    /// Whether two events are of one kind whatever data they carry (an
+    /// impact is an impact at any closing velocity).
+    pub fn same_kind(self, other: EventKind) -> bool {
+        self.name() == other.name()
     }
 }
 
-/// One event: its time, kind and the mechanical state there.
+/// One event: its time, kind and the mechanical state there (after a jump,
+/// the state after it; what came before, where it matters, is in `kind`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Event {
     pub t: f64,
     pub kind: EventKind,
     pub x: State,
-    /// For an impact, the velocities (x1', x2') just before it (`x` is the
-    /// state just after); None for every other event.
-    pub before: Option<[f64; 2]>,
 }
 
 /// Work counters of a run.
@@ -93,6 +91,16 @@ pub trait Observer {
 
 /// Ignores everything.
 impl Observer for () {}
+
+/// A borrowed observer observes (so a `&mut dyn Observer` can be passed on).
+impl<O: Observer + ?Sized> Observer for &mut O {
+    fn sample(&mut self, s: &Sample) {
+        (**self).sample(s);
+    }
+    fn event(&mut self, e: &Event) {
+        (**self).event(e);
+    }
+}
 
 /// Keeps everything in memory.
 #[derive(Debug, Clone, Default)]

@@ -37,7 +37,7 @@ pub fn events(p: Params, c: SimConfig, t_end: f64) -> Vec<Event> {
 pub fn times(events: &[Event], kind: EventKind) -> Vec<f64> {
     events
         .iter()
-        .filter(|e| e.kind == kind)
+        .filter(|e| e.kind.same_kind(kind))
         .map(|e| e.t)
         .collect()
 }

@@ -244,7 +244,7 @@ pub fn settle(p: &Params, o: &SettleOptions) -> Result<SettleResult, AnalysisErr
         r.note = "equilibrium stable: no self-excitation".into();
         return Ok(r);
     }
-    let j = Matrix4::from_fn(|a, b| eq.jacobian[a][b]);
+    let j = eq.jacobian;
     let dx = Vector4::new(o.perturbation, 0.0, 0.0, 0.0);
     r.initial_amplitude = leading_mode_amplitude(&j, &dx).map(|(_, a)| a);
     let mut x0 = eq.x;

@@ -7,7 +7,7 @@ use super::Panel;
 use crate::app::session::Session;
 use crate::render::overlay::OverlayFrame;
 use crate::render::{ImpactView, MechanismCallback, MechanismFrame, MechanismInput, View};
-use crate::sim::{EventKind, Mode};
+use crate::sim::Mode;
 
 /// How long an impact's flash lasts on screen (wall seconds at the
 /// playback speed: a slowed-down scene keeps it visible).
@@ -23,7 +23,7 @@ fn impact_view(app: &Session, t: f64) -> Option<ImpactView> {
         .events
         .iter()
         .rev()
-        .find(|e| e.kind == EventKind::Impact && e.t <= t);
+        .find(|e| e.kind.impact().is_some() && e.t <= t);
     let flash = last.map_or(0.0, |e| (1.0 - (t - e.t) / span).clamp(0.0, 1.0)) as f32;
     Some(ImpactView {
         gap: law.gap,

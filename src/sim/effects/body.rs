@@ -1,7 +1,13 @@
-//! The mechanical vector fields of Eq. (1), per mode.
+//! The mechanical base layers: Eq. (1) with and without the striker. The
+//! physics is [`model::Field`](crate::model::Field)'s; these are its
+//! [`Flow`] faces.
 
-use crate::model::{Friction, Params, State};
+use nalgebra::Matrix4;
+
+use crate::model::{Field, Params, State};
 use crate::sim::{Flow, Mode};
+
+use super::variational::Linearised;
 
 /// Friction force Fr in a slip mode at relative velocity y (the mode's
 /// smooth branch, extended past y = 0; see [`Params::slip_friction`]).
@@ -12,61 +18,26 @@ pub fn slip_force(p: &Params, mode: Mode, y: f64) -> f64 {
 /// Eq. (1) with the striker: state `[x1, x1', x2, x2']`.
 #[derive(Debug, Clone)]
 pub struct BodyStriker {
-    p: Params,
-    law: Friction,
-    /// mu m1 g, 1/m1, 1/m2: the right-hand side runs millions of times, so
-    /// it multiplies instead of dividing.
-    normal: f64,
-    inv_m1: f64,
-    inv_m2: f64,
+    field: Field,
 }
 
 impl BodyStriker {
     pub fn new(p: Params) -> Self {
         Self {
-            law: p.friction_law(),
-            normal: p.static_friction(),
-            inv_m1: 1.0 / p.m1,
-            inv_m2: 1.0 / p.m2,
-            p,
+            field: Field::new(p),
         }
     }
 
-    /// The friction force of a slip mode's smooth field at x.
+    /// The model's fields these parameters give.
     #[inline]
-    pub(crate) fn slip(&self, mode: Mode, x: &State) -> f64 {
-        self.p.slip_friction(&self.law, mode, x[1] + self.p.v)
-    }
-
-    #[inline]
-    pub(crate) fn mech_rhs(&self, mode: Mode, x: &State, dx: &mut State) {
-        let p = &self.p;
-        let stretch = x[0] - x[2];
-        let fs = crate::model::spring_force(p, x);
-        match mode {
-            Mode::Stick => {
-                dx[0] = -p.v;
-                dx[1] = 0.0;
-            }
-            Mode::SlipPos => {
-                let fr = self.normal * self.law.magnitude(x[1] + p.v);
-                dx[0] = x[1];
-                dx[1] = (-fs - fr) * self.inv_m1;
-            }
-            Mode::SlipNeg => {
-                let fr = -self.normal * self.law.magnitude(-(x[1] + p.v));
-                dx[0] = x[1];
-                dx[1] = (-fs - fr) * self.inv_m1;
-            }
-        }
-        dx[2] = x[3];
-        dx[3] = (-p.c2 * x[3] + p.k2 * stretch) * self.inv_m2;
+    pub fn field(&self) -> &Field {
+        &self.field
     }
 }
 
 impl Flow<4> for BodyStriker {
     fn params(&self) -> &Params {
-        &self.p
+        self.field.params()
     }
 
     fn set_params(&mut self, p: Params) {
@@ -75,7 +46,7 @@ impl Flow<4> for BodyStriker {
 
     #[inline]
     fn rhs(&self, mode: Mode, y: &[f64; 4], dy: &mut [f64; 4]) {
-        self.mech_rhs(mode, y, dy);
+        self.field.body_striker(mode, y, dy);
     }
 
     #[inline]
@@ -89,41 +60,43 @@ impl Flow<4> for BodyStriker {
 
     #[inline]
     fn spring_force(&self, x: &State) -> f64 {
-        crate::model::spring_force(&self.p, x)
+        crate::model::spring_force(self.params(), x)
     }
 
     fn spring_gradient(&self) -> State {
-        [self.p.k1 + self.p.k2, 0.0, -self.p.k2, 0.0]
+        let p = self.params();
+        [p.k1 + p.k2, 0.0, -p.k2, 0.0]
     }
 
     #[inline]
     fn friction(&self, mode: Mode, x: &State) -> f64 {
-        match mode {
-            Mode::Stick => -crate::model::spring_force(&self.p, x),
-            _ => self.slip(mode, x),
-        }
+        self.field.friction(mode, x, self.spring_force(x))
+    }
+}
+
+impl Linearised for BodyStriker {
+    fn jacobian(&self, mode: Mode, x: &State) -> Matrix4<f64> {
+        self.field.jacobian(mode, x)
     }
 }
 
 /// The body alone on its main spring (striker off): state `[x1, x1']`.
 #[derive(Debug, Clone)]
 pub struct BodyAlone {
-    p: Params,
-    law: Friction,
+    field: Field,
 }
 
 impl BodyAlone {
     pub fn new(p: Params) -> Self {
         Self {
-            law: p.friction_law(),
-            p,
+            field: Field::new(p),
         }
     }
 }
 
 impl Flow<2> for BodyAlone {
     fn params(&self) -> &Params {
-        &self.p
+        self.field.params()
     }
 
     fn set_params(&mut self, p: Params) {
@@ -132,18 +105,7 @@ impl Flow<2> for BodyAlone {
 
     #[inline]
     fn rhs(&self, mode: Mode, y: &[f64; 2], dy: &mut [f64; 2]) {
-        let p = &self.p;
-        match mode {
-            Mode::Stick => {
-                dy[0] = -p.v;
-                dy[1] = 0.0;
-            }
-            _ => {
-                let fr = p.slip_friction(&self.law, mode, y[1] + p.v);
-                dy[0] = y[1];
-                dy[1] = (-p.k1 * y[0] - fr) / p.m1;
-            }
-        }
+        self.field.body_alone(mode, y, dy);
     }
 
     #[inline]
@@ -157,18 +119,15 @@ impl Flow<2> for BodyAlone {
 
     #[inline]
     fn spring_force(&self, x: &State) -> f64 {
-        self.p.k1 * x[0]
+        self.params().k1 * x[0]
     }
 
     fn spring_gradient(&self) -> State {
-        [self.p.k1, 0.0, 0.0, 0.0]
+        [self.params().k1, 0.0, 0.0, 0.0]
     }
 
     #[inline]
     fn friction(&self, mode: Mode, x: &State) -> f64 {
-        match mode {
-            Mode::Stick => -self.spring_force(x),
-            _ => self.p.slip_friction(&self.law, mode, x[1] + self.p.v),
-        }
+        self.field.friction(mode, x, self.spring_force(x))
     }
 }

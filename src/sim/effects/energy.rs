@@ -10,7 +10,10 @@
 //! guards and jumps through.
 
 use crate::model::{Params, State};
-use crate::sim::{EventKind, Flow, Jump, Mode, SimError, Switch};
+use crate::sim::{EventKind, Flow, Jump, Mode, Switch};
+
+use super::augment::{head, on_head, pass_through_to_inner};
+use super::EffectReport;
 
 use super::BodyStriker;
 
@@ -39,28 +42,8 @@ impl<F: Flow<4>> EnergyAudit<F> {
     }
 }
 
-#[inline]
-fn head(y: &[f64; 6]) -> State {
-    [y[0], y[1], y[2], y[3]]
-}
-
-/// Runs `f` on the mechanical part of y and writes it back.
-#[inline]
-fn on_head<R>(y: &mut [f64; 6], f: impl FnOnce(&mut State) -> R) -> R {
-    let mut x = head(y);
-    let r = f(&mut x);
-    y[..4].copy_from_slice(&x);
-    r
-}
-
 impl<F: Flow<4>> Flow<6> for EnergyAudit<F> {
-    fn params(&self) -> &Params {
-        self.inner.params()
-    }
-
-    fn set_params(&mut self, p: Params) {
-        self.inner.set_params(p);
-    }
+    pass_through_to_inner!(6);
 
     #[inline]
     fn rhs(&self, mode: Mode, y: &[f64; 6], dy: &mut [f64; 6]) {
@@ -77,50 +60,12 @@ impl<F: Flow<4>> Flow<6> for EnergyAudit<F> {
         dy[5] = self.params().c2 * x[3] * x[3];
     }
 
-    #[inline]
-    fn mechanical(&self, y: &[f64; 6]) -> State {
-        head(y)
-    }
-
     fn lift(&self, x: &State) -> [f64; 6] {
         [x[0], x[1], x[2], x[3], 0.0, 0.0]
     }
 
-    #[inline]
-    fn spring_force(&self, x: &State) -> f64 {
-        self.inner.spring_force(x)
-    }
-
-    fn spring_gradient(&self) -> State {
-        self.inner.spring_gradient()
-    }
-
-    #[inline]
-    fn friction(&self, mode: Mode, x: &State) -> f64 {
-        self.inner.friction(mode, x)
-    }
-
     fn on_switch(&self, switch: &Switch, y: &mut [f64; 6]) {
         on_head(y, |x| self.inner.on_switch(switch, x));
-    }
-
-    #[inline]
-    fn guard_count(&self) -> usize {
-        self.inner.guard_count()
-    }
-
-    #[inline]
-    fn guard(&self, i: usize, mode: Mode, y: &[f64; 6]) -> f64 {
-        self.inner.guard(i, mode, &head(y))
-    }
-
-    #[inline]
-    fn guard_slope(&self, i: usize, mode: Mode, y: &[f64; 6], dy: &[f64; 6]) -> f64 {
-        self.inner.guard_slope(i, mode, &head(y), &head(dy))
-    }
-
-    fn guard_before(&self, i: usize) -> bool {
-        self.inner.guard_before(i)
     }
 
     fn jump(&mut self, i: usize, mode: Mode, y: &mut [f64; 6]) -> Jump {
@@ -134,12 +79,8 @@ impl<F: Flow<4>> Flow<6> for EnergyAudit<F> {
         on_head(y, |x| inner.settle(mode, x))
     }
 
-    #[inline]
-    fn constrain(&self, y: &mut [f64; 6]) {
-        on_head(y, |x| self.inner.constrain(x));
-    }
-
-    fn start(&mut self, x: &State) -> Result<(), SimError> {
-        self.inner.start(x)
+    fn report(&self, y: &[f64; 6], r: &mut EffectReport) {
+        self.inner.report(&head(y), r);
+        r.work = Some((y[4], y[5]));
     }
 }

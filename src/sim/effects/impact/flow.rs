@@ -1,110 +1,22 @@
-//! Vibro-impact: the striker hits the body across a gap (the paper's
-//! Section 2 machine, Fig. 1).
-//!
-//! # The model
-//!
-//! The gap function is g(x) = delta - (x2 - x1) >= 0 (free flight while
-//! g > 0). An impact is g = 0 reached with closing velocity
-//! w = x2' - x1' > 0. Over it Newton's law w+ = -r w- holds and the momentum
-//! m1 x1' + m2 x2' is conserved (spring, dashpot and friction forces are
-//! bounded, so their impulses vanish); positions do not jump:
-//!
-//! ```text
-//! x1'+ = x1'- + m2 (1 + r) w- / (m1 + m2),   x2'+ = x2'- - m1 (1 + r) w- / (m1 + m2),
-//! ```
-//!
-//! losing 1/2 mu (1 - r^2) w-^2 of kinetic energy, mu = m1 m2 / (m1 + m2).
-//! The blow's energy 1/2 mu w-^2 (the relative kinetic energy the contact
-//! has to absorb) is the drill's figure of merit, "delivered" below. After
-//! the jump the Filippov logic decides the body's mode anew: an impact on a
-//! stuck body knocks it off the belt.
-//!
-//! * A touch at g = 0 with w <= a rounding-level threshold is a graze: the
-//!   residue of w is removed (momentum kept), no impact is counted.
-//! * Chattering: with r < 1 and a relative acceleration a > 0 pushing the two
-//!   together, the rebound r w- returns after 2 r w- / a and the impacts form
-//!   a geometric series that accumulates after tau = 2 r w- / (a (1 - r)).
-//!   Once tau is below [`CHATTER`] fastest periods the rest of the series is
-//!   summed: its momentum exchange ends the relative motion (w = 0, the
-//!   energy 1/2 mu w-^2 dissipated), the state is carried tau on to the
-//!   accumulation point and contact begins.
-//! * Contact: g = 0 held, striker and body move as one mass m1 + m2 under
-//!   M x1'' = -k1 x1 - c2 x1' - Fr (the k2 forces are internal); the belt
-//!   logic stays the Filippov one with F_s = k1 x1 + c2 x1' (the pair's net
-//!   non-friction force). The contact force lambda = F2 - m2 x1'' (F2 the
-//!   striker's spring and dashpot force; in slip mu (F2/m2 - F1/m1)) must
-//!   stay compressive; where it turns tensile the two separate (release).
+//! The impact layer's flow: free flight, the jump map, chattering and
+//! contact (see the [module docs](super)).
 
-use serde::{Deserialize, Serialize};
+use crate::model::{Params, State};
+use crate::sim::{Deferred, EventKind, Flow, Jump, Mode, SimError};
 
-use crate::model::{Friction, Params, State};
-use crate::sim::{EventKind, Flow, Jump, Mode, SimError};
-
-use super::BodyStriker;
-
-/// A summed chattering sequence may last at most this many fastest natural
-/// periods: short enough that the relative acceleration is constant over it
-/// (the series' assumption) to ~1e-4, long enough that a sequence needs only
-/// tens of explicit impacts before it is summed.
-pub const CHATTER: f64 = 1e-4;
+use super::super::BodyStriker;
+use super::super::EffectReport;
+use super::{ImpactEvent, ImpactLaw, ImpactReport, ImpactTally, CHATTER};
 
 /// A closing velocity at most this fraction of the velocity scale
 /// (v + |x1'| + |x2'|) is a graze.
 const GRAZE: f64 = 1e-9;
-
-/// The gap and the coefficient of restitution of the striker-body contact.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ImpactLaw {
-    /// delta >= 0 (m): x2 - x1 at contact.
-    pub gap: f64,
-    /// r in [0, 1]: w+ = -r w-.
-    pub restitution: f64,
-}
-
-impl ImpactLaw {
-    pub fn validate(&self) -> Result<(), SimError> {
-        if !(self.gap.is_finite() && self.gap >= 0.0) {
-            return Err(SimError::Setting {
-                name: "gap",
-                why: format!("must be a finite number >= 0 (m), got {}", self.gap),
-            });
-        }
-        if !(self.restitution.is_finite() && (0.0..=1.0).contains(&self.restitution)) {
-            return Err(SimError::Setting {
-                name: "restitution",
-                why: format!("must lie in [0, 1], got {}", self.restitution),
-            });
-        }
-        Ok(())
-    }
-}
-
-/// What the impacts of a run did.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
-pub struct ImpactTally {
-    /// Impacts integrated one by one (a summed chattering sequence counts once).
-    pub impacts: u64,
-    pub grazes: u64,
-    /// Chattering sequences summed to their accumulation point.
-    pub chatter_sums: u64,
-    pub contacts: u64,
-    pub releases: u64,
-    /// Sum and maximum of the closing velocities w- (m/s).
-    pub sum_w: f64,
-    pub max_w: f64,
-    /// Kinetic energy the impacts dissipated (J).
-    pub dissipated: f64,
-    /// Energy of the blows, 1/2 mu w-^2 summed (J).
-    pub delivered: f64,
-}
 
 /// Eq. (1) with the striker and the impact law: state `[x1, x1', x2, x2']`.
 #[derive(Debug, Clone)]
 pub struct Impacting {
     inner: BodyStriker,
     law: ImpactLaw,
-    friction: Friction,
     contact: bool,
     tally: ImpactTally,
 }
@@ -115,10 +27,14 @@ impl Impacting {
         Self {
             inner: BodyStriker::new(p),
             law,
-            friction: p.friction_law(),
             contact: false,
             tally: ImpactTally::default(),
         }
+    }
+
+    /// The free-flight layer this one wraps.
+    pub(super) fn body(&self) -> &BodyStriker {
+        &self.inner
     }
 
     pub fn law(&self) -> ImpactLaw {
@@ -140,7 +56,7 @@ impl Impacting {
         self.law.gap - (x[2] - x[0])
     }
 
-    fn masses(&self) -> (f64, f64, f64) {
+    pub(super) fn masses(&self) -> (f64, f64, f64) {
         let p = self.params();
         (p.m1, p.m2, p.m1 + p.m2)
     }
@@ -150,7 +66,7 @@ impl Impacting {
     #[inline]
     fn forces(&self, mode: Mode, x: &State) -> (f64, f64) {
         let p = self.params();
-        let f1 = -p.k1 * x[0] - p.k2 * (x[0] - x[2]) - self.inner.slip(mode, x);
+        let f1 = -p.k1 * x[0] - p.k2 * (x[0] - x[2]) - self.inner.field().slip(mode, x);
         let f2 = -p.c2 * x[3] - p.k2 * (x[2] - x[0]);
         (f1, f2)
     }
@@ -177,15 +93,13 @@ impl Impacting {
     }
 
     /// Gradient of the contact force in the mechanical state.
-    fn contact_force_gradient(&self, mode: Mode, x: &State) -> State {
+    pub(super) fn contact_force_gradient(&self, mode: Mode, x: &State) -> State {
         let p = self.params();
         let df2 = [p.k2, 0.0, -p.k2, -p.c2];
         if mode == Mode::Stick {
             return df2;
         }
-        let y = x[1] + p.v;
-        let a = if mode == Mode::SlipPos { y } else { -y };
-        let dfr = p.static_friction() * self.friction.magnitude_slope(a);
+        let dfr = self.inner.field().slip_slope(mode, x);
         let df1 = [-(p.k1 + p.k2), -dfr, p.k2, 0.0];
         let (m1, m2, m) = self.masses();
         std::array::from_fn(|k| (m1 * df2[k] - m2 * df1[k]) / m)
@@ -270,11 +184,7 @@ impl Impacting {
                 self.open_gap(mode, x);
             }
             self.tally.grazes += 1;
-            return Jump {
-                kind: EventKind::Graze,
-                before: None,
-                accumulate: None,
-            };
+            return Jump::now(ImpactEvent::Graze);
         }
         let before = [x[1], x[3]];
         let (m1, m2, m) = self.masses();
@@ -309,19 +219,17 @@ impl Impacting {
             self.tally.dissipated += blow;
             self.tally.delivered += blow / (1.0 - r * r);
             return Jump {
-                kind: EventKind::Impact,
-                before: Some(before),
-                accumulate: Some((tau, EventKind::Contact)),
+                event: ImpactEvent::Impact { before }.into(),
+                then: Some(Deferred {
+                    after: tau,
+                    event: ImpactEvent::Contact.into(),
+                }),
             };
         }
         *x = after;
         self.tally.dissipated += (1.0 - r * r) * blow;
         self.tally.delivered += blow;
-        Jump {
-            kind: EventKind::Impact,
-            before: Some(before),
-            accumulate: None,
-        }
+        Jump::now(ImpactEvent::Impact { before })
     }
 }
 
@@ -332,13 +240,12 @@ impl Flow<4> for Impacting {
 
     fn set_params(&mut self, p: Params) {
         self.inner.set_params(p);
-        self.friction = p.friction_law();
     }
 
     #[inline]
     fn rhs(&self, mode: Mode, x: &[f64; 4], dx: &mut [f64; 4]) {
         if !self.contact {
-            self.inner.mech_rhs(mode, x, dx);
+            self.inner.rhs(mode, x, dx);
             return;
         }
         let p = self.params();
@@ -349,7 +256,7 @@ impl Flow<4> for Impacting {
                 dx[1] = 0.0;
             }
             _ => {
-                let fr = self.inner.slip(mode, x);
+                let fr = self.inner.field().slip(mode, x);
                 dx[0] = x[1];
                 dx[1] = (-p.k1 * x[0] - p.c2 * x[3] - fr) / m;
             }
@@ -388,10 +295,7 @@ impl Flow<4> for Impacting {
 
     #[inline]
     fn friction(&self, mode: Mode, x: &State) -> f64 {
-        match mode {
-            Mode::Stick => -self.spring_force(x),
-            _ => self.inner.slip(mode, x),
-        }
+        self.inner.field().friction(mode, x, self.spring_force(x))
     }
 
     #[inline]
@@ -430,11 +334,7 @@ impl Flow<4> for Impacting {
         }
         self.contact = false;
         self.tally.releases += 1;
-        Jump {
-            kind: EventKind::Release,
-            before: None,
-            accumulate: None,
-        }
+        Jump::now(ImpactEvent::Release)
     }
 
     fn settle(&mut self, mode: Mode, x: &mut [f64; 4]) -> Option<EventKind> {
@@ -442,7 +342,7 @@ impl Flow<4> for Impacting {
             if self.contact_force(mode, x) < -self.force_tolerance() {
                 self.contact = false;
                 self.tally.releases += 1;
-                return Some(EventKind::Release);
+                return Some(ImpactEvent::Release.into());
             }
             return None;
         }
@@ -457,7 +357,7 @@ impl Flow<4> for Impacting {
             self.join(mode, x);
             self.contact = true;
             self.tally.contacts += 1;
-            return Some(EventKind::Contact);
+            return Some(ImpactEvent::Contact.into());
         }
         None
     }
@@ -484,6 +384,14 @@ impl Flow<4> for Impacting {
         self.contact = false;
         Ok(())
     }
+
+    fn report(&self, _y: &[f64; 4], r: &mut EffectReport) {
+        r.impact = Some(ImpactReport {
+            law: self.law,
+            tally: self.tally,
+            in_contact: self.contact,
+        });
+    }
 }
 
 #[cfg(test)]
@@ -506,7 +414,7 @@ mod tests {
             let x0 = [0.0, -0.2, 1e-3, 0.7];
             let mut x = x0;
             let j = f.impact(Mode::SlipPos, &mut x);
-            assert_eq!(j.kind, EventKind::Impact);
+            assert!(j.event.is(ImpactEvent::Impact { before: [0.0; 2] }));
             let (m1, m2) = (p.m1, p.m2);
             let w = x0[3] - x0[1];
             let mom0 = m1 * x0[1] + m2 * x0[3];

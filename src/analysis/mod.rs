@@ -19,6 +19,7 @@ mod hopf;
 mod impact;
 mod impact_attractor;
 mod impact_classify;
+mod lyapunov;
 mod map;
 mod options;
 mod shooting;
@@ -37,6 +38,9 @@ pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
 pub use impact::{find_impact_orbit, gap_sweep, grazing_gap, GapPoint, GapSweep, ImpactOrbit};
 pub use impact_attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
 pub use impact_classify::{classify_impacting, impact_class};
+pub use lyapunov::{
+    lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
+};
 pub use map::{
     map_csv, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress, MAP_HEADER,
     MAX_MAP_CELLS,

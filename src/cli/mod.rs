@@ -9,6 +9,7 @@ mod analysis;
 mod app;
 mod error;
 mod figures;
+mod lyapunov;
 mod map;
 mod params;
 mod simulate;
@@ -19,6 +20,7 @@ pub use analysis::AnalysisCommand;
 pub use app::AppCommand;
 pub use error::CliError;
 pub use figures::FiguresArgs;
+pub use lyapunov::LyapunovArgs;
 pub use params::{parse_range, BodyArgs, ImpactArgs, ParamArgs, Range, ShapeArgs};
 pub use simulate::SimulateArgs;
 pub use study::StudyCommand;
@@ -52,6 +54,8 @@ pub enum Command {
     /// The design studies: Section 6 (settling time, modes, spectrum, lobes, modulation) and the impact gap.
     #[command(subcommand)]
     Study(StudyCommand),
+    /// The Lyapunov spectrum of the attractor at one point (with or without impacts).
+    Lyapunov(Box<LyapunovArgs>),
     /// Every figure of the paper's results, fig3.png to fig17.png, into --out DIR.
     Figures(FiguresArgs),
     #[cfg(feature = "app")]
@@ -67,6 +71,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Analysis(cmd)) => analysis::run(*cmd),
         Some(Command::Study(cmd)) => study::run(cmd),
         Some(Command::Figures(args)) => figures::run(&args),
+        Some(Command::Lyapunov(args)) => lyapunov::run(&args),
         #[cfg(feature = "app")]
         Some(Command::App(cmd)) => app::run(cmd),
         None => open_default(cli.scene, cli.exit_after, cli.paused),

@@ -70,10 +70,11 @@ fn main() {
         ("  without phase portraits and traces", false, false, true),
         ("  without map and readout", true, true, false),
     ] {
-        app.session.scene.panels.phase = phase;
-        app.session.scene.panels.traces = traces;
-        app.session.scene.panels.map = map;
-        app.session.scene.panels.readout = map;
+        let shown = &mut app.session.view_mut().panels;
+        shown.phase = phase;
+        shown.traces = traces;
+        shown.map = map;
+        shown.readout = map;
         let mut v = Vec::new();
         for _ in 0..20 {
             let (_, f) = headless
@@ -108,7 +109,7 @@ fn main() {
     std::thread::sleep(Duration::from_millis(300));
     live.update();
     let cpu0 = thread_cpu("stickslip-sim");
-    let t_start = live.session.live.map_or(0.0, |l| l.t);
+    let t_start = live.session.live().map_or(0.0, |l| l.t);
     let start = Instant::now();
     while start.elapsed() < wall {
         std::thread::sleep(Duration::from_millis(16));
@@ -116,8 +117,8 @@ fn main() {
     }
     let elapsed = start.elapsed().as_secs_f64();
     let cpu1 = thread_cpu("stickslip-sim");
-    let sim_advance = live.session.live.map_or(0.0, |l| l.t) - t_start;
-    let meter = live.session.cost.cost();
+    let sim_advance = live.session.live().map_or(0.0, |l| l.t) - t_start;
+    let meter = live.session.cost().cost();
     drop(live);
 
     println!(

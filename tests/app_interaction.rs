@@ -56,7 +56,7 @@ fn dragging_the_v_slider_changes_the_simulation() {
     drag(&mut h, from, &[], to);
     let after = h.state().session.params().v;
     assert!(after > before + 0.5, "v went from {before} to {after}");
-    let t_before = h.state().session.live.map_or(0.0, |l| l.t);
+    let t_before = h.state().session.live().map_or(0.0, |l| l.t);
     let app = &mut h.state_mut().session;
     assert!(
         app.wait_for(WAIT, |l| l.params.v == after),
@@ -89,12 +89,11 @@ fn bad_scene_shows_an_error_and_keeps_running() {
     let shown = h
         .state()
         .session
-        .error
-        .as_ref()
+        .error()
         .map(|e| e.to_string())
         .unwrap_or_default();
     assert!(shown.contains("speed"), "error shown: {shown}");
-    assert_eq!(h.state().session.scene_name, "point-iii");
+    assert_eq!(h.state().session.scene_name(), "point-iii");
     assert_eq!(h.state().session.params(), before);
     // Unknown names too, and the UI and the simulation still run.
     h.state_mut().session.load_scene("no-such-scene");
@@ -103,7 +102,7 @@ fn bad_scene_shows_an_error_and_keeps_running() {
         .query_by_label_contains("Error: no scene `no-such-scene`")
         .is_some());
     let app = &mut h.state_mut().session;
-    let t0 = app.live.map_or(0.0, |l| l.t);
+    let t0 = app.live().map_or(0.0, |l| l.t);
     assert!(
         app.wait_for(WAIT, |l| l.t > t0 + 0.05),
         "the simulation stopped after a bad scene"

@@ -34,7 +34,7 @@ fn drag(h: &mut Harness<'static, App>, from: egui::Pos2, to: egui::Pos2) {
 
 /// The extent of the map shown (the newest picture).
 fn shown_extent(h: &Harness<'static, App>) -> MapExtent {
-    match h.state().session.analysis.map() {
+    match h.state().session.analysis().map() {
         Some(Ok(m)) => m.extent,
         other => panic!("no map shown: {:?}", other.map(|r| r.is_ok())),
     }
@@ -47,7 +47,8 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 /// Dragging a box from (1.0, 0.25) to (1.6, 0.55) zooms into that box: the
 /// zoom history gains it, and the map shown is recomputed over the box at
 /// the same pixel resolution as before (not the old cells magnified); back,
-/// forward and reset walk the history, and the point (v, mu) is unchanged.
+/// forward and reset walk the history, and the point (v, mu) is unchanged;
+/// loading a scene clears the history.
 #[test]
 fn drag_a_box_zooms_and_the_history_walks() {
     let mut h = harness();
@@ -110,6 +111,17 @@ fn drag_a_box_zooms_and_the_history_walks() {
     assert_eq!(h.state().panels.map.zoom.current(), None);
     assert_eq!(h.state().panels.map.zoom.position(), (2, 3));
     assert_eq!(shown_extent(&h), before);
+
+    // A scene load starts the panel afresh: no zoom, no history, and the
+    // map of the new scene's extent.
+    h.get_by_label("< back").click();
+    h.run_steps(3);
+    assert_eq!(h.state().panels.map.zoom.current(), Some(zoom));
+    h.state_mut().session.load_scene("default");
+    h.run_steps(3);
+    assert_eq!(h.state().panels.map.zoom.current(), None);
+    assert_eq!(h.state().panels.map.zoom.position(), (0, 1));
+    assert_eq!(shown_extent(&h), before);
 }
 
 /// Hovering a cell shows its class, period, stick fraction and min y and
@@ -124,7 +136,7 @@ fn hover_reads_the_cell() {
     let text = h.state().panels.map.hover.clone().expect("hover text");
     let t = h.state().panels.map.transform.unwrap();
     let q = t.value_from_position(pos);
-    let m = match h.state().session.analysis.map() {
+    let m = match h.state().session.analysis().map() {
         Some(Ok(m)) => m.clone(),
         other => panic!("no map: {:?}", other.map(|r| r.as_ref().err())),
     };

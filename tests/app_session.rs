@@ -44,7 +44,7 @@ fn a_changed_session_saves_and_reopens_identically() {
         v: (0.4, 1.6, 7),
         mu: (0.15, 0.55, 5),
     };
-    s.set_scene(scene, "edited");
+    s.set_scene(scene.clone(), "edited");
     // Then what the panels change: parameters, integrator, speed, view.
     let p = Params {
         v: 0.85,
@@ -60,10 +60,11 @@ fn a_changed_session_saves_and_reopens_identically() {
     };
     s.apply_config(cfg);
     s.set_speed(2.5);
-    s.view.magnification = 12.0;
-    s.view.trace_window = 10.0;
+    s.view_mut().magnification = 12.0;
+    s.view_mut().trace_window = 10.0;
     settle(&mut s);
-    assert!(s.error.is_none(), "{:?}", s.error);
+    assert!(s.error().is_none(), "{:?}", s.error());
+    assert_eq!(s.scene(), &scene, "the edits went into the scene file");
 
     let dir = std::env::temp_dir().join(format!("stickslip-save-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -87,7 +88,7 @@ fn a_changed_session_saves_and_reopens_identically() {
     let mut reopened = Session::new(saved.clone(), "saved", Drive::Headless, true);
     settle(&mut reopened);
     assert_eq!(reopened.current_scene(), saved);
-    assert_eq!(reopened.live.map(|l| l.params), Some(p));
+    assert_eq!(reopened.live().map(|l| l.params), Some(p));
     let again = dir.join("again.toml");
     reopened.save_scene(&again).unwrap();
     assert_eq!(

@@ -154,7 +154,7 @@ fn bad_input_shows_an_error_line() {
 #[test]
 fn live_spectrum_and_lag() {
     let mut a = app("point-iii");
-    a.session.view.trace_window = 10.0;
+    a.session.view_mut().trace_window = 10.0;
     a.session.run_to(12.0, WAIT).unwrap();
     let mut h = harness(a);
     h.get_by_label("Spectrum").click();

@@ -24,12 +24,12 @@ const WAIT: Duration = Duration::from_secs(30);
 #[test]
 fn gap_slider_and_switch_change_the_simulation() {
     let mut h = harness("impact-regime", Drive::Live);
-    let before = h.state().session.scene.effects.impact.unwrap().gap;
+    let before = h.state().session.requested().effects.impact.unwrap().gap;
     let rect = h.get_by_role_and_label(Role::Slider, "gap (m)").rect();
     let from = egui::pos2(rect.left() + rect.width() * 0.1, rect.center().y);
     let to = egui::pos2(rect.left() + rect.width() * 0.9, rect.center().y);
     drag(&mut h, from, &[], to);
-    let after = h.state().session.scene.effects.impact.unwrap().gap;
+    let after = h.state().session.requested().effects.impact.unwrap().gap;
     assert!(after > 0.05, "gap went from {before} to {after}");
     let app = &mut h.state_mut().session;
     assert!(
@@ -38,7 +38,7 @@ fn gap_slider_and_switch_change_the_simulation() {
     );
     h.get_by_role_and_label(Role::CheckBox, "impacts").click();
     h.run_steps(2);
-    assert!(h.state().session.scene.effects.impact.is_none());
+    assert!(h.state().session.requested().effects.impact.is_none());
     let app = &mut h.state_mut().session;
     assert!(
         app.wait_for(WAIT, |l| l.effects.impact.is_none()),
@@ -56,12 +56,12 @@ fn readout_classifies_with_impacts() {
     let app = &mut h.state_mut().session;
     app.run_to(0.5, WAIT).unwrap();
     let c = app
-        .analysis
+        .analysis()
         .classification()
         .expect("the point was classified");
     let k = c.result.as_ref().unwrap();
     assert_eq!(k.regime, Regime::Impact1, "{k:?}");
-    assert_eq!(c.impact, app.scene.effects.impact);
+    assert_eq!(c.impact, app.requested().effects.impact);
 }
 
 /// The map follows the impact effect. In the impact-regime scene the map
@@ -78,9 +78,9 @@ fn map_follows_the_impact_effect() {
     use stickslip::app::panels::map::MAX_SIDE;
     let mut h = harness("impact-regime", Drive::Headless);
     h.run_steps(2);
-    let law = h.state().session.scene.effects.impact.unwrap();
-    let map = |h: &Harness<'static, App>| match h.state().session.analysis.map() {
-        Some(Ok(m)) if h.state().session.analysis.map_is_current() => m.clone(),
+    let law = h.state().session.requested().effects.impact.unwrap();
+    let map = |h: &Harness<'static, App>| match h.state().session.analysis().map() {
+        Some(Ok(m)) if h.state().session.analysis().map_is_current() => m.clone(),
         other => panic!("no current map: {:?}", other.map(|r| r.is_ok())),
     };
     let edges = |e: &stickslip::analysis::MapExtent| {

@@ -15,7 +15,6 @@ pub const WINDOW_SIZE: [f32; 2] = [1280.0, 800.0];
 pub struct App {
     pub session: Session,
     pub panels: Panels,
-    scene_serial: u64,
     /// Panel sizes from the last run (see [`super::ui_config`]): the first
     /// sizes instead of the window's proportions.
     restored: Option<PanelSizes>,
@@ -34,7 +33,6 @@ impl App {
         let mut app = Self {
             session: Session::new(scene, name, drive, paused),
             panels: Panels::new(),
-            scene_serial: 0,
             restored: None,
             drawn: None,
         };
@@ -45,10 +43,7 @@ impl App {
     /// The per-frame logic; true when something new arrived to be drawn.
     pub fn update(&mut self) -> bool {
         let changed = self.session.update();
-        if self.session.scene_serial != self.scene_serial {
-            self.scene_serial = self.session.scene_serial;
-            self.panels.map = Default::default();
-        }
+        self.panels.follow(&self.session);
         changed
     }
 
@@ -82,14 +77,14 @@ impl App {
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         let s = &mut self.session;
         let p = &mut self.panels;
-        let shown = s.scene.panels;
+        let shown = s.view().panels;
         let full = ui.max_rect().size();
         let sizes = self
             .restored
             .unwrap_or_else(|| PanelSizes::for_window(full));
         let mut drawn = self.drawn.unwrap_or(sizes);
         egui::Panel::top("top_bar").show(ui, |ui| p.top_bar.ui(ui, s));
-        if s.error.is_some() {
+        if s.error().is_some() {
             egui::Panel::top("error_bar").show(ui, |ui| p.error_bar.ui(ui, s));
         }
         if shown.controls {

@@ -1,8 +1,9 @@
 //! The visualiser: an egui UI around the animated mechanism, fed by a
 //! simulation thread and background analysis.
 //!
-//! * [`session`]: the one source of truth (scene, requested and confirmed
-//!   parameters, links to the threads);
+//! * [`session`]: what the panels share, behind accessors and commands
+//!   (the scene file, the requested and the confirmed set, links to the
+//!   threads);
 //! * [`sim_thread`]: the fixed-timestep simulation thread;
 //! * [`worker`]: one latest-request background thread, reused by
 //!   [`analysis`] (the regime map and the classification);

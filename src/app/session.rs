@@ -1,16 +1,32 @@
-//! The session: the one source of truth every panel reads.
+//! The session: what the panels share, with one owner for each part.
 //!
-//! The parameters exist twice, and only twice: as *requested* (what the
-//! panels asked for, sent at once to the simulation thread with a number)
-//! and as *confirmed* (what the thread echoes back with the number of the
-//! last command it applied, in [`Live`]). Panels read [`Session::params`];
-//! when the thread has caught up the requested value is replaced by the
-//! confirmed one, so a value the simulator refused rolls back by itself.
+//! * The UI edits one set, [`Requested`] (parameters, integrator, speed,
+//!   pause, effects, and the map region the analysis computes), and only
+//!   through the command methods, which validate a value and send it at
+//!   once, numbered, to the simulation thread (the map region goes to the
+//!   analysis at the next [`Session::update`]).
+//! * The simulation thread owns the confirmed set and echoes it with the
+//!   number of the last command it applied ([`Live`]). Once it has caught
+//!   up, the requested parameters, integrator, speed and pause are replaced
+//!   by the confirmed ones, so a value it refused or clamped rolls back by
+//!   itself. (The effects are not: the panels keep showing the effects
+//!   asked for, and a refused switch is reported in the error bar.)
+//! * The [`Scene`] is the file the session was opened on, never edited:
+//!   the initial state Reset starts from, and the base Save fills in with
+//!   the requested set ([`Session::current_scene`], built at save time).
+//! * How a panel looks (the map's zoom, the 3-D camera, text fields) is the
+//!   panel's own state; the session keeps only the view settings saved
+//!   with the scene ([`ViewSettings`]).
+//!
+//! The fields are private, so no panel can keep or edit a copy that goes
+//! stale: panels read through the accessors and change through the
+//! commands. The threads talk through channels, drained without blocking;
+//! only the headless path waits for them.
 
 use std::time::{Duration, Instant};
 
 use crate::model::{Params, State};
-use crate::scene::{MapExtent, Scene};
+use crate::scene::{MapExtent, Panels, Scene};
 use crate::sim::effects::Effects;
 use crate::sim::{Mode, SceneSimulator, SimConfig, SimError, Stats};
 
@@ -53,15 +69,36 @@ pub struct Live {
     pub effects: Effects,
 }
 
-/// What the UI has asked the simulation for.
+/// What the UI has asked the simulation and the analysis for: the one
+/// set the panels edit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Requested {
     pub params: Params,
     pub config: SimConfig,
     pub speed: f64,
     pub paused: bool,
+    /// The effects (the Parameters panel's impact switch, gap and restitution).
+    pub effects: Effects,
+    /// The region of the regime map the map panel shows, at its pixel
+    /// resolution; None until the panel is laid out: the scene's extent.
+    pub map_region: Option<MapExtent>,
     /// Number of the last command sent (0: none yet).
     pub generation: u64,
+}
+
+impl Requested {
+    /// What `scene` asks for; `paused` as given.
+    fn of(scene: &Scene, paused: bool) -> Self {
+        Self {
+            params: scene.params,
+            config: scene.sim,
+            speed: scene.speed,
+            paused,
+            effects: scene.effects,
+            map_region: None,
+            generation: 0,
+        }
+    }
 }
 
 /// How the scene is looked at (saved with the scene).
@@ -71,27 +108,37 @@ pub struct ViewSettings {
     pub magnification: f64,
     /// Seconds of history in the time traces.
     pub trace_window: f64,
+    /// Which panels the window shows.
+    pub panels: Panels,
 }
 
-/// Everything the panels share.
+impl ViewSettings {
+    fn of(scene: &Scene) -> Self {
+        Self {
+            magnification: scene.magnification,
+            trace_window: scene.trace_window,
+            panels: scene.panels,
+        }
+    }
+}
+
+/// Everything the panels share (see the module's ownership rule).
 pub struct Session {
-    pub scene: Scene,
-    pub scene_name: String,
-    pub drive: Drive,
-    pub view: ViewSettings,
-    requested: Requested,
-    /// The latest confirmed state; None before the first update.
-    pub live: Option<Live>,
-    pub history: History,
-    pub cost: CostMeter,
-    pub analysis: Analysis,
-    /// The last error (bad scene, refused value, failed step); shown until dismissed.
-    pub error: Option<AppError>,
+    /// The file the session was opened on (never edited).
+    scene: Scene,
+    scene_name: String,
     /// Counts scene loads, so panels with their own state can follow.
-    pub scene_serial: u64,
-    /// The map the map panel shows (its zoom, at its pixel resolution);
-    /// None until the panel is laid out: the scene's extent.
-    pub map_view: Option<MapExtent>,
+    scene_serial: u64,
+    drive: Drive,
+    requested: Requested,
+    view: ViewSettings,
+    /// The latest confirmed state; None before the first update.
+    live: Option<Live>,
+    history: History,
+    cost: CostMeter,
+    analysis: Analysis,
+    /// The last error (bad scene, refused value, failed step); shown until dismissed.
+    error: Option<AppError>,
     sim: Option<SimThread>,
 }
 
@@ -103,18 +150,10 @@ impl Session {
     /// when `paused` is set.
     pub fn new(scene: Scene, name: &str, drive: Drive, paused: bool) -> Self {
         let mut s = Self {
-            requested: Requested {
-                params: scene.params,
-                config: scene.sim,
-                speed: scene.speed,
-                paused: paused || drive == Drive::Headless,
-                generation: 0,
-            },
-            view: ViewSettings {
-                magnification: scene.magnification,
-                trace_window: scene.trace_window,
-            },
+            requested: Requested::of(&scene, paused || drive == Drive::Headless),
+            view: ViewSettings::of(&scene),
             scene_name: name.to_string(),
+            scene_serial: 0,
             scene,
             drive,
             live: None,
@@ -122,8 +161,6 @@ impl Session {
             cost: CostMeter::default(),
             analysis: Analysis::new(),
             error: None,
-            scene_serial: 0,
-            map_view: None,
             sim: None,
         };
         s.start_sim();
@@ -150,13 +187,76 @@ impl Session {
         }
     }
 
+    fn send(&mut self, cmd: SimCommand) {
+        match self.sim.as_ref().and_then(|s| s.send(cmd)) {
+            Some(g) => self.requested.generation = g,
+            None => self.error = Some(AppError::Thread("the simulation thread has stopped".into())),
+        }
+    }
+}
+
+/// What the panels read.
+impl Session {
+    /// The scene file the session was opened on, as it was read (the
+    /// current values are [`Session::requested`]'s).
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The name or path the scene was opened by.
+    pub fn scene_name(&self) -> &str {
+        &self.scene_name
+    }
+
+    /// Counts scene loads, so a panel with its own state can follow one.
+    pub fn scene_serial(&self) -> u64 {
+        self.scene_serial
+    }
+
+    pub fn drive(&self) -> Drive {
+        self.drive
+    }
+
+    /// What the UI has asked for (confirmed values once applied).
+    pub fn requested(&self) -> &Requested {
+        &self.requested
+    }
+
     /// The parameters every panel shows (requested; confirmed once applied).
     pub fn params(&self) -> Params {
         self.requested.params
     }
 
-    pub fn requested(&self) -> &Requested {
-        &self.requested
+    /// The latest state the simulation reported; None before the first.
+    pub fn live(&self) -> Option<&Live> {
+        self.live.as_ref()
+    }
+
+    pub fn view(&self) -> &ViewSettings {
+        &self.view
+    }
+
+    /// The view settings, to change (plain values, nothing to validate).
+    pub fn view_mut(&mut self) -> &mut ViewSettings {
+        &mut self.view
+    }
+
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+
+    pub fn cost(&self) -> &CostMeter {
+        &self.cost
+    }
+
+    /// The regime map and the classification of the current point.
+    pub fn analysis(&self) -> &Analysis {
+        &self.analysis
+    }
+
+    /// The last error, shown until dismissed.
+    pub fn error(&self) -> Option<&AppError> {
+        self.error.as_ref()
     }
 
     /// Whether the simulation has applied everything the UI sent.
@@ -165,13 +265,59 @@ impl Session {
             .is_some_and(|l| l.generation == self.requested.generation)
     }
 
-    fn send(&mut self, cmd: SimCommand) {
-        match self.sim.as_ref().and_then(|s| s.send(cmd)) {
-            Some(g) => self.requested.generation = g,
-            None => self.error = Some(AppError::Thread("the simulation thread has stopped".into())),
+    /// Whether the simulation said it fell behind in the last second.
+    pub fn is_behind(&self) -> bool {
+        self.live
+            .and_then(|l| l.behind_at)
+            .is_some_and(|at| at.elapsed() < Duration::from_secs(1))
+    }
+
+    /// Whether the simulation thread is running.
+    pub fn sim_alive(&self) -> bool {
+        self.sim.as_ref().is_some_and(|s| s.is_alive())
+    }
+
+    /// Whether the simulation is running (not paused) as far as the UI knows.
+    pub fn running(&self) -> bool {
+        !self.requested.paused && self.sim_alive()
+    }
+
+    /// The scene as it stands now: the requested set and the view settings
+    /// over what the file said (its title, description, map region and
+    /// initial state).
+    pub fn current_scene(&self) -> Scene {
+        let r = &self.requested;
+        Scene {
+            params: r.params,
+            // The ratios are already in the parameters (m2, k2).
+            ratios: None,
+            sim: r.config,
+            speed: r.speed,
+            effects: r.effects,
+            magnification: self.view.magnification,
+            trace_window: self.view.trace_window,
+            panels: self.view.panels,
+            ..self.scene.clone()
         }
     }
 
+    /// Writes [`Session::current_scene`] as TOML; it reopens identically.
+    pub fn save_scene(&self, path: &std::path::Path) -> Result<(), AppError> {
+        let err = |why: String| AppError::Save {
+            path: path.display().to_string(),
+            why,
+        };
+        let text = self
+            .current_scene()
+            .to_toml()
+            .map_err(|e| err(e.to_string()))?;
+        std::fs::write(path, text).map_err(|e| err(e.to_string()))
+    }
+}
+
+/// What the panels change: each command validates, updates the requested
+/// set and sends it on.
+impl Session {
     /// Switches to another scene; the current one stays if `scene` fails.
     pub fn load_scene(&mut self, name_or_path: &str) {
         match Scene::load(name_or_path) {
@@ -180,15 +326,15 @@ impl Session {
         }
     }
 
-    /// Replaces the scene (parameters, speed, view) and restarts the run.
+    /// Replaces the scene (parameters, effects, speed, view) and restarts
+    /// the run; the pause stays as it is.
     pub fn set_scene(&mut self, scene: Scene, name: &str) {
-        self.requested.params = scene.params;
-        self.requested.config = scene.sim;
-        self.requested.speed = scene.speed;
-        self.view = ViewSettings {
-            magnification: scene.magnification,
-            trace_window: scene.trace_window,
+        self.requested = Requested {
+            paused: self.requested.paused,
+            generation: self.requested.generation,
+            ..Requested::of(&scene, false)
         };
+        self.view = ViewSettings::of(&scene);
         self.scene_name = name.to_string();
         self.send(SimCommand::Load {
             params: scene.params,
@@ -202,7 +348,6 @@ impl Session {
         self.cost = CostMeter::default();
         self.error = None;
         self.scene_serial += 1;
-        self.map_view = None;
     }
 
     /// Applies edited parameters (validated first; a bad value is refused
@@ -220,11 +365,11 @@ impl Session {
     /// Switches the effects (the Parameters panel's impact switch, gap and
     /// restitution): validated first, then the simulation continues from
     /// its state with them (from the scene's start where the striker would
-    /// be inside the new gap), and the analysis follows the scene's effects.
+    /// be inside the new gap), and the analysis follows them.
     pub fn apply_effects(&mut self, effects: Effects) {
         match effects.validate() {
             Ok(()) => {
-                self.scene.effects = effects;
+                self.requested.effects = effects;
                 let fallback = self.scene.initial_state();
                 self.send(SimCommand::SetEffects { effects, fallback });
             }
@@ -268,6 +413,24 @@ impl Session {
         self.cost = CostMeter::default();
     }
 
+    /// The region the map panel shows (its zoom at its pixel resolution):
+    /// the map is computed there from the next [`Session::update`] on.
+    pub fn set_map_region(&mut self, region: MapExtent) {
+        self.requested.map_region = Some(region);
+    }
+
+    /// Shows `e` in the error bar (a failure the session did not see).
+    pub fn report(&mut self, e: AppError) {
+        self.error = Some(e);
+    }
+
+    pub fn dismiss_error(&mut self) {
+        self.error = None;
+    }
+}
+
+/// Driving: the per-frame logic, and the headless waits.
+impl Session {
     /// The per-frame logic: takes in whatever the simulation and the
     /// analysis sent (never blocking) and starts the analysis the visible
     /// panels need. True when something new arrived (a frame is due).
@@ -297,13 +460,14 @@ impl Session {
     /// Starts the background analysis the visible panels need (a no-op
     /// when it was asked for these parameters already).
     fn request_analysis(&mut self) {
-        let panels = self.scene.panels;
-        let p = self.requested.params;
-        let impact = self.scene.effects.impact;
-        let extent = map_extent(self.map_view.unwrap_or(self.scene.map), impact.is_some());
-        let asked = self
-            .analysis
-            .request_with(&p, impact, &extent, panels.map, panels.readout);
+        let panels = self.view.panels;
+        let r = &self.requested;
+        let impact = r.effects.impact;
+        let region = r.map_region.unwrap_or(self.scene.map);
+        let extent = map_extent(region, impact.is_some());
+        let asked =
+            self.analysis
+                .request_with(&r.params, impact, &extent, panels.map, panels.readout);
         if let Err(e) = asked {
             self.error = Some(AppError::Thread(e));
         }
@@ -401,53 +565,6 @@ impl Session {
                 "the analysis did not finish within {timeout:?}"
             )))
         }
-    }
-
-    /// The scene as it stands now: the requested parameters, integrator,
-    /// speed and view over what the file said (effects, panels, map
-    /// region and initial state are the scene's own).
-    pub fn current_scene(&self) -> Scene {
-        let r = &self.requested;
-        Scene {
-            params: r.params,
-            // The ratios are already in the parameters (m2, k2).
-            ratios: None,
-            sim: r.config,
-            speed: r.speed,
-            magnification: self.view.magnification,
-            trace_window: self.view.trace_window,
-            ..self.scene.clone()
-        }
-    }
-
-    /// Writes [`Session::current_scene`] as TOML; it reopens identically.
-    pub fn save_scene(&self, path: &std::path::Path) -> Result<(), AppError> {
-        let err = |why: String| AppError::Save {
-            path: path.display().to_string(),
-            why,
-        };
-        let text = self
-            .current_scene()
-            .to_toml()
-            .map_err(|e| err(e.to_string()))?;
-        std::fs::write(path, text).map_err(|e| err(e.to_string()))
-    }
-
-    /// Whether the simulation said it fell behind in the last second.
-    pub fn is_behind(&self) -> bool {
-        self.live
-            .and_then(|l| l.behind_at)
-            .is_some_and(|at| at.elapsed() < Duration::from_secs(1))
-    }
-
-    /// Whether the simulation thread is running.
-    pub fn sim_alive(&self) -> bool {
-        self.sim.as_ref().is_some_and(|s| s.is_alive())
-    }
-
-    /// Whether the simulation is running (not paused) as far as the UI knows.
-    pub fn running(&self) -> bool {
-        !self.requested.paused && self.sim_alive()
     }
 
     /// Headless or tests: waits until the simulation reports `pred`.

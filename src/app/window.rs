@@ -485,7 +485,7 @@ impl ApplicationHandler for Handler {
         }
         let now = Instant::now();
         // A running analysis shows its progress a few times a second.
-        if self.app.session.analysis.busy() && now >= self.pacing.earliest + PROGRESS_EVERY {
+        if self.app.session.analysis().busy() && now >= self.pacing.earliest + PROGRESS_EVERY {
             self.pacing.dirty = true;
         }
         if self.pacing.due(now) {
@@ -495,7 +495,7 @@ impl ApplicationHandler for Handler {
                 g.window.request_redraw();
             }
         }
-        let running = self.app.session.running() || self.app.session.analysis.busy();
+        let running = self.app.session.running() || self.app.session.analysis().busy();
         let wake = self.pacing.next_wake(now, running);
         event_loop.set_control_flow(ControlFlow::WaitUntil(wake));
     }

@@ -90,7 +90,7 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
         if cfg_changed {
             app.apply_config(cfg);
         }
-        let effects = app.scene.effects;
+        let effects = app.requested().effects;
         ui.label(format!(
             "effects: striker {}, energy audit {}",
             on_off(effects.striker),
@@ -99,13 +99,14 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
         impact_controls(app, ui);
         ui.separator();
         ui.heading("View");
+        let view = app.view_mut();
         ui.add(
-            egui::Slider::new(&mut app.view.magnification, 1.0..=1000.0)
+            egui::Slider::new(&mut view.magnification, 1.0..=1000.0)
                 .logarithmic(true)
                 .text("magnification"),
         );
         ui.add(
-            egui::Slider::new(&mut app.view.trace_window, 0.5..=60.0)
+            egui::Slider::new(&mut view.trace_window, 0.5..=60.0)
                 .logarithmic(true)
                 .text("trace window (s)"),
         );
@@ -115,7 +116,7 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
 /// The impact switch (needs the striker) and, when on, the gap and
 /// restitution sliders; a change reaches the simulation and the analysis.
 fn impact_controls(app: &mut Session, ui: &mut egui::Ui) {
-    let mut effects = app.scene.effects;
+    let mut effects = app.requested().effects;
     let mut on = effects.impact.is_some();
     let switch = ui.add_enabled(effects.striker, egui::Checkbox::new(&mut on, "impacts"));
     let mut changed = switch.changed();
@@ -131,7 +132,7 @@ fn impact_controls(app: &mut Session, ui: &mut egui::Ui) {
         );
     }
     effects.impact = on.then_some(law);
-    if changed && effects != app.scene.effects {
+    if changed && effects != app.requested().effects {
         app.apply_effects(effects);
     }
 }

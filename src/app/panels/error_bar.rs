@@ -8,7 +8,7 @@ pub struct ErrorBar;
 
 impl Panel for ErrorBar {
     fn ui(&mut self, ui: &mut egui::Ui, s: &mut Session) {
-        let Some(message) = s.error.as_ref().map(|e| e.to_string()) else {
+        let Some(message) = s.error().map(|e| e.to_string()) else {
             return;
         };
         ui.horizontal(|ui| {
@@ -18,7 +18,7 @@ impl Panel for ErrorBar {
                 format!("Error: {message}"),
             );
             if ui.small_button("dismiss").clicked() {
-                s.error = None;
+                s.dismiss_error();
             }
         });
     }

@@ -16,10 +16,10 @@ const FLASH_WALL: f64 = 0.15;
 /// The anvil's state at time t: the gap, a flash fading over FLASH_WALL
 /// after the last impact, and whether the two are held in contact.
 fn impact_view(app: &Session, t: f64) -> Option<ImpactView> {
-    let law = app.scene.effects.impact?;
+    let law = app.requested().effects.impact?;
     let span = FLASH_WALL * app.requested().speed.max(1e-6);
     let last = app
-        .history
+        .history()
         .events
         .iter()
         .rev()
@@ -28,7 +28,7 @@ fn impact_view(app: &Session, t: f64) -> Option<ImpactView> {
     Some(ImpactView {
         gap: law.gap,
         flash,
-        contact: app.live.is_some_and(|l| l.in_contact),
+        contact: app.live().is_some_and(|l| l.in_contact),
     })
 }
 
@@ -47,17 +47,17 @@ impl Panel for MechanismPanel {
 fn show(frame: &mut MechanismFrame, app: &Session, ui: &mut egui::Ui) {
     let rect = ui.available_rect_before_wrap();
     let _ = ui.allocate_rect(rect, egui::Sense::hover());
-    let (x, mode, t) = match app.live {
+    let (x, mode, t) = match app.live() {
         Some(l) => (l.x, l.mode, l.t),
-        None => (app.scene.initial_state(), Mode::Stick, 0.0),
+        None => (app.scene().initial_state(), Mode::Stick, 0.0),
     };
     let input = MechanismInput {
         x,
         mode,
         v: app.params().v,
         t,
-        magnification: app.view.magnification,
-        striker: app.scene.effects.striker,
+        magnification: app.view().magnification,
+        striker: app.requested().effects.striker,
         impact: impact_view(app, t),
     };
     frame.build(&input);
@@ -84,11 +84,11 @@ fn show(frame: &mut MechanismFrame, app: &Session, ui: &mut egui::Ui) {
     }
     let mut legend = format!(
         "displacements drawn x{:.0}   body: blue stick, orange slip+, red slip-   x1 = {}, x2 = {}",
-        app.view.magnification,
+        app.view().magnification,
         crate::units::quantity(Some(x[0]), "m"),
         crate::units::quantity(Some(x[2]), "m")
     );
-    if let Some(law) = app.scene.effects.impact {
+    if let Some(law) = app.requested().effects.impact {
         legend += &format!(
             "\nanvil on the body: the striker hits it at x2 - x1 = {} (flash), red while held in contact",
             crate::units::quantity(Some(law.gap), "m")

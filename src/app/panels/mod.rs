@@ -47,4 +47,10 @@ impl Panels {
             ..Default::default()
         }
     }
+
+    /// Lets the panels whose state belongs to a scene follow a scene load
+    /// (the per-frame logic calls it after [`Session::update`]).
+    pub fn follow(&mut self, session: &Session) {
+        self.map.follow(session);
+    }
 }

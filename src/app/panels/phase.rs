@@ -42,10 +42,10 @@ impl Panel for Phase {
 }
 
 fn portrait(app: &Session, ui: &mut egui::Ui, id: &str, k: usize, surface: Option<f64>) {
-    let t_now = app.live.map_or(0.0, |l| l.t);
+    let t_now = app.live().map_or(0.0, |l| l.t);
     let t0 = t_now - TRAIL;
     let pts: Vec<(f64, [f64; 2], Mode)> = app
-        .history
+        .history()
         .since_thinned(t0, 4000)
         .map(|s| (s.t, [s.x[k] * 1e3, s.x[k + 1]], s.mode))
         .collect();

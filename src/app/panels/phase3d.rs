@@ -44,10 +44,10 @@ impl Phase3dPanel {
                 self.camera.zoom(scroll);
             }
         }
-        let t_now = s.live.map_or(0.0, |l| l.t);
-        let window = s.view.trace_window;
+        let t_now = s.live().map_or(0.0, |l| l.t);
+        let window = s.view().trace_window;
         let points: Vec<PhasePoint> = s
-            .history
+            .history()
             .since_thinned(t_now - window, MAX_POINTS)
             .map(|q| (q.t, q.x[0], q.x[1]))
             .collect();

@@ -45,7 +45,7 @@ fn show(app: &Session, ui: &mut egui::Ui) {
 
 /// The multipliers' moduli, largest first (below 1: a stable cycle).
 fn moduli(app: &Session, ui: &mut egui::Ui) {
-    let Some(Ok(k)) = app.analysis.classification().map(|c| &c.result) else {
+    let Some(Ok(k)) = app.analysis().classification().map(|c| &c.result) else {
         return;
     };
     let mut m: Vec<f64> = k.multipliers.iter().map(|z| z.norm()).collect();
@@ -61,10 +61,10 @@ fn moduli(app: &Session, ui: &mut egui::Ui) {
 /// The classification and the cost: a few lines of text, then a table of
 /// named figures.
 fn figures(app: &Session, ui: &mut egui::Ui) {
-    let t_now = app.live.map_or(0.0, |l| l.t);
+    let t_now = app.live().map_or(0.0, |l| l.t);
     let mut rows: Vec<(&str, String)> = Vec::new();
     let here = app.params();
-    let classification = app.analysis.classification();
+    let classification = app.analysis().classification();
     if let Some(c) = classification.filter(|c| c.params != here) {
         ui.small(format!(
             "for v = {}, mu = {} (the current point is being classified)",
@@ -77,7 +77,7 @@ fn figures(app: &Session, ui: &mut egui::Ui) {
             Ok(k) => {
                 // The classification follows the impact effect; one made
                 // before a switch says which model it is of.
-                if c.impact != app.scene.effects.impact {
+                if c.impact != app.requested().effects.impact {
                     ui.small(match c.impact {
                         Some(_) => "with the previous impact settings:",
                         None => "without impacts:",
@@ -105,23 +105,23 @@ fn figures(app: &Session, ui: &mut egui::Ui) {
     }
     rows.push((
         "switches",
-        quantity(Some(app.history.switch_rate(t_now, 5.0)), "/s"),
+        quantity(Some(app.history().switch_rate(t_now, 5.0)), "/s"),
     ));
-    if app.scene.effects.impact.is_some() {
+    if app.requested().effects.impact.is_some() {
         let p = app.params();
         let f = app
-            .history
+            .history()
             .impact_figures(t_now, 5.0, p.m1 * p.m2 / (p.m1 + p.m2));
         rows.push(("impacts", quantity(Some(f.per_second), "/s")));
         rows.push(("last w-", quantity(f.last_velocity, "m/s")));
         rows.push(("delivered", quantity(Some(f.delivered_power), "W")));
     }
-    match app.cost.cost() {
+    match app.cost().cost() {
         Some(c) => {
             rows.push(("steps", quantity(Some(c.steps_per_s), "/sim s")));
             rows.push(("RHS evals", quantity(Some(c.rhs_per_s), "/sim s")));
             rows.push(("rejected", quantity(Some(100.0 * c.rejected_fraction), "%")));
-            let live = app.drive == Drive::Live;
+            let live = app.drive() == Drive::Live;
             let factor = c.real_time_factor.filter(|_| live);
             rows.push(("real time x", quantity(factor, "")));
             let cpu = c.cpu.filter(|_| live).map(|f| 100.0 * f);
@@ -155,7 +155,7 @@ fn multipliers(app: &Session, ui: &mut egui::Ui) {
     {
         ui.label("Floquet multipliers");
         let mults: Vec<[f64; 2]> = app
-            .analysis
+            .analysis()
             .classification()
             .and_then(|c| c.result.as_ref().ok())
             .map(|k| k.multipliers.iter().map(|z| [z.re, z.im]).collect())

@@ -67,8 +67,8 @@ pub fn resample(samples: &[&Sample], n: usize, min_span: f64) -> Option<LiveSign
 
 /// The session's trace window, resampled.
 pub fn live_signal(s: &Session) -> Option<LiveSignal> {
-    let t_now = s.live.map(|l| l.t)?;
-    let samples: Vec<&Sample> = s.history.since(t_now - s.view.trace_window).collect();
+    let t_now = s.live()?.t;
+    let samples: Vec<&Sample> = s.history().since(t_now - s.view().trace_window).collect();
     resample(&samples, N, MIN_SPAN)
 }
 

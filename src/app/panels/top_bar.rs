@@ -23,11 +23,11 @@ fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
         ui.strong("stickslip");
         let mut picked = None;
         egui::ComboBox::from_id_salt("scene_picker")
-            .selected_text(app.scene_name.as_str())
+            .selected_text(app.scene_name())
             .show_ui(ui, |ui| {
                 for (name, _) in SHIPPED {
                     if ui
-                        .selectable_label(app.scene_name == *name, *name)
+                        .selectable_label(app.scene_name() == *name, *name)
                         .clicked()
                     {
                         picked = Some(name.to_string());
@@ -83,12 +83,12 @@ fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
             app.set_speed(speed);
         }
         ui.separator();
-        if let Some(live) = app.live {
+        if let Some(live) = app.live() {
             let clock = egui::RichText::new(format!("t = {}", crate::units::clock(live.t)));
             ui.add(egui::Label::new(clock.monospace()).wrap_mode(egui::TextWrapMode::Extend));
             ui.colored_label(colour(live.mode), live.mode.name());
         }
-        if app.drive == Drive::Live && app.is_behind() {
+        if app.drive() == Drive::Live && app.is_behind() {
             let [r, g, b] = crate::theme::WARNING;
             ui.colored_label(
                 egui::Color32::from_rgb(r, g, b),
@@ -97,7 +97,7 @@ fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
             .on_hover_text("the backlog is dropped; lower the speed or loosen the tolerance");
         }
     });
-    ui.label(egui::RichText::new(app.scene.title.as_str()).small());
+    ui.label(egui::RichText::new(app.scene().title.as_str()).small());
 }
 
 /// Saves to the path in the field (a default name when it is empty).
@@ -107,7 +107,7 @@ fn save(scene_path: &mut String, app: &mut Session) {
     }
     let path = std::path::PathBuf::from(scene_path.trim());
     if let Err(e) = app.save_scene(&path) {
-        app.error = Some(e);
+        app.report(e);
     }
 }
 

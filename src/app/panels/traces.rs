@@ -93,16 +93,16 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
             ui.label("traces");
         }
         for w in WINDOWS {
-            let on = (app.view.trace_window - w).abs() < 1e-9;
+            let on = (app.view().trace_window - w).abs() < 1e-9;
             if ui.selectable_label(on, format!("{w} s")).clicked() {
-                app.view.trace_window = w;
+                app.view_mut().trace_window = w;
             }
         }
     });
-    let t_now = app.live.map_or(0.0, |l| l.t);
-    let t0 = t_now - app.view.trace_window;
+    let t_now = app.live().map_or(0.0, |l| l.t);
+    let t0 = t_now - app.view().trace_window;
     let t1 = t_now.max(t0 + 1e-3);
-    let samples: Vec<&Sample> = app.history.since_thinned(t0, MAX_POINTS).collect();
+    let samples: Vec<&Sample> = app.history().since_thinned(t0, MAX_POINTS).collect();
     let gap = ui.spacing().item_spacing.y;
     let n = STACKS.len() as f32;
     let height = ((ui.available_height() - gap * (n - 1.0)) / n).max(MIN_PLOT_HEIGHT);

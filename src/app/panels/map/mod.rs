@@ -62,6 +62,8 @@ pub struct MapPanel {
     pub export_path: String,
     /// What the last export did, or why it failed.
     pub export_status: Option<Result<String, String>>,
+    /// The session's scene load this state belongs to.
+    scene_serial: u64,
 }
 
 /// The plot box of an extent: its cells' edges.
@@ -95,24 +97,36 @@ impl Panel for MapPanel {
 }
 
 impl MapPanel {
+    /// Starts afresh (no zoom, picture or export state) once the session
+    /// has loaded another scene: all of it was about the old one.
+    pub fn follow(&mut self, session: &Session) {
+        let serial = session.scene_serial();
+        if serial != self.scene_serial {
+            *self = Self {
+                scene_serial: serial,
+                ..Self::default()
+            };
+        }
+    }
+
     /// The box shown: the zoom, or the scene's extent.
     pub fn view(&self, app: &Session) -> ViewBox {
         self.zoom
             .current()
-            .unwrap_or_else(|| view_of(&app.scene.map))
+            .unwrap_or_else(|| view_of(&app.scene().map))
     }
 
     fn show(&mut self, app: &mut Session, ui: &mut egui::Ui) {
         ui.heading("Regime map (v, mu)");
-        let shown: Option<Arc<MapResult>> = match app.analysis.map() {
+        let shown: Option<Arc<MapResult>> = match app.analysis().map() {
             Some(Ok(m)) => Some(m.clone()),
             _ => None,
         };
-        let map_error = match app.analysis.map() {
+        let map_error = match app.analysis().map() {
             Some(Err(e)) => Some(format!("regime map failed: {e}")),
             _ => None,
         };
-        let current = app.analysis.map_is_current();
+        let current = app.analysis().map_is_current();
         self.toolbar(ui, shown.as_deref(), current);
         let view = self.view(app);
         let here = [app.params().v, app.params().mu];
@@ -269,7 +283,8 @@ impl MapPanel {
         }
     }
 
-    /// Asks for the map of the box shown at the plot's pixel resolution.
+    /// Asks for the map of the box shown at the plot's pixel resolution
+    /// (the session computes it from its next update on).
     fn request(
         &self,
         app: &mut Session,
@@ -281,9 +296,7 @@ impl MapPanel {
         let frame = transform.frame();
         let side = |points: f32| ((points * ppp).round() as usize).clamp(MIN_SIDE, MAX_SIDE);
         let extent = extent_of(view, side(frame.width()), side(frame.height()));
-        if app.map_view != Some(extent) {
-            app.map_view = Some(extent);
-        }
+        app.set_map_region(extent);
     }
 
     /// Click: set (v, mu); drag: a zoom box, applied when released (a

@@ -13,6 +13,8 @@ use super::{spring_force, Friction, Mode, Params, State};
 pub struct Field {
     p: Params,
     law: Friction,
+    /// mu m1 g.
+    normal: f64,
     inv_m1: f64,
     inv_m2: f64,
 }
@@ -21,6 +23,7 @@ impl Field {
     pub fn new(p: Params) -> Self {
         Self {
             law: p.friction_law(),
+            normal: p.static_friction(),
             inv_m1: 1.0 / p.m1,
             inv_m2: 1.0 / p.m2,
             p,
@@ -39,13 +42,13 @@ impl Field {
     /// stick, where the force is the constraint's).
     #[inline]
     pub fn slip(&self, mode: Mode, x: &State) -> f64 {
-        self.p.slip_friction(&self.law, mode, x[1] + self.p.v)
+        self.law.slip_force(self.normal, mode, x[1] + self.p.v)
     }
 
     /// dFr/dy of a slip mode's branch at x.
     #[inline]
     pub fn slip_slope(&self, mode: Mode, x: &State) -> f64 {
-        self.p.slip_friction_slope(&self.law, mode, x[1] + self.p.v)
+        self.law.slip_slope(self.normal, mode, x[1] + self.p.v)
     }
 
     /// The friction force on the body in `mode`, with `spring` the force the
@@ -66,7 +69,7 @@ impl Field {
         match mode {
             Mode::Stick => [-self.p.v, 0.0],
             _ => {
-                let fr = self.p.slip_friction(&self.law, mode, x1dot + self.p.v);
+                let fr = self.law.slip_force(self.normal, mode, x1dot + self.p.v);
                 [x1dot, (-spring - fr) * self.inv_m1]
             }
         }

@@ -6,7 +6,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{ModelError, Params};
+use super::{Mode, ModelError, Params};
 
 /// A friction characteristic phi(y) for y != 0 (odd, phi(0+) = 1).
 pub trait FrictionLaw {
@@ -80,6 +80,28 @@ impl Friction {
                 inv_vs: 1.0 / stribeck_velocity,
             },
         }
+    }
+
+    /// The friction force of a slip mode's smooth branch at relative
+    /// velocity y under the normal-force scale n = mu m1 g: n phi(y) in
+    /// slip+, -n phi(-y) in slip-, each extended past y = 0 (0 in stick,
+    /// where the force is the constraint's). The one place the branches
+    /// are written.
+    #[inline]
+    pub fn slip_force(&self, n: f64, mode: Mode, y: f64) -> f64 {
+        match mode {
+            Mode::SlipPos => n * self.magnitude(y),
+            Mode::SlipNeg => -n * self.magnitude(-y),
+            Mode::Stick => 0.0,
+        }
+    }
+
+    /// dFr/dy of a slip mode's branch: both are mirror images of phi+, so
+    /// the slope is n phi+'(|y|).
+    #[inline]
+    pub fn slip_slope(&self, n: f64, mode: Mode, y: f64) -> f64 {
+        let a = if mode == Mode::SlipPos { y } else { -y };
+        n * self.magnitude_slope(a)
     }
 
     /// The magnitude part phi(|y|) for |y| > 0 (even function).

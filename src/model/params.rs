@@ -168,20 +168,14 @@ impl Params {
     /// hot loops resolve it once.
     #[inline]
     pub fn slip_friction(&self, law: &Friction, mode: Mode, y: f64) -> f64 {
-        let n = self.static_friction();
-        match mode {
-            Mode::SlipPos => n * law.magnitude(y),
-            Mode::SlipNeg => -n * law.magnitude(-y),
-            Mode::Stick => 0.0,
-        }
+        law.slip_force(self.static_friction(), mode, y)
     }
 
-    /// dFr/dy of a slip mode's smooth branch at relative velocity y: both
-    /// branches are mirror images of phi+, so the slope is n phi+'(|y|).
+    /// dFr/dy of a slip mode's smooth branch at relative velocity y (see
+    /// [`Friction::slip_slope`]).
     #[inline]
     pub fn slip_friction_slope(&self, law: &Friction, mode: Mode, y: f64) -> f64 {
-        let a = if mode == Mode::SlipPos { y } else { -y };
-        self.static_friction() * law.magnitude_slope(a)
+        law.slip_slope(self.static_friction(), mode, y)
     }
 
     /// The Jacobian of Eq. (1)'s field in `mode` at x (the slip modes'

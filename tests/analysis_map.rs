@@ -294,7 +294,7 @@ fn warm_map_reports_coexisting_attractors() {
                 ..p
             };
             let eq = equilibrium(&q).unwrap();
-            assert!(eq.stable && eq.eigenvalues.iter().all(|e| e[0] < 0.0));
+            assert!(eq.stable && eq.eigenvalues.iter().all(|e| e.re < 0.0));
             let cl = stickslip::analysis::classify(&q, &AnalysisOptions::default());
             let period = c.period.expect("the cycle's period");
             assert!(period > 0.0);

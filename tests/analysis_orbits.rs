@@ -56,7 +56,7 @@ fn slip_cycle_has_trivial_multiplier() {
     let d = o
         .multipliers
         .iter()
-        .map(|m| (m[0] - 1.0).hypot(m[1]))
+        .map(|m| (m - 1.0).norm())
         .fold(f64::INFINITY, f64::min);
     assert!(
         d < 1e-7,
@@ -75,18 +75,18 @@ fn stick_phase_gives_zero_multiplier() {
         let one = o
             .multipliers
             .iter()
-            .map(|m| (m[0] - 1.0).hypot(m[1]))
+            .map(|m| (m - 1.0).norm())
             .fold(f64::INFINITY, f64::min);
         let zero = o
             .multipliers
             .iter()
-            .map(|m| m[0].hypot(m[1]))
+            .map(|m| m.norm())
             .fold(f64::INFINITY, f64::min);
         assert!(one < 1e-7 && zero < 1e-10, "({v},{mu}) {:?}", o.multipliers);
         let zmap = o
             .map_multipliers
             .iter()
-            .map(|m| m[0].hypot(m[1]))
+            .map(|m| m.norm())
             .fold(f64::INFINITY, f64::min);
         assert!(zmap < 1e-10);
     }

@@ -168,7 +168,7 @@ fn gap_sweep_reads_the_regimes() {
         let mu = p.m1 * p.m2 / (p.m1 + p.m2);
         let w = q.impact_velocity;
         assert!((q.delivered_power - 0.5 * mu * w * w / t).abs() < 1e-9);
-        assert!(q.multipliers[0][0].hypot(q.multipliers[0][1]) < 1.0);
+        assert!(q.multipliers[0].norm() < 1.0);
     }
     assert_eq!(s.points[2].delivered_power, 0.0);
     assert!(gap_sweep(&p, 1.5, &[0.01], &AnalysisOptions::default()).is_err());

@@ -293,11 +293,7 @@ pub(crate) fn from_orbit(o: &PeriodicOrbit, regime: Regime, detail: String) -> C
         period: Some(o.period),
         min_y: o.min_y,
         stick_fraction: o.stick_fraction,
-        multipliers: o
-            .multipliers
-            .iter()
-            .map(|&[re, im]| nalgebra::Complex::new(re, im))
-            .collect(),
+        multipliers: o.multipliers.clone(),
         segments: o.segments.clone(),
     }
 }

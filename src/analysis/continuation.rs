@@ -15,6 +15,7 @@
 //!   first arrival on y = 0.
 
 use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
 use serde::Serialize;
 
 use crate::model::{Params, State};
@@ -317,7 +318,7 @@ pub struct BranchPoint {
     pub lambda: f64,
     pub x0: State,
     pub period: f64,
-    pub map_multipliers: Vec<[f64; 2]>,
+    pub map_multipliers: Vec<Complex64>,
     pub segments: Vec<String>,
     pub min_y: f64,
 }
@@ -389,11 +390,7 @@ pub fn continue_cycles(
         if dp.iter().any(|v| !v.is_finite()) {
             break;
         }
-        let mut mm: Vec<[f64; 2]> = dp
-            .complex_eigenvalues()
-            .iter()
-            .map(|c| [c.re, c.im])
-            .collect();
+        let mut mm: Vec<Complex64> = dp.complex_eigenvalues().iter().copied().collect();
         super::shooting::sort_by_modulus(&mut mm);
         branch.push(BranchPoint {
             lambda: z[3],
@@ -413,7 +410,7 @@ fn special_points(branch: &[BranchPoint]) -> Vec<SpecialPoint> {
     let count = |b: &BranchPoint, pos: bool| {
         b.map_multipliers
             .iter()
-            .filter(|m| m[1].abs() < 1e-9 && if pos { m[0] > 1.0 } else { m[0] < -1.0 })
+            .filter(|m| m.im.abs() < 1e-9 && if pos { m.re > 1.0 } else { m.re < -1.0 })
             .count()
     };
     for k in 1..branch.len() {
@@ -565,7 +562,10 @@ mod detector_tests {
             lambda,
             x0: [0.0; 4],
             period: 0.2,
-            map_multipliers: multipliers.to_vec(),
+            map_multipliers: multipliers
+                .iter()
+                .map(|&[re, im]| Complex64::new(re, im))
+                .collect(),
             segments: segments.iter().map(|s| s.to_string()).collect(),
             min_y: 0.1,
         }

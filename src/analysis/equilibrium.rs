@@ -1,6 +1,7 @@
 //! The slipping equilibrium of Eq. (1) and its linear stability.
 
 use nalgebra::Matrix4;
+use num_complex::Complex64;
 use serde::Serialize;
 
 use crate::model::{Params, State};
@@ -15,8 +16,8 @@ use super::AnalysisError;
 pub struct Equilibrium {
     pub x: State,
     pub jacobian: Mat4,
-    /// Eigenvalues [re, im], largest real part first.
-    pub eigenvalues: Vec<[f64; 2]>,
+    /// Eigenvalues (JSON: [re, im]), largest real part first.
+    pub eigenvalues: Vec<Complex64>,
     /// All real parts negative.
     pub stable: bool,
 }
@@ -34,7 +35,7 @@ pub fn equilibrium(p: &Params) -> Result<Equilibrium, AnalysisError> {
     let x = [x1, 0.0, x1, 0.0];
     let jacobian = mode_jacobian(p, Mode::SlipPos, &x);
     let eigenvalues = eigenvalues4(&jacobian);
-    let stable = eigenvalues.iter().all(|e| e[0] < 0.0);
+    let stable = eigenvalues.iter().all(|e| e.re < 0.0);
     Ok(Equilibrium {
         x,
         jacobian,
@@ -43,20 +44,16 @@ pub fn equilibrium(p: &Params) -> Result<Equilibrium, AnalysisError> {
     })
 }
 
-/// Eigenvalues of a 4x4 real matrix as [re, im], largest real part first.
+/// Eigenvalues of a 4x4 real matrix, largest real part first.
 /// (NaN entries, e.g. from a grazing saltation, give NaN eigenvalues:
 /// nalgebra's Schur iteration would not terminate on them.)
-pub(crate) fn eigenvalues4(m: &Mat4) -> Vec<[f64; 2]> {
+pub(crate) fn eigenvalues4(m: &Mat4) -> Vec<Complex64> {
     if m.iter().flatten().any(|v| !v.is_finite()) {
-        return vec![[f64::NAN; 2]; 4];
+        return vec![Complex64::new(f64::NAN, f64::NAN); 4];
     }
     let a = Matrix4::from_fn(|i, j| m[i][j]);
-    let mut ev: Vec<[f64; 2]> = a
-        .complex_eigenvalues()
-        .iter()
-        .map(|c| [c.re, c.im])
-        .collect();
-    ev.sort_by(|a, b| b[0].total_cmp(&a[0]).then(b[1].total_cmp(&a[1])));
+    let mut ev: Vec<Complex64> = a.complex_eigenvalues().iter().copied().collect();
+    ev.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
     ev
 }
 

@@ -64,7 +64,7 @@ fn jacobian_d(p: &Params, d: f64) -> Mat4 {
 }
 
 fn max_re(p: &Params, d: f64) -> f64 {
-    eigenvalues4(&jacobian_d(p, d))[0][0]
+    eigenvalues4(&jacobian_d(p, d))[0].re
 }
 
 /// The critical negative damping d* (1/s) where the equilibrium loses
@@ -119,7 +119,7 @@ pub fn hopf_point(p: &Params, v: f64) -> Option<HopfPoint> {
     let omega = eq
         .eigenvalues
         .iter()
-        .map(|e| e[1].abs())
+        .map(|e| e.im.abs())
         .fold(0.0, f64::max);
     let lyapunov = first_lyapunov(&q, &eq.jacobian, omega)?;
     let scale = q.g / q.vcr.powi(2);
@@ -251,7 +251,7 @@ mod tests {
             assert!((h.omega - w0).abs() < 1e-8 * w0);
             // A complex pair on the axis at the computed mu.
             let eq = equilibrium(&Params { v, mu: h.mu, ..p }).unwrap();
-            assert!(eq.eigenvalues[0][0].abs() < 1e-9 * w0);
+            assert!(eq.eigenvalues[0].re.abs() < 1e-9 * w0);
         }
         assert!(hopf_mu(&p, p.vcr).is_none() && hopf_mu(&p, 3.0).is_none());
         assert!(hopf_mu(&p, 0.0).is_none() && hopf_mu(&p, f64::NAN).is_none());
@@ -287,7 +287,7 @@ pub(crate) fn hopf_cycle_guess(
     let dmu = 1e-6 * h.mu;
     let re = |mu: f64| {
         equilibrium(&Params { mu, ..q0 })
-            .map(|e| e.eigenvalues[0][0])
+            .map(|e| e.eigenvalues[0].re)
             .unwrap_or(f64::NAN)
     };
     let slope = (re(h.mu + dmu) - re(h.mu - dmu)) / (2.0 * dmu);
@@ -324,7 +324,7 @@ mod growth_tests {
             // Both shooting engines (Filippov and smooth slip+) find the same cycle.
             assert!((c.period - o.period).abs() < 1e-9 * o.period);
             assert!(
-                c.map_multipliers.iter().all(|m| m[0].hypot(m[1]) < 1.0),
+                c.map_multipliers.iter().all(|m| m.norm() < 1.0),
                 "{:?}",
                 c.map_multipliers
             );

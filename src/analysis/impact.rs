@@ -19,6 +19,7 @@
 //! so instead of returning multipliers.
 
 use nalgebra::Matrix3;
+use num_complex::Complex64;
 use serde::Serialize;
 
 use crate::model::{Mat4, Params, State};
@@ -43,8 +44,8 @@ pub struct ImpactOrbit {
     pub monodromy: Mat4,
     /// The return map's Jacobian on (x1, x1', x2').
     pub map_jacobian: [[f64; 3]; 3],
-    /// Its eigenvalues [re, im], largest modulus first.
-    pub multipliers: Vec<[f64; 2]>,
+    /// Its eigenvalues (JSON: [re, im]), largest modulus first.
+    pub multipliers: Vec<Complex64>,
     pub stable: bool,
     /// Closing velocities w- of the impacts over one period (m/s).
     pub impact_velocities: Vec<f64>,
@@ -243,13 +244,9 @@ fn orbit_from(
     k: usize,
     iterations: usize,
 ) -> ImpactOrbit {
-    let mut multipliers: Vec<[f64; 2]> = dp
-        .complex_eigenvalues()
-        .iter()
-        .map(|c| [c.re, c.im])
-        .collect();
+    let mut multipliers: Vec<Complex64> = dp.complex_eigenvalues().iter().copied().collect();
     sort_by_modulus(&mut multipliers);
-    let stable = multipliers.iter().all(|m| m[0].hypot(m[1]) < 1.0);
+    let stable = multipliers.iter().all(|m| m.norm() < 1.0);
     let reduced = p.m1 * p.m2 / (p.m1 + p.m2);
     let velocities: Vec<f64> = r.seen.velocities.iter().take(k).copied().collect();
     let delivered = velocities
@@ -300,7 +297,7 @@ pub struct GapPoint {
     /// Energy of the blows per second (W): the drill's figure of merit.
     pub delivered_power: f64,
     /// Floquet multipliers of the periodic attractor (largest first).
-    pub multipliers: Vec<[f64; 2]>,
+    pub multipliers: Vec<Complex64>,
 }
 
 /// The gap study: what the impacts do as delta varies, with the grazing gap

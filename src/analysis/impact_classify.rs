@@ -55,11 +55,7 @@ pub fn classify_impacting(
         ),
         ImpactRegime::Periodic { orbit } if orbit.stable => Classification {
             period: Some(orbit.period),
-            multipliers: orbit
-                .multipliers
-                .iter()
-                .map(|&[re, im]| nalgebra::Complex::new(re, im))
-                .collect(),
+            multipliers: orbit.multipliers.clone(),
             ..base(impact_class(orbit.impacts), regime.label())
         },
         ImpactRegime::Periodic { orbit } => base(

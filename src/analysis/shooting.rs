@@ -25,6 +25,7 @@
 //! continuous (|F_s| = mu m1 g = Fr(0+)), so that saltation matrix is I.
 
 use nalgebra::Matrix3;
+use num_complex::Complex64;
 use serde::Serialize;
 
 use crate::model::{Params, State};
@@ -45,11 +46,11 @@ pub struct PeriodicOrbit {
     pub period: f64,
     /// Phi(T), saltation-corrected.
     pub monodromy: Mat4,
-    /// Eigenvalues of the monodromy [re, im], largest modulus first
-    /// (the trivial multiplier 1 included).
-    pub multipliers: Vec<[f64; 2]>,
+    /// Eigenvalues of the monodromy (JSON: [re, im]), largest modulus
+    /// first (the trivial multiplier 1 included).
+    pub multipliers: Vec<Complex64>,
     /// Eigenvalues of the 3x3 return-map Jacobian (the nontrivial ones).
-    pub map_multipliers: Vec<[f64; 2]>,
+    pub map_multipliers: Vec<Complex64>,
     /// All return-map multipliers inside the unit circle.
     pub stable: bool,
     /// Modes in order over one cycle from the section.
@@ -295,13 +296,9 @@ fn orbit_from(
 ) -> PeriodicOrbit {
     let mut multipliers = eigenvalues4(&r.phi);
     sort_by_modulus(&mut multipliers);
-    let mut map_multipliers: Vec<[f64; 2]> = dp
-        .complex_eigenvalues()
-        .iter()
-        .map(|c| [c.re, c.im])
-        .collect();
+    let mut map_multipliers: Vec<Complex64> = dp.complex_eigenvalues().iter().copied().collect();
     sort_by_modulus(&mut map_multipliers);
-    let stable = map_multipliers.iter().all(|m| m[0].hypot(m[1]) < 1.0);
+    let stable = map_multipliers.iter().all(|m| m.norm() < 1.0);
 
     PeriodicOrbit {
         x0: x,
@@ -318,10 +315,6 @@ fn orbit_from(
     }
 }
 
-pub(crate) fn sort_by_modulus(m: &mut [[f64; 2]]) {
-    m.sort_by(|a, b| {
-        b[0].hypot(b[1])
-            .total_cmp(&a[0].hypot(a[1]))
-            .then(b[1].total_cmp(&a[1]))
-    });
+pub(crate) fn sort_by_modulus(m: &mut [Complex64]) {
+    m.sort_by(|a, b| b.norm().total_cmp(&a.norm()).then(b.im.total_cmp(&a.im)));
 }

@@ -7,6 +7,7 @@
 //! cycle changes its segment sequence there.
 
 use nalgebra::{Matrix3, Vector3};
+use num_complex::Complex64;
 
 use crate::model::{Params, State};
 use crate::sim::effects::variational::Variational;
@@ -25,7 +26,7 @@ pub struct SlipCycle {
     /// Minimum of y = x1' + v over the cycle (negative: not a Filippov cycle).
     pub min_y: f64,
     /// Eigenvalues of the return map's Jacobian.
-    pub map_multipliers: Vec<[f64; 2]>,
+    pub map_multipliers: Vec<Complex64>,
 }
 
 pub(crate) struct SmoothReturn {
@@ -155,12 +156,7 @@ pub fn slip_cycle(
                 why: "singular Newton matrix".into(),
             })?;
         if res.amax() < opts.newton_tol * scale.max(1.0) || delta.amax() < 1e-12 * scale {
-            let mut mm: Vec<[f64; 2]> = r
-                .jac
-                .complex_eigenvalues()
-                .iter()
-                .map(|c| [c.re, c.im])
-                .collect();
+            let mut mm: Vec<Complex64> = r.jac.complex_eigenvalues().iter().copied().collect();
             super::shooting::sort_by_modulus(&mut mm);
             return Ok(SlipCycle {
                 x0: x,

@@ -4,6 +4,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use clap::Subcommand;
+use num_complex::Complex64;
 use serde::Serialize;
 
 use crate::analysis::{self, AnalysisError, AnalysisOptions, Criticality};
@@ -90,7 +91,7 @@ macro_rules! say {
 #[derive(Serialize)]
 struct EquilibriumJson<'a> {
     position: State,
-    eigenvalues: &'a [[f64; 2]],
+    eigenvalues: &'a [Complex64],
     stable: bool,
 }
 
@@ -129,7 +130,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             } else {
                 say!("equilibrium x = {:?}, stable = {}", eq.x, eq.stable);
                 for e in &eq.eigenvalues {
-                    say!("  eigenvalue {:+.6} {:+.6}i", e[0], e[1]);
+                    say!("  eigenvalue {:+.6} {:+.6}i", e.re, e.im);
                 }
                 Ok(())
             }
@@ -200,7 +201,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                     segs.join(" ")
                 );
                 for m in &o.multipliers {
-                    say!("  multiplier {:+.6} {:+.6}i", m[0], m[1]);
+                    say!("  multiplier {:+.6} {:+.6}i", m.re, m.im);
                 }
                 Ok(())
             }

@@ -226,7 +226,7 @@ pub fn settle(p: &Params, o: &SettleOptions) -> Result<SettleResult, AnalysisErr
     p.validate()?;
     o.validate()?;
     let eq = equilibrium(p)?;
-    let growth = eq.eigenvalues.first().map(|e| e[0]);
+    let growth = eq.eigenvalues.first().map(|e| e.re);
     let mut r = SettleResult {
         v: p.v,
         mu: p.mu,

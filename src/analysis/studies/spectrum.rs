@@ -225,13 +225,13 @@ fn summary(b: &BranchPoint) -> BranchSummary {
         most_negative_multiplier: b
             .map_multipliers
             .iter()
-            .filter(|m| m[1].abs() < 1e-9 && m[0] < 0.0)
-            .map(|m| m[0])
+            .filter(|m| m.im.abs() < 1e-9 && m.re < 0.0)
+            .map(|m| m.re)
             .fold(None, |a: Option<f64>, v| Some(a.map_or(v, |a| a.min(v)))),
         largest_modulus: b
             .map_multipliers
             .iter()
-            .map(|m| m[0].hypot(m[1]))
+            .map(|m| m.norm())
             .fold(0.0, f64::max),
         segments: b.segments.clone(),
         crossed: None,

@@ -65,7 +65,7 @@ fn csv(sweep: &GapSweep) -> String {
     s += "gap,regime,impacts_per_period,period,impact_velocity,impacts_per_second,delivered_power,max_multiplier\n";
     for p in &sweep.points {
         let opt = |v: Option<String>| v.unwrap_or_default();
-        let max_mult = p.multipliers.first().map(|m| m[0].hypot(m[1]));
+        let max_mult = p.multipliers.first().map(|m| m.norm());
         s += &format!(
             "{},{},{},{},{},{},{},{}\n",
             p.gap,

@@ -1,7 +1,7 @@
 //! Periodic orbits: monodromy, multipliers, periods (paper's Section 4 methods).
 
 use stickslip::analysis::*;
-use stickslip::model::{Params, State};
+use stickslip::model::{ParamName, Params, State};
 use stickslip::sim::effects::BodyStriker;
 use stickslip::sim::{EventKind, EventLog, Section, SimConfig, Simulator, Tolerance};
 
@@ -129,7 +129,7 @@ fn continuation_detects_sliding_bifurcation() {
     let p = Params::paper(2.0, 0.3);
     let o = attractor_orbit_for(&p, &opts()).unwrap();
     let (branch, special) =
-        continue_cycles(&p, ContinuationParam::Mu, o.x0, o.period, 1.0, 20, &opts()).unwrap();
+        continue_cycles(&p, ParamName::Mu, o.x0, o.period, 1.0, 20, &opts()).unwrap();
     assert!(branch.len() > 3);
     let gs = gs_curve(&p, &opts()).unwrap();
     let mu_gs = gs_mu(&gs, 2.0).unwrap();

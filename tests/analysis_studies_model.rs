@@ -5,8 +5,8 @@ use stickslip::analysis::studies::modes::{modes, ModeKind};
 use stickslip::analysis::studies::settle::{settle, SettleOptions};
 use stickslip::analysis::studies::spectrum::{doubling_scan, spectrum, SpectrumOptions};
 use stickslip::analysis::studies::RunSpec;
-use stickslip::analysis::{attractor_orbit_for, AnalysisOptions, ContinuationParam};
-use stickslip::model::Params;
+use stickslip::analysis::{attractor_orbit_for, AnalysisOptions};
+use stickslip::model::{ParamName, Params};
 use stickslip::scene::Scene;
 
 fn scene(name: &str) -> Params {
@@ -84,7 +84,7 @@ fn spectrum_fundamental_is_the_shooting_period() {
 fn period_doubling_at_beta_04_gamma_12() {
     let p = Params::paper(0.45, 0.8).with_ratios(0.4, 1.2);
     let opts = AnalysisOptions::default();
-    let scan = doubling_scan(&p, ContinuationParam::Mu, 1.0, 12, &opts).unwrap();
+    let scan = doubling_scan(&p, ParamName::Mu, 1.0, 12, &opts).unwrap();
     assert_eq!(scan.period_doublings.len(), 1, "{scan:?}");
     let [a, b] = scan.period_doublings[0];
     assert!(a > 0.9 && b < 1.05, "{a}..{b}");
@@ -151,14 +151,14 @@ fn doubled_orbit_reads_period_2() {
 fn continuation_in_gamma_finds_the_doubling() {
     let opts = AnalysisOptions::default();
     let p = Params::paper(0.45, 0.95).with_ratios(0.4, 1.2);
-    let scan = doubling_scan(&p, ContinuationParam::Gamma, -1.0, 3, &opts).unwrap();
+    let scan = doubling_scan(&p, ParamName::Gamma, -1.0, 3, &opts).unwrap();
     let [a, b] = *scan.period_doublings.first().expect("a doubling");
     assert!(b > 1.14 && a <= 1.2 + 1e-9, "{a}..{b}: {scan:?}");
     // b: the first branch point past the crossing.
     let past = b;
     let mu_pd = |gamma: f64| {
         let q = Params::paper(0.45, 0.8).with_ratios(0.4, gamma);
-        let s = doubling_scan(&q, ContinuationParam::Mu, 1.0, 6, &opts).unwrap();
+        let s = doubling_scan(&q, ParamName::Mu, 1.0, 6, &opts).unwrap();
         s.period_doublings
             .first()
             .copied()

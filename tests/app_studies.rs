@@ -11,9 +11,10 @@ mod app_common;
 
 use egui_kittest::kittest::Queryable;
 use egui_kittest::{Harness, SnapshotOptions, SnapshotResults};
-use stickslip::app::panels::studies::{StudyKind, SweepParam, SweepSpec};
+use stickslip::app::panels::studies::{StudyKind, SweepSpec};
 use stickslip::app::panels::tabs::AnalysisTab;
 use stickslip::app::{App, Drive, WINDOW_SIZE};
+use stickslip::model::ParamName;
 
 const WAIT: Duration = Duration::from_secs(120);
 
@@ -68,7 +69,7 @@ fn click_on_a_sweep_point_sets_the_parameter() {
         s.kind = StudyKind::Modes;
         s.sweeping = true;
         s.sweep = SweepSpec {
-            param: SweepParam::Gamma,
+            param: ParamName::Gamma,
             from: 0.9,
             to: 1.3,
             points: 3,
@@ -101,8 +102,8 @@ fn click_on_a_sweep_point_sets_the_parameter() {
 fn bad_input_shows_an_error_line() {
     let mut h = harness(app("default"));
     for (spec, says) in [
-        ((SweepParam::Gamma, 0.5, 1.0, 0), "at least one point"),
-        ((SweepParam::Gamma, -1.0, 1.0, 3), "gamma must be positive"),
+        ((ParamName::Gamma, 0.5, 1.0, 0), "at least one point"),
+        ((ParamName::Gamma, -1.0, 1.0, 3), "gamma must be positive"),
     ] {
         {
             let s = &mut h.state_mut().panels.studies;
@@ -188,7 +189,7 @@ fn new_panels_match_their_snapshots() {
     a.panels.tab = AnalysisTab::Studies;
     a.panels.studies.sweeping = true;
     a.panels.studies.sweep = SweepSpec {
-        param: SweepParam::Gamma,
+        param: ParamName::Gamma,
         from: 1.0,
         to: 1.4,
         points: 5,

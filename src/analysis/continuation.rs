@@ -18,7 +18,7 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
-use crate::model::{Params, State};
+use crate::model::{ParamName, Params, State};
 
 use super::shooting::{map_jacobian, return_map};
 use super::smooth::smooth_return;
@@ -30,39 +30,18 @@ pub(crate) trait Problem {
     fn eval(&self, z: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), AnalysisError>;
 }
 
-/// Which parameter a one-parameter continuation varies.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub enum ContinuationParam {
-    V,
-    Mu,
-    /// The frequency ratio omega2 / omega1 (k2 varies; m1, m2, k1 stay).
-    Gamma,
-}
-
-impl ContinuationParam {
-    /// The parameter's value in `p`.
-    pub fn value(self, p: &Params) -> f64 {
-        match self {
-            ContinuationParam::V => p.v,
-            ContinuationParam::Mu => p.mu,
-            ContinuationParam::Gamma => p.gamma(),
-        }
+/// `p` with `param` set to `lambda`, validated (v, beta and gamma must
+/// stay positive).
+fn params_in(param: ParamName, p: &Params, lambda: f64) -> Result<Params, AnalysisError> {
+    if matches!(param, ParamName::Beta | ParamName::Gamma) && !(lambda.is_finite() && lambda > 0.0)
+    {
+        return Err(AnalysisError::NotFound(format!(
+            "{} must stay positive",
+            param.name()
+        )));
     }
-
-    /// `p` with the parameter set to `lambda`, validated.
-    pub fn params_at(self, p: &Params, lambda: f64) -> Result<Params, AnalysisError> {
-        match self {
-            ContinuationParam::V => params_at(p, lambda, p.mu),
-            ContinuationParam::Mu => params_at(p, p.v, lambda),
-            ContinuationParam::Gamma => {
-                if !(lambda.is_finite() && lambda > 0.0) {
-                    return Err(AnalysisError::NotFound("gamma must stay positive".into()));
-                }
-                let q = p.with_ratios(p.beta(), lambda);
-                params_at(&q, q.v, q.mu)
-            }
-        }
-    }
+    let q = param.with(p, lambda);
+    params_at(&q, q.v, q.mu)
 }
 
 fn params_at(p: &Params, v: f64, mu: f64) -> Result<Params, AnalysisError> {
@@ -267,14 +246,14 @@ fn correct(
 /// Limit cycles of the Filippov system in one parameter: z = (x1, x2, x2', lambda).
 pub struct CycleProblem {
     pub p: Params,
-    pub param: ContinuationParam,
+    pub param: ParamName,
     pub rtol: f64,
     pub t_guess: std::cell::Cell<f64>,
 }
 
 impl CycleProblem {
     fn params(&self, lambda: f64) -> Result<Params, AnalysisError> {
-        self.param.params_at(&self.p, lambda)
+        params_in(self.param, &self.p, lambda)
     }
     fn residual(
         &self,
@@ -343,7 +322,7 @@ pub enum SpecialPoint {
 /// branch and the special points found on it.
 pub fn continue_cycles(
     p: &Params,
-    param: ContinuationParam,
+    param: ParamName,
     start: State,
     t_guess: f64,
     dir: f64,
@@ -351,7 +330,7 @@ pub fn continue_cycles(
     opts: &AnalysisOptions,
 ) -> Result<(Vec<BranchPoint>, Vec<SpecialPoint>), AnalysisError> {
     p.validate()?;
-    let lambda0 = param.value(p);
+    let lambda0 = param.get(p);
     let orbit = super::find_orbit(p, start, t_guess, opts)?;
     let prob = CycleProblem {
         p: *p,

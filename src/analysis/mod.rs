@@ -29,7 +29,7 @@ mod types;
 
 pub use adaptive_map::{refined_map, refined_map_levels, MapLevel, MapResult, MapStrategy};
 pub use classify::{attractor_orbit_for, classify, cycle_regime};
-pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
+pub use continuation::{continue_cycles, BranchPoint, SpecialPoint};
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibrium::{equilibrium, Equilibrium};
 pub use error::AnalysisError;

@@ -8,10 +8,12 @@ mod error;
 mod friction;
 mod mechanics;
 mod mode;
+mod param_name;
 mod params;
 
 pub use error::ModelError;
 pub use friction::{Friction, FrictionKind, FrictionLaw};
 pub use mechanics::{energy, spring_force, Mat4, State, DIM};
 pub use mode::Mode;
+pub use param_name::ParamName;
 pub use params::{Params, PAPER_C2, PAPER_G, PAPER_K1, PAPER_K2, PAPER_M1, PAPER_M2, PAPER_VCR};

@@ -7,11 +7,10 @@
 
 use serde::Serialize;
 
-use crate::model::{Params, State};
+use crate::model::{ParamName, Params, State};
 
 use super::super::{
-    attractor_orbit_for, continue_cycles, AnalysisError, AnalysisOptions, BranchPoint,
-    ContinuationParam, SpecialPoint,
+    attractor_orbit_for, continue_cycles, AnalysisError, AnalysisOptions, BranchPoint, SpecialPoint,
 };
 use super::poincare::{periodicity, Periodicity};
 use super::signal::{spectrum as amplitude_spectrum, Peak, Spectrum};
@@ -195,7 +194,7 @@ pub fn spectrum(p: &Params, o: &SpectrumOptions) -> Result<SpectrumResult, Analy
 /// A continuation of the attracting period-1 cycle.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DoublingScan {
-    pub param: ContinuationParam,
+    pub param: ParamName,
     pub branch: Vec<BranchSummary>,
     /// Parameter intervals [a, b] in which a multiplier passed through -1.
     pub period_doublings: Vec<[f64; 2]>,
@@ -243,7 +242,7 @@ fn summary(b: &BranchPoint) -> BranchSummary {
 /// [`continue_cycles`]).
 pub fn doubling_scan(
     p: &Params,
-    param: ContinuationParam,
+    param: ParamName,
     dir: f64,
     steps: usize,
     opts: &AnalysisOptions,
@@ -297,11 +296,7 @@ pub fn draw_scan(
     scan: &DoublingScan,
 ) -> Result<(), AnalysisError> {
     use super::plots::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
-    let name = match scan.param {
-        ContinuationParam::V => "v (m/s)",
-        ContinuationParam::Mu => "mu",
-        ContinuationParam::Gamma => "gamma",
-    };
+    let name = scan.param.label();
     let lam: Vec<f64> = scan.branch.iter().map(|b| b.lambda).collect();
     let (lo, hi) = lam
         .iter()
@@ -331,7 +326,7 @@ pub fn draw_scan(
                     .join(", ")
             }
         ),
-        x: name.into(),
+        x: name.clone(),
         y: "multiplier".into(),
         series: vec![
             Series::line("-1", vec![(lo, -1.0), (hi, -1.0)], GREY_, 1),
@@ -342,7 +337,7 @@ pub fn draw_scan(
     };
     let period = Panel {
         title: "period of the continued cycle".into(),
-        x: name.into(),
+        x: name.clone(),
         y: "period (s)".into(),
         series: vec![Series::line(
             "",

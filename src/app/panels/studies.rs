@@ -21,7 +21,7 @@ use crate::analysis::studies::RunSpec;
 use crate::analysis::AnalysisError;
 use crate::app::session::Session;
 use crate::app::worker::{Job, Worker};
-use crate::model::Params;
+use crate::model::{ParamName, Params};
 
 /// Most points of a sweep (each is a full study).
 pub const MAX_SWEEP_POINTS: usize = 200;
@@ -67,57 +67,10 @@ impl StudyKind {
     }
 }
 
-/// The parameter a sweep varies.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SweepParam {
-    V,
-    Mu,
-    Beta,
-    Gamma,
-}
-
-impl SweepParam {
-    pub const ALL: [SweepParam; 4] = [
-        SweepParam::V,
-        SweepParam::Mu,
-        SweepParam::Beta,
-        SweepParam::Gamma,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            SweepParam::V => "v",
-            SweepParam::Mu => "mu",
-            SweepParam::Beta => "beta",
-            SweepParam::Gamma => "gamma",
-        }
-    }
-
-    pub fn get(self, p: &Params) -> f64 {
-        match self {
-            SweepParam::V => p.v,
-            SweepParam::Mu => p.mu,
-            SweepParam::Beta => p.beta(),
-            SweepParam::Gamma => p.gamma(),
-        }
-    }
-
-    /// `p` with this parameter at `x` (beta and gamma through the
-    /// Section 6 ratios, keeping m1 and k1), not yet validated.
-    pub fn set(self, p: &Params, x: f64) -> Params {
-        match self {
-            SweepParam::V => Params { v: x, ..*p },
-            SweepParam::Mu => Params { mu: x, ..*p },
-            SweepParam::Beta => p.with_ratios(x, p.gamma()),
-            SweepParam::Gamma => p.with_ratios(p.beta(), x),
-        }
-    }
-}
-
 /// A sweep as the user sets it up.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SweepSpec {
-    pub param: SweepParam,
+    pub param: ParamName,
     pub from: f64,
     pub to: f64,
     pub points: usize,
@@ -149,10 +102,10 @@ impl SweepSpec {
                     i as f64 / (n - 1) as f64
                 };
                 let x = self.from + (self.to - self.from) * f;
-                if x <= 0.0 && self.param != SweepParam::Mu {
+                if x <= 0.0 && self.param != ParamName::Mu {
                     return Err(bad(format!("{name} must be positive, got {x}")));
                 }
-                let q = self.param.set(p, x);
+                let q = self.param.with(p, x);
                 q.validate()
                     .map_err(|e| bad(format!("{name} = {x}: {e}")))?;
                 Ok(q)
@@ -167,7 +120,7 @@ pub struct StudyRequest {
     pub kind: StudyKind,
     /// One set for a single run, several for a sweep.
     pub params: Vec<Params>,
-    pub sweep: Option<SweepParam>,
+    pub sweep: Option<ParamName>,
 }
 
 /// A finished study, ready to draw.
@@ -180,7 +133,7 @@ pub struct StudyOutcome {
     pub curves: Curves,
     /// A sweep's points (parameter, figure): the clickable ones.
     pub points: Vec<[f64; 2]>,
-    pub sweep: Option<SweepParam>,
+    pub sweep: Option<ParamName>,
     /// Lines of text under the plot.
     pub summary: Vec<String>,
     /// Why the study has no answer (shown as the error line), if so.
@@ -447,7 +400,7 @@ impl Default for StudiesPanel {
             kind: StudyKind::Spectrum,
             sweeping: false,
             sweep: SweepSpec {
-                param: SweepParam::Gamma,
+                param: ParamName::Gamma,
                 from: 0.8,
                 to: 1.4,
                 points: 7,
@@ -526,7 +479,7 @@ impl StudiesPanel {
                 egui::ComboBox::from_label("in")
                     .selected_text(self.sweep.param.name())
                     .show_ui(ui, |ui| {
-                        for q in SweepParam::ALL {
+                        for q in ParamName::SWEPT {
                             ui.selectable_value(&mut self.sweep.param, q, q.name());
                         }
                     });
@@ -624,7 +577,7 @@ impl StudiesPanel {
             })
             .min_by(|a, b| a.0.total_cmp(&b.0));
         if let Some((_, x)) = nearest.filter(|(d, _)| *d <= 12.0) {
-            session.apply_params(param.set(&session.params(), x));
+            session.apply_params(param.with(&session.params(), x));
         }
     }
 }

@@ -8,7 +8,7 @@ use clap::Args;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::model::Params;
+use crate::model::{ParamName, Params};
 
 use super::super::{parse_range, BodyArgs, CliError, Range};
 
@@ -64,7 +64,7 @@ pub struct StudyParams {
 #[derive(Debug, Clone)]
 pub struct Points {
     /// The swept flags and their values (at most `max_axes` of them).
-    pub axes: Vec<(&'static str, Vec<f64>)>,
+    pub axes: Vec<(ParamName, Vec<f64>)>,
     /// Row-major over `axes` (the last axis fastest).
     pub params: Vec<Params>,
 }
@@ -79,12 +79,12 @@ impl StudyParams {
     /// Every parameter point, validated; at most `max_axes` sweeps.
     pub fn points(&self, max_axes: usize) -> Result<Points, CliError> {
         let named = [
-            ("v", self.v),
-            ("mu", self.mu),
-            ("beta", self.beta),
-            ("gamma", self.gamma),
+            (ParamName::V, self.v),
+            (ParamName::Mu, self.mu),
+            (ParamName::Beta, self.beta),
+            (ParamName::Gamma, self.gamma),
         ];
-        let axes: Vec<(&'static str, Vec<f64>)> = named
+        let axes: Vec<(ParamName, Vec<f64>)> = named
             .iter()
             .filter_map(|(n, a)| match a {
                 Some(a @ Axis::Sweep(_)) => Some((*n, a.values())),

@@ -61,7 +61,7 @@ pub fn run(a: &LobesArgs) -> Result<(), CliError> {
     let results = collect(sweep("lobes", &pts.params, |p| lobes(p, &o)))?;
     if let Some(path) = &a.output.png {
         match pts.axes.first() {
-            Some((name, xs)) => draw_sweep(path, name, xs, &results)?,
+            Some((name, xs)) => draw_sweep(path, name.name(), xs, &results)?,
             None => draw(path, &results[0])?,
         }
     }

@@ -3,6 +3,7 @@
 use clap::Args;
 
 use crate::analysis::studies::modes::{draw_map, draw_motion, draw_sweep, modes, ModesResult};
+use crate::model::ParamName;
 
 use super::super::CliError;
 use super::common::{
@@ -58,8 +59,8 @@ pub fn run(a: &ModesArgs) -> Result<(), CliError> {
     if let Some(path) = &a.output.png {
         match pts.axes.as_slice() {
             [] => draw_motion(path, &results[0], a.span)?,
-            [(name, xs)] => draw_sweep(path, name, xs, &results)?,
-            [(b, _), (g, _)] if *b == "beta" && *g == "gamma" => draw_map(path, &results)?,
+            [(name, xs)] => draw_sweep(path, name.name(), xs, &results)?,
+            [(ParamName::Beta, _), (ParamName::Gamma, _)] => draw_map(path, &results)?,
             _ => {
                 return Err(CliError::Usage(
                     "the mode map is drawn over --beta A:B:N --gamma A:B:N".into(),

@@ -72,7 +72,7 @@ pub fn run(a: &SettleArgs) -> Result<(), CliError> {
         .collect::<Result<Vec<_>, _>>()?;
     if let Some(path) = &a.output.png {
         match pts.axes.first() {
-            Some((name, xs)) if !a.trace => draw_sweeps(path, &[(name, xs, &results)])?,
+            Some((name, xs)) if !a.trace => draw_sweeps(path, &[(name.name(), xs, &results)])?,
             _ => draw_traces(path, &results)?,
         }
     }

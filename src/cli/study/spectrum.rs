@@ -1,24 +1,18 @@
 //! `stickslip study spectrum`.
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 
 use crate::analysis::studies::spectrum::{
     doubling_scan, draw, draw_scan, spectrum, BranchSummary, SpectrumOptions, SpectrumResult,
 };
-use crate::analysis::{AnalysisOptions, ContinuationParam};
+use crate::analysis::AnalysisOptions;
+use crate::model::ParamName;
 
 use super::super::CliError;
 use super::common::{
     collect, emit, positive, single_failure, single_point_png, sweep, text, CsvRow, OutputArgs,
     RunArgs, StudyParams,
 };
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ContinueIn {
-    Mu,
-    V,
-    Gamma,
-}
 
 #[derive(Debug, Clone, Args)]
 pub struct SpectrumArgs {
@@ -34,7 +28,7 @@ pub struct SpectrumArgs {
     /// lambda,period,most_negative_multiplier,largest_modulus,segments,crossed
     /// (or the whole scan with --json); --png draws the multiplier.
     #[arg(long = "continue", value_enum)]
-    pub continue_in: Option<ContinueIn>,
+    pub continue_in: Option<ParamName>,
     /// Continuation steps.
     #[arg(long, default_value_t = 60, allow_hyphen_values = true)]
     pub steps: usize,
@@ -110,18 +104,13 @@ pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
                 "--continue takes a single parameter point".into(),
             ));
         }
-        let param = match c {
-            ContinueIn::Mu => ContinuationParam::Mu,
-            ContinueIn::V => ContinuationParam::V,
-            ContinueIn::Gamma => ContinuationParam::Gamma,
-        };
         let dir = if a.down { -1.0 } else { 1.0 };
         eprintln!(
             "spectrum: continuing the cycle in {c:?} ({} steps)",
             a.steps
         );
         let p = &pts.params[0];
-        let scan = doubling_scan(p, param, dir, a.steps, &AnalysisOptions::default())?;
+        let scan = doubling_scan(p, c, dir, a.steps, &AnalysisOptions::default())?;
         if let Some(path) = &a.output.png {
             draw_scan(path, p, &scan)?;
         }

@@ -28,6 +28,7 @@ pub mod model;
 pub mod plot;
 pub mod scene;
 pub mod sim;
+pub mod table;
 pub mod theme;
 pub mod units;
 

@@ -12,7 +12,7 @@ mod app_common;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use egui_plot::PlotPoint;
-use stickslip::analysis::{MapExtent, MAP_HEADER};
+use stickslip::analysis::{map_header, MapExtent};
 use stickslip::app::analysis::Analysis;
 use stickslip::app::{App, Drive};
 use stickslip::model::Params;
@@ -163,7 +163,7 @@ fn export_writes_csv_and_png() {
     let mut lines = text.lines();
     assert_eq!(
         lines.next(),
-        Some(format!("{MAP_HEADER},computed").as_str())
+        Some(format!("{},computed", map_header()).as_str())
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), ext.v.2 * ext.mu.2);

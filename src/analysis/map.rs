@@ -9,6 +9,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::model::Params;
+use crate::table::{csv_text, header_line, num, opt, Shown};
 
 use super::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
 
@@ -139,39 +140,38 @@ impl MapExtent {
     }
 }
 
-/// The columns of a brute-force map's CSV; adaptive maps add `computed`.
-pub const MAP_HEADER: &str = "v,mu,regime,period,min_y,stick_fraction";
+/// One line of a map's CSV; adaptive maps add `computed`.
+#[derive(Serialize, Default)]
+struct MapRow {
+    v: Shown<f64>,
+    mu: Shown<f64>,
+    regime: &'static str,
+    period: Option<Shown<f64>>,
+    min_y: Shown<f64>,
+    stick_fraction: Shown<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    computed: Option<bool>,
+}
 
-/// A map as CSV text, one line per cell (`{}` formatting: shortest
-/// round-trip digits), with the header if `header`; with `computed`, the
-/// column of that name (the CLI's `map` and the app's export write this).
+/// The header line of a brute-force map's CSV (without its newline).
+pub fn map_header() -> String {
+    header_line::<MapRow>().trim_end().to_string()
+}
+
+/// A map as CSV text, one line per cell, with the header if `header`;
+/// with `computed`, the column of that name (the CLI's `map` and the
+/// app's export write this).
 pub fn map_csv(cells: &[MapCell], computed: Option<&[bool]>, header: bool) -> String {
-    use std::fmt::Write;
-    let mut csv = String::new();
-    if header {
-        csv += MAP_HEADER;
-        if computed.is_some() {
-            csv += ",computed";
-        }
-        csv += "\n";
-    }
-    for (k, c) in cells.iter().enumerate() {
-        let period = c.period.map_or(String::new(), |v| format!("{v}"));
-        let _ = write!(
-            csv,
-            "{},{},{},{},{},{}",
-            c.v, c.mu, c.regime, period, c.min_y, c.stick_fraction
-        );
-        if let Some(comp) = computed {
-            csv += if comp.get(k).copied().unwrap_or(true) {
-                ",true"
-            } else {
-                ",false"
-            };
-        }
-        csv += "\n";
-    }
-    csv
+    let rows = cells.iter().enumerate().map(|(k, c)| MapRow {
+        v: num(c.v),
+        mu: num(c.mu),
+        regime: c.regime.as_str(),
+        period: opt(c.period),
+        min_y: num(c.min_y),
+        stick_fraction: num(c.stick_fraction),
+        computed: computed.map(|comp| comp.get(k).copied().unwrap_or(true)),
+    });
+    csv_text(rows, header)
 }
 
 /// One cell of a map.

@@ -38,7 +38,7 @@ pub use impact::{find_impact_orbit, gap_sweep, grazing_gap, GapPoint, GapSweep, 
 pub use impact_attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
 pub use impact_classify::{classify_impacting, impact_class};
 pub use map::{
-    map_csv, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress, MAP_HEADER,
+    map_csv, map_header, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress,
     MAX_MAP_CELLS,
 };
 pub use options::{AnalysisOptions, Cancel};

@@ -10,6 +10,7 @@ use serde::Serialize;
 use crate::analysis::{self, AnalysisError, AnalysisOptions, Criticality};
 use crate::analysis::{PeriodicOrbit, Regime};
 use crate::model::State;
+use crate::table::{csv_text, num, opt, Shown};
 
 use super::{parse_range, CliError, ImpactArgs, ParamArgs, Range, ShapeArgs};
 
@@ -104,6 +105,47 @@ struct HopfRow {
     criticality: Option<Criticality>,
 }
 
+impl HopfRow {
+    /// The Hopf point at belt speed `v`, if there is one.
+    fn at(p: &crate::model::Params, v: f64) -> Self {
+        let h = analysis::hopf_point(p, v);
+        HopfRow {
+            v,
+            mu_h: h.as_ref().map(|h| h.mu),
+            freq_hz: h.as_ref().map(|h| h.omega / std::f64::consts::TAU),
+            criticality: h.map(|h| h.criticality),
+        }
+    }
+}
+
+/// One CSV row of `hopf` ("none" where v has no Hopf point).
+#[derive(Serialize, Default)]
+struct HopfCsvRow {
+    v: Shown<f64>,
+    mu_h: Option<Shown<f64>>,
+    freq_hz: Option<Shown<f64>>,
+    criticality: &'static str,
+}
+
+impl From<&HopfRow> for HopfCsvRow {
+    fn from(r: &HopfRow) -> Self {
+        Self {
+            v: num(r.v),
+            mu_h: opt(r.mu_h),
+            freq_hz: opt(r.freq_hz),
+            criticality: r.criticality.map_or("none", |c| c.as_str()),
+        }
+    }
+}
+
+/// One CSV row of `curves`: a point of a Fig. 3 curve.
+#[derive(Serialize, Default)]
+struct CurveRow {
+    curve: &'static str,
+    v: Shown<f64>,
+    mu: Shown<f64>,
+}
+
 /// `orbit --json`: the orbit's own fields and its regime.
 #[derive(Serialize)]
 struct OrbitJson<'a> {
@@ -142,31 +184,8 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             shape,
         } => {
             let p = shape.params()?;
-            let mut rows = Vec::new();
-            let mut csv = String::from("v,mu_h,freq_hz,criticality\n");
-            for vi in v.values() {
-                match analysis::hopf_point(&p, vi) {
-                    Some(h) => {
-                        let f = h.omega / std::f64::consts::TAU;
-                        csv += &format!("{vi},{},{f},{}\n", h.mu, h.criticality.as_str());
-                        rows.push(HopfRow {
-                            v: vi,
-                            mu_h: Some(h.mu),
-                            freq_hz: Some(f),
-                            criticality: Some(h.criticality),
-                        });
-                    }
-                    None => {
-                        csv += &format!("{vi},,,none\n");
-                        rows.push(HopfRow {
-                            v: vi,
-                            mu_h: None,
-                            freq_hz: None,
-                            criticality: None,
-                        });
-                    }
-                }
-            }
+            let rows: Vec<HopfRow> = v.values().map(|vi| HopfRow::at(&p, vi)).collect();
+            let csv = csv_text(rows.iter().map(HopfCsvRow::from), true);
             if let Some(path) = out {
                 write_file(&path, &csv)?;
             }
@@ -239,12 +258,16 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
         AnalysisCommand::Curves { out, png, shape } => {
             let p = shape.params()?;
             let curves = analysis::fig3_curves(&p, &opts).map_err(cli_err)?;
-            let mut csv = String::from("curve,v,mu\n");
-            for c in &curves {
-                for q in &c.points {
-                    csv += &format!("{},{},{}\n", c.kind.as_str(), q[0], q[1]);
-                }
-            }
+            let csv = csv_text(
+                curves.iter().flat_map(|c| {
+                    c.points.iter().map(|q| CurveRow {
+                        curve: c.kind.as_str(),
+                        v: num(q[0]),
+                        mu: num(q[1]),
+                    })
+                }),
+                true,
+            );
             if let Some(path) = &png {
                 analysis::figure::draw_diagram(
                     path,

@@ -12,7 +12,7 @@ use crate::analysis::{
 
 use super::{parse_range, CliError, ImpactArgs, Range, ShapeArgs};
 
-pub use crate::analysis::MAP_HEADER;
+pub use crate::analysis::map_header;
 
 #[derive(Debug, Args)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -300,7 +300,7 @@ fn merge(
     let header = tiles
         .iter()
         .find_map(|(_, t)| t.header.clone())
-        .unwrap_or_else(|| MAP_HEADER.to_string());
+        .unwrap_or_else(map_header);
     if let Some((path, _)) = tiles
         .iter()
         .find(|(_, t)| t.header.as_ref().is_some_and(|h| *h != header))

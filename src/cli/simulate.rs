@@ -11,6 +11,7 @@ use crate::sim::{
     default_initial_state, Event, Method, Observer, Sample, SceneSimulator, SimConfig, Stats,
     Tolerance,
 };
+use crate::table::{num, CsvWriter, Shown};
 
 use super::{CliError, ImpactArgs, ParamArgs};
 
@@ -77,19 +78,74 @@ fn parse_state(s: &str) -> Result<State, String> {
     Ok(x)
 }
 
+/// One line of the samples CSV.
+#[derive(Serialize, Default)]
+struct SampleRow {
+    t: Shown<f64>,
+    x1: Shown<f64>,
+    dx1: Shown<f64>,
+    x2: Shown<f64>,
+    dx2: Shown<f64>,
+    mode: &'static str,
+}
+
+impl From<&Sample> for SampleRow {
+    fn from(s: &Sample) -> Self {
+        let [x1, dx1, x2, dx2] = s.x.map(num);
+        Self {
+            t: num(s.t),
+            x1,
+            dx1,
+            x2,
+            dx2,
+            mode: s.mode.name(),
+        }
+    }
+}
+
+/// One line of the events CSV (velocities before only for impacts).
+#[derive(Serialize, Default)]
+struct EventRow {
+    t: Shown<f64>,
+    kind: &'static str,
+    x1: Shown<f64>,
+    dx1: Shown<f64>,
+    x2: Shown<f64>,
+    dx2: Shown<f64>,
+    dx1_before: Option<Shown<f64>>,
+    dx2_before: Option<Shown<f64>>,
+}
+
+impl From<&Event> for EventRow {
+    fn from(e: &Event) -> Self {
+        let [x1, dx1, x2, dx2] = e.x.map(num);
+        Self {
+            t: num(e.t),
+            kind: e.kind.name(),
+            x1,
+            dx1,
+            x2,
+            dx2,
+            dx1_before: e.before.map(|b| num(b[0])),
+            dx2_before: e.before.map(|b| num(b[1])),
+        }
+    }
+}
+
+type CsvFile<R> = CsvWriter<R, std::io::BufWriter<std::fs::File>>;
+
 /// Streams samples and events to CSV writers as they come.
 struct CsvSink {
-    samples: Option<std::io::BufWriter<std::fs::File>>,
-    events: Option<std::io::BufWriter<std::fs::File>>,
+    samples: Option<CsvFile<SampleRow>>,
+    events: Option<CsvFile<EventRow>>,
     event_count: usize,
-    error: Option<std::io::Error>,
+    error: Option<csv::Error>,
 }
 
 impl Observer for CsvSink {
     fn sample(&mut self, s: &Sample) {
         if let Some(w) = self.samples.as_mut() {
-            let [a, b, c, d] = s.x;
-            if let Err(e) = writeln!(w, "{},{a},{b},{c},{d},{}", s.t, s.mode.name()) {
+            if let Err(e) = w.write(&SampleRow::from(s)) {
                 self.error.get_or_insert(e);
             }
         }
@@ -97,15 +153,39 @@ impl Observer for CsvSink {
     fn event(&mut self, e: &Event) {
         self.event_count += 1;
         if let Some(w) = self.events.as_mut() {
-            let [a, b, c, d] = e.x;
-            let before = match e.before {
-                Some([u, v]) => format!("{u},{v}"),
-                None => ",".into(),
-            };
-            if let Err(err) = writeln!(w, "{},{},{a},{b},{c},{d},{before}", e.t, e.kind.name()) {
+            if let Err(err) = w.write(&EventRow::from(e)) {
                 self.error.get_or_insert(err);
             }
         }
+    }
+}
+
+impl CsvSink {
+    /// Finishes both files; the first error of the run, if any.
+    fn finish(self) -> Result<usize, CliError> {
+        let mut error = self.error;
+        if let Some(w) = self.samples {
+            error = error.or(w.finish().and_then(flush).err());
+        }
+        if let Some(w) = self.events {
+            error = error.or(w.finish().and_then(flush).err());
+        }
+        match error {
+            Some(e) => Err(CliError::io("cannot write output", io_error(e))),
+            None => Ok(self.event_count),
+        }
+    }
+}
+
+fn flush(mut w: std::io::BufWriter<std::fs::File>) -> csv::Result<()> {
+    Ok(w.flush()?)
+}
+
+/// The I/O error under a CSV error (the rows themselves always serialise).
+fn io_error(e: csv::Error) -> std::io::Error {
+    match e.into_kind() {
+        csv::ErrorKind::Io(e) => e,
+        other => std::io::Error::other(format!("{other:?}")),
     }
 }
 
@@ -165,16 +245,10 @@ impl ImpactSummary {
     }
 }
 
-fn create(
-    path: &std::path::Path,
-    header: &str,
-) -> Result<std::io::BufWriter<std::fs::File>, CliError> {
+fn create<R: Serialize + Default>(path: &std::path::Path) -> Result<CsvFile<R>, CliError> {
     let f = std::fs::File::create(path)
         .map_err(|e| CliError::io(format!("cannot create {}", path.display()), e))?;
-    let mut w = std::io::BufWriter::new(f);
-    writeln!(w, "{header}")
-        .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))?;
-    Ok(w)
+    Ok(CsvWriter::new(std::io::BufWriter::new(f), true))
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
@@ -215,31 +289,15 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let x0 = args.x0.unwrap_or_else(|| default_initial_state(p.v));
     let mut sim = SceneSimulator::new(p, effects, x0, cfg)?;
     let mut sink = CsvSink {
-        samples: match &args.out {
-            Some(path) => Some(create(path, "t,x1,dx1,x2,dx2,mode")?),
-            None => None,
-        },
-        events: match &args.events {
-            Some(path) => Some(create(path, "t,kind,x1,dx1,x2,dx2,dx1_before,dx2_before")?),
-            None => None,
-        },
+        samples: args.out.as_deref().map(create).transpose()?,
+        events: args.events.as_deref().map(create).transpose()?,
         event_count: 0,
         error: None,
     };
     let start = std::time::Instant::now();
     let result = sim.advance_to(args.t_end, &mut sink);
     let wall = start.elapsed().as_secs_f64();
-    for w in [sink.samples.as_mut(), sink.events.as_mut()]
-        .into_iter()
-        .flatten()
-    {
-        if let Err(e) = w.flush() {
-            sink.error.get_or_insert(e);
-        }
-    }
-    if let Some(e) = sink.error.take() {
-        return Err(CliError::io("cannot write output", e));
-    }
+    let events = sink.finish()?;
     result?;
     let summary = Summary {
         t_end: sim.t(),
@@ -249,7 +307,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         effects,
         final_state: sim.state(),
         final_mode: sim.mode().name(),
-        events: sink.event_count,
+        events,
         stats: sim.stats(),
         impacts: sim.impact_tally().map(|t| ImpactSummary::new(&t, sim.t())),
         wall_seconds: wall,

@@ -9,6 +9,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::model::{ParamName, Params};
+use crate::table::csv_text;
 
 use super::super::{parse_range, BodyArgs, CliError, Range};
 
@@ -143,39 +144,16 @@ pub struct OutputArgs {
     pub json: bool,
 }
 
-/// A result that is one CSV row.
-pub trait CsvRow {
-    fn header() -> &'static str;
-    fn row(&self) -> String;
-}
-
-/// An optional number as a CSV field (empty when missing).
-pub fn field(x: Option<f64>) -> String {
-    x.map_or(String::new(), |v| format!("{v}"))
-}
-
-/// A free-text CSV field, quoted when it needs to be.
-pub fn text(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
-/// Writes the rows as CSV (to `--out`, or stdout without `--json`) and as
-/// JSON (with `--json`: one object for a single point, else an array).
-pub fn emit<R: CsvRow + Serialize>(
-    rows: &[R],
+/// Writes the rows as CSV (to `--out`, or stdout without `--json`), one
+/// `csv_row` per result, and the results as JSON (with `--json`: one
+/// object for a single point, else an array).
+pub fn emit<'a, R: Serialize, C: Serialize + Default>(
+    rows: &'a [R],
+    csv_row: impl Fn(&'a R) -> C,
     sweep: bool,
     out: &OutputArgs,
 ) -> Result<(), CliError> {
-    let mut csv = String::from(R::header());
-    csv.push('\n');
-    for r in rows {
-        csv += &r.row();
-        csv.push('\n');
-    }
+    let csv = csv_text(rows.iter().map(csv_row), true);
     if let Some(path) = &out.out {
         std::fs::write(path, &csv)
             .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))?;

@@ -3,8 +3,10 @@
 //! delta), the design question of the drill.
 
 use clap::Args;
+use serde::Serialize;
 
-use crate::analysis::{gap_sweep, AnalysisOptions, GapSweep};
+use crate::analysis::{gap_sweep, AnalysisOptions, GapPoint, GapSweep};
+use crate::table::{csv_text, num, opt, Shown};
 
 use crate::cli::{parse_range, CliError, ParamArgs, Range};
 
@@ -56,27 +58,41 @@ pub fn run(args: &ImpactStudyArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+/// One CSV row of `study impact`.
+#[derive(Serialize, Default)]
+struct GapRow {
+    gap: Shown<f64>,
+    regime: String,
+    impacts_per_period: Option<usize>,
+    period: Option<Shown<f64>>,
+    impact_velocity: Shown<f64>,
+    impacts_per_second: Shown<f64>,
+    delivered_power: Shown<f64>,
+    max_multiplier: Option<Shown<f64>>,
+}
+
+impl From<&GapPoint> for GapRow {
+    fn from(p: &GapPoint) -> Self {
+        Self {
+            gap: num(p.gap),
+            // Commas would split the field for readers that do not unquote.
+            regime: p.regime.replace(',', ";"),
+            impacts_per_period: p.impacts_per_period,
+            period: opt(p.period),
+            impact_velocity: num(p.impact_velocity),
+            impacts_per_second: num(p.impacts_per_second),
+            delivered_power: num(p.delivered_power),
+            max_multiplier: opt(p.multipliers.first().map(|m| m.norm())),
+        }
+    }
+}
+
 /// The sweep as CSV, the grazing gap in a leading comment line.
 fn csv(sweep: &GapSweep) -> String {
-    let mut s = match sweep.grazing_gap {
+    let comment = match sweep.grazing_gap {
         Some(g) => format!("# grazing gap of the non-impacting cycle: {g:.6e} m\n"),
         None => "# no non-impacting cycle (no grazing gap)\n".into(),
     };
-    s += "gap,regime,impacts_per_period,period,impact_velocity,impacts_per_second,delivered_power,max_multiplier\n";
-    for p in &sweep.points {
-        let opt = |v: Option<String>| v.unwrap_or_default();
-        let max_mult = p.multipliers.first().map(|m| m.norm());
-        s += &format!(
-            "{},{},{},{},{},{},{},{}\n",
-            p.gap,
-            p.regime.replace(',', ";"),
-            opt(p.impacts_per_period.map(|k| k.to_string())),
-            opt(p.period.map(|t| t.to_string())),
-            p.impact_velocity,
-            p.impacts_per_second,
-            p.delivered_power,
-            opt(max_mult.map(|m| m.to_string()))
-        );
-    }
-    s
+    let table = csv_text(sweep.points.iter().map(GapRow::from), true);
+    comment + &table
 }

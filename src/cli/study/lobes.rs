@@ -5,9 +5,12 @@ use clap::Args;
 use crate::analysis::studies::lobes::{draw, draw_sweep, lobes, LobeOptions, LobesResult};
 
 use super::super::CliError;
+use serde::Serialize;
+
+use crate::table::{note, num, opt, Shown};
+
 use super::common::{
-    collect, emit, field, positive, single_failure, sweep, text, CsvRow, OutputArgs, RunArgs,
-    StudyParams,
+    collect, emit, positive, single_failure, sweep, OutputArgs, RunArgs, StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -27,26 +30,39 @@ pub struct LobesArgs {
     pub output: OutputArgs,
 }
 
-impl CsvRow for LobesResult {
-    fn header() -> &'static str {
-        "gamma,lobes,symmetric,floor_gamma,asymmetry,small_loops,period,v,mu,beta,threshold,note"
-    }
-    fn row(&self) -> String {
-        format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{}",
-            self.gamma,
-            self.lobes.map_or(String::new(), |l| l.to_string()),
-            self.symmetric.map_or(String::new(), |s| s.to_string()),
-            self.floor_gamma,
-            field(self.asymmetry),
-            self.small_loops.map_or(String::new(), |l| l.to_string()),
-            self.period,
-            self.v,
-            self.mu,
-            self.beta,
-            self.threshold,
-            text(&self.note)
-        )
+/// One CSV row of `study lobes`.
+#[derive(Serialize, Default)]
+struct LobesRow<'a> {
+    gamma: Shown<f64>,
+    lobes: Option<usize>,
+    symmetric: Option<bool>,
+    floor_gamma: u64,
+    asymmetry: Option<Shown<f64>>,
+    small_loops: Option<usize>,
+    period: &'a str,
+    v: Shown<f64>,
+    mu: Shown<f64>,
+    beta: Shown<f64>,
+    threshold: Shown<f64>,
+    note: Option<&'a str>,
+}
+
+impl<'a> From<&'a LobesResult> for LobesRow<'a> {
+    fn from(r: &'a LobesResult) -> Self {
+        Self {
+            gamma: num(r.gamma),
+            lobes: r.lobes,
+            symmetric: r.symmetric,
+            floor_gamma: r.floor_gamma,
+            asymmetry: opt(r.asymmetry),
+            small_loops: r.small_loops,
+            period: &r.period,
+            v: num(r.v),
+            mu: num(r.mu),
+            beta: num(r.beta),
+            threshold: num(r.threshold),
+            note: note(&r.note),
+        }
     }
 }
 
@@ -65,7 +81,7 @@ pub fn run(a: &LobesArgs) -> Result<(), CliError> {
             None => draw(path, &results[0])?,
         }
     }
-    emit(&results, pts.is_sweep(), &a.output)?;
+    emit(&results, LobesRow::from, pts.is_sweep(), &a.output)?;
     let r = &results[0];
     single_failure(pts.is_sweep(), r.lobes.is_none(), &r.note)
 }

@@ -3,12 +3,15 @@
 use clap::Args;
 
 use crate::analysis::studies::modes::{draw_map, draw_motion, draw_sweep, modes, ModesResult};
-use crate::model::ParamName;
 
 use super::super::CliError;
+use serde::Serialize;
+
+use crate::model::ParamName;
+use crate::table::{note, num, opt, Shown};
+
 use super::common::{
-    collect, emit, field, positive, single_failure, sweep, text, CsvRow, OutputArgs, RunArgs,
-    StudyParams,
+    collect, emit, positive, single_failure, sweep, OutputArgs, RunArgs, StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -24,30 +27,44 @@ pub struct ModesArgs {
     pub output: OutputArgs,
 }
 
-impl CsvRow for ModesResult {
-    fn header() -> &'static str {
-        "v,mu,beta,gamma,phase_lag_deg,amplitude_ratio,mode,freq_hz,linear1_hz,linear1_ratio,linear2_hz,linear2_ratio,nearest_linear_mode,note"
-    }
-    fn row(&self) -> String {
-        let [a, b] = self.linear_modes;
-        format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            self.v,
-            self.mu,
-            self.beta,
-            self.gamma,
-            field(self.phase_lag_deg),
-            field(self.amplitude_ratio),
-            self.mode.map_or("", |m| m.as_str()),
-            field(self.freq_hz),
-            a.freq_hz,
-            a.shape_ratio,
-            b.freq_hz,
-            b.shape_ratio,
-            self.nearest_linear_mode
-                .map_or(String::new(), |k| k.to_string()),
-            text(&self.note)
-        )
+/// One CSV row of `study modes`.
+#[derive(Serialize, Default)]
+struct ModesRow<'a> {
+    v: Shown<f64>,
+    mu: Shown<f64>,
+    beta: Shown<f64>,
+    gamma: Shown<f64>,
+    phase_lag_deg: Option<Shown<f64>>,
+    amplitude_ratio: Option<Shown<f64>>,
+    mode: Option<&'static str>,
+    freq_hz: Option<Shown<f64>>,
+    linear1_hz: Shown<f64>,
+    linear1_ratio: Shown<f64>,
+    linear2_hz: Shown<f64>,
+    linear2_ratio: Shown<f64>,
+    nearest_linear_mode: Option<usize>,
+    note: Option<&'a str>,
+}
+
+impl<'a> From<&'a ModesResult> for ModesRow<'a> {
+    fn from(r: &'a ModesResult) -> Self {
+        let [a, b] = r.linear_modes;
+        Self {
+            v: num(r.v),
+            mu: num(r.mu),
+            beta: num(r.beta),
+            gamma: num(r.gamma),
+            phase_lag_deg: opt(r.phase_lag_deg),
+            amplitude_ratio: opt(r.amplitude_ratio),
+            mode: r.mode.map(|m| m.as_str()),
+            freq_hz: opt(r.freq_hz),
+            linear1_hz: num(a.freq_hz),
+            linear1_ratio: num(a.shape_ratio),
+            linear2_hz: num(b.freq_hz),
+            linear2_ratio: num(b.shape_ratio),
+            nearest_linear_mode: r.nearest_linear_mode,
+            note: note(&r.note),
+        }
     }
 }
 
@@ -68,7 +85,7 @@ pub fn run(a: &ModesArgs) -> Result<(), CliError> {
             }
         }
     }
-    emit(&results, pts.is_sweep(), &a.output)?;
+    emit(&results, ModesRow::from, pts.is_sweep(), &a.output)?;
     let r = &results[0];
     single_failure(pts.is_sweep(), r.mode.is_none(), &r.note)
 }

@@ -5,9 +5,13 @@ use clap::Args;
 use crate::analysis::studies::modulation::{draw, modulation, ModulationOptions, ModulationResult};
 
 use super::super::CliError;
+use serde::Serialize;
+
+use crate::table::{note, num, opt, Shown};
+
 use super::common::{
-    collect, emit, field, positive, single_failure, single_point_png, sweep, text, CsvRow,
-    OutputArgs, RunArgs, StudyParams,
+    collect, emit, positive, single_failure, single_point_png, sweep, OutputArgs, RunArgs,
+    StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -26,23 +30,33 @@ pub struct ModulationArgs {
     pub output: OutputArgs,
 }
 
-impl CsvRow for ModulationResult {
-    fn header() -> &'static str {
-        "v,mu,beta,gamma,depth,mod_freq_hz,carrier_hz,mean_envelope,note"
-    }
-    fn row(&self) -> String {
-        format!(
-            "{},{},{},{},{},{},{},{},{}",
-            self.v,
-            self.mu,
-            self.beta,
-            self.gamma,
-            field(self.depth),
-            field(self.mod_freq_hz),
-            field(self.carrier_hz),
-            field(self.mean_envelope),
-            text(&self.note)
-        )
+/// One CSV row of `study modulation`.
+#[derive(Serialize, Default)]
+struct ModulationRow<'a> {
+    v: Shown<f64>,
+    mu: Shown<f64>,
+    beta: Shown<f64>,
+    gamma: Shown<f64>,
+    depth: Option<Shown<f64>>,
+    mod_freq_hz: Option<Shown<f64>>,
+    carrier_hz: Option<Shown<f64>>,
+    mean_envelope: Option<Shown<f64>>,
+    note: Option<&'a str>,
+}
+
+impl<'a> From<&'a ModulationResult> for ModulationRow<'a> {
+    fn from(r: &'a ModulationResult) -> Self {
+        Self {
+            v: num(r.v),
+            mu: num(r.mu),
+            beta: num(r.beta),
+            gamma: num(r.gamma),
+            depth: opt(r.depth),
+            mod_freq_hz: opt(r.mod_freq_hz),
+            carrier_hz: opt(r.carrier_hz),
+            mean_envelope: opt(r.mean_envelope),
+            note: note(&r.note),
+        }
     }
 }
 
@@ -64,7 +78,7 @@ pub fn run(a: &ModulationArgs) -> Result<(), CliError> {
     if let Some(path) = png {
         draw(path, &results[0], a.span)?;
     }
-    emit(&results, pts.is_sweep(), &a.output)?;
+    emit(&results, ModulationRow::from, pts.is_sweep(), &a.output)?;
     let r = &results[0];
     single_failure(pts.is_sweep(), r.depth.is_none(), &r.note)
 }

@@ -7,7 +7,11 @@ use crate::analysis::studies::settle::{
 };
 
 use super::super::CliError;
-use super::common::{emit, field, sweep, text, CsvRow, OutputArgs, StudyParams};
+use serde::Serialize;
+
+use crate::table::{note, num, opt, Shown};
+
+use super::common::{emit, sweep, OutputArgs, StudyParams};
 
 #[derive(Debug, Clone, Args)]
 pub struct SettleArgs {
@@ -36,23 +40,33 @@ pub struct SettleArgs {
     pub output: OutputArgs,
 }
 
-impl CsvRow for SettleResult {
-    fn header() -> &'static str {
-        "v,mu,beta,gamma,settling_time,growth_rate,predicted_time,steady_amplitude,note"
-    }
-    fn row(&self) -> String {
-        format!(
-            "{},{},{},{},{},{},{},{},{}",
-            self.v,
-            self.mu,
-            self.beta,
-            self.gamma,
-            field(self.settling_time),
-            field(self.growth_rate),
-            field(self.predicted_time),
-            field(self.steady_amplitude),
-            text(&self.note)
-        )
+/// One CSV row of `study settle`.
+#[derive(Serialize, Default)]
+struct SettleRow<'a> {
+    v: Shown<f64>,
+    mu: Shown<f64>,
+    beta: Shown<f64>,
+    gamma: Shown<f64>,
+    settling_time: Option<Shown<f64>>,
+    growth_rate: Option<Shown<f64>>,
+    predicted_time: Option<Shown<f64>>,
+    steady_amplitude: Option<Shown<f64>>,
+    note: Option<&'a str>,
+}
+
+impl<'a> From<&'a SettleResult> for SettleRow<'a> {
+    fn from(r: &'a SettleResult) -> Self {
+        Self {
+            v: num(r.v),
+            mu: num(r.mu),
+            beta: num(r.beta),
+            gamma: num(r.gamma),
+            settling_time: opt(r.settling_time),
+            growth_rate: opt(r.growth_rate),
+            predicted_time: opt(r.predicted_time),
+            steady_amplitude: opt(r.steady_amplitude),
+            note: note(&r.note),
+        }
     }
 }
 
@@ -76,7 +90,7 @@ pub fn run(a: &SettleArgs) -> Result<(), CliError> {
             _ => draw_traces(path, &results)?,
         }
     }
-    emit(&results, pts.is_sweep(), &a.output)?;
+    emit(&results, SettleRow::from, pts.is_sweep(), &a.output)?;
     match results.as_slice() {
         [r] if r.settling_time.is_none() && r.growth_rate.is_some_and(|g| g > 0.0) => {
             Err(CliError::Usage(r.note.clone()))

@@ -9,9 +9,13 @@ use crate::analysis::AnalysisOptions;
 use crate::model::ParamName;
 
 use super::super::CliError;
+use serde::Serialize;
+
+use crate::table::{note, num, opt, Shown};
+
 use super::common::{
-    collect, emit, positive, single_failure, single_point_png, sweep, text, CsvRow, OutputArgs,
-    RunArgs, StudyParams,
+    collect, emit, positive, single_failure, single_point_png, sweep, OutputArgs, RunArgs,
+    StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -42,50 +46,69 @@ pub struct SpectrumArgs {
     pub output: OutputArgs,
 }
 
-impl CsvRow for SpectrumResult {
-    fn header() -> &'static str {
-        "v,mu,beta,gamma,resolution_hz,peak1_hz,peak1_amplitude,peak2_hz,peak2_amplitude,period,period_s,section_returns,distinct_section_points,note"
-    }
-    fn row(&self) -> String {
-        let pk = |k: usize| {
-            self.peaks.get(k).map_or(",".to_string(), |p| {
-                format!("{},{}", p.freq_hz, p.amplitude)
-            })
-        };
-        format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{}",
-            self.v,
-            self.mu,
-            self.beta,
-            self.gamma,
-            self.resolution_hz,
-            pk(0),
-            pk(1),
-            self.period,
-            self.period_s.map_or(String::new(), |t| t.to_string()),
-            self.section_returns
-                .map_or(String::new(), |k| k.to_string()),
-            self.distinct_section_points,
-            text(&self.note)
-        )
+/// One CSV row of `study spectrum`: the two strongest peaks.
+#[derive(Serialize, Default)]
+struct SpectrumRow<'a> {
+    v: Shown<f64>,
+    mu: Shown<f64>,
+    beta: Shown<f64>,
+    gamma: Shown<f64>,
+    resolution_hz: Shown<f64>,
+    peak1_hz: Option<Shown<f64>>,
+    peak1_amplitude: Option<Shown<f64>>,
+    peak2_hz: Option<Shown<f64>>,
+    peak2_amplitude: Option<Shown<f64>>,
+    period: &'a str,
+    period_s: Option<Shown<f64>>,
+    section_returns: Option<usize>,
+    distinct_section_points: usize,
+    note: Option<&'a str>,
+}
+
+impl<'a> From<&'a SpectrumResult> for SpectrumRow<'a> {
+    fn from(r: &'a SpectrumResult) -> Self {
+        let hz = |k: usize| r.peaks.get(k).map(|p| num(p.freq_hz));
+        let amplitude = |k: usize| r.peaks.get(k).map(|p| num(p.amplitude));
+        Self {
+            v: num(r.v),
+            mu: num(r.mu),
+            beta: num(r.beta),
+            gamma: num(r.gamma),
+            resolution_hz: num(r.resolution_hz),
+            peak1_hz: hz(0),
+            peak1_amplitude: amplitude(0),
+            peak2_hz: hz(1),
+            peak2_amplitude: amplitude(1),
+            period: &r.period,
+            period_s: opt(r.period_s),
+            section_returns: r.section_returns,
+            distinct_section_points: r.distinct_section_points,
+            note: note(&r.note),
+        }
     }
 }
 
-impl CsvRow for BranchSummary {
-    fn header() -> &'static str {
-        "lambda,period,most_negative_multiplier,largest_modulus,segments,crossed"
-    }
-    fn row(&self) -> String {
-        format!(
-            "{},{},{},{},{},{}",
-            self.lambda,
-            self.period,
-            self.most_negative_multiplier
-                .map_or(String::new(), |m| m.to_string()),
-            self.largest_modulus,
-            self.segments.join(" "),
-            self.crossed.unwrap_or("")
-        )
+/// One CSV row of `study spectrum --continue`: a point of the branch.
+#[derive(Serialize, Default)]
+struct BranchRow {
+    lambda: Shown<f64>,
+    period: Shown<f64>,
+    most_negative_multiplier: Option<Shown<f64>>,
+    largest_modulus: Shown<f64>,
+    segments: String,
+    crossed: Option<&'static str>,
+}
+
+impl From<&BranchSummary> for BranchRow {
+    fn from(b: &BranchSummary) -> Self {
+        Self {
+            lambda: num(b.lambda),
+            period: num(b.period),
+            most_negative_multiplier: opt(b.most_negative_multiplier),
+            largest_modulus: num(b.largest_modulus),
+            segments: b.segments.join(" "),
+            crossed: b.crossed,
+        }
     }
 }
 
@@ -121,13 +144,13 @@ pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
                     json: false,
                     ..a.output.clone()
                 };
-                emit(&scan.branch, true, &file_only)?;
+                emit(&scan.branch, BranchRow::from, true, &file_only)?;
             }
             let text =
                 serde_json::to_string_pretty(&scan).map_err(|e| CliError::Failed(e.to_string()))?;
             println!("{text}");
         } else {
-            emit(&scan.branch, true, &a.output)?;
+            emit(&scan.branch, BranchRow::from, true, &a.output)?;
         }
         for [x, y] in &scan.period_doublings {
             eprintln!("spectrum: a multiplier passes through -1 between {x} and {y}");
@@ -144,7 +167,7 @@ pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
     if let Some(path) = png {
         draw(path, &results[0], a.span)?;
     }
-    emit(&results, pts.is_sweep(), &a.output)?;
+    emit(&results, SpectrumRow::from, pts.is_sweep(), &a.output)?;
     let r = &results[0];
     single_failure(
         pts.is_sweep(),

@@ -150,11 +150,23 @@ fn worker_first_picture(p: &Params, q: &Params) -> (f64, f64) {
     (first.unwrap_or(f64::NAN), t.elapsed().as_secs_f64())
 }
 
+/// How the app's map worker did on one map.
+#[cfg(feature = "app")]
+struct MapTiming {
+    /// Seconds from the request to the first picture.
+    first_s: f64,
+    /// Seconds from the request to the finished map.
+    whole_s: f64,
+    /// Cells classified, of `cells`.
+    classified: usize,
+    cells: usize,
+}
+
 /// The app's map worker with impacts on (the panel grid capped at
 /// `IMPACT_MAP_SIDE`): seconds from the request to the first picture and
 /// to the finished map, and the cells classified.
 #[cfg(feature = "app")]
-fn impact_map(p: &Params, law: stickslip::sim::effects::ImpactLaw) -> (f64, f64, usize, usize) {
+fn impact_map(p: &Params, law: stickslip::sim::effects::ImpactLaw) -> MapTiming {
     use std::time::Duration;
     use stickslip::app::analysis::{map_extent, Analysis};
     let g = map_extent(panel_grid(), true);
@@ -167,13 +179,12 @@ fn impact_map(p: &Params, law: stickslip::sim::effects::ImpactLaw) -> (f64, f64,
         if let Some(Ok(m)) = a.map() {
             first.get_or_insert(t.elapsed().as_secs_f64());
             if m.complete {
-                let k = m.computed.iter().filter(|c| **c).count();
-                return (
-                    first.unwrap_or(f64::NAN),
-                    t.elapsed().as_secs_f64(),
-                    k,
-                    m.cells.len(),
-                );
+                return MapTiming {
+                    first_s: first.unwrap_or(f64::NAN),
+                    whole_s: t.elapsed().as_secs_f64(),
+                    classified: m.computed.iter().filter(|c| **c).count(),
+                    cells: m.cells.len(),
+                };
             }
         }
         std::thread::sleep(Duration::from_micros(200));
@@ -206,8 +217,11 @@ fn main() {
                 gap,
                 restitution: r,
             };
-            let (f, w, k, n) = impact_map(&q, law);
-            println!("{name:>28} {f:>10.3} {w:>10.3} {k:>6}/{n}");
+            let m = impact_map(&q, law);
+            println!(
+                "{name:>28} {:>10.3} {:>10.3} {:>6}/{}",
+                m.first_s, m.whole_s, m.classified, m.cells
+            );
         }
     }
     println!("\nFirst coarse picture after a parameter change, panel grid 264x223 (target < 1 s)");

@@ -18,7 +18,7 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
-use crate::model::{ParamName, Params, State};
+use crate::model::{Mode, ParamName, Params, State};
 
 use super::shooting::{map_jacobian, return_map};
 use super::smooth::smooth_return;
@@ -298,7 +298,7 @@ pub struct BranchPoint {
     pub x0: State,
     pub period: f64,
     pub map_multipliers: Vec<Complex64>,
-    pub segments: Vec<String>,
+    pub segments: Vec<Mode>,
     pub min_y: f64,
 }
 
@@ -312,8 +312,8 @@ pub enum SpecialPoint {
     /// The segment sequence changed (a sliding bifurcation: GS, SS, ...).
     Sliding {
         index: usize,
-        from: Vec<String>,
-        to: Vec<String>,
+        from: Vec<Mode>,
+        to: Vec<Mode>,
     },
 }
 
@@ -376,7 +376,7 @@ pub fn continue_cycles(
             x0: section_state(z),
             period: r.t,
             map_multipliers: mm,
-            segments: r.segments.iter().map(|m| m.name().to_string()).collect(),
+            segments: r.segments.clone(),
             min_y: r.min_y,
         });
     }
@@ -536,7 +536,7 @@ pub(crate) fn section_jacobian(
 mod detector_tests {
     use super::*;
 
-    fn point(lambda: f64, multipliers: &[[f64; 2]], segments: &[&str]) -> BranchPoint {
+    fn point(lambda: f64, multipliers: &[[f64; 2]], segments: &[Mode]) -> BranchPoint {
         BranchPoint {
             lambda,
             x0: [0.0; 4],
@@ -545,7 +545,7 @@ mod detector_tests {
                 .iter()
                 .map(|&[re, im]| Complex64::new(re, im))
                 .collect(),
-            segments: segments.iter().map(|s| s.to_string()).collect(),
+            segments: segments.to_vec(),
             min_y: 0.1,
         }
     }
@@ -557,7 +557,7 @@ mod detector_tests {
     /// checked on branches whose multipliers are given.)
     #[test]
     fn special_points_from_multipliers_and_segments() {
-        let slip = ["slip+"];
+        let slip = [Mode::SlipPos];
         let branch = [
             point(1.0, &[[-0.8, 0.0], [0.3, 0.2], [0.3, -0.2]], &slip),
             point(1.1, &[[-0.95, 0.0], [0.2, 0.2], [0.2, -0.2]], &slip),
@@ -567,7 +567,7 @@ mod detector_tests {
             point(
                 1.5,
                 &[[-1.1, 0.0], [1.2, 0.0], [0.0, 0.0]],
-                &["slip+", "stick"],
+                &[Mode::SlipPos, Mode::Stick],
             ),
         ];
         let found = special_points(&branch);
@@ -578,8 +578,8 @@ mod detector_tests {
                 SpecialPoint::Fold { index: 4 },
                 SpecialPoint::Sliding {
                     index: 5,
-                    from: vec!["slip+".into()],
-                    to: vec!["slip+".into(), "stick".into()],
+                    from: vec![Mode::SlipPos],
+                    to: vec![Mode::SlipPos, Mode::Stick],
                 },
             ]
         );

@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use crate::analysis::{self, AnalysisError, AnalysisOptions, Criticality};
 use crate::analysis::{PeriodicOrbit, Regime};
-use crate::model::State;
+use crate::model::{Segments, State};
 use crate::table::{csv_text, num, opt, Shown};
 
 use super::{parse_range, CliError, ImpactArgs, ParamArgs, Range, ShapeArgs};
@@ -200,7 +200,6 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             let p = params.params()?;
             let o = analysis::attractor_orbit_for(&p, &opts).map_err(cli_err)?;
             let (regime, detail) = analysis::cycle_regime(&o);
-            let segs: Vec<&str> = o.segments.iter().map(|m| m.name()).collect();
             if json {
                 print_json(&OrbitJson {
                     orbit: &o,
@@ -217,7 +216,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                     "min_y {:.6}, stick fraction {:.4}, segments {}",
                     o.min_y,
                     o.stick_fraction,
-                    segs.join(" ")
+                    Segments(&o.segments)
                 );
                 for m in &o.multipliers {
                     say!("  multiplier {:+.6} {:+.6}i", m.re, m.im);
@@ -248,8 +247,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                     if c.segments.is_empty() {
                         "none".to_string()
                     } else {
-                        let names: Vec<&str> = c.segments.iter().map(|m| m.name()).collect();
-                        names.join(" ")
+                        Segments(&c.segments).to_string()
                     }
                 );
                 Ok(())

@@ -10,6 +10,7 @@ mod mechanics;
 mod mode;
 mod param_name;
 mod params;
+mod segments;
 
 pub use error::ModelError;
 pub use friction::{Friction, FrictionKind, FrictionLaw};
@@ -17,3 +18,4 @@ pub use mechanics::{energy, spring_force, Mat4, State, DIM};
 pub use mode::Mode;
 pub use param_name::ParamName;
 pub use params::{Params, PAPER_C2, PAPER_G, PAPER_K1, PAPER_K2, PAPER_M1, PAPER_M2, PAPER_VCR};
+pub use segments::Segments;

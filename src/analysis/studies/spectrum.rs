@@ -7,7 +7,7 @@
 
 use serde::Serialize;
 
-use crate::model::{ParamName, Params, State};
+use crate::model::{Mode, ParamName, Params, State};
 
 use super::super::{
     attractor_orbit_for, continue_cycles, AnalysisError, AnalysisOptions, BranchPoint, SpecialPoint,
@@ -211,7 +211,7 @@ pub struct BranchSummary {
     /// The most negative real multiplier (None if none is real and negative).
     pub most_negative_multiplier: Option<f64>,
     pub largest_modulus: f64,
-    pub segments: Vec<String>,
+    pub segments: Vec<Mode>,
     /// What was crossed between the previous point and this one:
     /// "period-doubling", "fold" or "sliding" (None: nothing).
     pub crossed: Option<&'static str>,

@@ -6,7 +6,7 @@ use crate::analysis::studies::spectrum::{
     doubling_scan, draw, draw_scan, spectrum, BranchSummary, SpectrumOptions, SpectrumResult,
 };
 use crate::analysis::AnalysisOptions;
-use crate::model::ParamName;
+use crate::model::{ParamName, Segments};
 
 use super::super::CliError;
 use serde::Serialize;
@@ -90,23 +90,23 @@ impl<'a> From<&'a SpectrumResult> for SpectrumRow<'a> {
 
 /// One CSV row of `study spectrum --continue`: a point of the branch.
 #[derive(Serialize, Default)]
-struct BranchRow {
+struct BranchRow<'a> {
     lambda: Shown<f64>,
     period: Shown<f64>,
     most_negative_multiplier: Option<Shown<f64>>,
     largest_modulus: Shown<f64>,
-    segments: String,
+    segments: Shown<Segments<'a>>,
     crossed: Option<&'static str>,
 }
 
-impl From<&BranchSummary> for BranchRow {
-    fn from(b: &BranchSummary) -> Self {
+impl<'a> From<&'a BranchSummary> for BranchRow<'a> {
+    fn from(b: &'a BranchSummary) -> Self {
         Self {
             lambda: num(b.lambda),
             period: num(b.period),
             most_negative_multiplier: opt(b.most_negative_multiplier),
             largest_modulus: num(b.largest_modulus),
-            segments: b.segments.join(" "),
+            segments: Shown(Segments(&b.segments)),
             crossed: b.crossed,
         }
     }

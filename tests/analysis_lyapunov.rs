@@ -29,7 +29,7 @@ fn equilibrium_exponents_are_eigenvalue_real_parts() {
     let p = Params::paper(2.5, 0.2);
     let eq = equilibrium(&p).unwrap();
     assert!(eq.stable);
-    let mut re: Vec<f64> = eq.eigenvalues.iter().map(|e| e[0]).collect();
+    let mut re: Vec<f64> = eq.eigenvalues.iter().map(|e| e.re).collect();
     re.sort_by(|a, b| b.total_cmp(a));
     let s = lyapunov_spectrum(
         &p,
@@ -89,7 +89,7 @@ fn periodic_orbit_exponents_match_floquet_multipliers() {
     let mut floquet: Vec<f64> = orbit
         .map_multipliers
         .iter()
-        .map(|m| (m[0].hypot(m[1])).ln() / orbit.period)
+        .map(|m| m.norm().ln() / orbit.period)
         .filter(|v| v.is_finite())
         .collect();
     floquet.sort_by(|a, b| b.total_cmp(a));

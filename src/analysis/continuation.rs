@@ -15,9 +15,10 @@
 //!   first arrival on y = 0.
 
 use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
 use serde::Serialize;
 
-use crate::model::{Params, State};
+use crate::model::{Mode, ParamName, Params, State};
 
 use super::shooting::{map_jacobian, return_map};
 use super::smooth::smooth_return;
@@ -29,39 +30,18 @@ pub(crate) trait Problem {
     fn eval(&self, z: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), AnalysisError>;
 }
 
-/// Which parameter a one-parameter continuation varies.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub enum ContinuationParam {
-    V,
-    Mu,
-    /// The frequency ratio omega2 / omega1 (k2 varies; m1, m2, k1 stay).
-    Gamma,
-}
-
-impl ContinuationParam {
-    /// The parameter's value in `p`.
-    pub fn value(self, p: &Params) -> f64 {
-        match self {
-            ContinuationParam::V => p.v,
-            ContinuationParam::Mu => p.mu,
-            ContinuationParam::Gamma => p.gamma(),
-        }
+/// `p` with `param` set to `lambda`, validated (v, beta and gamma must
+/// stay positive).
+fn params_in(param: ParamName, p: &Params, lambda: f64) -> Result<Params, AnalysisError> {
+    if matches!(param, ParamName::Beta | ParamName::Gamma) && !(lambda.is_finite() && lambda > 0.0)
+    {
+        return Err(AnalysisError::NotFound(format!(
+            "{} must stay positive",
+            param.name()
+        )));
     }
-
-    /// `p` with the parameter set to `lambda`, validated.
-    pub fn params_at(self, p: &Params, lambda: f64) -> Result<Params, AnalysisError> {
-        match self {
-            ContinuationParam::V => params_at(p, lambda, p.mu),
-            ContinuationParam::Mu => params_at(p, p.v, lambda),
-            ContinuationParam::Gamma => {
-                if !(lambda.is_finite() && lambda > 0.0) {
-                    return Err(AnalysisError::NotFound("gamma must stay positive".into()));
-                }
-                let q = p.with_ratios(p.beta(), lambda);
-                params_at(&q, q.v, q.mu)
-            }
-        }
-    }
+    let q = param.with(p, lambda);
+    params_at(&q, q.v, q.mu)
 }
 
 fn params_at(p: &Params, v: f64, mu: f64) -> Result<Params, AnalysisError> {
@@ -266,14 +246,14 @@ fn correct(
 /// Limit cycles of the Filippov system in one parameter: z = (x1, x2, x2', lambda).
 pub struct CycleProblem {
     pub p: Params,
-    pub param: ContinuationParam,
+    pub param: ParamName,
     pub rtol: f64,
     pub t_guess: std::cell::Cell<f64>,
 }
 
 impl CycleProblem {
     fn params(&self, lambda: f64) -> Result<Params, AnalysisError> {
-        self.param.params_at(&self.p, lambda)
+        params_in(self.param, &self.p, lambda)
     }
     fn residual(
         &self,
@@ -317,8 +297,8 @@ pub struct BranchPoint {
     pub lambda: f64,
     pub x0: State,
     pub period: f64,
-    pub map_multipliers: Vec<[f64; 2]>,
-    pub segments: Vec<String>,
+    pub map_multipliers: Vec<Complex64>,
+    pub segments: Vec<Mode>,
     pub min_y: f64,
 }
 
@@ -332,8 +312,8 @@ pub enum SpecialPoint {
     /// The segment sequence changed (a sliding bifurcation: GS, SS, ...).
     Sliding {
         index: usize,
-        from: Vec<String>,
-        to: Vec<String>,
+        from: Vec<Mode>,
+        to: Vec<Mode>,
     },
 }
 
@@ -342,7 +322,7 @@ pub enum SpecialPoint {
 /// branch and the special points found on it.
 pub fn continue_cycles(
     p: &Params,
-    param: ContinuationParam,
+    param: ParamName,
     start: State,
     t_guess: f64,
     dir: f64,
@@ -350,7 +330,7 @@ pub fn continue_cycles(
     opts: &AnalysisOptions,
 ) -> Result<(Vec<BranchPoint>, Vec<SpecialPoint>), AnalysisError> {
     p.validate()?;
-    let lambda0 = param.value(p);
+    let lambda0 = param.get(p);
     let orbit = super::find_orbit(p, start, t_guess, opts)?;
     let prob = CycleProblem {
         p: *p,
@@ -389,18 +369,14 @@ pub fn continue_cycles(
         if dp.iter().any(|v| !v.is_finite()) {
             break;
         }
-        let mut mm: Vec<[f64; 2]> = dp
-            .complex_eigenvalues()
-            .iter()
-            .map(|c| [c.re, c.im])
-            .collect();
+        let mut mm: Vec<Complex64> = dp.complex_eigenvalues().iter().copied().collect();
         super::shooting::sort_by_modulus(&mut mm);
         branch.push(BranchPoint {
             lambda: z[3],
             x0: section_state(z),
             period: r.t,
             map_multipliers: mm,
-            segments: r.segments.iter().map(|m| m.name().to_string()).collect(),
+            segments: r.segments.clone(),
             min_y: r.min_y,
         });
     }
@@ -413,7 +389,7 @@ fn special_points(branch: &[BranchPoint]) -> Vec<SpecialPoint> {
     let count = |b: &BranchPoint, pos: bool| {
         b.map_multipliers
             .iter()
-            .filter(|m| m[1].abs() < 1e-9 && if pos { m[0] > 1.0 } else { m[0] < -1.0 })
+            .filter(|m| m.im.abs() < 1e-9 && if pos { m.re > 1.0 } else { m.re < -1.0 })
             .count()
     };
     for k in 1..branch.len() {
@@ -560,13 +536,16 @@ pub(crate) fn section_jacobian(
 mod detector_tests {
     use super::*;
 
-    fn point(lambda: f64, multipliers: &[[f64; 2]], segments: &[&str]) -> BranchPoint {
+    fn point(lambda: f64, multipliers: &[[f64; 2]], segments: &[Mode]) -> BranchPoint {
         BranchPoint {
             lambda,
             x0: [0.0; 4],
             period: 0.2,
-            map_multipliers: multipliers.to_vec(),
-            segments: segments.iter().map(|s| s.to_string()).collect(),
+            map_multipliers: multipliers
+                .iter()
+                .map(|&[re, im]| Complex64::new(re, im))
+                .collect(),
+            segments: segments.to_vec(),
             min_y: 0.1,
         }
     }
@@ -578,7 +557,7 @@ mod detector_tests {
     /// checked on branches whose multipliers are given.)
     #[test]
     fn special_points_from_multipliers_and_segments() {
-        let slip = ["slip+"];
+        let slip = [Mode::SlipPos];
         let branch = [
             point(1.0, &[[-0.8, 0.0], [0.3, 0.2], [0.3, -0.2]], &slip),
             point(1.1, &[[-0.95, 0.0], [0.2, 0.2], [0.2, -0.2]], &slip),
@@ -588,7 +567,7 @@ mod detector_tests {
             point(
                 1.5,
                 &[[-1.1, 0.0], [1.2, 0.0], [0.0, 0.0]],
-                &["slip+", "stick"],
+                &[Mode::SlipPos, Mode::Stick],
             ),
         ];
         let found = special_points(&branch);
@@ -599,8 +578,8 @@ mod detector_tests {
                 SpecialPoint::Fold { index: 4 },
                 SpecialPoint::Sliding {
                     index: 5,
-                    from: vec!["slip+".into()],
-                    to: vec!["slip+".into(), "stick".into()],
+                    from: vec![Mode::SlipPos],
+                    to: vec![Mode::SlipPos, Mode::Stick],
                 },
             ]
         );

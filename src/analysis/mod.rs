@@ -30,7 +30,7 @@ mod types;
 
 pub use adaptive_map::{refined_map, refined_map_levels, MapLevel, MapResult, MapStrategy};
 pub use classify::{attractor_orbit_for, classify, cycle_regime};
-pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
+pub use continuation::{continue_cycles, BranchPoint, SpecialPoint};
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibrium::{equilibrium, Equilibrium};
 pub use error::AnalysisError;
@@ -42,7 +42,7 @@ pub use lyapunov::{
     lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
 };
 pub use map::{
-    map_csv, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress, MAP_HEADER,
+    map_csv, map_header, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress,
     MAX_MAP_CELLS,
 };
 pub use options::{AnalysisOptions, Cancel};

@@ -4,11 +4,13 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use clap::Subcommand;
+use num_complex::Complex64;
 use serde::Serialize;
 
 use crate::analysis::{self, AnalysisError, AnalysisOptions, Criticality};
 use crate::analysis::{PeriodicOrbit, Regime};
-use crate::model::State;
+use crate::model::{Segments, State};
+use crate::table::{csv_text, num, opt, Shown};
 
 use super::{parse_range, CliError, ImpactArgs, ParamArgs, Range, ShapeArgs};
 
@@ -90,7 +92,7 @@ macro_rules! say {
 #[derive(Serialize)]
 struct EquilibriumJson<'a> {
     position: State,
-    eigenvalues: &'a [[f64; 2]],
+    eigenvalues: &'a [Complex64],
     stable: bool,
 }
 
@@ -101,6 +103,47 @@ struct HopfRow {
     mu_h: Option<f64>,
     freq_hz: Option<f64>,
     criticality: Option<Criticality>,
+}
+
+impl HopfRow {
+    /// The Hopf point at belt speed `v`, if there is one.
+    fn at(p: &crate::model::Params, v: f64) -> Self {
+        let h = analysis::hopf_point(p, v);
+        HopfRow {
+            v,
+            mu_h: h.as_ref().map(|h| h.mu),
+            freq_hz: h.as_ref().map(|h| h.omega / std::f64::consts::TAU),
+            criticality: h.map(|h| h.criticality),
+        }
+    }
+}
+
+/// One CSV row of `hopf` ("none" where v has no Hopf point).
+#[derive(Serialize, Default)]
+struct HopfCsvRow {
+    v: Shown<f64>,
+    mu_h: Option<Shown<f64>>,
+    freq_hz: Option<Shown<f64>>,
+    criticality: &'static str,
+}
+
+impl From<&HopfRow> for HopfCsvRow {
+    fn from(r: &HopfRow) -> Self {
+        Self {
+            v: num(r.v),
+            mu_h: opt(r.mu_h),
+            freq_hz: opt(r.freq_hz),
+            criticality: r.criticality.map_or("none", |c| c.as_str()),
+        }
+    }
+}
+
+/// One CSV row of `curves`: a point of a Fig. 3 curve.
+#[derive(Serialize, Default)]
+struct CurveRow {
+    curve: &'static str,
+    v: Shown<f64>,
+    mu: Shown<f64>,
 }
 
 /// `orbit --json`: the orbit's own fields and its regime.
@@ -129,7 +172,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             } else {
                 say!("equilibrium x = {:?}, stable = {}", eq.x, eq.stable);
                 for e in &eq.eigenvalues {
-                    say!("  eigenvalue {:+.6} {:+.6}i", e[0], e[1]);
+                    say!("  eigenvalue {:+.6} {:+.6}i", e.re, e.im);
                 }
                 Ok(())
             }
@@ -141,31 +184,8 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             shape,
         } => {
             let p = shape.params()?;
-            let mut rows = Vec::new();
-            let mut csv = String::from("v,mu_h,freq_hz,criticality\n");
-            for vi in v.values() {
-                match analysis::hopf_point(&p, vi) {
-                    Some(h) => {
-                        let f = h.omega / std::f64::consts::TAU;
-                        csv += &format!("{vi},{},{f},{}\n", h.mu, h.criticality.as_str());
-                        rows.push(HopfRow {
-                            v: vi,
-                            mu_h: Some(h.mu),
-                            freq_hz: Some(f),
-                            criticality: Some(h.criticality),
-                        });
-                    }
-                    None => {
-                        csv += &format!("{vi},,,none\n");
-                        rows.push(HopfRow {
-                            v: vi,
-                            mu_h: None,
-                            freq_hz: None,
-                            criticality: None,
-                        });
-                    }
-                }
-            }
+            let rows: Vec<HopfRow> = v.values().map(|vi| HopfRow::at(&p, vi)).collect();
+            let csv = csv_text(rows.iter().map(HopfCsvRow::from), true);
             if let Some(path) = out {
                 write_file(&path, &csv)?;
             }
@@ -180,7 +200,6 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             let p = params.params()?;
             let o = analysis::attractor_orbit_for(&p, &opts).map_err(cli_err)?;
             let (regime, detail) = analysis::cycle_regime(&o);
-            let segs: Vec<&str> = o.segments.iter().map(|m| m.name()).collect();
             if json {
                 print_json(&OrbitJson {
                     orbit: &o,
@@ -197,10 +216,10 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                     "min_y {:.6}, stick fraction {:.4}, segments {}",
                     o.min_y,
                     o.stick_fraction,
-                    segs.join(" ")
+                    Segments(&o.segments)
                 );
                 for m in &o.multipliers {
-                    say!("  multiplier {:+.6} {:+.6}i", m[0], m[1]);
+                    say!("  multiplier {:+.6} {:+.6}i", m.re, m.im);
                 }
                 Ok(())
             }
@@ -228,8 +247,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                     if c.segments.is_empty() {
                         "none".to_string()
                     } else {
-                        let names: Vec<&str> = c.segments.iter().map(|m| m.name()).collect();
-                        names.join(" ")
+                        Segments(&c.segments).to_string()
                     }
                 );
                 Ok(())
@@ -238,12 +256,16 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
         AnalysisCommand::Curves { out, png, shape } => {
             let p = shape.params()?;
             let curves = analysis::fig3_curves(&p, &opts).map_err(cli_err)?;
-            let mut csv = String::from("curve,v,mu\n");
-            for c in &curves {
-                for q in &c.points {
-                    csv += &format!("{},{},{}\n", c.kind.as_str(), q[0], q[1]);
-                }
-            }
+            let csv = csv_text(
+                curves.iter().flat_map(|c| {
+                    c.points.iter().map(|q| CurveRow {
+                        curve: c.kind.as_str(),
+                        v: num(q[0]),
+                        mu: num(q[1]),
+                    })
+                }),
+                true,
+            );
             if let Some(path) = &png {
                 analysis::figure::draw_diagram(
                     path,

@@ -9,11 +9,15 @@ mod field;
 mod friction;
 mod mechanics;
 mod mode;
+mod param_name;
 mod params;
+mod segments;
 
 pub use error::ModelError;
 pub use field::Field;
 pub use friction::{Friction, FrictionKind, FrictionLaw};
 pub use mechanics::{energy, serialize_rows, spring_force, State, DIM};
 pub use mode::Mode;
+pub use param_name::ParamName;
 pub use params::{Params, PAPER_C2, PAPER_G, PAPER_K1, PAPER_K2, PAPER_M1, PAPER_M2, PAPER_VCR};
+pub use segments::Segments;

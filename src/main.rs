@@ -5,7 +5,10 @@ use clap::Parser;
 fn main() {
     let cli = stickslip::cli::Cli::parse();
     if let Err(err) = stickslip::cli::run(cli) {
-        eprintln!("error: {err}");
-        std::process::exit(err.exit_code());
+        let code = err.exit_code();
+        if code != 0 {
+            eprintln!("error: {err}");
+        }
+        std::process::exit(code);
     }
 }

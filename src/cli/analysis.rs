@@ -1,7 +1,6 @@
 //! The analysis subcommands (equilibrium, hopf, orbit, classify, curves, map).
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::Subcommand;
 use num_complex::Complex64;
@@ -12,6 +11,7 @@ use crate::analysis::{PeriodicOrbit, Regime};
 use crate::model::{Segments, State};
 use crate::table::{csv_text, num, opt, Shown};
 
+use super::output::{print, say, write_file};
 use super::{parse_range, CliError, ImpactArgs, ParamArgs, Range, ShapeArgs};
 
 #[derive(Debug, Subcommand)]
@@ -70,22 +70,9 @@ fn cli_err(e: AnalysisError) -> CliError {
     e.into()
 }
 
-fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text)
-        .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))
-}
-
 fn print_json(v: &impl Serialize) -> Result<(), CliError> {
     let s = serde_json::to_string_pretty(v).map_err(|e| CliError::Failed(e.to_string()))?;
-    let mut out = std::io::stdout().lock();
-    writeln!(out, "{s}").map_err(|e| CliError::io("stdout", e))
-}
-
-/// println! that stops quietly when stdout is closed (`| head`).
-macro_rules! say {
-    ($($arg:tt)*) => {{
-        let _ = writeln!(std::io::stdout().lock(), $($arg)*);
-    }};
+    print(&(s + "\n"))
 }
 
 /// `equilibrium --json`.
@@ -192,8 +179,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             if json {
                 print_json(&rows)
             } else {
-                let _ = std::io::stdout().lock().write_all(csv.as_bytes());
-                Ok(())
+                print(&csv)
             }
         }
         AnalysisCommand::Orbit { params, json } => {
@@ -279,10 +265,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             }
             match out {
                 Some(path) => write_file(&path, &csv),
-                None => {
-                    let _ = std::io::stdout().lock().write_all(csv.as_bytes());
-                    Ok(())
-                }
+                None => print(&csv),
             }
         }
         AnalysisCommand::Map(args) => super::map::run(*args),

@@ -22,6 +22,10 @@ pub enum CliError {
     /// Anything else that stopped a run (exit code 1).
     #[error("{0}")]
     Failed(String),
+    /// The reader of stdout went away (`| head`): the command stops
+    /// quietly, exit code 0.
+    #[error("stdout was closed")]
+    StdoutClosed,
 }
 
 impl CliError {
@@ -29,6 +33,7 @@ impl CliError {
         match self {
             CliError::Usage(_) | CliError::Model(_) => 2,
             CliError::Sim(SimError::Model(_) | SimError::Setting { .. }) => 2,
+            CliError::StdoutClosed => 0,
             _ => 1,
         }
     }

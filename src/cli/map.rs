@@ -10,6 +10,7 @@ use crate::analysis::{
     self, AnalysisError, AnalysisOptions, MapCell, MapExtent, MapStrategy, Progress, Regime,
 };
 
+use super::output::write_file;
 use super::{parse_range, CliError, ImpactArgs, Range, ShapeArgs};
 
 pub use crate::analysis::map_header;
@@ -97,11 +98,6 @@ pub const LABELS: [(f64, f64, &str); 4] = [
     (0.3, 0.5, "III"),
     (1.2, 0.5, "IV"),
 ];
-
-fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text)
-        .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))
-}
 
 fn draw_png(
     path: &Path,

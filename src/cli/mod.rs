@@ -10,6 +10,7 @@ mod app;
 mod error;
 mod figures;
 mod map;
+pub(crate) mod output;
 mod params;
 mod simulate;
 mod study;

@@ -13,6 +13,7 @@ use crate::sim::{
 };
 use crate::table::{num, CsvWriter, Shown};
 
+use super::output::say;
 use super::{CliError, ImpactArgs, ParamArgs};
 
 #[derive(Debug, Clone, Args)]
@@ -315,10 +316,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     if args.json {
         let text =
             serde_json::to_string_pretty(&summary).map_err(|e| CliError::Failed(e.to_string()))?;
-        println!("{text}");
+        say!("{text}");
     } else {
         let s = &summary.stats;
-        println!(
+        say!(
             "t = {:.6} s, mode {}, state [{:.6e}, {:.6e}, {:.6e}, {:.6e}]",
             summary.t_end,
             summary.final_mode,
@@ -327,7 +328,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             summary.final_state[2],
             summary.final_state[3]
         );
-        println!(
+        say!(
             "{} events; {} steps accepted, {} rejected, {} RHS evaluations; {:.3} s wall ({:.0}x real time)",
             summary.events,
             s.accepted_steps,
@@ -337,7 +338,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             summary.t_end / wall.max(1e-12)
         );
         if let Some(i) = &summary.impacts {
-            println!(
+            say!(
                 "{} impacts ({:.3}/s), |w-| mean {:.4} max {:.4} m/s; delivered {:.4} W, dissipated {:.4} W",
                 i.count, i.per_second, i.mean_velocity, i.max_velocity, i.delivered_power, i.dissipated_power
             );

@@ -1,6 +1,5 @@
 //! What every study arm shares: parameter axes, output flags, sweeps.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -11,6 +10,7 @@ use serde::Serialize;
 use crate::model::{ParamName, Params};
 use crate::table::csv_text;
 
+use super::super::output::{print, write_file};
 use super::super::{parse_range, BodyArgs, CliError, Range};
 
 /// A flag value: one number or a sweep `A:B:N`.
@@ -155,8 +155,7 @@ pub fn emit<'a, R: Serialize, C: Serialize + Default>(
 ) -> Result<(), CliError> {
     let csv = csv_text(rows.iter().map(csv_row), true);
     if let Some(path) = &out.out {
-        std::fs::write(path, &csv)
-            .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))?;
+        write_file(path, &csv)?;
     }
     let stdout = if out.json {
         let text = if sweep || rows.len() != 1 {
@@ -171,9 +170,7 @@ pub fn emit<'a, R: Serialize, C: Serialize + Default>(
     } else {
         String::new()
     };
-    // A closed stdout (`| head`) is not an error.
-    let _ = std::io::stdout().lock().write_all(stdout.as_bytes());
-    Ok(())
+    print(&stdout)
 }
 
 /// Runs `f` on every point in parallel, in order, with progress on stderr.

@@ -8,6 +8,7 @@ use serde::Serialize;
 use crate::analysis::{gap_sweep, AnalysisOptions, GapPoint, GapSweep};
 use crate::table::{csv_text, num, opt, Shown};
 
+use crate::cli::output::print;
 use crate::cli::{parse_range, CliError, ParamArgs, Range};
 
 #[derive(Debug, Clone, Args)]
@@ -51,11 +52,10 @@ pub fn run(args: &ImpactStudyArgs) -> Result<(), CliError> {
     if args.json {
         let text =
             serde_json::to_string_pretty(&sweep).map_err(|e| CliError::Failed(e.to_string()))?;
-        println!("{text}");
+        print(&(text + "\n"))
     } else {
-        print!("{}", csv(&sweep));
+        print(&csv(&sweep))
     }
-    Ok(())
 }
 
 /// One CSV row of `study impact`.

@@ -8,6 +8,7 @@ use crate::analysis::studies::spectrum::{
 use crate::analysis::AnalysisOptions;
 use crate::model::{ParamName, Segments};
 
+use super::super::output::print;
 use super::super::CliError;
 use serde::Serialize;
 
@@ -148,7 +149,7 @@ pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
             }
             let text =
                 serde_json::to_string_pretty(&scan).map_err(|e| CliError::Failed(e.to_string()))?;
-            println!("{text}");
+            print(&(text + "\n"))?;
         } else {
             emit(&scan.branch, BranchRow::from, true, &a.output)?;
         }

@@ -11,7 +11,7 @@ use crate::analysis::{PeriodicOrbit, Regime};
 use crate::model::{Segments, State};
 use crate::table::{csv_text, num, opt, Shown};
 
-use super::output::{print, say, write_file};
+use super::output::{print, say, write_file, write_whole};
 use super::{parse_range, CliError, ImpactArgs, ParamArgs, Range, ShapeArgs};
 
 #[derive(Debug, Subcommand)]
@@ -252,16 +252,18 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 }),
                 true,
             );
-            if let Some(path) = &png {
-                analysis::figure::draw_diagram(
-                    path,
-                    &analysis::figure::diagram_title(None),
-                    &p,
-                    &curves,
-                    &[],
-                    &LABELS,
-                )
-                .map_err(cli_err)?;
+            if let Some(png) = &png {
+                write_whole(png, |path| {
+                    analysis::figure::draw_diagram(
+                        path,
+                        &analysis::figure::diagram_title(None),
+                        &p,
+                        &curves,
+                        &[],
+                        &LABELS,
+                    )
+                    .map_err(cli_err)
+                })?;
             }
             match out {
                 Some(path) => write_file(&path, &csv),

@@ -11,6 +11,7 @@ use crate::analysis::{self, AnalysisOptions};
 use crate::model::Params;
 use crate::scene::Scene;
 
+use super::output::write_whole;
 use super::CliError;
 
 #[derive(Debug, Clone, Args)]
@@ -40,8 +41,14 @@ fn values((a, b, n): (f64, f64, usize)) -> Vec<f64> {
         .collect()
 }
 
+/// Draws figure `n` into DIR/figN.png (whole or not at all).
 fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
     let path = dir.join(format!("fig{n}.png"));
+    write_whole(&path, |tmp| draw_figure(n, tmp))?;
+    Ok(path.display().to_string())
+}
+
+fn draw_figure(n: u32, path: &Path) -> Result<(), CliError> {
     let opts = AnalysisOptions::default();
     let settle_opts = settle::SettleOptions::default();
     match n {
@@ -49,28 +56,28 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
             let p = Params::default();
             let curves = analysis::fig3_curves(&p, &opts)?;
             let title = analysis::figure::diagram_title(None);
-            analysis::figure::draw_diagram(&path, &title, &p, &curves, &[], &super::map::LABELS)?;
+            analysis::figure::draw_diagram(path, &title, &p, &curves, &[], &super::map::LABELS)?;
         }
-        4 => section5::fig4(&path, &scene("point-i")?, 3.0)?,
+        4 => section5::fig4(path, &scene("point-i")?, 3.0)?,
         5 => {
             let i = section5::steady_trace("I", &scene("point-i")?, 2.0)?;
             let ii = section5::steady_trace("II", &scene("point-ii")?, 2.0)?;
-            section5::portraits(&path, "Fig. 5: attractors at the points I and II", &[i, ii])?;
+            section5::portraits(path, "Fig. 5: attractors at the points I and II", &[i, ii])?;
         }
         6 => {
             let ii = section5::steady_trace("II", &scene("point-ii")?, 2.0)?;
-            section5::histories(&path, "Fig. 6: one period", &ii)?;
+            section5::histories(path, "Fig. 6: one period", &ii)?;
         }
         7 => {
             let iii = section5::steady_trace("III", &scene("point-iii")?, 2.0)?;
-            section5::portraits(&path, "Fig. 7: the stick-slip cycle at point III", &[iii])?;
+            section5::portraits(path, "Fig. 7: the stick-slip cycle at point III", &[iii])?;
         }
         8 => {
             let iii = section5::steady_trace("III", &scene("point-iii")?, 2.0)?;
-            section5::histories(&path, "Fig. 8: one period", &iii)?;
+            section5::histories(path, "Fig. 8: one period", &iii)?;
         }
         9 => section5::fig9(
-            &path,
+            path,
             &section5::steady_trace("IV", &scene("point-iv")?, 2.0)?,
         )?,
         10 => {
@@ -83,7 +90,7 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
                     )
                 })
                 .collect::<Result<Vec<_>, _>>()?;
-            settle::draw_traces(&path, &rs)?;
+            settle::draw_traces(path, &rs)?;
         }
         11 => {
             let beta = Params::default().beta();
@@ -102,7 +109,7 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
                     settle::settle(&Params::paper(1.5, 0.3).with_ratios(beta, g), &settle_opts)
                 })
                 .collect::<Result<Vec<_>, _>>()?;
-            settle::draw_sweeps(&path, &[("v (m/s)", &vs, &rv), ("gamma", &gs, &rg)])?;
+            settle::draw_sweeps(path, &[("v (m/s)", &vs, &rv), ("gamma", &gs, &rg)])?;
         }
         12 | 13 => {
             let name = if n == 12 {
@@ -111,11 +118,11 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
                 "beta0.3-gamma1.2"
             };
             let r = modes::modes(&scene(name)?, &Default::default())?;
-            modes::draw_motion(&path, &r, 1.5)?;
+            modes::draw_motion(path, &r, 1.5)?;
         }
         14 => {
             let r = spectrum::spectrum(&scene("beta0.4-gamma1.2")?, &Default::default())?;
-            spectrum::draw(&path, &r, 3.0)?;
+            spectrum::draw(path, &r, 3.0)?;
         }
         15 | 16 => {
             let p = if n == 15 {
@@ -123,11 +130,11 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
             } else {
                 scene("gamma3")?
             };
-            lobes::draw(&path, &lobes::lobes(&p, &Default::default())?)?;
+            lobes::draw(path, &lobes::lobes(&p, &Default::default())?)?;
         }
         17 => {
             let r = modulation::modulation(&scene("gamma6")?, &Default::default())?;
-            modulation::draw(&path, &r, 6.0)?;
+            modulation::draw(path, &r, 6.0)?;
         }
         _ => {
             return Err(CliError::Usage(format!(
@@ -135,7 +142,7 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
             )))
         }
     }
-    Ok(path.display().to_string())
+    Ok(())
 }
 
 pub fn run(a: &FiguresArgs) -> Result<(), CliError> {

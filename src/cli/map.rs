@@ -10,7 +10,7 @@ use crate::analysis::{
     self, AnalysisError, AnalysisOptions, MapCell, MapExtent, MapStrategy, Progress, Regime,
 };
 
-use super::output::write_file;
+use super::output::{write_file, write_whole};
 use super::{parse_range, CliError, ImpactArgs, Range, ShapeArgs};
 
 pub use crate::analysis::map_header;
@@ -108,7 +108,9 @@ fn draw_png(
     let curves = analysis::fig3_curves(p, opts).unwrap_or_default();
     let labels = labels_on(cells);
     let title = analysis::figure::diagram_title(opts.impact.as_ref());
-    analysis::figure::draw_diagram(path, &title, p, &curves, cells, &labels).map_err(cli_err)
+    write_whole(path, |path| {
+        analysis::figure::draw_diagram(path, &title, p, &curves, cells, &labels).map_err(cli_err)
+    })
 }
 
 /// The labels of [`LABELS`] whose nearest cell holds that area: other

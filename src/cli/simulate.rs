@@ -1,7 +1,5 @@
 //! `stickslip simulate`: one run to CSV files and a JSON summary.
 
-use std::io::Write;
-
 use clap::Args;
 use serde::Serialize;
 
@@ -13,7 +11,7 @@ use crate::sim::{
 };
 use crate::table::{num, CsvWriter, Shown};
 
-use super::output::say;
+use super::output::{say, FileOut};
 use super::{CliError, ImpactArgs, ParamArgs};
 
 #[derive(Debug, Clone, Args)]
@@ -133,7 +131,7 @@ impl From<&Event> for EventRow {
     }
 }
 
-type CsvFile<R> = CsvWriter<R, std::io::BufWriter<std::fs::File>>;
+type CsvFile<R> = CsvWriter<R, FileOut>;
 
 /// Streams samples and events to CSV writers as they come.
 struct CsvSink {
@@ -162,24 +160,26 @@ impl Observer for CsvSink {
 }
 
 impl CsvSink {
-    /// Finishes both files; the first error of the run, if any.
-    fn finish(self) -> Result<usize, CliError> {
+    /// Finishes both tables: their files (not yet in place), or the first
+    /// write error of the run.
+    fn finish(self) -> Result<(Vec<FileOut>, usize), CliError> {
         let mut error = self.error;
-        if let Some(w) = self.samples {
-            error = error.or(w.finish().and_then(flush).err());
-        }
-        if let Some(w) = self.events {
-            error = error.or(w.finish().and_then(flush).err());
+        let mut files = Vec::new();
+        let tables = [
+            self.samples.map(CsvWriter::finish),
+            self.events.map(CsvWriter::finish),
+        ];
+        for t in tables.into_iter().flatten() {
+            match t {
+                Ok(f) => files.push(f),
+                Err(e) => error = error.or(Some(e)),
+            }
         }
         match error {
             Some(e) => Err(CliError::io("cannot write output", io_error(e))),
-            None => Ok(self.event_count),
+            None => Ok((files, self.event_count)),
         }
     }
-}
-
-fn flush(mut w: std::io::BufWriter<std::fs::File>) -> csv::Result<()> {
-    Ok(w.flush()?)
 }
 
 /// The I/O error under a CSV error (the rows themselves always serialise).
@@ -247,9 +247,7 @@ impl ImpactSummary {
 }
 
 fn create<R: Serialize + Default>(path: &std::path::Path) -> Result<CsvFile<R>, CliError> {
-    let f = std::fs::File::create(path)
-        .map_err(|e| CliError::io(format!("cannot create {}", path.display()), e))?;
-    Ok(CsvWriter::new(std::io::BufWriter::new(f), true))
+    Ok(CsvWriter::new(FileOut::create(path)?, true))
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
@@ -298,8 +296,11 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let start = std::time::Instant::now();
     let result = sim.advance_to(args.t_end, &mut sink);
     let wall = start.elapsed().as_secs_f64();
-    let events = sink.finish()?;
+    let (files, events) = sink.finish()?;
     result?;
+    for f in files {
+        f.commit()?;
+    }
     let summary = Summary {
         t_end: sim.t(),
         method: args.method.name(),

@@ -4,6 +4,7 @@ use clap::Args;
 
 use crate::analysis::studies::lobes::{draw, draw_sweep, lobes, LobeOptions, LobesResult};
 
+use super::super::output::write_whole;
 use super::super::CliError;
 use serde::Serialize;
 
@@ -75,11 +76,11 @@ pub fn run(a: &LobesArgs) -> Result<(), CliError> {
         symmetry_tol: a.symmetry_tol,
     };
     let results = collect(sweep("lobes", &pts.params, |p| lobes(p, &o)))?;
-    if let Some(path) = &a.output.png {
-        match pts.axes.first() {
-            Some((name, xs)) => draw_sweep(path, name.name(), xs, &results)?,
-            None => draw(path, &results[0])?,
-        }
+    if let Some(png) = &a.output.png {
+        write_whole(png, |path| match pts.axes.first() {
+            Some((name, xs)) => Ok(draw_sweep(path, name.name(), xs, &results)?),
+            None => Ok(draw(path, &results[0])?),
+        })?;
     }
     emit(&results, LobesRow::from, pts.is_sweep(), &a.output)?;
     let r = &results[0];

@@ -4,6 +4,7 @@ use clap::Args;
 
 use crate::analysis::studies::modes::{draw_map, draw_motion, draw_sweep, modes, ModesResult};
 
+use super::super::output::write_whole;
 use super::super::CliError;
 use serde::Serialize;
 
@@ -73,17 +74,15 @@ pub fn run(a: &ModesArgs) -> Result<(), CliError> {
     let spec = a.run.spec(10.0)?;
     positive("--span", a.span)?;
     let results = collect(sweep("modes", &pts.params, |p| modes(p, &spec)))?;
-    if let Some(path) = &a.output.png {
-        match pts.axes.as_slice() {
-            [] => draw_motion(path, &results[0], a.span)?,
-            [(name, xs)] => draw_sweep(path, name.name(), xs, &results)?,
-            [(ParamName::Beta, _), (ParamName::Gamma, _)] => draw_map(path, &results)?,
-            _ => {
-                return Err(CliError::Usage(
-                    "the mode map is drawn over --beta A:B:N --gamma A:B:N".into(),
-                ))
-            }
-        }
+    if let Some(png) = &a.output.png {
+        write_whole(png, |path| match pts.axes.as_slice() {
+            [] => Ok(draw_motion(path, &results[0], a.span)?),
+            [(name, xs)] => Ok(draw_sweep(path, name.name(), xs, &results)?),
+            [(ParamName::Beta, _), (ParamName::Gamma, _)] => Ok(draw_map(path, &results)?),
+            _ => Err(CliError::Usage(
+                "the mode map is drawn over --beta A:B:N --gamma A:B:N".into(),
+            )),
+        })?;
     }
     emit(&results, ModesRow::from, pts.is_sweep(), &a.output)?;
     let r = &results[0];

@@ -4,6 +4,7 @@ use clap::Args;
 
 use crate::analysis::studies::modulation::{draw, modulation, ModulationOptions, ModulationResult};
 
+use super::super::output::write_whole;
 use super::super::CliError;
 use serde::Serialize;
 
@@ -75,8 +76,8 @@ pub fn run(a: &ModulationArgs) -> Result<(), CliError> {
         min_depth: a.min_depth,
     };
     let results = collect(sweep("modulation", &pts.params, |p| modulation(p, &o)))?;
-    if let Some(path) = png {
-        draw(path, &results[0], a.span)?;
+    if let Some(png) = png {
+        write_whole(png, |path| Ok(draw(path, &results[0], a.span)?))?;
     }
     emit(&results, ModulationRow::from, pts.is_sweep(), &a.output)?;
     let r = &results[0];

@@ -6,6 +6,7 @@ use crate::analysis::studies::settle::{
     draw_sweeps, draw_traces, settle, SettleOptions, SettleResult,
 };
 
+use super::super::output::write_whole;
 use super::super::CliError;
 use serde::Serialize;
 
@@ -84,11 +85,11 @@ pub fn run(a: &SettleArgs) -> Result<(), CliError> {
     let results = sweep("settle", &pts.params, |p| settle(p, &opts))
         .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
-    if let Some(path) = &a.output.png {
-        match pts.axes.first() {
-            Some((name, xs)) if !a.trace => draw_sweeps(path, &[(name.name(), xs, &results)])?,
-            _ => draw_traces(path, &results)?,
-        }
+    if let Some(png) = &a.output.png {
+        write_whole(png, |path| match pts.axes.first() {
+            Some((name, xs)) if !a.trace => Ok(draw_sweeps(path, &[(name.name(), xs, &results)])?),
+            _ => Ok(draw_traces(path, &results)?),
+        })?;
     }
     emit(&results, SettleRow::from, pts.is_sweep(), &a.output)?;
     match results.as_slice() {

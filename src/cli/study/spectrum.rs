@@ -8,7 +8,7 @@ use crate::analysis::studies::spectrum::{
 use crate::analysis::AnalysisOptions;
 use crate::model::{ParamName, Segments};
 
-use super::super::output::print;
+use super::super::output::{print, write_whole};
 use super::super::CliError;
 use serde::Serialize;
 
@@ -135,8 +135,8 @@ pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
         );
         let p = &pts.params[0];
         let scan = doubling_scan(p, c, dir, a.steps, &AnalysisOptions::default())?;
-        if let Some(path) = &a.output.png {
-            draw_scan(path, p, &scan)?;
+        if let Some(png) = &a.output.png {
+            write_whole(png, |path| Ok(draw_scan(path, p, &scan)?))?;
         }
         // CSV of the branch to --out (or stdout); --json prints the scan.
         if a.output.json {
@@ -165,8 +165,8 @@ pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
         ..SpectrumOptions::default()
     };
     let results = collect(sweep("spectrum", &pts.params, |p| spectrum(p, &o)))?;
-    if let Some(path) = png {
-        draw(path, &results[0], a.span)?;
+    if let Some(png) = png {
+        write_whole(png, |path| Ok(draw(path, &results[0], a.span)?))?;
     }
     emit(&results, SpectrumRow::from, pts.is_sweep(), &a.output)?;
     let r = &results[0];

@@ -1,4 +1,5 @@
-//! The CLI's outputs: a closed pipe, a full disk, files written whole.
+//! The CLI's outputs: a closed pipe, a full disk, files written whole,
+//! and two output flags naming one file.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -89,6 +90,33 @@ fn failed_run_leaves_no_half_file() {
     let text = std::fs::read_to_string(&samples).unwrap();
     assert!(text.starts_with("t,x1,dx1,x2,dx2,mode\n"), "{text}");
     assert_eq!(text.lines().count(), 502);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// `--out F --events F` would write both tables to one file: refused
+/// (exit code 2) before anything runs, also when the paths differ only
+/// in spelling.
+#[test]
+fn same_file_twice_is_refused() {
+    let dir = scratch("twice");
+    let f = dir.join("run.csv");
+    let other_spelling = dir.join(".").join("run.csv");
+    for events in [&f, &other_spelling] {
+        let out = stickslip()
+            .args(["simulate", "--out"])
+            .arg(&f)
+            .arg("--events")
+            .arg(events)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(
+            err.contains("--out and --events name the same file"),
+            "{err}"
+        );
+    }
+    assert_eq!(files_in(&dir), Vec::<String>::new());
     std::fs::remove_dir_all(&dir).ok();
 }
 

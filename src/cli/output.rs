@@ -94,6 +94,31 @@ impl Temp {
     }
 }
 
+/// Refuses two output flags that name the same file (the second would
+/// overwrite the first).
+pub fn distinct_outputs(outputs: &[(&str, Option<&Path>)]) -> Result<(), CliError> {
+    let named: Vec<(&str, &Path)> = outputs
+        .iter()
+        .filter_map(|(flag, p)| p.map(|p| (*flag, p)))
+        .collect();
+    for (i, (a, pa)) in named.iter().enumerate() {
+        if let Some((b, _)) = named[i + 1..].iter().find(|(_, pb)| same_file(pa, pb)) {
+            return Err(CliError::Usage(format!(
+                "{a} and {b} name the same file {}",
+                pa.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (a.canonicalize(), b.canonicalize()) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => std::path::absolute(a).ok() == std::path::absolute(b).ok(),
+    }
+}
+
 /// An output file being written: a temporary file beside its path until
 /// [`FileOut::commit`] renames it (dropped uncommitted, it is removed).
 /// Paths that are not regular files (`/dev/null`, a pipe) are written

@@ -11,7 +11,7 @@ use crate::sim::{
 };
 use crate::table::{num, CsvWriter, Shown};
 
-use super::output::{say, FileOut};
+use super::output::{distinct_outputs, say, FileOut};
 use super::{CliError, ImpactArgs, ParamArgs};
 
 #[derive(Debug, Clone, Args)]
@@ -287,6 +287,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     };
     let x0 = args.x0.unwrap_or_else(|| default_initial_state(p.v));
     let mut sim = SceneSimulator::new(p, effects, x0, cfg)?;
+    distinct_outputs(&[
+        ("--out", args.out.as_deref()),
+        ("--events", args.events.as_deref()),
+    ])?;
     let mut sink = CsvSink {
         samples: args.out.as_deref().map(create).transpose()?,
         events: args.events.as_deref().map(create).transpose()?,

@@ -11,6 +11,7 @@ mod error;
 mod figures;
 mod lyapunov;
 mod map;
+pub(crate) mod output;
 mod params;
 mod simulate;
 mod study;

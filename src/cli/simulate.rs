@@ -1,7 +1,5 @@
 //! `stickslip simulate`: one run to CSV files and a JSON summary.
 
-use std::io::Write;
-
 use clap::Args;
 use serde::Serialize;
 
@@ -13,6 +11,7 @@ use crate::sim::{
 };
 use crate::table::{num, CsvWriter, Shown};
 
+use super::output::{distinct_outputs, say, FileOut};
 use super::{CliError, ImpactArgs, ParamArgs};
 
 #[derive(Debug, Clone, Args)]
@@ -132,7 +131,7 @@ impl From<&Event> for EventRow {
     }
 }
 
-type CsvFile<R> = CsvWriter<R, std::io::BufWriter<std::fs::File>>;
+type CsvFile<R> = CsvWriter<R, FileOut>;
 
 /// Streams samples and events to CSV writers as they come.
 struct CsvSink {
@@ -161,24 +160,26 @@ impl Observer for CsvSink {
 }
 
 impl CsvSink {
-    /// Finishes both files; the first error of the run, if any.
-    fn finish(self) -> Result<usize, CliError> {
+    /// Finishes both tables: their files (not yet in place), or the first
+    /// write error of the run.
+    fn finish(self) -> Result<(Vec<FileOut>, usize), CliError> {
         let mut error = self.error;
-        if let Some(w) = self.samples {
-            error = error.or(w.finish().and_then(flush).err());
-        }
-        if let Some(w) = self.events {
-            error = error.or(w.finish().and_then(flush).err());
+        let mut files = Vec::new();
+        let tables = [
+            self.samples.map(CsvWriter::finish),
+            self.events.map(CsvWriter::finish),
+        ];
+        for t in tables.into_iter().flatten() {
+            match t {
+                Ok(f) => files.push(f),
+                Err(e) => error = error.or(Some(e)),
+            }
         }
         match error {
             Some(e) => Err(CliError::io("cannot write output", io_error(e))),
-            None => Ok(self.event_count),
+            None => Ok((files, self.event_count)),
         }
     }
-}
-
-fn flush(mut w: std::io::BufWriter<std::fs::File>) -> csv::Result<()> {
-    Ok(w.flush()?)
 }
 
 /// The I/O error under a CSV error (the rows themselves always serialise).
@@ -246,9 +247,7 @@ impl ImpactSummary {
 }
 
 fn create<R: Serialize + Default>(path: &std::path::Path) -> Result<CsvFile<R>, CliError> {
-    let f = std::fs::File::create(path)
-        .map_err(|e| CliError::io(format!("cannot create {}", path.display()), e))?;
-    Ok(CsvWriter::new(std::io::BufWriter::new(f), true))
+    Ok(CsvWriter::new(FileOut::create(path)?, true))
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
@@ -288,6 +287,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     };
     let x0 = args.x0.unwrap_or_else(|| default_initial_state(p.v));
     let mut sim = SceneSimulator::new(p, effects, x0, cfg)?;
+    distinct_outputs(&[
+        ("--out", args.out.as_deref()),
+        ("--events", args.events.as_deref()),
+    ])?;
     let mut sink = CsvSink {
         samples: args.out.as_deref().map(create).transpose()?,
         events: args.events.as_deref().map(create).transpose()?,
@@ -297,8 +300,11 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let start = std::time::Instant::now();
     let result = sim.advance_to(args.t_end, &mut sink);
     let wall = start.elapsed().as_secs_f64();
-    let events = sink.finish()?;
+    let (files, events) = sink.finish()?;
     result?;
+    for f in files {
+        f.commit()?;
+    }
     let summary = Summary {
         t_end: sim.t(),
         method: args.method.name(),
@@ -315,10 +321,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     if args.json {
         let text =
             serde_json::to_string_pretty(&summary).map_err(|e| CliError::Failed(e.to_string()))?;
-        println!("{text}");
+        say!("{text}");
     } else {
         let s = &summary.stats;
-        println!(
+        say!(
             "t = {:.6} s, mode {}, state [{:.6e}, {:.6e}, {:.6e}, {:.6e}]",
             summary.t_end,
             summary.final_mode,
@@ -327,7 +333,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             summary.final_state[2],
             summary.final_state[3]
         );
-        println!(
+        say!(
             "{} events; {} steps accepted, {} rejected, {} RHS evaluations; {:.3} s wall ({:.0}x real time)",
             summary.events,
             s.accepted_steps,
@@ -337,7 +343,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             summary.t_end / wall.max(1e-12)
         );
         if let Some(i) = &summary.impacts {
-            println!(
+            say!(
                 "{} impacts ({:.3}/s), |w-| mean {:.4} max {:.4} m/s; delivered {:.4} W, dissipated {:.4} W",
                 i.count, i.per_second, i.mean_velocity, i.max_velocity, i.delivered_power, i.dissipated_power
             );

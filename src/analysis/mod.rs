@@ -8,6 +8,7 @@
 //! [`regime_map`] and [`hopf_mu`] live.
 
 mod adaptive_map;
+mod attractors;
 mod classify;
 mod continuation;
 mod curves;
@@ -19,7 +20,6 @@ mod hopf;
 mod impact;
 mod impact_attractor;
 mod impact_classify;
-mod lyapunov;
 mod map;
 mod options;
 mod shooting;
@@ -29,6 +29,10 @@ pub mod studies;
 mod types;
 
 pub use adaptive_map::{refined_map, refined_map_levels, MapLevel, MapResult, MapStrategy};
+pub use attractors::{
+    diagram, lyapunov_spectrum, period_of, validate_diagram, DiagramColumn, DiagramSpec, Direction,
+    Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate, SectionKind, SectionPoint,
+};
 pub use classify::{attractor_orbit_for, classify, cycle_regime};
 pub use continuation::{continue_cycles, BranchPoint, SpecialPoint};
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
@@ -38,9 +42,6 @@ pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
 pub use impact::{find_impact_orbit, gap_sweep, grazing_gap, GapPoint, GapSweep, ImpactOrbit};
 pub use impact_attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
 pub use impact_classify::{classify_impacting, impact_class};
-pub use lyapunov::{
-    lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
-};
 pub use map::{
     map_csv, map_header, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress,
     MAX_MAP_CELLS,

@@ -1,8 +1,6 @@
 //! `stickslip lyapunov`: the Lyapunov spectrum at one point, with or
 //! without impacts.
 
-use std::io::Write;
-
 use clap::Args;
 
 use crate::analysis::{self, AnalysisError, AnalysisOptions, LyapunovSettings};
@@ -47,7 +45,6 @@ pub fn run(args: &LyapunovArgs) -> Result<(), CliError> {
         ..AnalysisOptions::default()
     };
     let s = analysis::lyapunov_spectrum(&p, &settings, &opts).map_err(flag_error)?;
-    let mut out = std::io::stdout().lock();
     let text = if args.json {
         serde_json::to_string_pretty(&s).map_err(|e| CliError::Failed(e.to_string()))?
     } else {
@@ -69,11 +66,7 @@ pub fn run(args: &LyapunovArgs) -> Result<(), CliError> {
         );
         t
     };
-    match writeln!(out, "{text}") {
-        // A closed pipe (`| head`) ends the output quietly.
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::io("stdout", e)),
-        _ => Ok(()),
-    }
+    super::output::print(&format!("{text}\n"))
 }
 
 /// A bad setting named by its flag.

@@ -64,7 +64,7 @@ pub enum MapSub {
     },
 }
 
-fn parse_tile(s: &str) -> Result<(usize, usize), String> {
+pub(super) fn parse_tile(s: &str) -> Result<(usize, usize), String> {
     let (a, b) = s
         .split_once('/')
         .ok_or_else(|| format!("expected I/N, got `{s}`"))?;

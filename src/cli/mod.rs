@@ -7,6 +7,7 @@
 mod analysis;
 #[cfg(feature = "app")]
 mod app;
+mod diagram;
 mod error;
 mod figures;
 mod lyapunov;
@@ -19,6 +20,7 @@ mod study;
 pub use analysis::AnalysisCommand;
 #[cfg(feature = "app")]
 pub use app::AppCommand;
+pub use diagram::DiagramArgs;
 pub use error::CliError;
 pub use figures::FiguresArgs;
 pub use lyapunov::LyapunovArgs;
@@ -55,6 +57,8 @@ pub enum Command {
     /// The design studies: Section 6 (settling time, modes, spectrum, lobes, modulation) and the impact gap.
     #[command(subcommand)]
     Study(StudyCommand),
+    /// A bifurcation (orbit) diagram: the motion on a section at each value of one parameter.
+    Diagram(Box<DiagramArgs>),
     /// The Lyapunov spectrum of the attractor at one point (with or without impacts).
     Lyapunov(Box<LyapunovArgs>),
     /// Every figure of the paper's results, fig3.png to fig17.png, into --out DIR.
@@ -73,6 +77,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Study(cmd)) => study::run(cmd),
         Some(Command::Figures(args)) => figures::run(&args),
         Some(Command::Lyapunov(args)) => lyapunov::run(&args),
+        Some(Command::Diagram(args)) => diagram::run(&args),
         #[cfg(feature = "app")]
         Some(Command::App(cmd)) => app::run(cmd),
         None => open_default(cli.scene, cli.exit_after, cli.paused),

@@ -21,6 +21,9 @@ pub enum ModelError {
          lower k1, k2, c2 or g, or raise the masses or vcr"
     )]
     TooStiff { rate: f64, limit: f64 },
+    /// A setting of the machine (the impact law) out of its range.
+    #[error("invalid setting `{name}`: {why}")]
+    Setting { name: &'static str, why: String },
     #[error("initial state component `{name}` must be finite, got {value}")]
     StateNotFinite { name: &'static str, value: f64 },
 }

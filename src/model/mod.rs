@@ -7,6 +7,8 @@
 mod error;
 mod field;
 mod friction;
+mod impact_law;
+mod machine;
 mod mechanics;
 mod mode;
 mod param_name;
@@ -16,6 +18,8 @@ mod segments;
 pub use error::ModelError;
 pub use field::Field;
 pub use friction::{Friction, FrictionKind, FrictionLaw};
+pub use impact_law::ImpactLaw;
+pub use machine::{Machine, MachineParam};
 pub use mechanics::{energy, serialize_rows, spring_force, State, DIM};
 pub use mode::Mode;
 pub use param_name::ParamName;

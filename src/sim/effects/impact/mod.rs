@@ -38,12 +38,13 @@
 mod flow;
 mod linear;
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-use crate::sim::{EventKind, SimError};
+use crate::sim::EventKind;
 
 use super::EffectEvent;
 
+pub use crate::model::ImpactLaw;
 pub use flow::Impacting;
 
 /// A summed chattering sequence may last at most this many fastest natural
@@ -51,34 +52,6 @@ pub use flow::Impacting;
 /// (the series' assumption) to ~1e-4, long enough that a sequence needs only
 /// tens of explicit impacts before it is summed.
 pub const CHATTER: f64 = 1e-4;
-
-/// The gap and the coefficient of restitution of the striker-body contact.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ImpactLaw {
-    /// delta >= 0 (m): x2 - x1 at contact.
-    pub gap: f64,
-    /// r in [0, 1]: w+ = -r w-.
-    pub restitution: f64,
-}
-
-impl ImpactLaw {
-    pub fn validate(&self) -> Result<(), SimError> {
-        if !(self.gap.is_finite() && self.gap >= 0.0) {
-            return Err(SimError::Setting {
-                name: "gap",
-                why: format!("must be a finite number >= 0 (m), got {}", self.gap),
-            });
-        }
-        if !(self.restitution.is_finite() && (0.0..=1.0).contains(&self.restitution)) {
-            return Err(SimError::Setting {
-                name: "restitution",
-                why: format!("must lie in [0, 1], got {}", self.restitution),
-            });
-        }
-        Ok(())
-    }
-}
 
 /// What the impacts of a run did.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]

@@ -28,7 +28,7 @@ use crate::sim::effects::variational::{phi_of, set_phi};
 use crate::sim::effects::{BodyStriker, ImpactLaw, Impacting, Linearised, Variational};
 use crate::sim::{default_initial_state, Event, Observer, SimConfig, Simulator, Tolerance};
 
-use super::{AnalysisError, AnalysisOptions};
+use super::super::{AnalysisError, AnalysisOptions};
 
 /// One Lyapunov exponent (1/s).
 #[derive(Debug, Clone, Copy, PartialEq)]

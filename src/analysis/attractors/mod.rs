@@ -1,0 +1,13 @@
+//! What the long-run motion is: its Lyapunov spectrum, and how it changes
+//! along a parameter (bifurcation diagrams with attractor following).
+
+mod diagram;
+mod lyapunov;
+
+pub use diagram::{
+    diagram, period_of, validate as validate_diagram, DiagramColumn, DiagramSpec, Direction,
+    SectionKind, SectionPoint,
+};
+pub use lyapunov::{
+    lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
+};

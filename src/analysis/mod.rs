@@ -7,41 +7,33 @@
 //! No GUI dependency; the app calls [`classify`], [`fig3_curves`],
 //! [`regime_map`] and [`hopf_mu`] live.
 
-mod adaptive_map;
-mod classify;
-mod continuation;
 mod curves;
-mod equilibrium;
+mod equilibria;
 mod error;
-pub mod figure;
-mod grazing_impact;
-mod hopf;
+pub mod figures;
 mod impact;
-mod impact_attractor;
-mod impact_classify;
-mod map;
+mod maps;
 mod options;
-mod shooting;
-mod smooth;
-mod stick_watch;
+mod orbits;
+mod regimes;
 pub mod studies;
 mod types;
 
-pub use adaptive_map::{refined_map, refined_map_levels, MapLevel, MapResult, MapStrategy};
-pub use classify::{attractor_orbit_for, classify, cycle_regime};
-pub use continuation::{continue_cycles, BranchPoint, ContinuationParam, SpecialPoint};
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
-pub use equilibrium::{equilibrium, Equilibrium};
+pub use equilibria::{equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfPoint};
 pub use error::AnalysisError;
-pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
-pub use impact::{find_impact_orbit, gap_sweep, grazing_gap, GapPoint, GapSweep, ImpactOrbit};
-pub use impact_attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
-pub use impact_classify::{classify_impacting, impact_class};
-pub use map::{
-    map_csv, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress, MAP_HEADER,
-    MAX_MAP_CELLS,
+pub use impact::{
+    classify_impacting, find_impact_orbit, gap_sweep, grazing_gap, impact_class, impact_regime,
+    GapPoint, GapSweep, ImpactOrbit, ImpactRegime, MAX_WINDOWS,
+};
+pub use maps::{
+    map_csv, refined_map, refined_map_levels, regime_map, regime_map_rows, MapCell, MapClass,
+    MapExtent, MapLevel, MapResult, MapStrategy, Progress, MAP_HEADER, MAX_MAP_CELLS,
 };
 pub use options::{AnalysisOptions, Cancel};
-pub use shooting::{find_orbit, PeriodicOrbit};
-pub use smooth::{slip_cycle, SlipCycle};
+pub use orbits::{
+    continue_cycles, find_orbit, slip_cycle, BranchPoint, ContinuationParam, PeriodicOrbit,
+    SlipCycle, SpecialPoint,
+};
+pub use regimes::{attractor_orbit_for, classify, cycle_regime};
 pub use types::{Classification, Curve, CurveKind, Regime};

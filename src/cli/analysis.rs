@@ -245,9 +245,9 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 }
             }
             if let Some(path) = &png {
-                analysis::figure::draw_diagram(
+                analysis::figures::draw_diagram(
                     path,
-                    &analysis::figure::diagram_title(None),
+                    &analysis::figures::diagram_title(None),
                     &p,
                     &curves,
                     &[],

@@ -48,8 +48,8 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
         3 => {
             let p = Params::default();
             let curves = analysis::fig3_curves(&p, &opts)?;
-            let title = analysis::figure::diagram_title(None);
-            analysis::figure::draw_diagram(&path, &title, &p, &curves, &[], &super::map::LABELS)?;
+            let title = analysis::figures::diagram_title(None);
+            analysis::figures::draw_diagram(&path, &title, &p, &curves, &[], &super::map::LABELS)?;
         }
         4 => section5::fig4(&path, &scene("point-i")?, 3.0)?,
         5 => {

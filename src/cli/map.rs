@@ -111,8 +111,8 @@ fn draw_png(
 ) -> Result<(), CliError> {
     let curves = analysis::fig3_curves(p, opts).unwrap_or_default();
     let labels = labels_on(cells);
-    let title = analysis::figure::diagram_title(opts.impact.as_ref());
-    analysis::figure::draw_diagram(path, &title, p, &curves, cells, &labels).map_err(cli_err)
+    let title = analysis::figures::diagram_title(opts.impact.as_ref());
+    analysis::figures::draw_diagram(path, &title, p, &curves, cells, &labels).map_err(cli_err)
 }
 
 /// The labels of [`LABELS`] whose nearest cell holds that area: other

@@ -252,7 +252,7 @@ pub fn lobes(p: &Params, o: &LobeOptions) -> Result<LobesResult, AnalysisError> 
 
 /// Figs. 15, 16: the body's and the striker's portraits over the counted period.
 pub fn draw(path: &std::path::Path, r: &LobesResult) -> Result<(), AnalysisError> {
-    use super::plots::{draw_panels, Panel, Series, BLUE_, RED_};
+    use crate::analysis::figures::panels::{draw_panels, Panel, Series, BLUE_, RED_};
     let mm = |v: &[(f64, f64)]| v.iter().map(|q| (q.0 * 1e3, q.1)).collect::<Vec<_>>();
     let verdict = match (r.lobes, r.symmetric) {
         (Some(l), Some(s)) => format!(
@@ -292,7 +292,7 @@ pub fn draw_sweep(
     xs: &[f64],
     results: &[LobesResult],
 ) -> Result<(), AnalysisError> {
-    use super::plots::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
+    use crate::analysis::figures::panels::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
     let sym: Vec<(f64, f64)> = xs
         .iter()
         .zip(results)

@@ -5,7 +5,6 @@
 pub mod lobes;
 pub mod modes;
 pub mod modulation;
-pub mod plots;
 pub mod poincare;
 pub mod section5;
 pub mod settle;

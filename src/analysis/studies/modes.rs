@@ -144,7 +144,7 @@ pub fn draw_motion(
     r: &ModesResult,
     span: f64,
 ) -> Result<(), AnalysisError> {
-    use super::plots::{draw_panels, Panel, Series, BLUE_, RED_};
+    use crate::analysis::figures::panels::{draw_panels, Panel, Series, BLUE_, RED_};
     let t0 = r.trace.t.first().copied().unwrap_or(0.0);
     let keep = |i: usize| r.trace.t[i] - t0 <= span;
     let pts = |c: usize| -> Vec<(f64, f64)> {
@@ -199,7 +199,7 @@ pub fn draw_map(path: &std::path::Path, results: &[ModesResult]) -> Result<(), A
             r.v, r.mu
         ))
     );
-    super::plots::draw_cells(
+    crate::analysis::figures::panels::draw_cells(
         path,
         &title,
         ("mass ratio beta", "frequency ratio gamma"),
@@ -220,7 +220,7 @@ pub fn draw_sweep(
     xs: &[f64],
     results: &[ModesResult],
 ) -> Result<(), AnalysisError> {
-    use super::plots::{draw_panels, Panel, Series, Style, BLUE_, RED_};
+    use crate::analysis::figures::panels::{draw_panels, Panel, Series, Style, BLUE_, RED_};
     let pts = |f: &dyn Fn(&ModesResult) -> Option<f64>| -> Vec<(f64, f64)> {
         xs.iter()
             .zip(results)

@@ -152,7 +152,7 @@ pub fn modulation(p: &Params, o: &ModulationOptions) -> Result<ModulationResult,
 
 /// Fig. 17: the time-contained diagram (x1, x1', t) and x1 with its envelope.
 pub fn draw(path: &std::path::Path, r: &ModulationResult, span: f64) -> Result<(), AnalysisError> {
-    use super::plots::{draw_grid, Curve3, Panel, Plot, Series, BLUE_, RED_};
+    use crate::analysis::figures::panels::{draw_grid, Curve3, Panel, Plot, Series, BLUE_, RED_};
     let tr = &r.trace;
     let t0 = tr.t.first().copied().unwrap_or(0.0);
     let in_span = |t: f64| t - t0 <= span;

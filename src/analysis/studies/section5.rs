@@ -7,8 +7,8 @@ use std::path::Path;
 use crate::model::Params;
 
 use super::super::AnalysisError;
-use super::plots::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
 use super::steady::{record_from_start, RunSpec, Trace};
+use crate::analysis::figures::panels::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
 
 /// A point's steady trace, with its label ("I" ... "IV").
 pub struct PointTrace<'a> {

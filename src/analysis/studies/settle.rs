@@ -302,7 +302,7 @@ pub fn settle(p: &Params, o: &SettleOptions) -> Result<SettleResult, AnalysisErr
 
 /// Fig. 10: the body's velocity x1' from launch, one panel per result.
 pub fn draw_traces(path: &std::path::Path, results: &[SettleResult]) -> Result<(), AnalysisError> {
-    use super::plots::{draw_panels, Panel, Series, BLUE_};
+    use crate::analysis::figures::panels::{draw_panels, Panel, Series, BLUE_};
     let panels: Vec<Panel> = results
         .iter()
         .map(|r| Panel {
@@ -340,8 +340,12 @@ pub fn draw_traces(path: &std::path::Path, results: &[SettleResult]) -> Result<(
 
 /// Fig. 11's chart: settling time (simulated and linear prediction)
 /// against the swept parameter `axis`, whose values are `xs`.
-pub fn sweep_panel(axis: &str, xs: &[f64], results: &[SettleResult]) -> super::plots::Panel {
-    use super::plots::{Panel, Series, Style, BLUE_, GREY_, RED_};
+pub fn sweep_panel(
+    axis: &str,
+    xs: &[f64],
+    results: &[SettleResult],
+) -> crate::analysis::figures::panels::Panel {
+    use crate::analysis::figures::panels::{Panel, Series, Style, BLUE_, GREY_, RED_};
     let pts = |f: &dyn Fn(&SettleResult) -> Option<f64>| -> Vec<(f64, f64)> {
         xs.iter()
             .zip(results)
@@ -412,7 +416,7 @@ pub fn draw_sweeps(
         .map(|(a, xs, rs)| sweep_panel(a, xs, rs))
         .collect();
     let h = 560 * panels.len().max(1) as u32 + 40;
-    super::plots::draw_panels(
+    crate::analysis::figures::panels::draw_panels(
         path,
         "Settling time to 95% of the steady amplitude of x1' (Fig. 11)",
         &panels,

@@ -296,7 +296,7 @@ pub fn draw_scan(
     p: &Params,
     scan: &DoublingScan,
 ) -> Result<(), AnalysisError> {
-    use super::plots::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
+    use crate::analysis::figures::panels::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
     let name = match scan.param {
         ContinuationParam::V => "v (m/s)",
         ContinuationParam::Mu => "mu",
@@ -365,7 +365,9 @@ pub fn draw_scan(
 /// Fig. 14: (a, b) the time-contained diagram (x1, x1', t) from two sides,
 /// (c) the striker's portrait, (d) the spectrum of x1' with its trace.
 pub fn draw(path: &std::path::Path, r: &SpectrumResult, span: f64) -> Result<(), AnalysisError> {
-    use super::plots::{draw_grid, Curve3, Panel, Plot, Series, Style, BLUE_, RED_};
+    use crate::analysis::figures::panels::{
+        draw_grid, Curve3, Panel, Plot, Series, Style, BLUE_, RED_,
+    };
     let tr = &r.trace;
     let t0 = tr.t.first().copied().unwrap_or(0.0);
     let idx: Vec<usize> = (0..tr.t.len()).filter(|&i| tr.t[i] - t0 <= span).collect();

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::analysis::{self, figure};
+use crate::analysis::{self, figures};
 use crate::app::analysis::MapResult;
 use crate::model::Params;
 
@@ -29,8 +29,8 @@ pub fn write_csv(map: &MapResult, path: &Path) -> Result<String, String> {
 
 /// Draws the map with its curves to the PNG `path`.
 pub fn write_png(map: &MapResult, p: &Params, path: &Path) -> Result<String, String> {
-    let title = figure::diagram_title(map.key.impact().as_ref());
-    figure::draw_diagram(path, &title, p, &map.curves, &map.cells, &[])
+    let title = figures::diagram_title(map.key.impact().as_ref());
+    figures::draw_diagram(path, &title, p, &map.curves, &map.cells, &[])
         .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     Ok(format!("wrote {}", path.display()))
 }

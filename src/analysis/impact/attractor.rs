@@ -27,9 +27,9 @@ use crate::sim::{
     default_initial_state, Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance,
 };
 
-use super::impact::{find_impact_orbit, ImpactOrbit};
-use super::stick_watch::StickWatch;
-use super::{AnalysisError, AnalysisOptions};
+use super::orbit::{find_impact_orbit, ImpactOrbit};
+use crate::analysis::regimes::stick_watch::StickWatch;
+use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// Most windows watched before the last one decides, settled or not.
 pub const MAX_WINDOWS: usize = 5;

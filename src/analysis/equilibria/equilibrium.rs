@@ -7,7 +7,7 @@ use crate::model::{Params, State};
 use crate::sim::effects::variational::{mode_jacobian, Mat4};
 use crate::sim::Mode;
 
-use super::AnalysisError;
+use crate::analysis::AnalysisError;
 
 /// The equilibrium x1' = x2' = 0, x2 = x1, k1 x1 = -Fr(v): the body slips
 /// at y = v while the springs hold the friction force.

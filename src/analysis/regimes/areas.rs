@@ -15,10 +15,10 @@ use crate::sim::{
     Tolerance,
 };
 
-use super::equilibrium::{equilibrium, Equilibrium};
-use super::shooting::{fast_period, find_orbit, PeriodicOrbit};
 use super::stick_watch::StickWatch;
-use super::{AnalysisError, AnalysisOptions, Classification, Regime};
+use crate::analysis::equilibria::equilibrium::{equilibrium, Equilibrium};
+use crate::analysis::orbits::shooting::{fast_period, find_orbit, PeriodicOrbit};
+use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
 
 /// What the simulation saw after the transient.
 #[derive(Default)]
@@ -62,7 +62,8 @@ pub(crate) fn classify_cold(
     opts: &AnalysisOptions,
 ) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
     if let Some(law) = &opts.impact {
-        return super::impact_classify::classify_impacting(p, law, opts).map(|c| (c, None));
+        return crate::analysis::impact::classify::classify_impacting(p, law, opts)
+            .map(|c| (c, None));
     }
     classify_from_rest(p, opts, false)
 }

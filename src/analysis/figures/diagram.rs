@@ -6,7 +6,7 @@ use plotters::prelude::*;
 
 use crate::model::Params;
 
-use super::{AnalysisError, Curve, CurveKind, MapCell, Regime};
+use crate::analysis::{AnalysisError, Curve, CurveKind, MapCell, Regime};
 
 fn fig_err(e: impl std::fmt::Display) -> AnalysisError {
     AnalysisError::NotFound(format!("cannot draw the figure: {e}"))

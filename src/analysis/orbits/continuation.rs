@@ -21,7 +21,7 @@ use crate::model::{Params, State};
 
 use super::shooting::{map_jacobian, return_map};
 use super::smooth::smooth_return;
-use super::{AnalysisError, AnalysisOptions};
+use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// F and DF at z.
 pub(crate) trait Problem {
@@ -351,7 +351,7 @@ pub fn continue_cycles(
 ) -> Result<(Vec<BranchPoint>, Vec<SpecialPoint>), AnalysisError> {
     p.validate()?;
     let lambda0 = param.value(p);
-    let orbit = super::find_orbit(p, start, t_guess, opts)?;
+    let orbit = crate::analysis::find_orbit(p, start, t_guess, opts)?;
     let prob = CycleProblem {
         p: *p,
         param,

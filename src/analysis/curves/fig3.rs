@@ -17,11 +17,13 @@ use nalgebra::DVector;
 
 use crate::model::{Params, State};
 
-use super::classify::attractor_orbit;
-use super::continuation::{trace, ChordTol, GsProblem, Problem, SsProblem, Steps};
 use super::grazing_impact::{max_gap, on_equilibrium, GiProblem};
-use super::hopf::hopf_cycle_guess;
-use super::{hopf_mu, AnalysisError, AnalysisOptions, Curve, CurveKind};
+use crate::analysis::equilibria::hopf::hopf_cycle_guess;
+use crate::analysis::orbits::continuation::{
+    trace, ChordTol, GsProblem, Problem, SsProblem, Steps,
+};
+use crate::analysis::regimes::areas::attractor_orbit;
+use crate::analysis::{hopf_mu, AnalysisError, AnalysisOptions, Curve, CurveKind};
 
 /// Largest mu the curves are followed to.
 const MU_MAX: f64 = 1.2;
@@ -136,7 +138,7 @@ fn clipped(p: &Params, zs: &[DVector<f64>]) -> Vec<[f64; 2]> {
 /// The SS curve as (v, mu) points along the curve.
 pub fn ss_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, AnalysisError> {
     let mu_s = 0.5 * MU_MAX;
-    let mut prev: Option<(f64, f64, super::PeriodicOrbit)> = None;
+    let mut prev: Option<(f64, f64, crate::analysis::PeriodicOrbit)> = None;
     let mut start = None;
     for k in 1..40 {
         let v = p.vcr * k as f64 / 40.0;
@@ -173,7 +175,7 @@ pub fn ss_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, Ana
 /// cycle from the stuck start at (v, mu), with its largest x2 - x1.
 fn gi_sample(p: &Params, v: f64, mu: f64, opts: &AnalysisOptions) -> Option<(State, f64, f64)> {
     let q = Params { v, mu, ..*p };
-    let eq = super::equilibrium(&q).ok()?;
+    let eq = crate::analysis::equilibrium(&q).ok()?;
     let o = attractor_orbit(&q, opts).filter(|o| o.stable)?;
     if on_equilibrium(&o.x0, &eq) {
         return None;

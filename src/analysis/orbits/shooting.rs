@@ -34,8 +34,8 @@ use crate::sim::{
     Event, EventKind, Mode, Observer, Sample, Section, SimConfig, Simulator, Tolerance,
 };
 
-use super::equilibrium::eigenvalues4;
-use super::{AnalysisError, AnalysisOptions};
+use crate::analysis::equilibria::equilibrium::eigenvalues4;
+use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// A periodic orbit located by shooting.
 #[derive(Debug, Clone, PartialEq, Serialize)]

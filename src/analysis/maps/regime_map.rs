@@ -1,5 +1,5 @@
 //! Brute-force regime maps over a (v, mu) grid, in parallel: every cell
-//! classified from the stuck start. [`refined_map`](super::refined_map)
+//! classified from the stuck start. [`refined_map`](crate::analysis::refined_map)
 //! computes the same grid adaptively and with warm starts.
 
 use std::ops::Range;
@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::Params;
 
-use super::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
+use crate::analysis::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
 
 /// Most cells one map run holds in memory (1024 x 1024, about 200 MB with
 /// the CSV); larger maps are computed as tiles of mu rows and merged.

@@ -6,7 +6,7 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::super::AnalysisError;
+use crate::analysis::AnalysisError;
 
 fn fig_err(e: impl std::fmt::Display) -> AnalysisError {
     AnalysisError::NotFound(format!("cannot draw the figure: {e}"))

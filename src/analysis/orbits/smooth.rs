@@ -14,7 +14,7 @@ use crate::sim::rk::{Dp8, Integrator, StepFailure};
 use crate::sim::{Flow, Mode, Tolerance};
 
 use super::shooting::{damped_newton_update, fast_period};
-use super::{AnalysisError, AnalysisOptions};
+use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// A cycle of the extended slip+ field.
 #[derive(Debug, Clone, PartialEq)]

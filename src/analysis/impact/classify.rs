@@ -11,8 +11,8 @@
 use crate::model::Params;
 use crate::sim::effects::ImpactLaw;
 
-use super::impact_attractor::{impact_attractor, ImpactRegime};
-use super::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
+use super::attractor::{impact_attractor, ImpactRegime};
+use crate::analysis::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
 
 /// The regime with impacts for `k` impacts per period of a stable orbit.
 pub fn impact_class(k: usize) -> Regime {

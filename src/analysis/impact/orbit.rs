@@ -25,10 +25,10 @@ use crate::model::{Mat4, Params, State};
 use crate::sim::effects::{ImpactLaw, ImpactVariational};
 use crate::sim::{Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance};
 
-use super::grazing_impact::{max_gap, on_equilibrium};
-use super::impact_attractor::{impact_regime, ImpactRegime};
-use super::shooting::sort_by_modulus;
-use super::{AnalysisError, AnalysisOptions};
+use super::attractor::{impact_regime, ImpactRegime};
+use crate::analysis::curves::grazing_impact::{max_gap, on_equilibrium};
+use crate::analysis::orbits::shooting::sort_by_modulus;
+use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// A periodic orbit with impacts, located by shooting on the impact section.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -276,8 +276,8 @@ fn orbit_from(
 /// attractor's cycle (found by shooting), located as the section
 /// x2' - x1' = 0 falling on one period.
 pub fn grazing_gap(p: &Params, opts: &AnalysisOptions) -> Result<f64, AnalysisError> {
-    let orbit = super::attractor_orbit_for(p, opts)?;
-    if on_equilibrium(&orbit.x0, &super::equilibrium(p)?) {
+    let orbit = crate::analysis::attractor_orbit_for(p, opts)?;
+    if on_equilibrium(&orbit.x0, &crate::analysis::equilibrium(p)?) {
         return Err(AnalysisError::NotFound(
             "the attractor is the equilibrium: no cycle, so no grazing gap".into(),
         ));

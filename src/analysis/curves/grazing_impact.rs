@@ -23,9 +23,9 @@ use crate::model::{Params, State};
 use crate::sim::effects::BodyStriker;
 use crate::sim::{EventKind, EventLog, Section, SimConfig, Simulator, Tolerance};
 
-use super::continuation::{section_jacobian, Problem};
-use super::shooting::{map_jacobian, return_map, Return};
-use super::AnalysisError;
+use crate::analysis::orbits::continuation::{section_jacobian, Problem};
+use crate::analysis::orbits::shooting::{map_jacobian, return_map, Return};
+use crate::analysis::AnalysisError;
 
 /// The largest x2 - x1 on the non-impacting trajectory from x over `span`
 /// seconds: the maxima are the section x2' - x1' = 0 falling.
@@ -52,7 +52,7 @@ pub(crate) fn max_gap(q: &Params, x: State, span: f64, rtol: f64) -> Result<f64,
 
 /// Whether a shooting result x0 is the equilibrium itself (shooting can
 /// land on it where the attractor is the equilibrium): no cycle there.
-pub(crate) fn on_equilibrium(x0: &State, eq: &super::Equilibrium) -> bool {
+pub(crate) fn on_equilibrium(x0: &State, eq: &crate::analysis::Equilibrium) -> bool {
     (x0[0] - eq.x[0]).abs() < 1e-6 * eq.x[0].abs().max(1e-6)
 }
 

@@ -10,7 +10,7 @@
 //! its parent block instead of a transient from rest; where all four parent
 //! corners are at the equilibrium and it is stable here too, the cell is at
 //! the equilibrium without a transient
-//! ([`classify_warm`](super::classify::classify_warm)).
+//! ([`classify_warm`](crate::analysis::regimes::areas::classify_warm)).
 
 use std::ops::Range;
 use std::sync::atomic::Ordering;
@@ -20,9 +20,9 @@ use serde::Serialize;
 
 use crate::model::Params;
 
-use super::classify::{classify_cold, classify_warm, Seed};
-use super::shooting::PeriodicOrbit;
-use super::{AnalysisError, AnalysisOptions, MapCell, MapExtent, Progress, Regime};
+use crate::analysis::orbits::shooting::PeriodicOrbit;
+use crate::analysis::regimes::areas::{classify_cold, classify_warm, Seed};
+use crate::analysis::{AnalysisError, AnalysisOptions, MapCell, MapExtent, Progress, Regime};
 
 /// How [`refined_map`] covers the grid.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -34,7 +34,7 @@ pub struct MapStrategy {
 }
 
 /// A map with, per cell, whether it was classified (true) or filled from
-/// the enclosing coarse block (false). Row-major like [`regime_map`](super::regime_map).
+/// the enclosing coarse block (false). Row-major like [`regime_map`](crate::analysis::regime_map).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MapResult {
     pub cells: Vec<MapCell>,

@@ -1,0 +1,8 @@
+//! Every PNG figure: the Fig. 3 diagram and regime maps, and the panels,
+//! 3-D curves and cell maps of the studies (plotters on a bitmap, the
+//! embedded font).
+
+pub mod diagram;
+pub mod panels;
+
+pub use diagram::{diagram_title, draw_diagram, regime_color};

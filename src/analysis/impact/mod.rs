@@ -1,0 +1,11 @@
+//! The machine with the impact effect on: impacting orbits by shooting on
+//! the impact section, the attractor reached with impacts and its regime,
+//! and the gap study (what the impacts do as the gap varies).
+
+pub(super) mod attractor;
+pub(super) mod classify;
+pub(super) mod orbit;
+
+pub use attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
+pub use classify::{classify_impacting, impact_class};
+pub use orbit::{find_impact_orbit, gap_sweep, grazing_gap, GapPoint, GapSweep, ImpactOrbit};

@@ -148,3 +148,33 @@ fn continuation_detects_sliding_bifurcation() {
         "GS {mu_gs} not in [{lo}, {hi}]"
     );
 }
+
+/// Supercritical Hopf checked without l1: just past mu_H a small stable
+/// cycle exists whose squared amplitude grows linearly in mu - mu_H.
+#[test]
+fn amplitude_squared_grows_linearly() {
+    let p = Params::default();
+    let v = 1.5;
+    let h = hopf_point(&p, v).unwrap();
+    assert_eq!(h.criticality, Criticality::Supercritical);
+    let amp = |eps: f64| {
+        let q = Params {
+            v,
+            mu: h.mu * (1.0 + eps),
+            ..p
+        };
+        let o = attractor_orbit_for(&q, &AnalysisOptions::default()).unwrap();
+        let c = slip_cycle(&q, o.x0, o.period, &AnalysisOptions::default()).unwrap();
+        // Both shooting engines (Filippov and smooth slip+) find the same cycle.
+        assert!((c.period - o.period).abs() < 1e-9 * o.period);
+        assert!(
+            c.map_multipliers.iter().all(|m| m[0].hypot(m[1]) < 1.0),
+            "{:?}",
+            c.map_multipliers
+        );
+        q.v - c.min_y
+    };
+    let (a1, a2) = (amp(0.002), amp(0.004));
+    let ratio = (a2 / a1).powi(2);
+    assert!((ratio - 2.0).abs() < 0.1, "amplitude^2 ratio {ratio}");
+}

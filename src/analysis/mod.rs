@@ -27,13 +27,13 @@ pub use impact::{
     GapPoint, GapSweep, ImpactOrbit, ImpactRegime, MAX_WINDOWS,
 };
 pub use maps::{
-    map_csv, refined_map, refined_map_levels, regime_map, regime_map_rows, MapCell, MapClass,
-    MapExtent, MapLevel, MapResult, MapStrategy, Progress, MAP_HEADER, MAX_MAP_CELLS,
+    classify, map_csv, refined_map, refined_map_levels, regime_map, regime_map_rows, MapCell,
+    MapClass, MapExtent, MapLevel, MapResult, MapStrategy, Progress, MAP_HEADER, MAX_MAP_CELLS,
 };
 pub use options::{AnalysisOptions, Cancel};
 pub use orbits::{
     continue_cycles, find_orbit, slip_cycle, BranchPoint, ContinuationParam, PeriodicOrbit,
     SlipCycle, SpecialPoint,
 };
-pub use regimes::{attractor_orbit_for, classify, cycle_regime};
+pub use regimes::{attractor_orbit_for, cycle_regime};
 pub use types::{Classification, Curve, CurveKind, Regime};

@@ -210,6 +210,39 @@ fn null_vector(a: &Matrix4<C>, lambda: C) -> Option<Vector4<C>> {
     Some(x)
 }
 
+/// A first guess of the small cycle born at the Hopf point at belt speed v
+/// whose x1' amplitude is `amp` (normal form: |w|^2 = -l1^-1 dRe(lambda)/dmu dmu):
+/// the section point (x1' = 0 rising), the period and mu.
+pub(crate) fn hopf_cycle_guess(
+    p: &Params,
+    v: f64,
+    amp: f64,
+) -> Option<(crate::model::State, f64, f64)> {
+    let h = hopf_point(p, v)?;
+    let q0 = Params { v, mu: h.mu, ..*p };
+    let eq = equilibrium(&q0).ok()?;
+    let a = Matrix4::from_fn(|r, c| C::new(eq.jacobian[r][c], 0.0));
+    let q = null_vector(&a, C::new(0.0, h.omega))?;
+    // Phase so that x1' = 0 and rising: multiply by -i |q1| / q1.
+    let rot = C::new(0.0, -1.0) * (q[1].norm() / q[1]);
+    let qr = q.map(|x| x * rot);
+    let wmod = amp / (2.0 * q[1].norm());
+    let dmu = 1e-6 * h.mu;
+    let re = |mu: f64| {
+        equilibrium(&Params { mu, ..q0 })
+            .map(|e| e.eigenvalues[0][0])
+            .unwrap_or(f64::NAN)
+    };
+    let slope = (re(h.mu + dmu) - re(h.mu - dmu)) / (2.0 * dmu);
+    let mu = h.mu - h.lyapunov * wmod * wmod / slope;
+    let mut x = eq.x;
+    for k in 0..4 {
+        x[k] += 2.0 * wmod * qr[k].re;
+    }
+    x[1] = 0.0;
+    (mu.is_finite() && mu > 0.0).then_some((x, std::f64::consts::TAU / h.omega, mu))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -264,74 +297,5 @@ mod tests {
         let mu = hopf_mu(&p, 1.2).unwrap();
         assert!(equilibrium(&Params::paper(1.2, 0.99 * mu)).unwrap().stable);
         assert!(!equilibrium(&Params::paper(1.2, 1.01 * mu)).unwrap().stable);
-    }
-}
-
-/// A first guess of the small cycle born at the Hopf point at belt speed v
-/// whose x1' amplitude is `amp` (normal form: |w|^2 = -l1^-1 dRe(lambda)/dmu dmu):
-/// the section point (x1' = 0 rising), the period and mu.
-pub(crate) fn hopf_cycle_guess(
-    p: &Params,
-    v: f64,
-    amp: f64,
-) -> Option<(crate::model::State, f64, f64)> {
-    let h = hopf_point(p, v)?;
-    let q0 = Params { v, mu: h.mu, ..*p };
-    let eq = equilibrium(&q0).ok()?;
-    let a = Matrix4::from_fn(|r, c| C::new(eq.jacobian[r][c], 0.0));
-    let q = null_vector(&a, C::new(0.0, h.omega))?;
-    // Phase so that x1' = 0 and rising: multiply by -i |q1| / q1.
-    let rot = C::new(0.0, -1.0) * (q[1].norm() / q[1]);
-    let qr = q.map(|x| x * rot);
-    let wmod = amp / (2.0 * q[1].norm());
-    let dmu = 1e-6 * h.mu;
-    let re = |mu: f64| {
-        equilibrium(&Params { mu, ..q0 })
-            .map(|e| e.eigenvalues[0][0])
-            .unwrap_or(f64::NAN)
-    };
-    let slope = (re(h.mu + dmu) - re(h.mu - dmu)) / (2.0 * dmu);
-    let mu = h.mu - h.lyapunov * wmod * wmod / slope;
-    let mut x = eq.x;
-    for k in 0..4 {
-        x[k] += 2.0 * wmod * qr[k].re;
-    }
-    x[1] = 0.0;
-    (mu.is_finite() && mu > 0.0).then_some((x, std::f64::consts::TAU / h.omega, mu))
-}
-
-#[cfg(test)]
-mod growth_tests {
-    use super::*;
-    use crate::analysis::{slip_cycle, AnalysisOptions};
-
-    /// Supercritical Hopf checked without l1: just past mu_H a small stable
-    /// cycle exists whose squared amplitude grows linearly in mu - mu_H.
-    #[test]
-    fn amplitude_squared_grows_linearly() {
-        let p = Params::default();
-        let v = 1.5;
-        let h = hopf_point(&p, v).unwrap();
-        assert_eq!(h.criticality, Criticality::Supercritical);
-        let amp = |eps: f64| {
-            let q = Params {
-                v,
-                mu: h.mu * (1.0 + eps),
-                ..p
-            };
-            let o = crate::analysis::attractor_orbit_for(&q, &AnalysisOptions::default()).unwrap();
-            let c = slip_cycle(&q, o.x0, o.period, &AnalysisOptions::default()).unwrap();
-            // Both shooting engines (Filippov and smooth slip+) find the same cycle.
-            assert!((c.period - o.period).abs() < 1e-9 * o.period);
-            assert!(
-                c.map_multipliers.iter().all(|m| m[0].hypot(m[1]) < 1.0),
-                "{:?}",
-                c.map_multipliers
-            );
-            q.v - c.min_y
-        };
-        let (a1, a2) = (amp(0.002), amp(0.004));
-        let ratio = (a2 / a1).powi(2);
-        assert!((ratio - 2.0).abs() < 0.1, "amplitude^2 ratio {ratio}");
     }
 }

@@ -12,7 +12,8 @@ use crate::model::Params;
 use crate::sim::effects::ImpactLaw;
 
 use super::attractor::{impact_attractor, ImpactRegime};
-use crate::analysis::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
+use crate::analysis::regimes::areas::classify_from_rest;
+use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
 
 /// The regime with impacts for `k` impacts per period of a stable orbit.
 pub fn impact_class(k: usize) -> Regime {
@@ -45,7 +46,7 @@ pub fn classify_impacting(
                 impact: None,
                 ..opts.clone()
             };
-            let mut c = classify(p, &plain)?;
+            let (mut c, _) = classify_from_rest(p, &plain, false)?;
             c.detail = format!("{}; no impacts (gap wider than the motion)", c.detail);
             c
         }

@@ -4,8 +4,10 @@
 
 pub(super) mod attractor;
 pub(super) mod classify;
+pub(super) mod gap_sweep;
 pub(super) mod orbit;
 
 pub use attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
 pub use classify::{classify_impacting, impact_class};
-pub use orbit::{find_impact_orbit, gap_sweep, grazing_gap, GapPoint, GapSweep, ImpactOrbit};
+pub use gap_sweep::{gap_sweep, grazing_gap, GapPoint, GapSweep};
+pub use orbit::{find_impact_orbit, ImpactOrbit};

@@ -1,6 +1,5 @@
 //! Impacting orbits: shooting on the impact section, Floquet multipliers
-//! through the impact saltation matrix, the regime of an impacting
-//! attractor and the grazing gap of the non-impacting cycle.
+//! through the impact saltation matrix.
 //!
 //! The section is the impact itself: the state just before an impact, on
 //! g = delta - (x2 - x1) = 0 with w = x2' - x1' > 0, in the coordinates
@@ -25,8 +24,6 @@ use crate::model::{Mat4, Params, State};
 use crate::sim::effects::{ImpactLaw, ImpactVariational};
 use crate::sim::{Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance};
 
-use super::attractor::{impact_regime, ImpactRegime};
-use crate::analysis::curves::grazing_impact::{max_gap, on_equilibrium};
 use crate::analysis::orbits::shooting::sort_by_modulus;
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
@@ -270,118 +267,4 @@ fn orbit_from(
         sticks: r.seen.sticks > 0,
         iterations,
     }
-}
-
-/// The gap at which impacts begin: max(x2 - x1) over the non-impacting
-/// attractor's cycle (found by shooting), located as the section
-/// x2' - x1' = 0 falling on one period.
-pub fn grazing_gap(p: &Params, opts: &AnalysisOptions) -> Result<f64, AnalysisError> {
-    let orbit = crate::analysis::attractor_orbit_for(p, opts)?;
-    if on_equilibrium(&orbit.x0, &crate::analysis::equilibrium(p)?) {
-        return Err(AnalysisError::NotFound(
-            "the attractor is the equilibrium: no cycle, so no grazing gap".into(),
-        ));
-    }
-    max_gap(p, orbit.x0, orbit.period, opts.rtol)
-}
-
-/// One gap of the study `stickslip study impact`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct GapPoint {
-    /// delta (m).
-    pub gap: f64,
-    pub regime: String,
-    /// Impacts per period of a periodic impacting attractor.
-    pub impacts_per_period: Option<usize>,
-    pub period: Option<f64>,
-    /// Mean closing velocity w- of the impacts (m/s; 0 without impacts).
-    pub impact_velocity: f64,
-    pub impacts_per_second: f64,
-    /// Energy of the blows per second (W): the drill's figure of merit.
-    pub delivered_power: f64,
-    /// Floquet multipliers of the periodic attractor (largest first).
-    pub multipliers: Vec<[f64; 2]>,
-}
-
-/// The gap study: what the impacts do as delta varies, with the grazing gap
-/// of the non-impacting cycle (where impacts begin) when that cycle exists.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct GapSweep {
-    pub restitution: f64,
-    pub grazing_gap: Option<f64>,
-    pub points: Vec<GapPoint>,
-}
-
-/// Sweeps the gap at fixed parameters and restitution (in parallel).
-pub fn gap_sweep(
-    p: &Params,
-    restitution: f64,
-    gaps: &[f64],
-    opts: &AnalysisOptions,
-) -> Result<GapSweep, AnalysisError> {
-    use rayon::prelude::*;
-    p.validate()?;
-    for &gap in gaps {
-        ImpactLaw { gap, restitution }.validate()?;
-    }
-    let points = gaps
-        .par_iter()
-        .map(|&gap| {
-            let law = ImpactLaw { gap, restitution };
-            let regime = impact_regime(p, &law, opts)?;
-            Ok(gap_point(gap, &regime))
-        })
-        .collect::<Result<Vec<_>, AnalysisError>>()?;
-    Ok(GapSweep {
-        restitution,
-        grazing_gap: grazing_gap(p, opts).ok(),
-        points,
-    })
-}
-
-fn gap_point(gap: f64, regime: &ImpactRegime) -> GapPoint {
-    let mut point = GapPoint {
-        gap,
-        regime: regime.label(),
-        impacts_per_period: None,
-        period: None,
-        impact_velocity: 0.0,
-        impacts_per_second: 0.0,
-        delivered_power: 0.0,
-        multipliers: Vec::new(),
-    };
-    match regime {
-        ImpactRegime::NoImpacts | ImpactRegime::ContactHeld => {}
-        ImpactRegime::Periodic { orbit } => {
-            let n = orbit.impact_velocities.len().max(1) as f64;
-            point.impacts_per_period = Some(orbit.impacts);
-            point.period = Some(orbit.period);
-            point.impact_velocity = orbit.impact_velocities.iter().sum::<f64>() / n;
-            point.impacts_per_second = orbit.impacts as f64 / orbit.period;
-            point.delivered_power = orbit.delivered_power;
-            point.multipliers = orbit.multipliers.clone();
-        }
-        ImpactRegime::ChatterContact {
-            period,
-            impacts_per_second,
-            impact_velocity,
-            delivered_power,
-            ..
-        } => {
-            point.period = Some(*period);
-            point.impact_velocity = *impact_velocity;
-            point.impacts_per_second = *impacts_per_second;
-            point.delivered_power = *delivered_power;
-        }
-        ImpactRegime::Irregular {
-            impacts_per_second,
-            impact_velocity,
-            delivered_power,
-        } => {
-            point.impact_velocity = *impact_velocity;
-            point.impacts_per_second = *impacts_per_second;
-            point.delivered_power = *delivered_power;
-        }
-    }
-    point
 }

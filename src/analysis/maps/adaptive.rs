@@ -10,7 +10,7 @@
 //! its parent block instead of a transient from rest; where all four parent
 //! corners are at the equilibrium and it is stable here too, the cell is at
 //! the equilibrium without a transient
-//! ([`classify_warm`](crate::analysis::regimes::areas::classify_warm)).
+//! ([`classify_warm`](super::classify::classify_warm)).
 
 use std::ops::Range;
 use std::sync::atomic::Ordering;
@@ -20,8 +20,9 @@ use serde::Serialize;
 
 use crate::model::Params;
 
+use super::classify::{classify_cold, classify_warm};
 use crate::analysis::orbits::shooting::PeriodicOrbit;
-use crate::analysis::regimes::areas::{classify_cold, classify_warm, Seed};
+use crate::analysis::regimes::warm::Seed;
 use crate::analysis::{AnalysisError, AnalysisOptions, MapCell, MapExtent, Progress, Regime};
 
 /// How [`refined_map`] covers the grid.

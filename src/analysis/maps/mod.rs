@@ -1,11 +1,14 @@
-//! Regime maps over a (v, mu) grid: every cell classified from the stuck
-//! start (brute force), or coarse to fine with warm starts from the
-//! neighbours' cycles (adaptive), with the cells' classes and CSV rows.
+//! The regime of a point (with or without impacts) and regime maps over a
+//! (v, mu) grid: every cell classified from the stuck start (brute force),
+//! or coarse to fine with warm starts from the neighbours' cycles
+//! (adaptive), with the cells' classes and CSV rows.
 
 pub(super) mod adaptive;
+pub(super) mod classify;
 pub(super) mod regime_map;
 
 pub use adaptive::{refined_map, refined_map_levels, MapLevel, MapResult, MapStrategy};
+pub use classify::classify;
 pub use regime_map::{
     map_csv, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress, MAP_HEADER,
     MAX_MAP_CELLS,

@@ -10,7 +10,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::Params;
 
-use crate::analysis::{classify, AnalysisError, AnalysisOptions, Classification, Regime};
+use super::classify::classify;
+use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
 
 /// Most cells one map run holds in memory (1024 x 1024, about 200 MB with
 /// the CSV); larger maps are computed as tiles of mu rows and merged.

@@ -5,8 +5,8 @@
 //! section point then pins the cycle down and gives its multipliers. The
 //! equilibrium's eigenvalues decide area I; a stable cycle's segment
 //! sequence decides II (slip only), III (slip+, stick) and IV (a slip-
-//! excursion, y < 0, before it sticks). With the impact effect on
-//! (`AnalysisOptions::impact`) the impacting classification decides.
+//! excursion, y < 0, before it sticks). The impacts are `maps::classify`'s
+//! business (it hands them to the impacting classification).
 
 use crate::model::{Params, State};
 use crate::sim::effects::BodyStriker;
@@ -42,7 +42,7 @@ impl Observer for Attractor {
 }
 
 /// Distance of a section point from the equilibrium (m; x2' scaled by 1/omega1).
-fn distance(p: &Params, eq: &Equilibrium, x: &State) -> f64 {
+pub(super) fn distance(p: &Params, eq: &Equilibrium, x: &State) -> f64 {
     let w = p.omega1();
     (x[0] - eq.x[0])
         .abs()
@@ -50,28 +50,11 @@ fn distance(p: &Params, eq: &Equilibrium, x: &State) -> f64 {
         .max(x[3].abs() / w)
 }
 
-/// Classifies the long-time behaviour at `p` (see the module docs).
-pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, AnalysisError> {
-    classify_cold(p, opts).map(|(c, _)| c)
-}
-
-/// [`classify`], with the stable cycle it found (the seed of a warm start).
-/// With `opts.impact` the impacting classification decides (no seed).
-pub(crate) fn classify_cold(
-    p: &Params,
-    opts: &AnalysisOptions,
-) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
-    if let Some(law) = &opts.impact {
-        return crate::analysis::impact::classify::classify_impacting(p, law, opts)
-            .map(|c| (c, None));
-    }
-    classify_from_rest(p, opts, false)
-}
-
 /// The transient from the stuck start; with `settle`, it stops as soon as
 /// the state is within 1e-3 of the stable equilibrium's offset (the test
-/// [`classify`] applies after the whole transient), checked every second.
-fn classify_from_rest(
+/// the whole transient applies), checked every second. Impacts are not
+/// looked at (`opts.impact` is the caller's: see `maps::classify`).
+pub(crate) fn classify_from_rest(
     p: &Params,
     opts: &AnalysisOptions,
     settle: bool,
@@ -99,93 +82,6 @@ fn classify_from_rest(
         return classify_after(p, &eq, opts, 5.0 * opts.transient, false);
     }
     Ok(first)
-}
-
-/// The options of warm-start shooting: rtol `opts.warm_rtol` and a Newton
-/// tolerance to match, at most 8 iterations (a seed that far off is no
-/// warm start; the transient decides).
-fn warm_options(opts: &AnalysisOptions) -> AnalysisOptions {
-    AnalysisOptions {
-        rtol: opts.warm_rtol.max(opts.rtol),
-        newton_tol: opts.newton_tol.max(opts.warm_rtol),
-        newton_max: opts.newton_max.min(8),
-        ..opts.clone()
-    }
-}
-
-/// What a warm start starts from.
-#[derive(Clone, Copy)]
-pub(crate) enum Seed<'a> {
-    /// A computed neighbour's stable cycle.
-    Cycle(&'a PeriodicOrbit),
-    /// The neighbours all settled on their (stable) equilibria.
-    AtRest,
-    /// Nothing usable: the transient from the stuck start decides.
-    None,
-}
-
-/// Classifies `p` starting from a neighbour's stable cycle `seed`: shooting
-/// from it (at `opts.warm_rtol`) replaces the transient when the
-/// equilibrium is unstable and the cycle found is stable. Otherwise the
-/// transient from the stuck start decides, stopped once it has settled on
-/// a stable equilibrium; where it settles there but the seed leads to a
-/// stable cycle, both attractors are reported ("coexisting"), not hidden.
-/// With [`Seed::AtRest`] (the neighbours' transients all settled on the
-/// equilibrium) a stable equilibrium is the answer without a transient.
-pub(crate) fn classify_warm(
-    p: &Params,
-    opts: &AnalysisOptions,
-    seed: Seed,
-) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
-    p.validate()?;
-    if p.v <= 0.0 || opts.impact.is_some() {
-        return classify_cold(p, opts);
-    }
-    let eq = equilibrium(p)?;
-    let scale = eq.x[0].abs().max(1e-9);
-    let wopts = warm_options(opts);
-    let cycle = || {
-        let Seed::Cycle(s) = seed else {
-            return None;
-        };
-        find_orbit(p, s.x0, s.period, &wopts)
-            .ok()
-            .filter(|o| o.stable && distance(p, &eq, &o.x0) > 1e-3 * scale)
-    };
-    if !eq.stable {
-        let found = cycle();
-        if opts.cancel.is_cancelled() {
-            return Err(AnalysisError::Cancelled);
-        }
-        if let Some(o) = found {
-            let (regime, detail) = cycle_regime(&o);
-            return Ok((from_orbit(&o, regime, detail.into()), Some(o)));
-        }
-        return classify_cold(p, opts);
-    }
-    if matches!(seed, Seed::AtRest) {
-        return Ok((equilibrium_classification(p), None));
-    }
-    let (c, orbit) = classify_from_rest(p, opts, true)?;
-    if c.regime != Regime::I {
-        return Ok((c, orbit));
-    }
-    let found = cycle();
-    if opts.cancel.is_cancelled() {
-        return Err(AnalysisError::Cancelled);
-    }
-    match found {
-        Some(o) => {
-            let (_, detail) = cycle_regime(&o);
-            let c = from_orbit(
-                &o,
-                Regime::Other,
-                format!("coexisting: stable equilibrium and {detail}"),
-            );
-            Ok((c, Some(o)))
-        }
-        None => Ok((c, None)),
-    }
 }
 
 fn classify_after(
@@ -250,7 +146,7 @@ fn classify_after(
 }
 
 /// Area I: the stable equilibrium, slipping at y = v.
-fn equilibrium_classification(p: &Params) -> Classification {
+pub(super) fn equilibrium_classification(p: &Params) -> Classification {
     Classification {
         regime: Regime::I,
         detail: "equilibrium".into(),

@@ -1,0 +1,42 @@
+//! The regime of one parameter point: the entry the maps, the command line
+//! and the app's readout use. With the impact effect on
+//! (`AnalysisOptions::impact`) the impacting classification decides, else
+//! the areas I-IV from the stuck start (or from a neighbour's cycle).
+
+use crate::model::Params;
+
+use crate::analysis::impact::classify::classify_impacting;
+use crate::analysis::orbits::shooting::PeriodicOrbit;
+use crate::analysis::regimes::areas::classify_from_rest;
+use crate::analysis::regimes::warm::{classify_from_seed, Seed};
+use crate::analysis::{AnalysisError, AnalysisOptions, Classification};
+
+/// Classifies the long-time behaviour at `p` (see the module docs).
+pub fn classify(p: &Params, opts: &AnalysisOptions) -> Result<Classification, AnalysisError> {
+    classify_cold(p, opts).map(|(c, _)| c)
+}
+
+/// [`classify`], with the stable cycle it found (the seed of a warm start).
+/// With `opts.impact` the impacting classification decides (no seed).
+pub(crate) fn classify_cold(
+    p: &Params,
+    opts: &AnalysisOptions,
+) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
+    if let Some(law) = &opts.impact {
+        return classify_impacting(p, law, opts).map(|c| (c, None));
+    }
+    classify_from_rest(p, opts, false)
+}
+
+/// [`classify_cold`] warm-started from a neighbour's `seed` (see
+/// [`classify_from_seed`]); with impacts the seed is not used.
+pub(crate) fn classify_warm(
+    p: &Params,
+    opts: &AnalysisOptions,
+    seed: Seed,
+) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
+    if opts.impact.is_some() {
+        return classify_cold(p, opts);
+    }
+    classify_from_seed(p, opts, seed)
+}

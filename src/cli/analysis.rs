@@ -252,8 +252,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                     &curves,
                     &[],
                     &LABELS,
-                )
-                .map_err(cli_err)?;
+                )?;
             }
             match out {
                 Some(path) => write_file(&path, &csv),

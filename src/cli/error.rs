@@ -1,5 +1,6 @@
 use thiserror::Error;
 
+use crate::analysis::figures::FigureError;
 use crate::analysis::AnalysisError;
 use crate::model::ModelError;
 use crate::sim::SimError;
@@ -50,5 +51,12 @@ impl From<AnalysisError> for CliError {
             AnalysisError::Sim(s) => CliError::Sim(s),
             other => CliError::Failed(other.to_string()),
         }
+    }
+}
+
+impl From<FigureError> for CliError {
+    /// A figure that could not be drawn or saved is a failed run (exit code 1).
+    fn from(e: FigureError) -> Self {
+        CliError::Failed(e.to_string())
     }
 }

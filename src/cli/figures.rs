@@ -6,6 +6,7 @@ use std::time::Instant;
 
 use clap::Args;
 
+use crate::analysis::figures::studies as fig;
 use crate::analysis::studies::{lobes, modes, modulation, section5, settle, spectrum};
 use crate::analysis::{self, AnalysisOptions};
 use crate::model::Params;
@@ -51,25 +52,28 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
             let title = analysis::figures::diagram_title(None);
             analysis::figures::draw_diagram(&path, &title, &p, &curves, &[], &super::map::LABELS)?;
         }
-        4 => section5::fig4(&path, &scene("point-i")?, 3.0)?,
+        4 => {
+            let p = scene("point-i")?;
+            fig::section5::fig4(&path, &p, &section5::start_trace(&p, 3.0)?)?;
+        }
         5 => {
             let i = section5::steady_trace("I", &scene("point-i")?, 2.0)?;
             let ii = section5::steady_trace("II", &scene("point-ii")?, 2.0)?;
-            section5::portraits(&path, "Fig. 5: attractors at the points I and II", &[i, ii])?;
+            fig::section5::portraits(&path, "Fig. 5: attractors at the points I and II", &[i, ii])?;
         }
         6 => {
             let ii = section5::steady_trace("II", &scene("point-ii")?, 2.0)?;
-            section5::histories(&path, "Fig. 6: one period", &ii)?;
+            fig::section5::histories(&path, "Fig. 6: one period", &ii)?;
         }
         7 => {
             let iii = section5::steady_trace("III", &scene("point-iii")?, 2.0)?;
-            section5::portraits(&path, "Fig. 7: the stick-slip cycle at point III", &[iii])?;
+            fig::section5::portraits(&path, "Fig. 7: the stick-slip cycle at point III", &[iii])?;
         }
         8 => {
             let iii = section5::steady_trace("III", &scene("point-iii")?, 2.0)?;
-            section5::histories(&path, "Fig. 8: one period", &iii)?;
+            fig::section5::histories(&path, "Fig. 8: one period", &iii)?;
         }
-        9 => section5::fig9(
+        9 => fig::section5::fig9(
             &path,
             &section5::steady_trace("IV", &scene("point-iv")?, 2.0)?,
         )?,
@@ -83,7 +87,7 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
                     )
                 })
                 .collect::<Result<Vec<_>, _>>()?;
-            settle::draw_traces(&path, &rs)?;
+            fig::settle::draw_traces(&path, &rs)?;
         }
         11 => {
             let beta = Params::default().beta();
@@ -102,7 +106,7 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
                     settle::settle(&Params::paper(1.5, 0.3).with_ratios(beta, g), &settle_opts)
                 })
                 .collect::<Result<Vec<_>, _>>()?;
-            settle::draw_sweeps(&path, &[("v (m/s)", &vs, &rv), ("gamma", &gs, &rg)])?;
+            fig::settle::draw_sweeps(&path, &[("v (m/s)", &vs, &rv), ("gamma", &gs, &rg)])?;
         }
         12 | 13 => {
             let name = if n == 12 {
@@ -111,11 +115,11 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
                 "beta0.3-gamma1.2"
             };
             let r = modes::modes(&scene(name)?, &Default::default())?;
-            modes::draw_motion(&path, &r, 1.5)?;
+            fig::modes::draw_motion(&path, &r, 1.5)?;
         }
         14 => {
             let r = spectrum::spectrum(&scene("beta0.4-gamma1.2")?, &Default::default())?;
-            spectrum::draw(&path, &r, 3.0)?;
+            fig::spectrum::draw(&path, &r, 3.0)?;
         }
         15 | 16 => {
             let p = if n == 15 {
@@ -123,11 +127,11 @@ fn draw(n: u32, dir: &Path) -> Result<String, CliError> {
             } else {
                 scene("gamma3")?
             };
-            lobes::draw(&path, &lobes::lobes(&p, &Default::default())?)?;
+            fig::lobes::draw(&path, &lobes::lobes(&p, &Default::default())?)?;
         }
         17 => {
             let r = modulation::modulation(&scene("gamma6")?, &Default::default())?;
-            modulation::draw(&path, &r, 6.0)?;
+            fig::modulation::draw(&path, &r, 6.0)?;
         }
         _ => {
             return Err(CliError::Usage(format!(

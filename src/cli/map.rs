@@ -112,7 +112,9 @@ fn draw_png(
     let curves = analysis::fig3_curves(p, opts).unwrap_or_default();
     let labels = labels_on(cells);
     let title = analysis::figures::diagram_title(opts.impact.as_ref());
-    analysis::figures::draw_diagram(path, &title, p, &curves, cells, &labels).map_err(cli_err)
+    Ok(analysis::figures::draw_diagram(
+        path, &title, p, &curves, cells, &labels,
+    )?)
 }
 
 /// The labels of [`LABELS`] whose nearest cell holds that area: other

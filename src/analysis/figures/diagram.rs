@@ -6,11 +6,8 @@ use plotters::prelude::*;
 
 use crate::model::Params;
 
-use crate::analysis::{AnalysisError, Curve, CurveKind, MapCell, Regime};
-
-fn fig_err(e: impl std::fmt::Display) -> AnalysisError {
-    AnalysisError::NotFound(format!("cannot draw the figure: {e}"))
-}
+use super::error::{draw_error, write_error, FigureError};
+use crate::analysis::{Curve, CurveKind, MapCell, Regime};
 
 fn rgb([r, g, b]: crate::theme::Rgb) -> RGBColor {
     RGBColor(r, g, b)
@@ -48,8 +45,9 @@ pub fn draw_diagram(
     curves: &[Curve],
     cells: &[MapCell],
     labels: &[(f64, f64, &str)],
-) -> Result<(), AnalysisError> {
+) -> Result<(), FigureError> {
     crate::plot::register_fonts();
+    let fig_err = draw_error(path);
     let v_max = p.vcr;
     let mu_max = curves
         .iter()
@@ -150,7 +148,7 @@ pub fn draw_diagram(
         .position(SeriesLabelPosition::UpperRight)
         .draw()
         .map_err(fig_err)?;
-    root.present().map_err(fig_err)?;
+    root.present().map_err(write_error(path))?;
     Ok(())
 }
 

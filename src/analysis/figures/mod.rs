@@ -3,6 +3,9 @@
 //! embedded font).
 
 pub mod diagram;
+mod error;
 pub mod panels;
+pub mod studies;
 
 pub use diagram::{diagram_title, draw_diagram, regime_color};
+pub use error::FigureError;

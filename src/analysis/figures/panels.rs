@@ -6,11 +6,7 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::analysis::AnalysisError;
-
-fn fig_err(e: impl std::fmt::Display) -> AnalysisError {
-    AnalysisError::NotFound(format!("cannot draw the figure: {e}"))
-}
+use super::error::{draw_error, write_error, FigureError};
 
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,7 +73,12 @@ fn fit(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - 0.05 * span, hi + 0.05 * span)
 }
 
-fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, p: &Panel) -> Result<(), AnalysisError> {
+fn draw_panel(
+    path: &Path,
+    area: &DrawingArea<BitMapBackend, Shift>,
+    p: &Panel,
+) -> Result<(), FigureError> {
+    let fig_err = draw_error(path);
     let xr = p
         .x_range
         .unwrap_or_else(|| fit(p.series.iter().flat_map(|s| s.points.iter().map(|q| q.0))));
@@ -144,7 +145,7 @@ pub fn draw_panels(
     panels: &[Panel],
     cols: usize,
     size: (u32, u32),
-) -> Result<(), AnalysisError> {
+) -> Result<(), FigureError> {
     let plots: Vec<Plot> = panels.iter().cloned().map(Plot::D2).collect();
     draw_grid(path, title, &plots, cols, size)
 }
@@ -160,7 +161,12 @@ pub struct Curve3 {
     pub pitch: f64,
 }
 
-fn draw_curve3(area: &DrawingArea<BitMapBackend, Shift>, c: &Curve3) -> Result<(), AnalysisError> {
+fn draw_curve3(
+    path: &Path,
+    area: &DrawingArea<BitMapBackend, Shift>,
+    c: &Curve3,
+) -> Result<(), FigureError> {
+    let fig_err = draw_error(path);
     let all = || c.points.iter().chain(&c.overlay);
     let xr = fit(all().map(|q| q.0));
     let yr = fit(all().map(|q| q.1));
@@ -218,8 +224,9 @@ pub fn draw_grid(
     plots: &[Plot],
     cols: usize,
     size: (u32, u32),
-) -> Result<(), AnalysisError> {
+) -> Result<(), FigureError> {
     crate::plot::register_fonts();
+    let fig_err = draw_error(path);
     let root = BitMapBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(fig_err)?;
     let root = root.titled(title, ("sans-serif", 24)).map_err(fig_err)?;
@@ -227,11 +234,11 @@ pub fn draw_grid(
     let rows = plots.len().div_ceil(cols).max(1);
     for (a, p) in root.split_evenly((rows, cols)).iter().zip(plots) {
         match p {
-            Plot::D2(panel) => draw_panel(a, panel)?,
-            Plot::D3(curve) => draw_curve3(a, curve)?,
+            Plot::D2(panel) => draw_panel(path, a, panel)?,
+            Plot::D3(curve) => draw_curve3(path, a, curve)?,
         }
     }
-    root.present().map_err(fig_err)?;
+    root.present().map_err(write_error(path))?;
     Ok(())
 }
 
@@ -242,8 +249,9 @@ pub fn draw_cells(
     axes: (&str, &str),
     cells: &[(f64, f64, RGBColor)],
     legend: &[(&str, RGBColor)],
-) -> Result<(), AnalysisError> {
+) -> Result<(), FigureError> {
     crate::plot::register_fonts();
+    let fig_err = draw_error(path);
     let step = |vals: Vec<f64>| {
         let mut v = vals;
         v.sort_by(f64::total_cmp);
@@ -301,6 +309,6 @@ pub fn draw_cells(
         .position(SeriesLabelPosition::UpperRight)
         .draw()
         .map_err(fig_err)?;
-    root.present().map_err(fig_err)?;
+    root.present().map_err(write_error(path))?;
     Ok(())
 }

@@ -2,7 +2,8 @@
 
 use clap::Args;
 
-use crate::analysis::studies::lobes::{draw, draw_sweep, lobes, LobeOptions, LobesResult};
+use crate::analysis::figures::studies::lobes::{draw, draw_sweep};
+use crate::analysis::studies::lobes::{lobes, LobeOptions, LobesResult};
 
 use super::super::CliError;
 use super::common::{

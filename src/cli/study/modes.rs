@@ -2,7 +2,8 @@
 
 use clap::Args;
 
-use crate::analysis::studies::modes::{draw_map, draw_motion, draw_sweep, modes, ModesResult};
+use crate::analysis::figures::studies::modes::{draw_map, draw_motion, draw_sweep};
+use crate::analysis::studies::modes::{modes, ModesResult};
 
 use super::super::CliError;
 use super::common::{

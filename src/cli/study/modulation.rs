@@ -2,7 +2,8 @@
 
 use clap::Args;
 
-use crate::analysis::studies::modulation::{draw, modulation, ModulationOptions, ModulationResult};
+use crate::analysis::figures::studies::modulation::draw;
+use crate::analysis::studies::modulation::{modulation, ModulationOptions, ModulationResult};
 
 use super::super::CliError;
 use super::common::{

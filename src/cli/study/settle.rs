@@ -2,9 +2,8 @@
 
 use clap::Args;
 
-use crate::analysis::studies::settle::{
-    draw_sweeps, draw_traces, settle, SettleOptions, SettleResult,
-};
+use crate::analysis::figures::studies::settle::{draw_sweeps, draw_traces};
+use crate::analysis::studies::settle::{settle, SettleOptions, SettleResult};
 
 use super::super::CliError;
 use super::common::{emit, field, sweep, text, CsvRow, OutputArgs, StudyParams};

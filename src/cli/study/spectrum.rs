@@ -2,8 +2,9 @@
 
 use clap::{Args, ValueEnum};
 
+use crate::analysis::figures::studies::spectrum::{draw, draw_scan};
 use crate::analysis::studies::spectrum::{
-    doubling_scan, draw, draw_scan, spectrum, BranchSummary, SpectrumOptions, SpectrumResult,
+    doubling_scan, spectrum, BranchSummary, SpectrumOptions, SpectrumResult,
 };
 use crate::analysis::{AnalysisOptions, ContinuationParam};
 

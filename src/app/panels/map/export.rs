@@ -31,6 +31,6 @@ pub fn write_csv(map: &MapResult, path: &Path) -> Result<String, String> {
 pub fn write_png(map: &MapResult, p: &Params, path: &Path) -> Result<String, String> {
     let title = figures::diagram_title(map.key.impact().as_ref());
     figures::draw_diagram(path, &title, p, &map.curves, &map.cells, &[])
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        .map_err(|e| e.to_string())?;
     Ok(format!("wrote {}", path.display()))
 }

@@ -1,67 +1,62 @@
-//! The one palette: regimes, bifurcation curves and modes look the same in
-//! the window's panels and in the PNG figures (plain sRGB triples, so the
-//! physics-side figures need no GUI type).
+//! The one palette: named sRGB colours shared by the window's panels, the
+//! headless renders and the PNG figures. It knows no analysis type (it sits
+//! below the analysis): `analysis::figures::palette` says which entry a
+//! regime, a map class, a curve or a response mode takes.
 
-use crate::analysis::{CurveKind, MapClass, Regime};
 use crate::sim::Mode;
 
 /// An sRGB colour, 0..=255 per channel.
 pub type Rgb = [u8; 3];
 
-/// Fill of a regime's area in maps (light, so the curves and the labels
-/// on top of it read on screen and on paper).
-pub fn regime(r: Regime) -> Rgb {
-    match r {
-        Regime::I => [235, 235, 235],
-        Regime::II => [255, 214, 140],
-        Regime::III => [150, 200, 255],
-        Regime::IV => [170, 230, 160],
-        Regime::Other => [230, 120, 200],
-        Regime::Impact1 => [255, 170, 120],
-        Regime::Impact2 => [240, 130, 90],
-        Regime::ImpactMany => [200, 100, 70],
-        Regime::ChatterContact => [150, 110, 220],
-    }
+/// Fills of the regime maps' areas and classes (light, so the curves and
+/// the labels on top of them read on screen and on paper).
+pub mod fill {
+    use super::Rgb;
+
+    /// Area I: the stable equilibrium.
+    pub const EQUILIBRIUM: Rgb = [235, 235, 235];
+    /// Area II: the slip cycle.
+    pub const SLIP: Rgb = [255, 214, 140];
+    /// Area III: the stick-slip cycle.
+    pub const STICK_SLIP: Rgb = [150, 200, 255];
+    /// Area IV: the stick-slip cycle crossing y = 0.
+    pub const STICK_SLIP_CROSSING: Rgb = [170, 230, 160];
+    /// Anything else, and the period-k cycles among it.
+    pub const OTHER: Rgb = [230, 120, 200];
+    pub const QUASI_PERIODIC: Rgb = [150, 50, 140];
+    pub const COEXISTING: Rgb = [245, 235, 90];
+    pub const SLIP_CROSSING: Rgb = [110, 215, 215];
+    pub const STUCK: Rgb = [150, 150, 150];
+    pub const FAILED: Rgb = [70, 70, 70];
+    /// The impacting regimes: one, two, more impacts per period.
+    pub const IMPACT_1: Rgb = [255, 170, 120];
+    pub const IMPACT_2: Rgb = [240, 130, 90];
+    pub const IMPACT_MANY: Rgb = [200, 100, 70];
+    pub const CHATTER_CONTACT: Rgb = [150, 110, 220];
+    pub const IRREGULAR_IMPACTING: Rgb = [130, 70, 50];
+    pub const CONTACT_HELD: Rgb = [90, 70, 160];
+    /// The response modes of the mode map: in phase, anti-phase, mixed,
+    /// no oscillation.
+    pub const IN_PHASE: Rgb = [120, 180, 255];
+    pub const ANTI_PHASE: Rgb = [255, 150, 90];
+    pub const MIXED: Rgb = [200, 120, 210];
+    pub const NO_MODE: Rgb = [225, 225, 225];
 }
 
-/// Fill of a map cell's class: its regime's, and for the kinds of
-/// `Other` shades of their own.
-pub fn map_class(c: MapClass) -> Rgb {
-    match c {
-        MapClass::Regime(r) => regime(r),
-        MapClass::PeriodK => [230, 120, 200],
-        MapClass::QuasiPeriodic => [150, 50, 140],
-        MapClass::Coexisting => [245, 235, 90],
-        MapClass::SlipCrossing => [110, 215, 215],
-        MapClass::Stuck => [150, 150, 150],
-        MapClass::IrregularImpacting => [130, 70, 50],
-        MapClass::ContactHeld => [90, 70, 160],
-        MapClass::Failed => [70, 70, 70],
-    }
+/// Line colours: the bifurcation curves and the plots' series.
+pub mod line {
+    use super::Rgb;
+
+    pub const RED: Rgb = [200, 30, 30];
+    pub const BLUE: Rgb = [20, 90, 200];
+    pub const GREEN: Rgb = [20, 140, 40];
+    pub const PURPLE: Rgb = [140, 40, 160];
+    /// Guides: reference lines, the discontinuity surface, the paper's values.
+    pub const GREY: Rgb = [90, 90, 90];
 }
 
 /// Text drawn on a regime's fill.
 pub const ON_REGIME: Rgb = [20, 20, 20];
-
-/// Line colour of a bifurcation curve of Fig. 3.
-pub fn curve(k: CurveKind) -> Rgb {
-    match k {
-        CurveKind::H => [200, 30, 30],
-        CurveKind::GS => [20, 90, 200],
-        CurveKind::SS => [20, 140, 40],
-        CurveKind::GI => [140, 40, 160],
-    }
-}
-
-/// The curve's name as the legends give it.
-pub fn curve_label(k: CurveKind) -> &'static str {
-    match k {
-        CurveKind::H => "H (Hopf)",
-        CurveKind::GS => "GS (grazing-sliding)",
-        CurveKind::SS => "SS (switching-sliding)",
-        CurveKind::GI => "GI (grazing-impact)",
-    }
-}
 
 /// The body's colour per mode: stick blue, slip+ orange, slip- red.
 pub fn mode(m: Mode) -> Rgb {

@@ -133,6 +133,16 @@ impl CurveKind {
             CurveKind::GI => "GI",
         }
     }
+
+    /// The curve's name as the legends give it.
+    pub fn label(self) -> &'static str {
+        match self {
+            CurveKind::H => "H (Hopf)",
+            CurveKind::GS => "GS (grazing-sliding)",
+            CurveKind::SS => "SS (switching-sliding)",
+            CurveKind::GI => "GI (grazing-impact)",
+        }
+    }
 }
 
 /// A curve of Fig. 3 as (v, mu) points.

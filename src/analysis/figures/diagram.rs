@@ -7,19 +7,11 @@ use plotters::prelude::*;
 use crate::model::Params;
 
 use super::error::{draw_error, write_error, FigureError};
-use crate::analysis::{Curve, CurveKind, MapCell, Regime};
-
-fn rgb([r, g, b]: crate::theme::Rgb) -> RGBColor {
-    RGBColor(r, g, b)
-}
+use super::palette::{self, rgb};
+use crate::analysis::{Curve, CurveKind, MapCell};
 
 fn curve_color(kind: CurveKind) -> RGBColor {
-    rgb(crate::theme::curve(kind))
-}
-
-/// Colour of a regime in maps (the window's, see [`crate::theme`]).
-pub fn regime_color(r: Regime) -> RGBColor {
-    rgb(crate::theme::regime(r))
+    rgb(palette::curve(kind))
 }
 
 /// The diagram's caption: the paper's Fig. 3, or with the impacts it was
@@ -88,7 +80,7 @@ pub fn draw_diagram(
                         (c.v - dv / 2.0, c.mu - dm / 2.0),
                         (c.v + dv / 2.0, c.mu + dm / 2.0),
                     ],
-                    rgb(crate::theme::map_class(c.class())).filled(),
+                    rgb(palette::map_class(c.class())).filled(),
                 )
             }))
             .map_err(fig_err)?;
@@ -97,7 +89,7 @@ pub fn draw_diagram(
             if !cells.iter().any(|c| c.class() == class) {
                 continue;
             }
-            let fill = rgb(crate::theme::map_class(class));
+            let fill = rgb(palette::map_class(class));
             chart
                 .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
                 .map_err(fig_err)?

@@ -4,8 +4,9 @@
 
 pub mod diagram;
 mod error;
+pub mod palette;
 pub mod panels;
 pub mod studies;
 
-pub use diagram::{diagram_title, draw_diagram, regime_color};
+pub use diagram::{diagram_title, draw_diagram};
 pub use error::FigureError;

@@ -7,6 +7,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::error::{draw_error, write_error, FigureError};
+use super::palette::rgb;
+use crate::theme::line;
 
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,11 +56,12 @@ pub struct Panel {
     pub y_range: Option<(f64, f64)>,
 }
 
-pub const BLUE_: RGBColor = RGBColor(20, 70, 190);
-pub const RED_: RGBColor = RGBColor(200, 30, 30);
-pub const GREEN_: RGBColor = RGBColor(20, 140, 40);
-pub const GREY_: RGBColor = RGBColor(90, 90, 90);
-pub const ORANGE_: RGBColor = RGBColor(230, 120, 0);
+/// The series colours of the study figures: the palette's, which the app's
+/// studies panel draws its series in too (blue first, then red).
+pub const BLUE_: RGBColor = rgb(line::BLUE);
+pub const RED_: RGBColor = rgb(line::RED);
+/// Guides: reference lines, the discontinuity surface, the paper's values.
+pub const GREY_: RGBColor = rgb(line::GREY);
 
 fn fit(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values

@@ -8,6 +8,7 @@ use egui_plot::{Line, Plot, PlotPoint, PlotPoints, Points, Text};
 
 use super::map::colour;
 use super::Panel;
+use crate::analysis::figures::palette;
 use crate::analysis::studies::modes::ModeKind;
 use crate::analysis::studies::signal::{lag_and_ratio, spectrum, Peak};
 use crate::app::session::Session;
@@ -127,8 +128,8 @@ impl LiveSpectrum {
             .collect();
         let top = self.peaks.iter().map(|p| p.amplitude).fold(0.0, f64::max);
         let height = (ui.available_width() * 0.7).clamp(140.0, 300.0);
-        let blue = colour(crate::theme::curve(crate::analysis::CurveKind::GS));
-        let red = colour(crate::theme::curve(crate::analysis::CurveKind::H));
+        let blue = colour(palette::curve(crate::analysis::CurveKind::GS));
+        let red = colour(palette::curve(crate::analysis::CurveKind::H));
         Plot::new("live_spectrum")
             .height(height)
             .allow_drag(false)

@@ -12,6 +12,7 @@ use egui_plot::{Line, Plot, PlotPoints, Points};
 
 use super::map::colour;
 use super::Panel;
+use crate::analysis::figures::palette;
 use crate::analysis::studies::lobes::{lobes, LobeOptions};
 use crate::analysis::studies::modes::modes;
 use crate::analysis::studies::modulation::{modulation, ModulationOptions};
@@ -633,5 +634,5 @@ impl StudiesPanel {
 fn series_colour(k: usize) -> Color32 {
     use crate::analysis::CurveKind;
     let kinds = [CurveKind::GS, CurveKind::H, CurveKind::SS];
-    colour(crate::theme::curve(kinds[k % kinds.len()]))
+    colour(palette::curve(kinds[k % kinds.len()]))
 }

@@ -6,6 +6,7 @@ use std::path::Path;
 use plotters::style::RGBColor;
 
 use super::super::error::FigureError;
+use super::super::palette::{self, rgb};
 use super::super::panels::{draw_cells, draw_panels, Panel, Series, Style, BLUE_, RED_};
 use crate::analysis::studies::modes::{ModeKind, ModesResult};
 
@@ -40,14 +41,9 @@ pub fn draw_motion(path: &Path, r: &ModesResult, span: f64) -> Result<(), Figure
     draw_panels(path, &title, &[panel], 1, (1000, 500))
 }
 
-/// The colour of a mode in maps.
-pub fn mode_color(m: Option<ModeKind>) -> RGBColor {
-    match m {
-        Some(ModeKind::InPhase) => RGBColor(120, 180, 255),
-        Some(ModeKind::AntiPhase) => RGBColor(255, 150, 90),
-        Some(ModeKind::Mixed) => RGBColor(200, 120, 210),
-        None => RGBColor(225, 225, 225),
-    }
+/// The colour of a mode in maps (the palette's).
+fn mode_color(m: Option<ModeKind>) -> RGBColor {
+    rgb(palette::mode(m))
 }
 
 /// A (beta, gamma) mode map: one cell per result.

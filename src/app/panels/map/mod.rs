@@ -14,6 +14,7 @@ use egui::Color32;
 use egui_plot::{Line, Plot, PlotBounds, PlotPoint, PlotPoints, Points, Polygon};
 
 use super::Panel;
+use crate::analysis::figures::palette;
 use crate::analysis::{CurveKind, MapClass, MapExtent, Regime};
 use crate::app::analysis::{MapResult, IMPACT_MAP_SIDE};
 use crate::app::session::Session;
@@ -32,18 +33,18 @@ pub fn colour([r, g, b]: crate::theme::Rgb) -> Color32 {
     Color32::from_rgb(r, g, b)
 }
 
-/// Shading of each regime (the figures' too, see [`crate::theme`]).
+/// Shading of each regime (the figures' too, see [`palette`]).
 pub fn regime_colour(r: Regime) -> Color32 {
-    colour(crate::theme::regime(r))
+    colour(palette::regime(r))
 }
 
 /// Shading of a map class (the figures' too).
 pub fn class_colour(c: MapClass) -> Color32 {
-    colour(crate::theme::map_class(c))
+    colour(palette::map_class(c))
 }
 
 fn curve_colour(k: CurveKind) -> (Color32, &'static str) {
-    (colour(crate::theme::curve(k)), crate::theme::curve_label(k))
+    (colour(palette::curve(k)), k.label())
 }
 
 /// The map panel's own state.

@@ -1,0 +1,66 @@
+//! Which entry of the palette ([`crate::theme`]) each analysis kind takes,
+//! for the window's panels and the PNG figures alike: regimes and map
+//! classes fill the maps, curve kinds draw the Fig. 3 lines and (in the
+//! order GS, H, SS: blue, red, green) the plots' series.
+
+use plotters::style::RGBColor;
+
+use crate::analysis::studies::modes::ModeKind;
+use crate::analysis::{CurveKind, MapClass, Regime};
+use crate::theme::{fill, line, Rgb};
+
+/// Fill of a regime's area in maps.
+pub fn regime(r: Regime) -> Rgb {
+    match r {
+        Regime::I => fill::EQUILIBRIUM,
+        Regime::II => fill::SLIP,
+        Regime::III => fill::STICK_SLIP,
+        Regime::IV => fill::STICK_SLIP_CROSSING,
+        Regime::Other => fill::OTHER,
+        Regime::Impact1 => fill::IMPACT_1,
+        Regime::Impact2 => fill::IMPACT_2,
+        Regime::ImpactMany => fill::IMPACT_MANY,
+        Regime::ChatterContact => fill::CHATTER_CONTACT,
+    }
+}
+
+/// Fill of a map cell's class: its regime's, and for the kinds of
+/// `Other` shades of their own.
+pub fn map_class(c: MapClass) -> Rgb {
+    match c {
+        MapClass::Regime(r) => regime(r),
+        MapClass::PeriodK => fill::OTHER,
+        MapClass::QuasiPeriodic => fill::QUASI_PERIODIC,
+        MapClass::Coexisting => fill::COEXISTING,
+        MapClass::SlipCrossing => fill::SLIP_CROSSING,
+        MapClass::Stuck => fill::STUCK,
+        MapClass::IrregularImpacting => fill::IRREGULAR_IMPACTING,
+        MapClass::ContactHeld => fill::CONTACT_HELD,
+        MapClass::Failed => fill::FAILED,
+    }
+}
+
+/// Line colour of a bifurcation curve of Fig. 3.
+pub fn curve(k: CurveKind) -> Rgb {
+    match k {
+        CurveKind::H => line::RED,
+        CurveKind::GS => line::BLUE,
+        CurveKind::SS => line::GREEN,
+        CurveKind::GI => line::PURPLE,
+    }
+}
+
+/// Fill of a response mode in the mode map (None: no oscillation).
+pub fn mode(m: Option<ModeKind>) -> Rgb {
+    match m {
+        Some(ModeKind::InPhase) => fill::IN_PHASE,
+        Some(ModeKind::AntiPhase) => fill::ANTI_PHASE,
+        Some(ModeKind::Mixed) => fill::MIXED,
+        None => fill::NO_MODE,
+    }
+}
+
+/// A palette entry as plotters' colour.
+pub const fn rgb(c: Rgb) -> RGBColor {
+    RGBColor(c[0], c[1], c[2])
+}

@@ -1,11 +1,16 @@
-//! Bifurcation analysis of the paper's Section 5: equilibria and the Hopf
-//! curve, periodic orbits by shooting (with saltation-corrected monodromy
-//! matrices), continuation of the grazing-sliding (GS) and switching-sliding
-//! (SS) curves, the regime classification of Fig. 3 and regime maps (brute
-//! force, adaptive, warm-started).
+//! Bifurcation analysis of the paper's Sections 5 and 6, one folder per job,
+//! each using only the ones listed before it: `equilibria` (equilibrium,
+//! Hopf curve), `orbits` (shooting with saltation-corrected monodromy
+//! matrices, the smooth slip cycle, continuation), `regimes` (the areas
+//! I-IV from the stuck start), `curves` (H, GS, SS, GI of Fig. 3),
+//! `impact` (impacting orbits and regimes, the gap study), `maps` (the
+//! regime of a point, regime maps), [`studies`] (Section 6) and [`figures`]
+//! (every PNG and the palette entry of each kind). `scripts/check-layers.sh`
+//! keeps them free of cycles.
 //!
 //! No GUI dependency; the app calls [`classify`], [`fig3_curves`],
-//! [`regime_map`] and [`hopf_mu`] live.
+//! [`regime_map`] and [`hopf_mu`] live. Other modules use the re-exports
+//! below, the folders' own paths only for `figures` and `studies`.
 
 mod curves;
 mod equilibria;

@@ -1,6 +1,8 @@
-//! Every PNG figure: the Fig. 3 diagram and regime maps, and the panels,
-//! 3-D curves and cell maps of the studies (plotters on a bitmap, the
-//! embedded font).
+//! Every PNG figure (plotters on a bitmap, the embedded font): the Fig. 3
+//! diagram and regime maps (`diagram`), the panels, 3-D curves and cell
+//! maps the studies are drawn with (`panels`, `studies`), and the palette
+//! entry each regime, class, curve and mode takes, in the PNGs and the
+//! app's panels alike (`palette`).
 
 pub mod diagram;
 mod error;

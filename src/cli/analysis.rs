@@ -254,15 +254,15 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             );
             if let Some(png) = &png {
                 write_whole(png, |path| {
-                    analysis::figure::draw_diagram(
+                    analysis::figures::draw_diagram(
                         path,
-                        &analysis::figure::diagram_title(None),
+                        &analysis::figures::diagram_title(None),
                         &p,
                         &curves,
                         &[],
                         &LABELS,
                     )
-                    .map_err(cli_err)
+                    .map_err(CliError::from)
                 })?;
             }
             match out {

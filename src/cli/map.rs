@@ -107,9 +107,10 @@ fn draw_png(
 ) -> Result<(), CliError> {
     let curves = analysis::fig3_curves(p, opts).unwrap_or_default();
     let labels = labels_on(cells);
-    let title = analysis::figure::diagram_title(opts.impact.as_ref());
+    let title = analysis::figures::diagram_title(opts.impact.as_ref());
     write_whole(path, |path| {
-        analysis::figure::draw_diagram(path, &title, p, &curves, cells, &labels).map_err(cli_err)
+        analysis::figures::draw_diagram(path, &title, p, &curves, cells, &labels)
+            .map_err(CliError::from)
     })
 }
 

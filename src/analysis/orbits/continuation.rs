@@ -22,7 +22,7 @@ use crate::model::{Mode, ParamName, Params, State};
 
 use super::shooting::{map_jacobian, return_map};
 use super::smooth::smooth_return;
-use super::{AnalysisError, AnalysisOptions};
+use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// F and DF at z.
 pub(crate) trait Problem {
@@ -331,7 +331,7 @@ pub fn continue_cycles(
 ) -> Result<(Vec<BranchPoint>, Vec<SpecialPoint>), AnalysisError> {
     p.validate()?;
     let lambda0 = param.get(p);
-    let orbit = super::find_orbit(p, start, t_guess, opts)?;
+    let orbit = crate::analysis::find_orbit(p, start, t_guess, opts)?;
     let prob = CycleProblem {
         p: *p,
         param,

@@ -6,11 +6,9 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::super::AnalysisError;
-
-fn fig_err(e: impl std::fmt::Display) -> AnalysisError {
-    AnalysisError::NotFound(format!("cannot draw the figure: {e}"))
-}
+use super::error::{draw_error, write_error, FigureError};
+use super::palette::rgb;
+use crate::theme::line;
 
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,11 +56,12 @@ pub struct Panel {
     pub y_range: Option<(f64, f64)>,
 }
 
-pub const BLUE_: RGBColor = RGBColor(20, 70, 190);
-pub const RED_: RGBColor = RGBColor(200, 30, 30);
-pub const GREEN_: RGBColor = RGBColor(20, 140, 40);
-pub const GREY_: RGBColor = RGBColor(90, 90, 90);
-pub const ORANGE_: RGBColor = RGBColor(230, 120, 0);
+/// The series colours of the study figures: the palette's, which the app's
+/// studies panel draws its series in too (blue first, then red).
+pub const BLUE_: RGBColor = rgb(line::BLUE);
+pub const RED_: RGBColor = rgb(line::RED);
+/// Guides: reference lines, the discontinuity surface, the paper's values.
+pub const GREY_: RGBColor = rgb(line::GREY);
 
 fn fit(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
@@ -77,7 +76,12 @@ fn fit(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - 0.05 * span, hi + 0.05 * span)
 }
 
-fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, p: &Panel) -> Result<(), AnalysisError> {
+fn draw_panel(
+    path: &Path,
+    area: &DrawingArea<BitMapBackend, Shift>,
+    p: &Panel,
+) -> Result<(), FigureError> {
+    let fig_err = draw_error(path);
     let xr = p
         .x_range
         .unwrap_or_else(|| fit(p.series.iter().flat_map(|s| s.points.iter().map(|q| q.0))));
@@ -144,7 +148,7 @@ pub fn draw_panels(
     panels: &[Panel],
     cols: usize,
     size: (u32, u32),
-) -> Result<(), AnalysisError> {
+) -> Result<(), FigureError> {
     let plots: Vec<Plot> = panels.iter().cloned().map(Plot::D2).collect();
     draw_grid(path, title, &plots, cols, size)
 }
@@ -160,7 +164,12 @@ pub struct Curve3 {
     pub pitch: f64,
 }
 
-fn draw_curve3(area: &DrawingArea<BitMapBackend, Shift>, c: &Curve3) -> Result<(), AnalysisError> {
+fn draw_curve3(
+    path: &Path,
+    area: &DrawingArea<BitMapBackend, Shift>,
+    c: &Curve3,
+) -> Result<(), FigureError> {
+    let fig_err = draw_error(path);
     let all = || c.points.iter().chain(&c.overlay);
     let xr = fit(all().map(|q| q.0));
     let yr = fit(all().map(|q| q.1));
@@ -218,8 +227,9 @@ pub fn draw_grid(
     plots: &[Plot],
     cols: usize,
     size: (u32, u32),
-) -> Result<(), AnalysisError> {
+) -> Result<(), FigureError> {
     crate::plot::register_fonts();
+    let fig_err = draw_error(path);
     let root = BitMapBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(fig_err)?;
     let root = root.titled(title, ("sans-serif", 24)).map_err(fig_err)?;
@@ -227,11 +237,11 @@ pub fn draw_grid(
     let rows = plots.len().div_ceil(cols).max(1);
     for (a, p) in root.split_evenly((rows, cols)).iter().zip(plots) {
         match p {
-            Plot::D2(panel) => draw_panel(a, panel)?,
-            Plot::D3(curve) => draw_curve3(a, curve)?,
+            Plot::D2(panel) => draw_panel(path, a, panel)?,
+            Plot::D3(curve) => draw_curve3(path, a, curve)?,
         }
     }
-    root.present().map_err(fig_err)?;
+    root.present().map_err(write_error(path))?;
     Ok(())
 }
 
@@ -242,8 +252,9 @@ pub fn draw_cells(
     axes: (&str, &str),
     cells: &[(f64, f64, RGBColor)],
     legend: &[(&str, RGBColor)],
-) -> Result<(), AnalysisError> {
+) -> Result<(), FigureError> {
     crate::plot::register_fonts();
+    let fig_err = draw_error(path);
     let step = |vals: Vec<f64>| {
         let mut v = vals;
         v.sort_by(f64::total_cmp);
@@ -301,6 +312,6 @@ pub fn draw_cells(
         .position(SeriesLabelPosition::UpperRight)
         .draw()
         .map_err(fig_err)?;
-    root.present().map_err(fig_err)?;
+    root.present().map_err(write_error(path))?;
     Ok(())
 }

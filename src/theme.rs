@@ -24,6 +24,10 @@ pub mod fill {
     /// Anything else, and the period-k cycles among it.
     pub const OTHER: Rgb = [230, 120, 200];
     pub const QUASI_PERIODIC: Rgb = [150, 50, 140];
+    /// Chaotic impacting (a positive Lyapunov exponent).
+    pub const CHAOTIC: Rgb = [45, 45, 70];
+    /// Motion still settling at the time limit.
+    pub const TRANSIENT: Rgb = [215, 205, 170];
     pub const COEXISTING: Rgb = [245, 235, 90];
     pub const SLIP_CROSSING: Rgb = [110, 215, 215];
     pub const STUCK: Rgb = [150, 150, 150];

@@ -83,7 +83,7 @@ fn csv_columns_and_tiles() {
         joined += &std::fs::read_to_string(&f).unwrap();
     }
     let whole = std::fs::read_to_string(&full).unwrap();
-    assert!(whole.starts_with("v,mu,regime,period,min_y,stick_fraction\n"));
+    assert!(whole.starts_with("v,mu,regime,period,min_y,stick_fraction,detail\n"));
     assert_eq!(joined, whole);
     let _ = std::fs::remove_dir_all(&dir);
 }

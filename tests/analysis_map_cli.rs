@@ -107,7 +107,7 @@ fn adaptive_csv_and_png() {
     let mut lines = text.lines();
     assert_eq!(
         lines.next(),
-        Some("v,mu,regime,period,min_y,stick_fraction,computed")
+        Some("v,mu,regime,period,min_y,stick_fraction,detail,computed")
     );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 33 * 25);

@@ -61,7 +61,7 @@ pub enum AnalysisCommand {
         shape: ShapeArgs,
     },
     /// A regime map (brute force, `--warm` or `--adaptive`): CSV columns
-    /// v,mu,regime,period,min_y,stick_fraction (+ computed when adaptive);
+    /// v,mu,regime,period,min_y,stick_fraction,detail (+ computed when adaptive);
     /// `map merge` joins tiles.
     Map(Box<super::map::MapArgs>),
 }

@@ -25,7 +25,7 @@ use serde::{Serialize, Serializer};
 
 use crate::model::Params;
 use crate::sim::effects::variational::{phi_of, set_phi};
-use crate::sim::effects::{BodyStriker, ImpactLaw, Impacting, Linearised, Variational};
+use crate::sim::effects::{BodyStriker, Impacting, Linearised, Variational};
 use crate::sim::{default_initial_state, Event, Observer, SimConfig, Simulator, Tolerance};
 
 use super::super::{AnalysisError, AnalysisOptions};
@@ -120,7 +120,7 @@ impl LyapunovSettings {
 }
 
 /// The running estimate of the spectrum at one time.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RunningEstimate {
     /// Seconds counted so far.
     pub t: f64,
@@ -128,7 +128,7 @@ pub struct RunningEstimate {
 }
 
 /// The spectrum of one attractor.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LyapunovSpectrum {
     /// Largest first.
     pub exponents: [Exponent; 4],
@@ -180,17 +180,18 @@ pub fn lyapunov_spectrum(
     settings.validate()?;
     let x0 = default_initial_state(p.v);
     match opts.impact {
-        Some(law) => spectrum_of(Impacting::new(*p, law), x0, settings, opts, Some(law)),
-        None => spectrum_of(BodyStriker::new(*p), x0, settings, opts, None),
+        Some(law) => spectrum_from(Impacting::new(*p, law), x0, settings, opts),
+        None => spectrum_from(BodyStriker::new(*p), x0, settings, opts),
     }
 }
 
-fn spectrum_of<F: Linearised>(
+/// The spectrum of the layers `inner` from the mechanical state `x0`
+/// (the settings already checked).
+pub(crate) fn spectrum_from<F: Linearised>(
     inner: F,
     x0: crate::model::State,
     s: &LyapunovSettings,
     opts: &AnalysisOptions,
-    law: Option<ImpactLaw>,
 ) -> Result<LyapunovSpectrum, AnalysisError> {
     let cfg = SimConfig {
         tol: Tolerance::new(s.rtol),
@@ -233,7 +234,7 @@ fn spectrum_of<F: Linearised>(
             exponents: estimate(&sums, &collapsed, t - t0),
         });
     }
-    if law.is_some() && s.impacts.is_some_and(|n| watch.impacts < n) {
+    if s.impacts.is_some_and(|n| watch.impacts < n) {
         return Err(AnalysisError::NotFound(format!(
             "only {} impacts in {} s: fewer than the {} asked for",
             watch.impacts,

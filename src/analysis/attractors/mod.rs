@@ -8,6 +8,7 @@ pub use diagram::{
     diagram, period_of, validate as validate_diagram, DiagramColumn, DiagramSpec, Direction,
     SectionKind, SectionPoint,
 };
+pub(crate) use lyapunov::spectrum_from;
 pub use lyapunov::{
     lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
 };

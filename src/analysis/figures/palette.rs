@@ -31,6 +31,8 @@ pub fn map_class(c: MapClass) -> Rgb {
         MapClass::Regime(r) => regime(r),
         MapClass::PeriodK => fill::OTHER,
         MapClass::QuasiPeriodic => fill::QUASI_PERIODIC,
+        MapClass::Chaotic => fill::CHAOTIC,
+        MapClass::Transient => fill::TRANSIENT,
         MapClass::Coexisting => fill::COEXISTING,
         MapClass::SlipCrossing => fill::SLIP_CROSSING,
         MapClass::Stuck => fill::STUCK,

@@ -26,14 +26,17 @@ use crate::sim::effects::{ImpactEvent, ImpactLaw, Impacting};
 use crate::sim::{default_initial_state, Event, Mode, Observer, SimConfig, Simulator, Tolerance};
 
 use super::orbit::{find_impact_orbit, ImpactOrbit};
+use crate::analysis::attractors::{spectrum_from, LyapunovSettings, LyapunovSpectrum};
 use crate::analysis::regimes::stick_watch::StickWatch;
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// Most windows watched before the last one decides, settled or not.
 pub const MAX_WINDOWS: usize = 5;
 
-/// Most returns (impacts, releases) over which a repeat is looked for.
-const MAX_REPEAT: usize = 8;
+/// Most returns (impacts, releases) over which a repeat is looked for: an
+/// orbit of up to 64 impacts per period is named as such (the paper's
+/// machine has 9- and 17-impact orbits at v 1.5 m/s, gap 30 mm).
+pub const MAX_REPEAT: usize = 64;
 
 /// What the machine with impacts settles to.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -54,13 +57,42 @@ pub enum ImpactRegime {
         impact_velocity: f64,
         delivered_power: f64,
     },
-    /// Impacts that no orbit with up to 8 impacts per period closes on
-    /// (with or without contacts that do not repeat).
-    Irregular {
-        impacts_per_second: f64,
-        impact_velocity: f64,
-        delivered_power: f64,
+    /// Impacts that no orbit of up to [`MAX_REPEAT`] impacts per period
+    /// closes on, with a positive largest Lyapunov exponent beyond its
+    /// spread: chaos.
+    Chaotic {
+        rates: ImpactRates,
+        exponents: Box<LyapunovSpectrum>,
     },
+    /// No orbit closes, and the two largest exponents are both 0 within
+    /// their spread: motion on a torus.
+    QuasiPeriodic {
+        rates: ImpactRates,
+        exponents: Box<LyapunovSpectrum>,
+    },
+    /// No orbit closes, but the exponents say the motion is not chaotic
+    /// either (one 0, the rest negative): still settling when the window
+    /// ended (a longer transient, or an orbit of more impacts per period).
+    Transient {
+        rates: ImpactRates,
+        exponents: Box<LyapunovSpectrum>,
+        /// When the deciding window ended (s).
+        until: f64,
+    },
+    /// Chattering with contacts whose releases do not repeat: through the
+    /// summed chattering the saltation matrices, and so the exponents,
+    /// are undefined, so nothing finer can be said.
+    Irregular { rates: ImpactRates },
+}
+
+/// What the impacts of the deciding window did.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ImpactRates {
+    pub impacts_per_second: f64,
+    /// Mean closing velocity w- (m/s).
+    pub impact_velocity: f64,
+    /// Energy of the blows per second (W).
+    pub delivered_power: f64,
 }
 
 impl ImpactRegime {
@@ -82,6 +114,13 @@ impl ImpactRegime {
                 "chattering and contact, {contacts_per_period} contact{} per period",
                 if *contacts_per_period == 1 { "" } else { "s" }
             ),
+            Self::Chaotic { exponents, .. } => {
+                format!("chaotic impacting, lambda1 = {:.3} /s", exponents.largest())
+            }
+            Self::QuasiPeriodic { .. } => "quasi-periodic impacting".into(),
+            Self::Transient { until, .. } => {
+                format!("transient impacting, still settling at t = {until:.0} s")
+            }
             Self::Irregular { .. } => "irregular impacting".into(),
         }
     }
@@ -259,7 +298,7 @@ pub(crate) fn impact_attractor(
     let power = (after.delivered - before.delivered) / window;
     let count = (after.impacts - before.impacts).max(1) as f64;
     let velocity = (after.sum_w - before.sum_w) / count;
-    let irregular = ImpactRegime::Irregular {
+    let rates = ImpactRates {
         impacts_per_second: rate,
         impact_velocity: velocity,
         delivered_power: power,
@@ -284,18 +323,60 @@ pub(crate) fn impact_attractor(
                     delivered_power: power,
                 }
             }
-            None => irregular,
+            None => ImpactRegime::Irregular { rates },
         };
         return Ok((r, stats));
     }
     let n = seen.pre.len();
+    // The smallest k whose orbit is stable is the attractor; an unstable
+    // orbit the window passed near is not, and the exponents name the rest.
     for k in repeats(&seen.pre) {
-        if let Ok(orbit) = find_impact_orbit(p, law, seen.pre[n - 1].1, k, opts) {
-            let r = ImpactRegime::Periodic {
-                orbit: Box::new(orbit),
-            };
-            return Ok((r, stats));
+        match find_impact_orbit(p, law, seen.pre[n - 1].1, k, opts) {
+            Ok(orbit) if orbit.stable => {
+                let r = ImpactRegime::Periodic {
+                    orbit: Box::new(orbit),
+                };
+                return Ok((r, stats));
+            }
+            Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
+            _ => {}
         }
     }
-    Ok((irregular, stats))
+    let end = sim.state();
+    Ok((name_aperiodic(p, law, end, rates, stats, opts)?, stats))
+}
+
+/// No orbit closes on the window's impacts and there are no contacts: the
+/// Lyapunov spectrum over one more window, from where it ended, tells chaos
+/// (lambda1 > 0 beyond 3 spreads and 0.01 /s) from a torus (lambda1 and
+/// lambda2 both 0 within 2 spreads, or 5e-3 /s) from motion still settling.
+fn name_aperiodic(
+    p: &Params,
+    law: &ImpactLaw,
+    x: State,
+    rates: ImpactRates,
+    stats: WindowStats,
+    opts: &AnalysisOptions,
+) -> Result<ImpactRegime, AnalysisError> {
+    let settings = LyapunovSettings {
+        transient: 0.1 * stats.window,
+        time: stats.window,
+        rtol: opts.sim_rtol.min(1e-8),
+        ..LyapunovSettings::default()
+    };
+    let s = spectrum_from(Impacting::new(*p, *law), x, &settings, opts)?;
+    let [l1, l2, ..] = s.exponents.map(|e| e.value());
+    let zero = |l: f64, spread: f64| l.abs() <= (2.0 * spread).max(5e-3);
+    let exponents = Box::new(s);
+    Ok(if l1 > (3.0 * exponents.spread[0]).max(0.01) {
+        ImpactRegime::Chaotic { rates, exponents }
+    } else if zero(l1, exponents.spread[0]) && zero(l2, exponents.spread[1]) {
+        ImpactRegime::QuasiPeriodic { rates, exponents }
+    } else {
+        ImpactRegime::Transient {
+            rates,
+            exponents,
+            until: stats.end,
+        }
+    })
 }

@@ -11,7 +11,7 @@
 use crate::model::Params;
 use crate::sim::effects::ImpactLaw;
 
-use super::attractor::{impact_attractor, ImpactRegime};
+use super::attractor::{impact_attractor, ImpactRegime, MAX_REPEAT};
 use crate::analysis::regimes::areas::classify_from_rest;
 use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
 
@@ -81,10 +81,39 @@ pub fn classify_impacting(
                 ),
             )
         },
+        ImpactRegime::Chaotic { rates, exponents } => base(
+            Regime::Other,
+            format!(
+                "chaotic impacting: lambda1 = {:.3} /s (spread {:.1e}), no orbit of up to {MAX_REPEAT} impacts per period; {:.1} impacts/s up to t = {:.1} s",
+                exponents.largest(),
+                exponents.spread[0],
+                rates.impacts_per_second,
+                stats.end
+            ),
+        ),
+        ImpactRegime::QuasiPeriodic { rates, exponents } => base(
+            Regime::Other,
+            format!(
+                "quasi-periodic impacting: lambda1 = {:.1e}, lambda2 = {:.1e} /s, both 0 within their spread; {:.1} impacts/s up to t = {:.1} s",
+                exponents.exponents[0].value(),
+                exponents.exponents[1].value(),
+                rates.impacts_per_second,
+                stats.end
+            ),
+        ),
+        ImpactRegime::Transient { rates, exponents, until } => base(
+            Regime::Other,
+            format!(
+                "transient impacting: still settling at t = {until:.1} s (no orbit of up to {MAX_REPEAT} impacts closes; lambda1 = {:.1e}, lambda2 = {:.2} /s: not chaotic); {:.1} impacts/s",
+                exponents.exponents[0].value(),
+                exponents.exponents[1].value(),
+                rates.impacts_per_second
+            ),
+        ),
         ImpactRegime::Irregular { .. } => base(
             Regime::Other,
             format!(
-                "irregular impacting ({} contacts in the {:.2} s up to t = {:.1} s)",
+                "irregular impacting: chattering with contacts that do not repeat ({} contacts in the {:.2} s up to t = {:.1} s; no exponents through summed chattering)",
                 stats.contacts, stats.window, stats.end
             ),
         ),

@@ -112,14 +112,13 @@ fn gap_point(gap: f64, regime: &ImpactRegime) -> GapPoint {
             point.impacts_per_second = *impacts_per_second;
             point.delivered_power = *delivered_power;
         }
-        ImpactRegime::Irregular {
-            impacts_per_second,
-            impact_velocity,
-            delivered_power,
-        } => {
-            point.impact_velocity = *impact_velocity;
-            point.impacts_per_second = *impacts_per_second;
-            point.delivered_power = *delivered_power;
+        ImpactRegime::Chaotic { rates, .. }
+        | ImpactRegime::QuasiPeriodic { rates, .. }
+        | ImpactRegime::Transient { rates, .. }
+        | ImpactRegime::Irregular { rates } => {
+            point.impact_velocity = rates.impact_velocity;
+            point.impacts_per_second = rates.impacts_per_second;
+            point.delivered_power = rates.delivered_power;
         }
     }
     point

@@ -150,6 +150,10 @@ struct MapRow {
     period: Option<Shown<f64>>,
     min_y: Shown<f64>,
     stick_fraction: Shown<f64>,
+    /// The kind of `other` (chaotic, transient, quasi-periodic, period-k,
+    /// coexisting, ...), or an impacting orbit's impacts per period; empty
+    /// where the regime says it all.
+    detail: String,
     #[serde(skip_serializing_if = "Option::is_none")]
     computed: Option<bool>,
 }
@@ -170,6 +174,7 @@ pub fn map_csv(cells: &[MapCell], computed: Option<&[bool]>, header: bool) -> St
         period: opt(c.period),
         min_y: num(c.min_y),
         stick_fraction: num(c.stick_fraction),
+        detail: c.kind(),
         computed: computed.map(|comp| comp.get(k).copied().unwrap_or(true)),
     });
     csv_text(rows, header)
@@ -224,6 +229,22 @@ impl MapCell {
         }
     }
 
+    /// The short kind the CSV's `detail` column gives: the class of an
+    /// `Other` cell, the impacts per period of an impacting orbit ("9
+    /// impacts per period"), else nothing.
+    pub fn kind(&self) -> String {
+        match self.regime {
+            Regime::Other => self.class().label(),
+            Regime::Impact1 | Regime::Impact2 | Regime::ImpactMany => self
+                .detail
+                .split(", ")
+                .find(|s| s.ends_with("per period"))
+                .unwrap_or_default()
+                .to_string(),
+            _ => String::new(),
+        }
+    }
+
     /// The class the map shows for this cell (its colour and legend entry).
     pub fn class(&self) -> MapClass {
         MapClass::of(self.regime, &self.detail)
@@ -245,16 +266,22 @@ pub enum MapClass {
     Regime(Regime),
     /// A periodic orbit that returns after k > 1 section crossings.
     PeriodK,
-    /// No period found: quasi-periodic or chaotic.
+    /// No period found and the two largest Lyapunov exponents 0 (with
+    /// impacts), or no period found (without: quasi-periodic or chaotic).
     QuasiPeriodic,
+    /// With impacts: a positive largest Lyapunov exponent, no orbit.
+    Chaotic,
+    /// With impacts: no orbit and no chaos yet: still settling when the
+    /// time limit ended.
+    Transient,
     /// A stable equilibrium and a stable cycle, both reached.
     Coexisting,
     /// A slip cycle that crosses y = 0 without sticking.
     SlipCrossing,
     /// The belt at rest: stuck.
     Stuck,
-    /// With impacts: impacting without a stable orbit of up to 8 impacts
-    /// per period (irregular, or only an unstable orbit found).
+    /// With impacts: chattering with contacts that never repeat (no
+    /// exponents exist through summed chattering).
     IrregularImpacting,
     /// With impacts: no impact after the transient, striker resting on
     /// the body.
@@ -277,11 +304,12 @@ impl MapClass {
         let kinds = [
             ("period-", MapClass::PeriodK),
             ("quasi-periodic", MapClass::QuasiPeriodic),
+            ("chaotic", MapClass::Chaotic),
+            ("transient", MapClass::Transient),
             ("coexisting", MapClass::Coexisting),
             ("slip cycle crossing", MapClass::SlipCrossing),
             ("stuck", MapClass::Stuck),
             ("irregular impacting", MapClass::IrregularImpacting),
-            ("impacting, the orbit found", MapClass::IrregularImpacting),
             ("contact held", MapClass::ContactHeld),
             ("analysis failed", MapClass::Failed),
         ];
@@ -300,6 +328,8 @@ impl MapClass {
             .chain([
                 MapClass::PeriodK,
                 MapClass::QuasiPeriodic,
+                MapClass::Chaotic,
+                MapClass::Transient,
                 MapClass::Coexisting,
                 MapClass::SlipCrossing,
                 MapClass::Stuck,
@@ -321,6 +351,8 @@ impl MapClass {
             MapClass::Regime(r) => r.as_str().into(),
             MapClass::PeriodK => "period-k".into(),
             MapClass::QuasiPeriodic => "quasi-periodic".into(),
+            MapClass::Chaotic => "chaotic".into(),
+            MapClass::Transient => "transient".into(),
             MapClass::Coexisting => "coexisting".into(),
             MapClass::SlipCrossing => "slip crossing y = 0".into(),
             MapClass::Stuck => "stuck".into(),

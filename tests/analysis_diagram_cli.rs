@@ -119,6 +119,7 @@ fn both_ways_and_the_poincare_section() {
 /// Each bad input names its flag and exits with code 2.
 #[test]
 fn bad_input_exits_2() {
+    let mu = ["diagram", "--param", "mu", "--range", "0.3:0.4:3"];
     for (args, flag) in [
         (
             vec!["diagram", "--param", "mu", "--range", "0.3:0.4:0"],
@@ -128,41 +129,9 @@ fn bad_input_exits_2() {
             vec!["diagram", "--param", "zeta", "--range", "0.3:0.4:3"],
             "zeta",
         ),
-        (
-            vec![
-                "diagram",
-                "--param",
-                "mu",
-                "--range",
-                "0.3:0.4:3",
-                "--section",
-                "impact",
-            ],
-            "--section",
-        ),
-        (
-            vec![
-                "diagram",
-                "--param",
-                "mu",
-                "--range",
-                "0.3:0.4:3",
-                "--points",
-                "0",
-            ],
-            "--points",
-        ),
-        (
-            vec![
-                "diagram",
-                "--param",
-                "mu",
-                "--range",
-                "0.3:0.4:3",
-                "--both-ways",
-            ],
-            "--both-ways",
-        ),
+        (vec!["--section", "impact"], "--section"),
+        (vec!["--points", "0"], "--points"),
+        (vec!["--both-ways"], "--both-ways"),
         (
             vec!["diagram", "--param", "gap", "--range", "0.01:0.02:3"],
             "gap",
@@ -171,20 +140,14 @@ fn bad_input_exits_2() {
             vec!["diagram", "--param", "mu", "--range", "-1:0.4:3"],
             "mu",
         ),
-        (
-            vec![
-                "diagram",
-                "--param",
-                "mu",
-                "--range",
-                "0.3:0.4:3",
-                "--follow",
-                "--tile",
-                "1/2",
-            ],
-            "--tile",
-        ),
+        (vec!["--follow", "--tile", "1/2"], "--tile"),
     ] {
+        // Flags alone are added to the mu sweep.
+        let args: Vec<&str> = if args[0] == "diagram" {
+            args
+        } else {
+            mu.iter().chain(&args).copied().collect()
+        };
         let (code, _, err) = run(&args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(err.contains(flag), "{args:?}: {err}");

@@ -19,6 +19,50 @@ fn finite(e: &[Exponent; 4]) -> Vec<f64> {
         .collect()
 }
 
+/// The impact law of the chaotic and the 9-impact points (gap 30 mm,
+/// r 0.5) and the analysis options with it.
+fn with_impacts() -> (ImpactLaw, AnalysisOptions) {
+    let law = ImpactLaw {
+        gap: 0.03,
+        restitution: 0.5,
+    };
+    let opts = AnalysisOptions {
+        impact: Some(law),
+        ..AnalysisOptions::default()
+    };
+    (law, opts)
+}
+
+/// The time average of tr J over `time` s after `transient` s of a plain
+/// run of `flow` from the stuck start (trapezoid rule on 1 ms samples),
+/// with the run's samples and events.
+fn mean_trace<F: stickslip::sim::Flow<4>>(flow: F, transient: f64, time: f64) -> (f64, Recorder) {
+    let p = *flow.params();
+    let dt = 1e-3;
+    let mut sim = Simulator::new(
+        flow,
+        default_initial_state(p.v),
+        SimConfig {
+            tol: Tolerance::new(1e-10),
+            output_dt: Some(dt),
+            ..SimConfig::default()
+        },
+    )
+    .unwrap();
+    sim.advance_to(transient, &mut ()).unwrap();
+    let mut rec = Recorder::default();
+    sim.advance_to(transient + time, &mut rec).unwrap();
+    let field = Field::new(p);
+    let tr: Vec<f64> = rec
+        .samples
+        .iter()
+        .map(|x| field.jacobian(x.mode, &x.x).trace())
+        .collect();
+    let mean =
+        tr.windows(2).map(|w| 0.5 * (w[0] + w[1]) * dt).sum::<f64>() / (dt * (tr.len() - 1) as f64);
+    (mean, rec)
+}
+
 /// At a stable equilibrium (the paper's point I, v 2.5, mu 0.2) the
 /// exponents are the real parts of the Jacobian's eigenvalues. The
 /// estimate's error falls like 1/T (the ratio of the initial and final
@@ -119,30 +163,8 @@ fn exponents_sum_to_mean_divergence() {
     let got = finite(&s.exponents);
     assert_eq!(got.len(), 4);
     assert_eq!(s.switches, 0, "a pure slip cycle switches nowhere");
-    // tr J = -dFr/dy / m1 - c2 / m2, averaged by the trapezoid rule.
-    let dt = 1e-3;
-    let mut sim = Simulator::new(
-        BodyStriker::new(p),
-        default_initial_state(p.v),
-        SimConfig {
-            tol: Tolerance::new(1e-10),
-            output_dt: Some(dt),
-            ..SimConfig::default()
-        },
-    )
-    .unwrap();
-    sim.advance_to(settings.transient, &mut ()).unwrap();
-    let mut rec = Recorder::default();
-    sim.advance_to(settings.transient + s.time, &mut rec)
-        .unwrap();
-    let field = Field::new(p);
-    let tr: Vec<f64> = rec
-        .samples
-        .iter()
-        .map(|x| field.jacobian(Mode::SlipPos, &x.x).trace())
-        .collect();
-    let mean =
-        tr.windows(2).map(|w| 0.5 * (w[0] + w[1]) * dt).sum::<f64>() / (dt * (tr.len() - 1) as f64);
+    // tr J = -dFr/dy / m1 - c2 / m2.
+    let (mean, _) = mean_trace(BodyStriker::new(p), settings.transient, s.time);
     let sum: f64 = got.iter().sum();
     assert!(
         (sum - mean).abs() < 1e-3 * mean.abs(),
@@ -193,14 +215,7 @@ fn bad_settings_are_refused() {
 #[test]
 fn chaotic_exponent_matches_divergence_of_nearby_trajectories() {
     let p = Params::paper(1.3, 0.2);
-    let law = ImpactLaw {
-        gap: 0.03,
-        restitution: 0.5,
-    };
-    let opts = AnalysisOptions {
-        impact: Some(law),
-        ..AnalysisOptions::default()
-    };
+    let (law, opts) = with_impacts();
     let settings = LyapunovSettings {
         transient: 60.0,
         time: 600.0,
@@ -254,14 +269,7 @@ fn chaotic_exponent_matches_divergence_of_nearby_trajectories() {
 #[test]
 fn exponents_sum_through_impacts() {
     let p = Params::paper(1.5, 0.5);
-    let law = ImpactLaw {
-        gap: 0.03,
-        restitution: 0.5,
-    };
-    let opts = AnalysisOptions {
-        impact: Some(law),
-        ..AnalysisOptions::default()
-    };
+    let (law, opts) = with_impacts();
     let settings = LyapunovSettings {
         transient: 60.0,
         time: 300.0,
@@ -270,21 +278,7 @@ fn exponents_sum_through_impacts() {
     let s = lyapunov_spectrum(&p, &settings, &opts).unwrap();
     let got = finite(&s.exponents);
     assert_eq!(got.len(), 4, "no stick here: {:?}", s.exponents);
-    let dt = 1e-3;
-    let mut sim = Simulator::new(
-        Impacting::new(p, law),
-        default_initial_state(p.v),
-        SimConfig {
-            tol: Tolerance::new(1e-10),
-            output_dt: Some(dt),
-            ..SimConfig::default()
-        },
-    )
-    .unwrap();
-    sim.advance_to(settings.transient, &mut ()).unwrap();
-    let mut rec = Recorder::default();
-    sim.advance_to(settings.transient + s.time, &mut rec)
-        .unwrap();
+    let (mean, rec) = mean_trace(Impacting::new(p, law), settings.transient, s.time);
     assert!(rec.samples.iter().all(|x| x.mode != Mode::Stick));
     let impacts = rec
         .events
@@ -296,14 +290,6 @@ fn exponents_sum_through_impacts() {
         "{impacts} vs {}",
         s.impacts
     );
-    let field = Field::new(p);
-    let tr: Vec<f64> = rec
-        .samples
-        .iter()
-        .map(|x| field.jacobian(x.mode, &x.x).trace())
-        .collect();
-    let mean =
-        tr.windows(2).map(|w| 0.5 * (w[0] + w[1]) * dt).sum::<f64>() / (dt * (tr.len() - 1) as f64);
     let jumps = impacts as f64 * (law.restitution * law.restitution).ln() / s.time;
     let sum: f64 = got.iter().sum();
     assert!(

@@ -21,7 +21,7 @@ use super::flow::{Deferred, Jump};
 
 use super::rk::Rhs;
 use super::roots::{bracket_root, min_or_negative};
-use super::stepper::{StepFailure, Stepper};
+use super::stepper::{StepCounters, StepFailure, Stepper};
 use super::{
     Event, EventKind, Flow, Mode, Observer, Sample, Section, SimConfig, SimError, Stats, Switch,
 };
@@ -74,7 +74,7 @@ pub struct Simulator<F: Flow<N>, const N: usize> {
     switches: u64,
     sections: u64,
     /// Component work of the steppers replaced by set_config.
-    retired: (u64, u64, u64, u64),
+    retired: StepCounters,
     /// The caller's time and state. The integrator may be ahead of it (its
     /// last step reaches past `t_now`): output is taken from the dense
     /// output, so how a run is cut into slices does not change its steps.
@@ -110,7 +110,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             switch_count: 0,
             switches: 0,
             sections: 0,
-            retired: (0, 0, 0, 0),
+            retired: StepCounters::default(),
             t_now: 0.0,
             y_now: [0.0; N],
             pending: None,
@@ -258,14 +258,13 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
     }
 
     pub fn stats(&self) -> Stats {
-        let (a, r, e, d) = self.stepper.counters();
-        let (ra, rr, re, rd) = self.retired;
+        let c = self.stepper.counters() + self.retired;
         Stats {
-            accepted_steps: a + ra,
-            rejected_steps: r + rr,
-            rhs_evals: e + re,
-            component_evals: (e + re) * N as u64,
-            dense_preparations: d + rd,
+            accepted_steps: c.accepted,
+            rejected_steps: c.rejected,
+            rhs_evals: c.evals,
+            component_evals: c.evals * N as u64,
+            dense_preparations: c.dense_preparations,
             switches: self.switches,
             section_crossings: self.sections,
         }
@@ -306,13 +305,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         cfg.validate()?;
         let t = self.t_now;
         let y = self.y_now;
-        let (a, r, e, d) = self.stepper.counters();
-        self.retired = (
-            self.retired.0 + a,
-            self.retired.1 + r,
-            self.retired.2 + e,
-            self.retired.3 + d,
-        );
+        self.retired = self.retired + self.stepper.counters();
         if cfg.output_dt != self.cfg.output_dt {
             self.sample_origin = t;
             self.next_sample = 0;

@@ -73,8 +73,34 @@ impl<const N: usize> Stepper<N> {
     pub fn dense<R: Rhs<N>>(&mut self, rhs: &mut R, t: f64, out: &mut [f64; N]) {
         each!(self, i => i.dense(rhs, t, out))
     }
-    /// (accepted, rejected, evals, dense preparations)
-    pub fn counters(&self) -> (u64, u64, u64, u64) {
-        each!(self, i => (i.accepted, i.rejected, i.evals, i.dense_preparations))
+    pub fn counters(&self) -> StepCounters {
+        each!(self, i => StepCounters {
+            accepted: i.accepted,
+            rejected: i.rejected,
+            evals: i.evals,
+            dense_preparations: i.dense_preparations,
+        })
+    }
+}
+
+/// The work one integrator did; a simulator adds up those of the
+/// integrators it replaced (a change of pair or tolerance starts a new one).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct StepCounters {
+    pub accepted: u64,
+    pub rejected: u64,
+    pub evals: u64,
+    pub dense_preparations: u64,
+}
+
+impl std::ops::Add for StepCounters {
+    type Output = Self;
+    fn add(self, o: Self) -> Self {
+        Self {
+            accepted: self.accepted + o.accepted,
+            rejected: self.rejected + o.rejected,
+            evals: self.evals + o.evals,
+            dense_preparations: self.dense_preparations + o.dense_preparations,
+        }
     }
 }

@@ -26,6 +26,11 @@ pub const MAX_SIDE: usize = 400;
 const MIN_SIDE: usize = 8;
 /// A drag shorter than this (points, either way) is a click, not a box.
 const MIN_BOX: f32 = 6.0;
+/// Cells per axis the panel's size must change by before the map of the
+/// same box is recomputed: the panel's width follows its contents (the
+/// map's own status line among them) by fractions of a point, and a map
+/// that followed every such change asked for itself again forever.
+const RESIZE_SLACK: usize = 2;
 
 /// An egui colour of the palette.
 pub fn colour([r, g, b]: crate::theme::Rgb) -> Color32 {
@@ -64,6 +69,8 @@ pub struct MapPanel {
     pub export_status: Option<Result<String, String>>,
     /// The session's scene load this state belongs to.
     scene_serial: u64,
+    /// The box and cells per axis last asked for (see [`RESIZE_SLACK`]).
+    asked: Option<(ViewBox, usize, usize)>,
 }
 
 /// The plot box of an extent: its cells' edges.
@@ -284,9 +291,10 @@ impl MapPanel {
     }
 
     /// Asks for the map of the box shown at the plot's pixel resolution
-    /// (the session computes it from its next update on).
+    /// (the session computes it from its next update on); a resize by at
+    /// most [`RESIZE_SLACK`] cells keeps the map already asked for.
     fn request(
-        &self,
+        &mut self,
         app: &mut Session,
         ui: &egui::Ui,
         transform: &egui_plot::PlotTransform,
@@ -295,8 +303,14 @@ impl MapPanel {
         let ppp = ui.ctx().pixels_per_point();
         let frame = transform.frame();
         let side = |points: f32| ((points * ppp).round() as usize).clamp(MIN_SIDE, MAX_SIDE);
-        let extent = extent_of(view, side(frame.width()), side(frame.height()));
-        app.set_map_region(extent);
+        let (mut nv, mut nm) = (side(frame.width()), side(frame.height()));
+        if let Some((b, v0, m0)) = self.asked {
+            if b == *view && v0.abs_diff(nv) <= RESIZE_SLACK && m0.abs_diff(nm) <= RESIZE_SLACK {
+                (nv, nm) = (v0, m0);
+            }
+        }
+        self.asked = Some((*view, nv, nm));
+        app.set_map_region(extent_of(view, nv, nm));
     }
 
     /// Click: set (v, mu); drag: a zoom box, applied when released (a

@@ -1,0 +1,59 @@
+//! A paused window is idle: once the map and the readout are done, the
+//! default scene with every panel shown asks for nothing more (issue 18:
+//! it drew two frames a second forever, the map asking for itself again
+//! at 277 and 278 cells as the panel's width followed the map's status).
+
+use std::time::{Duration, Instant};
+
+use egui_kittest::Harness;
+use stickslip::app::{App, Drive, WINDOW_SIZE};
+use stickslip::scene::Scene;
+
+/// The app and whether each of its updates reported a change.
+type State = (App, Vec<bool>);
+
+/// Whether the map shown is the finished one asked for and the current
+/// point is classified.
+fn done(app: &App) -> bool {
+    let a = app.session.analysis();
+    let map = matches!(a.map(), Some(Ok(m)) if m.complete) && a.map_is_current();
+    map && a.classification().is_some() && !a.busy()
+}
+
+#[test]
+fn paused_default_scene_settles_and_stays_idle() {
+    let scene = Scene::load("default").expect("the default scene");
+    let app = App::with_paused(scene, "default", Drive::Live, true);
+    let shown = app.session.view().panels;
+    assert!(shown.map && shown.readout && shown.controls && shown.phase && shown.traces);
+    let mut h = Harness::builder()
+        .with_size(WINDOW_SIZE)
+        .with_max_steps(16)
+        .build_ui_state(
+            |ui, s: &mut State| {
+                let changed = s.0.update();
+                s.1.push(changed);
+                s.0.ui(ui);
+            },
+            (app, Vec::new()),
+        );
+    let deadline = Instant::now() + Duration::from_secs(300);
+    while !done(&h.state().0) {
+        assert!(Instant::now() < deadline, "the map did not finish");
+        h.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // A few frames for the layout to follow the finished map.
+    h.run_steps(3);
+    let region = h.state().0.session.requested().map_region;
+    let before = h.state().1.len();
+    for _ in 0..20 {
+        h.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let s = h.state();
+    let changes = s.1[before..].iter().filter(|c| **c).count();
+    assert_eq!(changes, 0, "paused and done, yet updates reported changes");
+    assert_eq!(s.0.session.requested().map_region, region, "map re-asked");
+    assert!(done(&s.0), "analysis started again while idle");
+}

@@ -2,15 +2,22 @@
 //! lavapipe on a machine without a GPU), paused and idle versus running,
 //! and the frame rate it settles at.
 //!
-//! Each case runs the binary twice, closing after 4 s and after 12 s; the
-//! differences (CPU seconds, frames) over the 8 s between remove the
-//! start-up (adapter, fonts, first frames). CPU is the child's user +
-//! system time as this process collects it (`/proc/self/stat` cutime and
-//! cstime), so it counts every thread of the window, lavapipe's included.
-//! The scene has no map and no readout, so no background analysis runs.
+//! Cases: the default scene with every panel, started paused (`--paused`)
+//! and paused later (running, then `STICKSLIP_PAUSE_AFTER` pauses it as
+//! the button does), and running; and, labelled, a scene without the map
+//! and the readout (no background analysis at all). A paused window
+//! whose map and readout are done should cost next to nothing.
+//!
+//! Each case runs the binary twice, closing after `SHORT` and after
+//! `LONG` s; the differences (CPU seconds, frames) over the time between
+//! remove the start-up (adapter, fonts, first frames, the map). CPU is the
+//! child's user + system time as this process collects it
+//! (`/proc/self/stat` cutime and cstime), so it counts every thread of the
+//! window, lavapipe's and the analysis workers' included.
 //!
 //! Run: `cargo build --release && cargo bench --bench window_cpu`
-//! (needs `Xvfb` on the PATH).
+//! (needs `Xvfb` on the PATH); `STICKSLIP_BENCH_BINARY=path` measures
+//! another build (e.g. an older commit's, for a before/after).
 
 #[path = "../tests/xvfb_common/mod.rs"]
 mod xvfb_common;
@@ -30,12 +37,32 @@ fn children_cpu() -> f64 {
     ticks / 100.0
 }
 
+/// The window is measured from `SHORT` to `LONG` seconds after its start
+/// (the default scene's map takes some seconds on two cores).
+const SHORT: u32 = 15;
+const LONG: u32 = 30;
+
 fn binary() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/release/stickslip")
+    std::env::var_os("STICKSLIP_BENCH_BINARY").map_or_else(
+        || PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/release/stickslip"),
+        PathBuf::from,
+    )
 }
 
+/// How a case starts.
+#[derive(Clone, Copy)]
+enum Start {
+    Paused,
+    Running,
+    /// Running, paused at `PAUSE_LATER` s (as the Pause button does).
+    PausedLater,
+}
+
+/// When the "paused later" case pauses (s).
+const PAUSE_LATER: u32 = 5;
+
 /// (CPU seconds, frames) of one window run of `secs`.
-fn run(display: &str, scene: &std::path::Path, paused: bool, secs: u32) -> (f64, u64) {
+fn run(display: &str, scene: &std::path::Path, start: Start, secs: u32) -> (f64, u64) {
     let before = children_cpu();
     let mut cmd = Command::new(binary());
     cmd.arg("--scene")
@@ -46,8 +73,14 @@ fn run(display: &str, scene: &std::path::Path, paused: bool, secs: u32) -> (f64,
             "XDG_CONFIG_HOME",
             std::env::temp_dir().join("stickslip-bench-config"),
         );
-    if paused {
-        cmd.arg("--paused");
+    match start {
+        Start::Paused => {
+            cmd.arg("--paused");
+        }
+        Start::PausedLater => {
+            cmd.env("STICKSLIP_PAUSE_AFTER", PAUSE_LATER.to_string());
+        }
+        Start::Running => {}
     }
     let out = cmd
         .env("DISPLAY", display)
@@ -73,19 +106,33 @@ fn main() {
     let display = xvfb.name().to_string();
     let dir = std::env::temp_dir().join(format!("stickslip-window-cpu-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
-    let scene = dir.join("no-analysis.toml");
-    std::fs::write(&scene, "[panels]\nmap = false\nreadout = false\n").expect("scene");
-    println!("window at 1280x800 under Xvfb, 8 s measured (12 s run minus 4 s run)");
+    let bare = dir.join("no-analysis.toml");
+    std::fs::write(&bare, "[panels]\nmap = false\nreadout = false\n").expect("scene");
+    let default = dir.join("default.toml");
+    std::fs::write(&default, "").expect("scene");
+    let span = LONG - SHORT;
+    println!("window at 1280x800 under Xvfb, {span} s measured ({LONG} s run minus {SHORT} s run)");
     println!(
-        "{:<10} {:>18} {:>12}",
-        "state", "CPU (% of a core)", "frames/s"
+        "{:<38} {:>18} {:>12}",
+        "case", "CPU (% of a core)", "frames/s"
     );
-    for (label, paused) in [("paused", true), ("running", false)] {
-        let (c4, f4) = run(&display, &scene, paused, 4);
-        let (c12, f12) = run(&display, &scene, paused, 12);
-        let cpu = 100.0 * (c12 - c4) / 8.0;
-        let fps = f12.saturating_sub(f4) as f64 / 8.0;
-        println!("{label:<10} {cpu:>18.1} {fps:>12.2}");
+    let cases = [
+        ("default, every panel, --paused", &default, Start::Paused),
+        (
+            "default, every panel, paused at 5 s",
+            &default,
+            Start::PausedLater,
+        ),
+        ("default, every panel, running", &default, Start::Running),
+        ("no map or readout, --paused", &bare, Start::Paused),
+        ("no map or readout, running", &bare, Start::Running),
+    ];
+    for (label, scene, start) in cases {
+        let (c0, f0) = run(&display, scene, start, SHORT);
+        let (c1, f1) = run(&display, scene, start, LONG);
+        let cpu = 100.0 * (c1 - c0) / span as f64;
+        let fps = f1.saturating_sub(f0) as f64 / span as f64;
+        println!("{label:<38} {cpu:>18.1} {fps:>12.2}");
     }
     std::fs::remove_dir_all(&dir).ok();
     drop(xvfb);

@@ -79,6 +79,7 @@ pub fn run(
         error: None,
         pacing: Pacing::default(),
         selftest: selftest.then(SelfTest::default),
+        pause_at: pause_after(),
     };
     event_loop
         .run_app(&mut handler)
@@ -132,6 +133,8 @@ struct Handler {
     error: Option<WindowError>,
     pacing: Pacing,
     selftest: Option<SelfTest>,
+    /// Pause the run at this time, as the Pause button would (benchmarks).
+    pause_at: Option<Duration>,
 }
 
 /// When the next frame is due.
@@ -477,6 +480,10 @@ impl ApplicationHandler for Handler {
             return;
         }
         self.selftest_step();
+        if self.pause_at.is_some_and(|d| self.start.elapsed() >= d) {
+            self.pause_at = None;
+            self.app.session.set_paused(true);
+        }
         if self.app.update() {
             if debug() {
                 eprintln!("repaint for an update");
@@ -504,6 +511,13 @@ impl ApplicationHandler for Handler {
 /// `STICKSLIP_WINDOW_DEBUG=1`: say why frames are drawn or skipped.
 fn debug() -> bool {
     std::env::var_os("STICKSLIP_WINDOW_DEBUG").is_some()
+}
+
+/// `STICKSLIP_PAUSE_AFTER=S`: pause the run S seconds after the start,
+/// as the Pause button does (the window CPU benchmark's "paused later").
+fn pause_after() -> Option<Duration> {
+    let s: f64 = std::env::var("STICKSLIP_PAUSE_AFTER").ok()?.parse().ok()?;
+    Duration::try_from_secs_f64(s).ok()
 }
 
 /// Vsync unless `STICKSLIP_NO_VSYNC=1` (benchmarks).

@@ -54,8 +54,10 @@ fn impact_section_shows_the_long_orbits() {
         );
         assert!((w - (dx2 - dx1)).abs() < 1e-12 && w > 0.0, "{r:?}");
     }
-    // The orbit repeats after 9 impacts: the 10th point is the 1st.
-    assert!((rows[9][8].parse::<f64>().unwrap() - rows[0][8].parse::<f64>().unwrap()).abs() < 1e-5);
+    // The orbit repeats after 9 impacts: the 10th point is the 1st (to the
+    // 1e-4 the period is recognised with).
+    let w = |i: usize| rows[i][8].parse::<f64>().unwrap();
+    assert!((w(9) - w(0)).abs() < 1e-4 * w(0), "{} vs {}", w(9), w(0));
 }
 
 /// The tiles of a sweep, concatenated in order, are the whole run byte for

@@ -327,23 +327,56 @@ pub(crate) fn impact_attractor(
         };
         return Ok((r, stats));
     }
-    let n = seen.pre.len();
-    // The smallest k whose orbit is stable is the attractor; an unstable
-    // orbit the window passed near is not, and the exponents name the rest.
-    for k in repeats(&seen.pre) {
-        match find_impact_orbit(p, law, seen.pre[n - 1].1, k, opts) {
-            Ok(orbit) if orbit.stable => {
-                let r = ImpactRegime::Periodic {
-                    orbit: Box::new(orbit),
-                };
-                return Ok((r, stats));
-            }
+    let mut pre = seen.pre;
+    let mut stats = stats;
+    loop {
+        if let Some(orbit) = stable_orbit(p, law, &pre, opts)? {
+            return Ok((ImpactRegime::Periodic { orbit }, stats));
+        }
+        let r = name_aperiodic(p, law, sim.state(), rates, stats, opts)?;
+        // Still converging (one exponent 0, the rest negative): an orbit
+        // the window has not reached to the repeat's 1e-4 yet (the
+        // 17-impact orbit at v 1.5, mu 0.55 needs about 130 s); watch
+        // another window while there are windows left.
+        if !matches!(r, ImpactRegime::Transient { .. }) || attempt >= MAX_WINDOWS {
+            return Ok((r, stats));
+        }
+        attempt += 1;
+        opts.cancel.check()?;
+        let mut more = Attractor {
+            start: sim.t(),
+            half_len: 0.5 * window,
+            ..Attractor::default()
+        };
+        sim.advance_to(sim.t() + window, &mut more)?;
+        if more.contacts() > 0 || more.pre.is_empty() {
+            return Ok((r, stats));
+        }
+        pre = more.pre;
+        stats.end = sim.t();
+    }
+}
+
+/// The stable orbit the last pre-impact states repeat on, if any: the
+/// smallest k whose orbit is stable is the attractor; an unstable orbit the
+/// window passed near is not.
+fn stable_orbit(
+    p: &Params,
+    law: &ImpactLaw,
+    pre: &[(f64, State)],
+    opts: &AnalysisOptions,
+) -> Result<Option<Box<ImpactOrbit>>, AnalysisError> {
+    let Some(&(_, last)) = pre.last() else {
+        return Ok(None);
+    };
+    for k in repeats(pre) {
+        match find_impact_orbit(p, law, last, k, opts) {
+            Ok(orbit) if orbit.stable => return Ok(Some(Box::new(orbit))),
             Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
             _ => {}
         }
     }
-    let end = sim.state();
-    Ok((name_aperiodic(p, law, end, rates, stats, opts)?, stats))
+    Ok(None)
 }
 
 /// No orbit closes on the window's impacts and there are no contacts: the

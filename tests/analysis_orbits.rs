@@ -178,3 +178,36 @@ fn amplitude_squared_grows_linearly() {
     let ratio = (a2 / a1).powi(2);
     assert!((ratio - 2.0).abs() < 0.1, "amplitude^2 ratio {ratio}");
 }
+
+/// Where the equilibrium is stable (v = 2.5 with mu = 0.2 or 0) the attractor
+/// is the equilibrium: no "slip cycle" of zero size, and the spectrum's
+/// continuation refuses too (issue 18).
+#[test]
+fn stable_equilibrium_is_not_a_cycle() {
+    for mu in [0.2, 0.0] {
+        let p = Params::paper(2.5, mu);
+        let e = attractor_orbit_for(&p, &opts()).expect_err("the equilibrium is no cycle");
+        assert!(
+            e.to_string().contains("stable equilibrium"),
+            "mu = {mu}: {e}"
+        );
+        let scan = stickslip::analysis::studies::spectrum::doubling_scan(
+            &p,
+            ParamName::Mu,
+            1.0,
+            5,
+            &opts(),
+        );
+        let e = scan.expect_err("no cycle to continue");
+        assert!(
+            e.to_string().contains("stable equilibrium"),
+            "mu = {mu}: {e}"
+        );
+    }
+    // Shooting started near the equilibrium refuses as well.
+    let p = Params::paper(2.5, 0.2);
+    let mut x = equilibrium(&p).unwrap().x;
+    x[0] *= 1.01;
+    let e = find_orbit(&p, x, 0.1, &opts()).expect_err("a zero-size cycle");
+    assert!(e.to_string().contains("equilibrium"), "{e}");
+}

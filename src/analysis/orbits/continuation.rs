@@ -364,6 +364,10 @@ pub fn continue_cycles(
     let mut branch = Vec::new();
     for z in &zs {
         let q = prob.params(z[3])?;
+        // The branch shrank onto the equilibrium (a Hopf point): no cycle beyond.
+        if super::shooting::at_equilibrium(&q, &section_state(z)) {
+            break;
+        }
         let r = return_map(&q, section_state(z), opts.rtol, prob.t_guess.get())?;
         let dp = map_jacobian(&q, &r);
         if dp.iter().any(|v| !v.is_finite()) {

@@ -270,6 +270,7 @@ pub fn find_orbit(
             })?;
         let step = delta.amax();
         if res.amax() < opts.newton_tol * scale.max(1.0) || step < 1e-12 * scale {
+            refuse_equilibrium(p, &x)?;
             return Ok(orbit_from(p, x, r, dp, it + 1));
         }
         damped_newton_update(&mut x, &delta, scale);
@@ -284,6 +285,38 @@ pub fn find_orbit(
             opts.newton_max
         ),
     })
+}
+
+/// Below this amplitude (relative to v / omega1, the size of a slip cycle
+/// whose speed swing is v) a fixed point of the return map is the
+/// equilibrium itself: near a focus the section is crossed at the linear
+/// period, so Newton converges there and must not call it a cycle.
+const EQUILIBRIUM_AMPLITUDE: f64 = 1e-6;
+
+/// True when the section point `x` is the slipping equilibrium.
+pub(crate) fn at_equilibrium(p: &Params, x: &State) -> bool {
+    let Ok(eq) = crate::analysis::equilibria::equilibrium::equilibrium(p) else {
+        return false;
+    };
+    let w = p.omega1();
+    let d = (x[0] - eq.x[0])
+        .abs()
+        .max((x[2] - eq.x[2]).abs())
+        .max(x[3].abs() / w);
+    d < EQUILIBRIUM_AMPLITUDE * p.v / w
+}
+
+/// Refuses a "cycle" of zero amplitude: the return map's fixed point at the equilibrium.
+fn refuse_equilibrium(p: &Params, x: &State) -> Result<(), AnalysisError> {
+    if !at_equilibrium(p, x) {
+        return Ok(());
+    }
+    let stable = crate::analysis::equilibria::equilibrium::equilibrium(p).is_ok_and(|e| e.stable);
+    Err(AnalysisError::NotFound(if stable {
+        "no cycle: the attractor is the stable equilibrium (Newton shrank the orbit onto it)".into()
+    } else {
+        "no cycle: Newton shrank the orbit onto the (unstable) equilibrium".into()
+    }))
 }
 
 fn orbit_from(

@@ -160,15 +160,23 @@ pub(super) fn equilibrium_classification(p: &Params) -> Classification {
 
 /// The cycle the simulation from the stuck start settles on, pinned down by shooting.
 pub(crate) fn attractor_orbit(p: &Params, opts: &AnalysisOptions) -> Option<PeriodicOrbit> {
-    let att = simulate_attractor(p, opts, opts.transient, None).ok()?;
+    shoot_attractor(p, opts).ok()
+}
+
+/// Simulates from the stuck start, then shoots from the last section point.
+fn shoot_attractor(p: &Params, opts: &AnalysisOptions) -> Result<PeriodicOrbit, AnalysisError> {
+    let att = simulate_attractor(p, opts, opts.transient, None)?;
     let n = att.sections.len();
-    let &(t_last, x_last) = att.sections.last()?;
+    let &(t_last, x_last) = att
+        .sections
+        .last()
+        .ok_or_else(|| AnalysisError::NotFound("no oscillation through x1' = 0".into()))?;
     let t_guess = if n >= 2 {
         t_last - att.sections[n - 2].0
     } else {
         fast_period(p) * 3.0
     };
-    find_orbit(p, x_last, t_guess, opts).ok()
+    find_orbit(p, x_last, t_guess, opts)
 }
 
 /// The regime of a stable cycle from its segments.
@@ -289,7 +297,9 @@ fn simulate_attractor(
     Ok(att)
 }
 
-/// The attracting cycle reached from the stuck start, by simulation then shooting.
+/// The attracting cycle reached from the stuck start, by simulation then
+/// shooting; where the motion settles on the stable equilibrium it says so
+/// (shooting would otherwise "find" the equilibrium as a zero-size cycle).
 pub fn attractor_orbit_for(
     p: &Params,
     opts: &AnalysisOptions,
@@ -300,7 +310,18 @@ pub fn attractor_orbit_for(
             "no cycles for a belt at rest".into(),
         ));
     }
-    attractor_orbit(p, opts).ok_or_else(|| {
-        AnalysisError::NotFound("no periodic attractor found (equilibrium, or not period-1)".into())
-    })
+    let eq = equilibrium(p)?;
+    match shoot_attractor(p, opts) {
+        Ok(o) => Ok(o),
+        Err(AnalysisError::NotFound(_) | AnalysisError::NoConvergence { .. }) if eq.stable => {
+            Err(AnalysisError::NotFound(format!(
+            "no cycle: the attractor is the stable equilibrium (x1 = {:.4e} m, slipping at y = v)",
+            eq.x[0] + 0.0
+        )))
+        }
+        Err(e @ (AnalysisError::NotFound(_) | AnalysisError::NoConvergence { .. })) => Err(
+            AnalysisError::NotFound(format!("no periodic attractor found (not period-1?): {e}")),
+        ),
+        Err(e) => Err(e),
+    }
 }

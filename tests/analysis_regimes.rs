@@ -137,3 +137,29 @@ fn map_cancel_and_bad_input() {
     assert!(regime_map(&p, &bad, &AnalysisOptions::default(), &Progress::default()).is_err());
     assert!(classify(&Params::paper(1.0, f64::NAN), &AnalysisOptions::default()).is_err());
 }
+
+/// A body stuck for the whole run (a crawling belt, or enormous friction)
+/// has a stick fraction of 1, not 0, and the modes study finds no mode
+/// for it (issue 18).
+#[test]
+fn body_stuck_throughout_has_stick_fraction_one() {
+    for (v, mu) in [(1e-6, 0.3), (1.0, 1e10)] {
+        let p = stickslip::model::Params::paper(v, mu);
+        let c = stickslip::analysis::classify(&p, &stickslip::analysis::AnalysisOptions::default())
+            .expect("a stuck body is classified");
+        assert!(
+            (c.stick_fraction - 1.0).abs() < 1e-9,
+            "v = {v}, mu = {mu}: stick fraction {}",
+            c.stick_fraction
+        );
+    }
+    let p = stickslip::model::Params::paper(1.0, 1e10);
+    let spec = stickslip::analysis::studies::RunSpec {
+        transient: 1.0,
+        window: 2.0,
+        ..Default::default()
+    };
+    let m = stickslip::analysis::studies::modes::modes(&p, &spec).expect("modes of a stuck body");
+    assert!(m.mode.is_none() && m.freq_hz.is_none(), "{:?}", m.mode);
+    assert!(m.note.contains("stuck"), "{}", m.note);
+}

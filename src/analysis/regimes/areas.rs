@@ -27,6 +27,8 @@ struct Attractor {
     stick: StickWatch,
     /// The transient stopped early on the stable equilibrium.
     settled: bool,
+    /// Length of the watch after the transient (s).
+    window: f64,
 }
 
 impl Observer for Attractor {
@@ -204,16 +206,15 @@ pub(crate) fn from_orbit(o: &PeriodicOrbit, regime: Regime, detail: String) -> C
 }
 
 fn other(att: &Attractor, detail: &str) -> Classification {
-    let span = match (att.sections.first(), att.sections.last()) {
-        (Some(a), Some(b)) if b.0 > a.0 => b.0 - a.0,
-        _ => f64::NAN,
-    };
+    // The whole watch, not the span of section returns: a body stuck
+    // throughout has no returns and a stick fraction of 1.
+    let span = att.window;
     Classification {
         regime: Regime::Other,
         detail: detail.into(),
         period: None,
         min_y: att.stick.least_y(),
-        stick_fraction: if span.is_finite() {
+        stick_fraction: if span > 0.0 {
             (att.stick.stick_time / span).min(1.0)
         } else {
             0.0
@@ -284,8 +285,9 @@ fn simulate_attractor(
         output_dt: Some(dt),
         ..cfg
     })?;
+    let t0 = sim.t();
     let mut att = Attractor {
-        stick: StickWatch::new(p.v, None),
+        stick: StickWatch::new(p.v, (sim.mode() == Mode::Stick).then_some(t0)),
         ..Attractor::default()
     };
     let t_stop = transient + 40.0 * fast_period(p) * opts.returns as f64 + 5.0;
@@ -294,6 +296,8 @@ fn simulate_attractor(
         let t = sim.t() + 10.0 * fast_period(p);
         sim.advance_to(t, &mut att)?;
     }
+    att.stick.close(sim.t());
+    att.window = sim.t() - t0;
     Ok(att)
 }
 

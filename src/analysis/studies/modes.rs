@@ -121,6 +121,13 @@ pub fn modes(p: &Params, spec: &RunSpec) -> Result<ModesResult, AnalysisError> {
         note: String::new(),
         trace,
     };
+    // A body stuck to the belt throughout (y = x1' + v = 0) has no mode:
+    // its x1 only follows the belt.
+    let stuck = |x: &crate::model::State| (x[1] + p.v).abs() <= 1e-9 * p.v;
+    if !r.trace.x.is_empty() && r.trace.x.iter().all(stuck) {
+        r.note = "no oscillation: the body stays stuck to the belt (no mode)".into();
+        return Ok(r);
+    }
     // A motion that settled to the equilibrium has nothing to compare.
     let v_amp = r.trace.x.iter().map(|x| x[1].abs()).fold(0.0, f64::max);
     if v_amp < 1e-6 {

@@ -27,6 +27,8 @@ struct Attractor {
     stick: StickWatch,
     /// The transient stopped early on the stable equilibrium.
     settled: bool,
+    /// Length of the watch after the transient (s).
+    window: f64,
 }
 
 impl Observer for Attractor {
@@ -160,15 +162,23 @@ pub(super) fn equilibrium_classification(p: &Params) -> Classification {
 
 /// The cycle the simulation from the stuck start settles on, pinned down by shooting.
 pub(crate) fn attractor_orbit(p: &Params, opts: &AnalysisOptions) -> Option<PeriodicOrbit> {
-    let att = simulate_attractor(p, opts, opts.transient, None).ok()?;
+    shoot_attractor(p, opts).ok()
+}
+
+/// Simulates from the stuck start, then shoots from the last section point.
+fn shoot_attractor(p: &Params, opts: &AnalysisOptions) -> Result<PeriodicOrbit, AnalysisError> {
+    let att = simulate_attractor(p, opts, opts.transient, None)?;
     let n = att.sections.len();
-    let &(t_last, x_last) = att.sections.last()?;
+    let &(t_last, x_last) = att
+        .sections
+        .last()
+        .ok_or_else(|| AnalysisError::NotFound("no oscillation through x1' = 0".into()))?;
     let t_guess = if n >= 2 {
         t_last - att.sections[n - 2].0
     } else {
         fast_period(p) * 3.0
     };
-    find_orbit(p, x_last, t_guess, opts).ok()
+    find_orbit(p, x_last, t_guess, opts)
 }
 
 /// The regime of a stable cycle from its segments.
@@ -196,16 +206,15 @@ pub(crate) fn from_orbit(o: &PeriodicOrbit, regime: Regime, detail: String) -> C
 }
 
 fn other(att: &Attractor, detail: &str) -> Classification {
-    let span = match (att.sections.first(), att.sections.last()) {
-        (Some(a), Some(b)) if b.0 > a.0 => b.0 - a.0,
-        _ => f64::NAN,
-    };
+    // The whole watch, not the span of section returns: a body stuck
+    // throughout has no returns and a stick fraction of 1.
+    let span = att.window;
     Classification {
         regime: Regime::Other,
         detail: detail.into(),
         period: None,
         min_y: att.stick.least_y(),
-        stick_fraction: if span.is_finite() {
+        stick_fraction: if span > 0.0 {
             (att.stick.stick_time / span).min(1.0)
         } else {
             0.0
@@ -276,8 +285,9 @@ fn simulate_attractor(
         output_dt: Some(dt),
         ..cfg
     })?;
+    let t0 = sim.t();
     let mut att = Attractor {
-        stick: StickWatch::new(p.v, None),
+        stick: StickWatch::new(p.v, (sim.mode() == Mode::Stick).then_some(t0)),
         ..Attractor::default()
     };
     let t_stop = transient + 40.0 * fast_period(p) * opts.returns as f64 + 5.0;
@@ -286,10 +296,14 @@ fn simulate_attractor(
         let t = sim.t() + 10.0 * fast_period(p);
         sim.advance_to(t, &mut att)?;
     }
+    att.stick.close(sim.t());
+    att.window = sim.t() - t0;
     Ok(att)
 }
 
-/// The attracting cycle reached from the stuck start, by simulation then shooting.
+/// The attracting cycle reached from the stuck start, by simulation then
+/// shooting; where the motion settles on the stable equilibrium it says so
+/// (shooting would otherwise "find" the equilibrium as a zero-size cycle).
 pub fn attractor_orbit_for(
     p: &Params,
     opts: &AnalysisOptions,
@@ -300,7 +314,18 @@ pub fn attractor_orbit_for(
             "no cycles for a belt at rest".into(),
         ));
     }
-    attractor_orbit(p, opts).ok_or_else(|| {
-        AnalysisError::NotFound("no periodic attractor found (equilibrium, or not period-1)".into())
-    })
+    let eq = equilibrium(p)?;
+    match shoot_attractor(p, opts) {
+        Ok(o) => Ok(o),
+        Err(AnalysisError::NotFound(_) | AnalysisError::NoConvergence { .. }) if eq.stable => {
+            Err(AnalysisError::NotFound(format!(
+            "no cycle: the attractor is the stable equilibrium (x1 = {:.4e} m, slipping at y = v)",
+            eq.x[0] + 0.0
+        )))
+        }
+        Err(e @ (AnalysisError::NotFound(_) | AnalysisError::NoConvergence { .. })) => Err(
+            AnalysisError::NotFound(format!("no periodic attractor found (not period-1?): {e}")),
+        ),
+        Err(e) => Err(e),
+    }
 }

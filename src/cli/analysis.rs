@@ -171,6 +171,9 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             shape,
         } => {
             let p = shape.params()?;
+            for vi in v.values() {
+                shape.params_with(Some(vi), None)?;
+            }
             let rows: Vec<HopfRow> = v.values().map(|vi| HopfRow::at(&p, vi)).collect();
             let csv = csv_text(rows.iter().map(HopfCsvRow::from), true);
             if let Some(path) = out {

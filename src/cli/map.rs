@@ -169,6 +169,14 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
         return Err(CliError::Usage("map needs --v, --mu and --out".into()));
     };
     let p = args.shape.params()?;
+    // Stiffness depends on v alone and the displacement bound on mu alone,
+    // so one row and one column check the whole grid.
+    for vi in v.values() {
+        args.shape.params_with(Some(vi), Some(mu.start))?;
+    }
+    for mi in mu.values() {
+        args.shape.params_with(Some(v.start), Some(mi))?;
+    }
     let impact = args.impact.law()?;
     let opts = AnalysisOptions {
         impact,

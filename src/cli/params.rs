@@ -2,7 +2,7 @@
 
 use clap::Args;
 
-use crate::model::{FrictionKind, Params};
+use crate::model::{FrictionKind, ModelError, Params};
 
 use super::CliError;
 
@@ -83,7 +83,8 @@ impl ShapeArgs {
         self.params_with(None, None)
     }
 
-    fn params_with(&self, v: Option<f64>, mu: Option<f64>) -> Result<Params, CliError> {
+    /// The parameters with the given v and mu (unset: the paper's), validated.
+    pub fn params_with(&self, v: Option<f64>, mu: Option<f64>) -> Result<Params, CliError> {
         self.body.params_with(v, mu, self.beta, self.gamma)
     }
 }
@@ -121,7 +122,7 @@ impl BodyArgs {
                 stribeck_velocity: self.stribeck_velocity,
             },
         };
-        p.validate()?;
+        check_point(&p)?;
         if beta.is_some() || gamma.is_some() {
             let beta = beta.unwrap_or(p.beta());
             let gamma = gamma.unwrap_or(p.gamma());
@@ -133,9 +134,96 @@ impl BodyArgs {
                 }
             }
             p.set_ratios(beta, gamma);
-            p.validate()?;
+            check_point(&p)?;
         }
         Ok(p)
+    }
+}
+
+/// The largest displacement (m) a state or an equilibrium may have: 10^6
+/// times the paper's metre scale, so that spring forces and their products
+/// stay far from overflow (a larger value is a typo, not a machine).
+pub const STATE_LIMIT: f64 = 1e6;
+
+/// Validates one parameter point the same way for every command: the
+/// model's own checks, named by flag, and an equilibrium displacement
+/// mu m1 g / k1 within [`STATE_LIMIT`] (past it forces overflow and every
+/// answer would be inf or NaN).
+pub fn check_point(p: &Params) -> Result<(), CliError> {
+    p.validate().map_err(|e| flag_error(&e, p))?;
+    let x = p.static_friction() / p.k1;
+    if !(x <= STATE_LIMIT) {
+        return Err(CliError::Usage(format!(
+            "--mu = {:e} gives a static friction displacement mu m1 g / k1 = {x:.3e} m, over the \
+             {STATE_LIMIT:.0e} m this model can represent; lower --mu (or --g, --m1), or raise --k1",
+            p.mu
+        )));
+    }
+    Ok(())
+}
+
+/// The flag a model field is set by.
+fn flag_of(name: &str) -> String {
+    match name {
+        "kinetic_ratio" => "--stribeck-ratio".into(),
+        "stribeck_velocity" => "--stribeck-velocity".into(),
+        other => format!("--{other}"),
+    }
+}
+
+/// A model refusal in the CLI's words: the flag, and for a stiff set the
+/// term that makes it stiff.
+fn flag_error(e: &ModelError, p: &Params) -> CliError {
+    let msg = match e {
+        ModelError::NotFinite { name, value } => {
+            format!("{} must be a finite number, got {value}", flag_of(name))
+        }
+        ModelError::NotPositive { name, value } => {
+            format!("{} must be > 0, got {value}", flag_of(name))
+        }
+        ModelError::Negative { name, value } => {
+            format!("{} must be >= 0, got {value}", flag_of(name))
+        }
+        ModelError::OutOfRange { name, value, why } => {
+            format!("{} = {value} is out of range: {why}", flag_of(name))
+        }
+        ModelError::TooStiff { rate, limit } => format!(
+            "the parameters make the model too stiff: its fastest rate is {rate:.3e} /s, over the \
+             {limit:.0e} /s an explicit integrator can step in reasonable time (the paper's is \
+             39 /s); the cause is {}",
+            stiff_cause(p)
+        ),
+        other => other.to_string(),
+    };
+    CliError::Usage(msg)
+}
+
+/// Which term of [`Params::fastest_rate`] dominates, and the flags that set it.
+fn stiff_cause(p: &Params) -> &'static str {
+    let springs = ((p.k1 + p.k2) / p.m1 + p.k2 / p.m2).sqrt();
+    let damping = p.c2 / p.m2;
+    let (slope, friction) = match p.friction {
+        FrictionKind::Cubic if p.v * p.v / p.vcr.powi(2) > 1.0 => (
+            p.v * p.v / p.vcr.powi(3),
+            "the friction slope at the belt speed: lower --v or --g, or raise --vcr",
+        ),
+        FrictionKind::Cubic => (1.0 / p.vcr, "the friction slope: lower --g or raise --vcr"),
+        FrictionKind::Coulomb => (0.0, "the friction slope"),
+        FrictionKind::Stribeck {
+            kinetic_ratio,
+            stribeck_velocity,
+        } => (
+            (1.0 - kinetic_ratio) / stribeck_velocity,
+            "the Stribeck slope: raise --stribeck-velocity or --stribeck-ratio, or lower --g",
+        ),
+    };
+    let friction_rate = p.g * slope;
+    if !(springs < damping.max(friction_rate)) {
+        "the springs: lower --k1, --k2 or --gamma, or raise --m1, --m2 or --beta"
+    } else if damping >= friction_rate {
+        "the damping c2/m2: lower --c2 or raise --m2 or --beta"
+    } else {
+        friction
     }
 }
 

@@ -144,7 +144,7 @@ fn impact_events_and_summary() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// The gap study prints one CSV row per gap after the grazing-gap comment;
+/// The gap study prints one CSV row per gap (the grazing gap on stderr);
 /// bad gaps and restitutions exit with code 2.
 #[test]
 fn impact_gap_study() {
@@ -152,10 +152,11 @@ fn impact_gap_study() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
     let lines: Vec<&str> = text.lines().collect();
-    assert!(lines[0].starts_with("# grazing gap"), "{text}");
-    assert!(lines[1].starts_with("gap,regime,"));
-    assert_eq!(lines.len(), 5, "{text}");
-    assert!(lines[4].contains("no impacts"), "{text}");
+    // stdout is plain CSV (issue 18); the grazing gap is on stderr.
+    assert!(lines[0].starts_with("gap,regime,"), "{text}");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("grazing gap"));
+    assert_eq!(lines.len(), 4, "{text}");
+    assert!(lines[3].contains("no impacts"), "{text}");
     for args in [
         vec!["study", "impact", "--gap", "-0.01:0.01:3"],
         vec!["study", "impact", "--gap", "0.01:0.02:0"],

@@ -87,12 +87,12 @@ impl From<&GapPoint> for GapRow {
     }
 }
 
-/// The sweep as CSV, the grazing gap in a leading comment line.
+/// The sweep as CSV; the grazing gap goes to stderr, so that stdout is a
+/// plain CSV table any reader takes.
 fn csv(sweep: &GapSweep) -> String {
-    let comment = match sweep.grazing_gap {
-        Some(g) => format!("# grazing gap of the non-impacting cycle: {g:.6e} m\n"),
-        None => "# no non-impacting cycle (no grazing gap)\n".into(),
-    };
-    let table = csv_text(sweep.points.iter().map(GapRow::from), true);
-    comment + &table
+    match sweep.grazing_gap {
+        Some(g) => eprintln!("grazing gap of the non-impacting cycle: {g:.6e} m"),
+        None => eprintln!("no non-impacting cycle (no grazing gap)"),
+    }
+    csv_text(sweep.points.iter().map(GapRow::from), true)
 }

@@ -69,6 +69,12 @@ impl<'a> From<&'a LobesResult> for LobesRow<'a> {
 }
 
 pub fn run(a: &LobesArgs) -> Result<(), CliError> {
+    if !(a.threshold > 0.0 && a.threshold < 1.0) {
+        return Err(CliError::Usage(format!(
+            "--threshold is a fraction of the largest turn and must lie in (0, 1), got {}",
+            a.threshold
+        )));
+    }
     let pts = a.params.points(1)?;
     positive("--symmetry-tol", a.symmetry_tol)?;
     let o = LobeOptions {

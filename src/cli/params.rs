@@ -152,7 +152,7 @@ pub const STATE_LIMIT: f64 = 1e6;
 pub fn check_point(p: &Params) -> Result<(), CliError> {
     p.validate().map_err(|e| flag_error(&e, p))?;
     let x = p.static_friction() / p.k1;
-    if !(x <= STATE_LIMIT) {
+    if x.is_nan() || x > STATE_LIMIT {
         return Err(CliError::Usage(format!(
             "--mu = {:e} gives a static friction displacement mu m1 g / k1 = {x:.3e} m, over the \
              {STATE_LIMIT:.0e} m this model can represent; lower --mu (or --g, --m1), or raise --k1",
@@ -218,7 +218,7 @@ fn stiff_cause(p: &Params) -> &'static str {
         ),
     };
     let friction_rate = p.g * slope;
-    if !(springs < damping.max(friction_rate)) {
+    if springs.is_nan() || springs >= damping.max(friction_rate) {
         "the springs: lower --k1, --k2 or --gamma, or raise --m1, --m2 or --beta"
     } else if damping >= friction_rate {
         "the damping c2/m2: lower --c2 or raise --m2 or --beta"

@@ -70,8 +70,10 @@ pub struct MapPanel {
     pub export_status: Option<Result<String, String>>,
     /// The session's scene load this state belongs to.
     scene_serial: u64,
-    /// The box and cells per axis last asked for (see [`RESIZE_SLACK`]).
-    asked: Option<(ViewBox, usize, usize)>,
+    /// The boxes, cells per axis and impact laws last asked for, newest
+    /// last (see [`RESIZE_SLACK`]): a box and law asked before keep their
+    /// cells, so switching the impacts off and on finds the cached map.
+    asked: Vec<(ViewBox, usize, usize, Option<crate::sim::effects::ImpactLaw>)>,
 }
 
 /// The plot box of an extent: its cells' edges.
@@ -305,12 +307,21 @@ impl MapPanel {
         let frame = transform.frame();
         let side = |points: f32| ((points * ppp).round() as usize).clamp(MIN_SIDE, MAX_SIDE);
         let (mut nv, mut nm) = (side(frame.width()), side(frame.height()));
-        if let Some((b, v0, m0)) = self.asked {
-            if b == *view && v0.abs_diff(nv) <= RESIZE_SLACK && m0.abs_diff(nm) <= RESIZE_SLACK {
-                (nv, nm) = (v0, m0);
-            }
+        let law = app.requested().effects.impact;
+        let before = self.asked.iter().rposition(|(b, v0, m0, law0)| {
+            *b == *view
+                && *law0 == law
+                && v0.abs_diff(nv) <= RESIZE_SLACK
+                && m0.abs_diff(nm) <= RESIZE_SLACK
+        });
+        if let Some(i) = before {
+            let (_, v0, m0, _) = self.asked.remove(i);
+            (nv, nm) = (v0, m0);
         }
-        self.asked = Some((*view, nv, nm));
+        self.asked.push((*view, nv, nm, law));
+        if self.asked.len() > 4 {
+            self.asked.remove(0);
+        }
         app.set_map_region(extent_of(view, nv, nm));
     }
 

@@ -73,7 +73,12 @@ pub struct MapPanel {
     /// The boxes, cells per axis and impact laws last asked for, newest
     /// last (see [`RESIZE_SLACK`]): a box and law asked before keep their
     /// cells, so switching the impacts off and on finds the cached map.
-    asked: Vec<(ViewBox, usize, usize, Option<crate::sim::effects::ImpactLaw>)>,
+    asked: Vec<(
+        ViewBox,
+        usize,
+        usize,
+        Option<crate::sim::effects::ImpactLaw>,
+    )>,
 }
 
 /// The plot box of an extent: its cells' edges.

@@ -56,15 +56,19 @@ fn repeat(states: &[(f64, State)]) -> Option<usize> {
 }
 
 /// Along v = 1.5 m/s (gap 30 mm, r 0.5) the classifier used to say
-/// "irregular impacting" at mu 0.50. A 1000 s run from the same start
-/// settles on a 9-impact orbit there; the classifier now names that orbit,
-/// with the period the long run repeats with (to 1e-6 s). (At mu 0.55 the
-/// long run settles on a 17-impact orbit, but shooting on 17 impacts does
-/// not converge yet, so the classifier says "transient impacting, still
-/// settling": honest, not yet named; see the closing note.)
+/// "irregular impacting" at mu 0.50 and 0.55. A 1000 s run from the same
+/// start settles on a 9-impact orbit at mu 0.50 and a 17-impact orbit at
+/// mu 0.55; the classifier now names each orbit, with the period the long
+/// run repeats with (to 1e-6 s: shooting converges to 1e-10, the long run
+/// repeats to 1e-9 of its size after 110 s).
 #[test]
 fn long_period_impacting_orbits_are_named() {
-    let (mu, k) = (0.50, 9);
+    for (mu, k) in [(0.50, 9), (0.55, 17)] {
+        long_period_orbit_is_named(mu, k);
+    }
+}
+
+fn long_period_orbit_is_named(mu: f64, k: usize) {
     let p = Params::paper(1.5, mu);
     let c = classify(&p, &opts()).unwrap();
     assert_eq!(c.regime, Regime::ImpactMany, "mu {mu}: {}", c.detail);

@@ -335,8 +335,7 @@ pub(crate) fn impact_attractor(
         }
         let r = name_aperiodic(p, law, sim.state(), rates, stats, opts)?;
         // Still converging (one exponent 0, the rest negative): an orbit
-        // the window has not reached to the repeat's 1e-4 yet (the
-        // 17-impact orbit at v 1.5, mu 0.55 needs about 130 s); watch
+        // the window has not reached to the repeat's 1e-4 yet; watch
         // another window while there are windows left.
         if !matches!(r, ImpactRegime::Transient { .. }) || attempt >= MAX_WINDOWS {
             return Ok((r, stats));

@@ -26,6 +26,7 @@ use crate::sim::effects::variational::phi_of;
 use crate::sim::effects::{ImpactEvent, ImpactLaw, Impacting, Variational};
 use crate::sim::{Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance};
 
+use super::attractor::MAX_REPEAT;
 use crate::analysis::orbits::shooting::sort_by_modulus;
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
@@ -176,10 +177,10 @@ pub fn find_impact_orbit(
 ) -> Result<ImpactOrbit, AnalysisError> {
     p.validate()?;
     law.validate()?;
-    if !(1..=16).contains(&k) {
+    if !(1..=MAX_REPEAT).contains(&k) {
         return Err(AnalysisError::Setting {
             name: "impacts",
-            why: "impacts per period must lie in 1..=16".into(),
+            why: format!("impacts per period must lie in 1..={MAX_REPEAT}"),
         });
     }
     if start.iter().any(|s| !s.is_finite()) {

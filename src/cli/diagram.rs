@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use clap::Args;
 use serde::Serialize;
 
+use crate::analysis::figures::{draw_orbit_diagram, Measure, OrbitDiagram};
 use crate::analysis::{
     self, AnalysisError, AnalysisOptions, DiagramColumn, DiagramSpec, SectionKind,
 };
@@ -12,7 +13,7 @@ use crate::model::{Machine, MachineParam};
 use crate::table::{num, opt, Shown};
 
 use super::map::parse_tile;
-use super::output::{print, write_file};
+use super::output::{distinct_outputs, print, write_file, write_whole};
 use super::{parse_range, CliError, ImpactArgs, ParamArgs, Range};
 
 /// The long-run motion on a section at each value of one parameter: CSV
@@ -51,6 +52,14 @@ pub struct DiagramArgs {
     /// Write the CSV here instead of stdout.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Draw the diagram as a PNG: dots per value (blue up, red down) over
+    /// a band of each value's class on the section.
+    #[arg(long)]
+    pub png: Option<PathBuf>,
+    /// What the PNG plots upwards. Default: w (the closing velocity) on
+    /// the impact section, x1 on the others.
+    #[arg(long, value_enum, requires = "png")]
+    pub measure: Option<Measure>,
     /// A summary per value (its period on the section, points, note) as JSON on stdout.
     #[arg(long)]
     pub json: bool,
@@ -136,6 +145,11 @@ pub fn run(args: &DiagramArgs) -> Result<(), CliError> {
         both_ways: args.both_ways,
     };
     analysis::validate_diagram(&machine, &spec).map_err(flag_error)?;
+    let measure = png_measure(args, section)?;
+    distinct_outputs(&[
+        ("--out", args.out.as_deref()),
+        ("--png", args.png.as_deref()),
+    ])?;
     let progress = |done: usize, total: usize| {
         if total >= 20 && done % (total / 20).max(1) == 0 {
             eprint!("\rdiagram: {done}/{total} values");
@@ -171,6 +185,23 @@ pub fn run(args: &DiagramArgs) -> Result<(), CliError> {
         None if !args.json => print(&csv)?,
         None => {}
     }
+    if let Some(path) = &args.png {
+        let title = format!(
+            "Orbit diagram: {} on the {} section",
+            measure.label(),
+            section_name(section)
+        );
+        let axis = args.param.label();
+        let figure = OrbitDiagram {
+            title: &title,
+            param: &axis,
+            measure,
+            columns: &columns,
+        };
+        write_whole(path, |path| {
+            draw_orbit_diagram(path, &figure).map_err(CliError::from)
+        })?;
+    }
     if args.json {
         let summary: Vec<Summary> = columns
             .iter()
@@ -187,6 +218,20 @@ pub fn run(args: &DiagramArgs) -> Result<(), CliError> {
         print(&format!("{text}\n"))?;
     }
     Ok(())
+}
+
+/// The PNG's measure: as asked (w- only where there are impacts to close
+/// on), or w- on the impact section and x1 on the others.
+fn png_measure(args: &DiagramArgs, section: SectionKind) -> Result<Measure, CliError> {
+    match (args.measure, section) {
+        (Some(Measure::W), SectionKind::Impact) | (None, SectionKind::Impact) => Ok(Measure::W),
+        (Some(Measure::W), other) => Err(CliError::Usage(format!(
+            "--measure w: the closing velocity exists only on the impact section, not on `{}`",
+            section_name(other)
+        ))),
+        (Some(m), _) => Ok(m),
+        (None, _) => Ok(Measure::X1),
+    }
 }
 
 fn section_name(s: SectionKind) -> &'static str {

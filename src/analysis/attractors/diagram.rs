@@ -96,6 +96,41 @@ pub struct DiagramColumn {
     pub note: Option<String>,
 }
 
+/// What a column's record shows on its section, for the diagram's class
+/// band: a claim about the record only (Lyapunov exponents, not this, tell
+/// chaos from a torus or a slow transient).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(tag = "kind", content = "k", rename_all = "snake_case")]
+pub enum ColumnClass {
+    /// The points repeat after k section crossings.
+    Periodic(usize),
+    /// The points do not repeat within the record.
+    NoRepeat,
+    /// The section was not crossed within the time limit.
+    NoPoints,
+}
+
+impl ColumnClass {
+    pub fn label(self) -> String {
+        match self {
+            ColumnClass::Periodic(1) => "period 1 on the section".into(),
+            ColumnClass::Periodic(k) => format!("period {k} on the section"),
+            ColumnClass::NoRepeat => "no repeat in the record".into(),
+            ColumnClass::NoPoints => "no section point".into(),
+        }
+    }
+}
+
+impl DiagramColumn {
+    pub fn class(&self) -> ColumnClass {
+        match (self.points.is_empty(), self.period) {
+            (true, _) => ColumnClass::NoPoints,
+            (false, Some(k)) => ColumnClass::Periodic(k),
+            (false, None) => ColumnClass::NoRepeat,
+        }
+    }
+}
+
 /// The sweep's time limit per value: transient plus 200 fastest periods per
 /// point asked for (an impact every 200 periods is no impacting motion).
 fn time_limit(m: &Machine, spec: &DiagramSpec) -> f64 {

@@ -6,9 +6,11 @@
 
 pub mod diagram;
 mod error;
+pub mod orbit_diagram;
 pub mod palette;
 pub mod panels;
 pub mod studies;
 
 pub use diagram::{diagram_title, draw_diagram};
 pub use error::FigureError;
+pub use orbit_diagram::{draw_orbit_diagram, Measure, OrbitDiagram};

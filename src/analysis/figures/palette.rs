@@ -6,7 +6,7 @@
 use plotters::style::RGBColor;
 
 use crate::analysis::studies::modes::ModeKind;
-use crate::analysis::{CurveKind, MapClass, Regime};
+use crate::analysis::{ColumnClass, CurveKind, MapClass, Regime};
 use crate::theme::{fill, line, Rgb};
 
 /// Fill of a regime's area in maps.
@@ -39,6 +39,18 @@ pub fn map_class(c: MapClass) -> Rgb {
         MapClass::IrregularImpacting => fill::IRREGULAR_IMPACTING,
         MapClass::ContactHeld => fill::CONTACT_HELD,
         MapClass::Failed => fill::FAILED,
+    }
+}
+
+/// Band colour of an orbit diagram's value: the impacting shades by the
+/// period on the section, `Other`'s for no repeat, light grey for none.
+pub fn column_class(c: ColumnClass) -> Rgb {
+    match c {
+        ColumnClass::Periodic(1) => fill::IMPACT_1,
+        ColumnClass::Periodic(2) => fill::IMPACT_2,
+        ColumnClass::Periodic(_) => fill::IMPACT_MANY,
+        ColumnClass::NoRepeat => fill::OTHER,
+        ColumnClass::NoPoints => fill::EQUILIBRIUM,
     }
 }
 

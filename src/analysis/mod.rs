@@ -34,8 +34,9 @@ pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibria::{equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfPoint};
 pub use error::AnalysisError;
 pub use impact::{
-    classify_impacting, find_impact_orbit, gap_sweep, grazing_gap, impact_class, impact_regime,
-    GapPoint, GapSweep, ImpactOrbit, ImpactRegime, MAX_WINDOWS,
+    classify_impacting, continue_impact_orbit, find_impact_orbit, gap_sweep, grazing_gap,
+    impact_class, impact_regime, BranchEnd, GapPoint, GapSweep, ImpactBranch, ImpactBranchPoint,
+    ImpactOrbit, ImpactRegime, ImpactSpecialPoint, SpecialKind, MAX_WINDOWS,
 };
 pub use maps::{
     classify, map_csv, map_header, refined_map, refined_map_levels, regime_map, regime_map_rows,

@@ -3,11 +3,16 @@
 //! and the gap study (what the impacts do as the gap varies).
 
 pub(super) mod attractor;
+pub(super) mod branch;
 pub(super) mod classify;
 pub(super) mod gap_sweep;
 pub(super) mod orbit;
 
 pub use attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
+pub use branch::{
+    continue_impact_orbit, BranchEnd, ImpactBranch, ImpactBranchPoint, ImpactSpecialPoint,
+    SpecialKind,
+};
 pub use classify::{classify_impacting, impact_class};
 pub use gap_sweep::{gap_sweep, grazing_gap, GapPoint, GapSweep};
 pub use orbit::{find_impact_orbit, ImpactOrbit};

@@ -56,23 +56,67 @@ pub struct ImpactOrbit {
     pub iterations: usize,
 }
 
-/// Watches one return: impact times and velocities, sticks, contacts.
-#[derive(Clone, Default)]
-struct Impacts {
-    times: Vec<f64>,
-    velocities: Vec<f64>,
-    sticks: usize,
-    contact: bool,
+/// Watches one return: impact times and velocities, sticks, contacts, and
+/// (when sampled) the least y = x1' + v and the least gap of a near miss.
+#[derive(Clone)]
+pub(super) struct Impacts {
+    pub times: Vec<f64>,
+    pub velocities: Vec<f64>,
+    pub sticks: usize,
+    pub contact: bool,
+    /// The belt speed and the gap, to read y and g off the samples.
+    pub v: f64,
+    pub gap: f64,
+    /// Least y over the samples (0 at a stick).
+    pub min_y: f64,
+    /// Least interior local minimum of g = delta - (x2 - x1) between two
+    /// impacts: a near miss, which grazes when it reaches 0.
+    pub near_miss: f64,
+    /// The last two samples' g since the last impact.
+    recent: [Option<f64>; 2],
+}
+
+impl Impacts {
+    pub fn new(v: f64, gap: f64) -> Self {
+        Self {
+            times: Vec::new(),
+            velocities: Vec::new(),
+            sticks: 0,
+            contact: false,
+            v,
+            gap,
+            min_y: f64::INFINITY,
+            near_miss: f64::INFINITY,
+            recent: [None; 2],
+        }
+    }
 }
 
 impl Observer for Impacts {
+    fn sample(&mut self, s: &crate::sim::Sample) {
+        self.min_y = self.min_y.min(s.x[1] + self.v);
+        let g = self.gap - (s.x[2] - s.x[0]);
+        if let [Some(a), Some(b)] = self.recent {
+            if b < a && b < g {
+                // The parabola through the three samples: its least value.
+                let curvature = a - 2.0 * b + g;
+                let least = b - (a - g).powi(2) / (8.0 * curvature);
+                self.near_miss = self.near_miss.min(least.min(b));
+            }
+        }
+        self.recent = [self.recent[1], Some(g)];
+    }
     fn event(&mut self, e: &Event) {
         match e.kind {
-            EventKind::Stick => self.sticks += 1,
+            EventKind::Stick => {
+                self.sticks += 1;
+                self.min_y = 0.0;
+            }
             kind => match kind.impact_event() {
                 Some(ImpactEvent::Impact { before: [u1, u2] }) => {
                     self.times.push(e.t);
                     self.velocities.push(u2 - u1);
+                    self.recent = [None; 2];
                 }
                 Some(ImpactEvent::Contact) => self.contact = true,
                 _ => {}
@@ -82,16 +126,16 @@ impl Observer for Impacts {
 }
 
 /// One application of the return map from the pre-impact state x.
-struct Return {
-    x: State,
-    t: f64,
-    phi: Matrix4<f64>,
-    mode: Mode,
-    seen: Impacts,
+pub(super) struct Return {
+    pub x: State,
+    pub t: f64,
+    pub phi: Matrix4<f64>,
+    pub mode: Mode,
+    pub seen: Impacts,
 }
 
 /// The state on the section for coordinates u = (x1, x1', x2').
-fn on_section(law: &ImpactLaw, u: [f64; 3]) -> State {
+pub(super) fn on_section(law: &ImpactLaw, u: [f64; 3]) -> State {
     [u[0], u[1], u[0] + law.gap, u[2]]
 }
 
@@ -104,6 +148,19 @@ fn impact_return(
     k: usize,
     rtol: f64,
 ) -> Result<Return, AnalysisError> {
+    watched_return(p, law, x, k, rtol, None)
+}
+
+/// [`impact_return`], sampled every `watch` s for the least y and the
+/// near misses (None: events only, as the shooting needs).
+pub(super) fn watched_return(
+    p: &Params,
+    law: &ImpactLaw,
+    x: State,
+    k: usize,
+    rtol: f64,
+    watch: Option<f64>,
+) -> Result<Return, AnalysisError> {
     if x[3] - x[1] <= 0.0 {
         return Err(AnalysisError::NotFound(
             "the section point is not closing (w <= 0): no impact there".into(),
@@ -111,10 +168,11 @@ fn impact_return(
     }
     let cfg = SimConfig {
         tol: Tolerance::new(rtol),
+        output_dt: watch,
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(Variational::wrap(Impacting::new(*p, *law)), x, cfg)?;
-    let mut seen = Impacts::default();
+    let mut seen = Impacts::new(p.v, law.gap);
     let chunk = p.fast_period();
     let t_max = 200.0 * chunk + 10.0;
     loop {
@@ -149,7 +207,7 @@ fn impact_return(
 }
 
 /// The return map's Jacobian on u = (x1, x1', x2').
-fn map_jacobian(p: &Params, law: &ImpactLaw, r: &Return) -> Matrix3<f64> {
+pub(super) fn map_jacobian(p: &Params, law: &ImpactLaw, r: &Return) -> Matrix3<f64> {
     let f = Vector4::from(Impacting::new(*p, *law).field_at(r.mode, &r.x));
     let n = Vector4::new(1.0, 0.0, -1.0, 0.0);
     // (I - f n^T / (n^T f)) Phi: remove the time-of-flight component.

@@ -84,10 +84,9 @@ pub enum SceneError {
     },
     #[error("scene {origin} is not valid TOML for a scene: {message}")]
     Syntax { origin: String, message: String },
-    #[error("scene {origin}: {source}")]
-    Model { origin: String, source: ModelError },
-    #[error("scene {origin}: {source}")]
-    Sim { origin: String, source: SimError },
+    /// A value the model or the simulator refused, in the scene's keys.
+    #[error("scene {origin}: {message}")]
+    Invalid { origin: String, message: String },
     #[error("scene {origin}: `{name}` {why}")]
     Value {
         origin: String,
@@ -229,27 +228,21 @@ impl Scene {
     }
 
     fn validate(&self, origin: &str) -> Result<(), SceneError> {
-        let o = || origin.to_string();
-        self.params.validate().map_err(|source| SceneError::Model {
-            origin: o(),
-            source,
-        })?;
-        self.sim.validate().map_err(|source| SceneError::Sim {
-            origin: o(),
-            source,
-        })?;
-        self.effects.validate().map_err(|source| SceneError::Sim {
-            origin: o(),
-            source,
-        })?;
+        let invalid = |message: String| SceneError::Invalid {
+            origin: origin.to_string(),
+            message,
+        };
+        let model =
+            |e: ModelError| invalid(e.message(&self.params, self.ratios.is_some(), &key_of));
+        self.params.validate().map_err(model)?;
+        self.sim
+            .validate()
+            .map_err(|e| invalid(sim_message(&e, &model)))?;
+        self.effects
+            .validate()
+            .map_err(|e| invalid(sim_message(&e, &model)))?;
         if let Some(x) = self.initial {
-            if x.iter().any(|c| !c.is_finite()) {
-                return Err(value_error(
-                    origin,
-                    "initial",
-                    "must be four finite numbers",
-                ));
-            }
+            self.params.validate_state(&x).map_err(model)?;
         }
         if !(self.speed.is_finite() && (SPEED_RANGE.0..=SPEED_RANGE.1).contains(&self.speed)) {
             return Err(value_error(origin, "speed", "must lie in [0.01, 100]"));
@@ -292,6 +285,41 @@ impl Scene {
     }
 }
 
+/// The scene key a model field or state component is written under.
+fn key_of(name: &str) -> String {
+    match name {
+        "x1" | "dx1" | "x2" | "dx2" => format!("`initial` component {name}"),
+        "beta" | "gamma" => format!("`ratios.{name}`"),
+        "stribeck_ratio" | "stribeck_velocity" => format!("`params.friction.{name}`"),
+        "gap" | "restitution" => format!("`effects.impact.{name}`"),
+        other => format!("`params.{other}`"),
+    }
+}
+
+/// A simulator or effects refusal named by the scene's keys (`model`
+/// words a model error).
+fn sim_message(e: &SimError, model: &dyn Fn(ModelError) -> SceneError) -> String {
+    match e {
+        SimError::Model(m) => match model(m.clone()) {
+            SceneError::Invalid { message, .. } => message,
+            other => other.to_string(),
+        },
+        SimError::Setting { name, why } => {
+            let key = match *name {
+                "rtol" => "sim.tol.rtol",
+                "atol" => "sim.tol.atol",
+                "dt" => "sim.output_dt",
+                "section" => "sim.section",
+                "zeno" => "sim.zeno_count / sim.zeno_span",
+                "impact" => "effects.impact",
+                other => other,
+            };
+            format!("`{key}` {why}")
+        }
+        other => other.to_string(),
+    }
+}
+
 fn value_error(origin: &str, name: &'static str, why: &str) -> SceneError {
     SceneError::Value {
         origin: origin.to_string(),
@@ -323,6 +351,25 @@ mod tests {
         let law = s.effects.impact.unwrap();
         assert_eq!((law.gap, law.restitution), (0.002, 0.3));
         assert!(Scene::parse("", "test").unwrap().effects.impact.is_none());
+    }
+
+    /// An initial state out of range, a stiff or a far too slow striker
+    /// are refused when the scene loads, naming the key to change.
+    #[test]
+    fn out_of_range_states_and_ratios_name_their_key() {
+        let err = |t: &str| Scene::parse(t, "test").unwrap_err().to_string();
+        let far = err("initial = [1e10, 0.0, 0.0, 0.0]");
+        assert!(far.contains("`initial` component x1"), "{far}");
+        let fast = err("initial = [0.0, 0.0, 0.0, 1e300]");
+        assert!(fast.contains("`initial` component dx2"), "{fast}");
+        let heavy = err("[ratios]\nbeta = 1e9\ngamma = 0.75");
+        assert!(
+            heavy.contains("too stiff") && heavy.contains("`ratios.beta`"),
+            "{heavy}"
+        );
+        let slow = err("[ratios]\nbeta = 0.4\ngamma = 1e-9");
+        assert!(slow.contains("`ratios.gamma`"), "{slow}");
+        assert!(Scene::parse("initial = [0.01, 0.0, 0.0, 0.0]", "test").is_ok());
     }
 
     /// Ratios set m2 and k2 so that beta and gamma read back.
@@ -368,6 +415,13 @@ mod tests {
             err("[effects]\nstriker = false\nimpact = { gap = 0.01, restitution = 0.5 }")
                 .contains("striker")
         );
+        assert!(err("[sim]\noutput_dt = -1.0").contains("`sim.output_dt`"));
+        assert!(!err("[sim]\noutput_dt = -1.0").contains("`dt`"));
+        assert!(err("[params]\nmu = -1.0").contains("`params.mu`"));
+        let stribeck = "[params.friction]\nlaw = \"stribeck\"\nstribeck_ratio = 2.0\n\
+                        stribeck_velocity = 0.5";
+        assert!(err(stribeck).contains("`params.friction.stribeck_ratio`"));
+        assert!(!err(stribeck).contains("kinetic_ratio"));
         assert!(Scene::load("no-such-scene")
             .unwrap_err()
             .to_string()

@@ -143,7 +143,7 @@ fn map_cancel_and_bad_input() {
 /// for it (issue 18).
 #[test]
 fn body_stuck_throughout_has_stick_fraction_one() {
-    for (v, mu) in [(1e-6, 0.3), (1.0, 1e10)] {
+    for (v, mu) in [(1e-6, 0.3), (1.0, 1e4)] {
         let p = stickslip::model::Params::paper(v, mu);
         let c = stickslip::analysis::classify(&p, &stickslip::analysis::AnalysisOptions::default())
             .expect("a stuck body is classified");
@@ -153,7 +153,7 @@ fn body_stuck_throughout_has_stick_fraction_one() {
             c.stick_fraction
         );
     }
-    let p = stickslip::model::Params::paper(1.0, 1e10);
+    let p = stickslip::model::Params::paper(1.0, 1e4);
     let spec = stickslip::analysis::studies::RunSpec {
         transient: 1.0,
         window: 2.0,

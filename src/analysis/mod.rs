@@ -30,7 +30,9 @@ pub use attractors::{
     Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate, SectionKind, SectionPoint,
 };
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
-pub use equilibria::{equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfPoint};
+pub use equilibria::{
+    equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfCurve, HopfPoint,
+};
 pub use error::AnalysisError;
 pub use impact::{
     classify_impacting, find_impact_orbit, gap_sweep, grazing_gap, impact_class, impact_regime,

@@ -93,9 +93,9 @@ struct HopfRow {
 }
 
 impl HopfRow {
-    /// The Hopf point at belt speed `v`, if there is one.
-    fn at(p: &crate::model::Params, v: f64) -> Self {
-        let h = analysis::hopf_point(p, v);
+    /// The curve's point at belt speed `v`, if there is one.
+    fn at(curve: &analysis::HopfCurve, v: f64) -> Self {
+        let h = curve.point(v);
         HopfRow {
             v,
             mu_h: h.as_ref().map(|h| h.mu),
@@ -103,6 +103,24 @@ impl HopfRow {
             criticality: h.map(|h| h.criticality),
         }
     }
+}
+
+/// Sweeps of more points than this report their progress on stderr.
+const HOPF_PROGRESS_FROM: usize = 100_000;
+
+/// The Hopf curve's rows over the sweep (d* and the frequency computed
+/// once); long sweeps say how far they are on stderr, in tenths.
+fn hopf_rows(p: &crate::model::Params, v: &Range) -> Vec<HopfRow> {
+    let curve = analysis::HopfCurve::new(p);
+    let n = v.count;
+    let mut rows = Vec::with_capacity(n);
+    for (i, vi) in v.values().enumerate() {
+        rows.push(HopfRow::at(&curve, vi));
+        if n >= HOPF_PROGRESS_FROM && (i + 1) % (n / 10) == 0 {
+            eprintln!("hopf: {} of {n} belt speeds", i + 1);
+        }
+    }
+    rows
 }
 
 /// One CSV row of `hopf` ("none" where v has no Hopf point).
@@ -174,7 +192,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             for vi in v.values() {
                 shape.params_with(Some(vi), None)?;
             }
-            let rows: Vec<HopfRow> = v.values().map(|vi| HopfRow::at(&p, vi)).collect();
+            let rows = hopf_rows(&p, &v);
             let csv = csv_text(rows.iter().map(HopfCsvRow::from), true);
             if let Some(path) = out {
                 write_file(&path, &csv)?;

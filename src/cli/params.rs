@@ -61,13 +61,18 @@ pub struct BodyArgs {
     /// Friction law: cubic (the paper's Eq. (2)), coulomb, or stribeck.
     #[arg(long, value_parser = ["cubic", "coulomb", "stribeck"])]
     pub friction: Option<String>,
-    /// Stribeck law: kinetic/static friction ratio in [0, 1].
-    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
-    pub stribeck_ratio: f64,
-    /// Stribeck law: characteristic velocity (m/s).
-    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
-    pub stribeck_velocity: f64,
+    /// Stribeck law: kinetic/static friction ratio in [0, 1] (default 0.5;
+    /// only with --friction stribeck).
+    #[arg(long, allow_hyphen_values = true)]
+    pub stribeck_ratio: Option<f64>,
+    /// Stribeck law: characteristic velocity (m/s) (default 0.5; only with
+    /// --friction stribeck).
+    #[arg(long, allow_hyphen_values = true)]
+    pub stribeck_velocity: Option<f64>,
 }
+
+/// The Stribeck law's defaults when its flags are not given.
+const STRIBECK_DEFAULT: f64 = 0.5;
 
 impl ParamArgs {
     /// The parameters these flags describe, validated.
@@ -114,14 +119,7 @@ impl BodyArgs {
         set(&mut p.c2, self.c2);
         set(&mut p.vcr, self.vcr);
         set(&mut p.g, self.g);
-        p.friction = match self.friction.as_deref() {
-            None | Some("cubic") => FrictionKind::Cubic,
-            Some("coulomb") => FrictionKind::Coulomb,
-            Some(_) => FrictionKind::Stribeck {
-                kinetic_ratio: self.stribeck_ratio,
-                stribeck_velocity: self.stribeck_velocity,
-            },
-        };
+        p.friction = self.friction_kind()?;
         check_point(&p)?;
         if beta.is_some() || gamma.is_some() {
             let beta = beta.unwrap_or(p.beta());
@@ -134,23 +132,57 @@ impl BodyArgs {
                 }
             }
             p.set_ratios(beta, gamma);
-            check_point(&p)?;
+            check_point_with(&p, true)?;
         }
         Ok(p)
     }
+
+    /// The friction law the flags select; a law's own flags given with
+    /// another law do nothing, so they are refused.
+    fn friction_kind(&self) -> Result<FrictionKind, CliError> {
+        let law = self.friction.as_deref().unwrap_or("cubic");
+        let stribeck_flags = [
+            ("--stribeck-ratio", self.stribeck_ratio),
+            ("--stribeck-velocity", self.stribeck_velocity),
+        ];
+        if law != "stribeck" {
+            if let Some((flag, _)) = stribeck_flags.iter().find(|(_, v)| v.is_some()) {
+                return Err(CliError::Usage(format!(
+                    "{flag} sets the Stribeck law and does nothing with --friction {law}:                      --stribeck-ratio and --stribeck-velocity need --friction stribeck"
+                )));
+            }
+        }
+        if law != "cubic" && self.vcr.is_some() {
+            return Err(CliError::Usage(format!(
+                "--vcr is the cubic law's critical velocity and does nothing with --friction                  {law}: drop it, or use --friction cubic"
+            )));
+        }
+        Ok(match law {
+            "coulomb" => FrictionKind::Coulomb,
+            "stribeck" => FrictionKind::Stribeck {
+                kinetic_ratio: self.stribeck_ratio.unwrap_or(STRIBECK_DEFAULT),
+                stribeck_velocity: self.stribeck_velocity.unwrap_or(STRIBECK_DEFAULT),
+            },
+            _ => FrictionKind::Cubic,
+        })
+    }
 }
 
-/// The largest displacement (m) a state or an equilibrium may have: 10^6
-/// times the paper's metre scale, so that spring forces and their products
-/// stay far from overflow (a larger value is a typo, not a machine).
-pub const STATE_LIMIT: f64 = 1e6;
+pub use crate::model::STATE_LIMIT;
 
 /// Validates one parameter point the same way for every command: the
 /// model's own checks, named by flag, and an equilibrium displacement
 /// mu m1 g / k1 within [`STATE_LIMIT`] (past it forces overflow and every
 /// answer would be inf or NaN).
 pub fn check_point(p: &Params) -> Result<(), CliError> {
-    p.validate().map_err(|e| flag_error(&e, p))?;
+    check_point_with(p, false)
+}
+
+/// [`check_point`]; `ratios`: m2 and k2 were set by --beta and --gamma, so
+/// a refusal caused by them names those flags.
+fn check_point_with(p: &Params, ratios: bool) -> Result<(), CliError> {
+    p.validate()
+        .map_err(|e| CliError::Usage(flag_message(&e, p, ratios)))?;
     let x = p.static_friction() / p.k1;
     if x.is_nan() || x > STATE_LIMIT {
         return Err(CliError::Usage(format!(
@@ -162,69 +194,17 @@ pub fn check_point(p: &Params) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The flag a model field is set by.
+/// The flag a model field is set by (the state's components are --x0's).
 fn flag_of(name: &str) -> String {
     match name {
-        "kinetic_ratio" => "--stribeck-ratio".into(),
-        "stribeck_velocity" => "--stribeck-velocity".into(),
-        other => format!("--{other}"),
+        "x1" | "dx1" | "x2" | "dx2" => format!("--x0 component {name}"),
+        other => format!("--{}", other.replace('_', "-")),
     }
 }
 
-/// A model refusal in the CLI's words: the flag, and for a stiff set the
-/// term that makes it stiff.
-fn flag_error(e: &ModelError, p: &Params) -> CliError {
-    let msg = match e {
-        ModelError::NotFinite { name, value } => {
-            format!("{} must be a finite number, got {value}", flag_of(name))
-        }
-        ModelError::NotPositive { name, value } => {
-            format!("{} must be > 0, got {value}", flag_of(name))
-        }
-        ModelError::Negative { name, value } => {
-            format!("{} must be >= 0, got {value}", flag_of(name))
-        }
-        ModelError::OutOfRange { name, value, why } => {
-            format!("{} = {value} is out of range: {why}", flag_of(name))
-        }
-        ModelError::TooStiff { rate, limit } => format!(
-            "the parameters make the model too stiff: its fastest rate is {rate:.3e} /s, over the \
-             {limit:.0e} /s an explicit integrator can step in reasonable time (the paper's is \
-             39 /s); the cause is {}",
-            stiff_cause(p)
-        ),
-        other => other.to_string(),
-    };
-    CliError::Usage(msg)
-}
-
-/// Which term of [`Params::fastest_rate`] dominates, and the flags that set it.
-fn stiff_cause(p: &Params) -> &'static str {
-    let springs = ((p.k1 + p.k2) / p.m1 + p.k2 / p.m2).sqrt();
-    let damping = p.c2 / p.m2;
-    let (slope, friction) = match p.friction {
-        FrictionKind::Cubic if p.v * p.v / p.vcr.powi(2) > 1.0 => (
-            p.v * p.v / p.vcr.powi(3),
-            "the friction slope at the belt speed: lower --v or --g, or raise --vcr",
-        ),
-        FrictionKind::Cubic => (1.0 / p.vcr, "the friction slope: lower --g or raise --vcr"),
-        FrictionKind::Coulomb => (0.0, "the friction slope"),
-        FrictionKind::Stribeck {
-            kinetic_ratio,
-            stribeck_velocity,
-        } => (
-            (1.0 - kinetic_ratio) / stribeck_velocity,
-            "the Stribeck slope: raise --stribeck-velocity or --stribeck-ratio, or lower --g",
-        ),
-    };
-    let friction_rate = p.g * slope;
-    if springs.is_nan() || springs >= damping.max(friction_rate) {
-        "the springs: lower --k1, --k2 or --gamma, or raise --m1, --m2 or --beta"
-    } else if damping >= friction_rate {
-        "the damping c2/m2: lower --c2 or raise --m2 or --beta"
-    } else {
-        friction
-    }
+/// A model refusal in the CLI's words (see [`ModelError::message`]).
+pub(crate) fn flag_message(e: &ModelError, p: &Params, ratios: bool) -> String {
+    e.message(p, ratios, &flag_of)
 }
 
 /// A sweep `A:B:N`: N values from A to B inclusive.

@@ -3,7 +3,7 @@
 use clap::Args;
 use serde::Serialize;
 
-use crate::model::State;
+use crate::model::{ModelError, Params, State, StiffCause};
 use crate::sim::effects::{Effects, ImpactTally};
 use crate::sim::{
     default_initial_state, Event, Method, Observer, Sample, SceneSimulator, SimConfig, Stats,
@@ -12,6 +12,7 @@ use crate::sim::{
 use crate::table::{num, CsvWriter, Shown};
 
 use super::output::{distinct_outputs, say, FileOut};
+use super::params::flag_message;
 use super::{CliError, ImpactArgs, ParamArgs};
 
 #[derive(Debug, Clone, Args)]
@@ -250,6 +251,20 @@ fn create<R: Serialize + Default>(path: &std::path::Path) -> Result<CsvFile<R>, 
     Ok(CsvWriter::new(FileOut::create(path)?, true))
 }
 
+/// Refuses an initial state out of range before any work, naming the
+/// `--x0` component (or `--v`, for the default start x1' = -v).
+fn check_state(p: &Params, x0: &State, given: bool) -> Result<(), CliError> {
+    let Err(mut e) = p.validate_state(x0) else {
+        return Ok(());
+    };
+    if let ModelError::TooStiff { cause, .. } = &mut e {
+        if !given {
+            *cause = StiffCause::Param("v");
+        }
+    }
+    Err(CliError::Usage(flag_message(&e, p, false)))
+}
+
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let p = args.params.params()?;
     if !args.t_end.is_finite() || args.t_end < 0.0 {
@@ -286,6 +301,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         ..Effects::default()
     };
     let x0 = args.x0.unwrap_or_else(|| default_initial_state(p.v));
+    check_state(&p, &x0, args.x0.is_some())?;
     let mut sim = SceneSimulator::new(p, effects, x0, cfg)?;
     distinct_outputs(&[
         ("--out", args.out.as_deref()),

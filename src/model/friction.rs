@@ -27,6 +27,9 @@ pub enum FrictionKind {
     Coulomb,
     /// Stribeck: (r + (1 - r) exp(-|y|/vs)) sgn(y), kinetic/static ratio r.
     Stribeck {
+        /// Written `stribeck_ratio` (the flag's name); `kinetic_ratio`
+        /// is still read.
+        #[serde(rename = "stribeck_ratio", alias = "kinetic_ratio")]
         kinetic_ratio: f64,
         stribeck_velocity: f64,
     },
@@ -41,7 +44,7 @@ impl FrictionKind {
         {
             if !kinetic_ratio.is_finite() || !(0.0..=1.0).contains(&kinetic_ratio) {
                 return Err(ModelError::OutOfRange {
-                    name: "kinetic_ratio",
+                    name: "stribeck_ratio",
                     value: kinetic_ratio,
                     why: "must lie in [0, 1]",
                 });

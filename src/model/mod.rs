@@ -10,10 +10,12 @@ mod friction;
 mod impact_law;
 mod machine;
 mod mechanics;
+mod message;
 mod mode;
 mod param_name;
 mod params;
 mod segments;
+mod stiffness;
 
 pub use error::ModelError;
 pub use field::Field;
@@ -25,3 +27,6 @@ pub use mode::Mode;
 pub use param_name::ParamName;
 pub use params::{Params, PAPER_C2, PAPER_G, PAPER_K1, PAPER_K2, PAPER_M1, PAPER_M2, PAPER_VCR};
 pub use segments::Segments;
+pub use stiffness::{
+    Rate, StiffCause, MAX_RATE, MAX_SCALE_RATIO, STATE_LIMIT, STATE_NAMES, VELOCITY_LIMIT,
+};

@@ -2,7 +2,9 @@ use serde::{Deserialize, Serialize};
 
 use nalgebra::{Matrix4, RowVector4};
 
+use super::stiffness::{Rate, STATE_NAMES};
 use super::{Friction, FrictionKind, Mode, ModelError, State};
+use super::{MAX_RATE, MAX_SCALE_RATIO, STATE_LIMIT, VELOCITY_LIMIT};
 
 /// The paper's Section 5 values.
 pub const PAPER_K1: f64 = 156_250.0;
@@ -134,26 +136,6 @@ impl Params {
         std::f64::consts::TAU / self.fast_omega_squared().sqrt()
     }
 
-    /// The fastest rate (1/s) of the model's fields: the fastest natural
-    /// frequency, the damping rate c2/m2 and the friction law's steepest
-    /// slope up to the belt speed (g phi', counted at mu = 1: a huge mu
-    /// sticks the body for good rather than stiffening its motion). An
-    /// explicit integrator needs steps of about 1/rate, so
-    /// [`Params::validate`] refuses a set past [`MAX_RATE`] instead of
-    /// crawling for hours.
-    pub fn fastest_rate(&self) -> f64 {
-        let slope = match self.friction {
-            // |phi'(y)| = |y^2/vcr^3 - 1/vcr|, largest at y = 0 or y = v.
-            FrictionKind::Cubic => (1.0 / self.vcr).max(self.v * self.v / self.vcr.powi(3)),
-            FrictionKind::Coulomb => 0.0,
-            FrictionKind::Stribeck {
-                kinetic_ratio,
-                stribeck_velocity,
-            } => (1.0 - kinetic_ratio) / stribeck_velocity,
-        };
-        self.fast_omega_squared().sqrt() + self.c2 / self.m2 + self.g * slope
-    }
-
     /// Largest integration step: a fifth of the fastest natural period
     /// (damping c2/m2 counted as a rate), so that no pair steps over a whole
     /// oscillation at loose tolerances.
@@ -255,21 +237,59 @@ impl Params {
             }
         }
         self.friction.validate()?;
-        let rate = self.fastest_rate();
+        let Rate { rate, cause } = self.fastest();
         if rate.is_nan() || rate > MAX_RATE {
             return Err(ModelError::TooStiff {
                 rate,
                 limit: MAX_RATE,
+                cause,
+            });
+        }
+        let (ratio, cause) = self.scale_ratio();
+        if ratio.is_nan() || ratio > MAX_SCALE_RATIO {
+            return Err(ModelError::ScalesApart {
+                ratio,
+                limit: MAX_SCALE_RATIO,
+                cause,
+            });
+        }
+        Ok(())
+    }
+
+    /// Checks an initial state against these (valid) parameters: finite,
+    /// displacements within [`STATE_LIMIT`], velocities within
+    /// [`VELOCITY_LIMIT`], and the velocities its energy reaches within
+    /// [`MAX_RATE`] ([`Params::fastest_from`]). The error names the component.
+    pub fn validate_state(&self, x: &State) -> Result<(), ModelError> {
+        for (k, (name, value)) in STATE_NAMES.into_iter().zip(*x).enumerate() {
+            if !value.is_finite() {
+                return Err(ModelError::StateNotFinite { name, value });
+            }
+            let (limit, unit) = if k % 2 == 0 {
+                (STATE_LIMIT, "m")
+            } else {
+                (VELOCITY_LIMIT, "m/s")
+            };
+            if value.abs() > limit {
+                return Err(ModelError::StateOutOfRange {
+                    name,
+                    value,
+                    limit,
+                    unit,
+                });
+            }
+        }
+        let Rate { rate, cause } = self.fastest_from(x);
+        if rate.is_nan() || rate > MAX_RATE {
+            return Err(ModelError::TooStiff {
+                rate,
+                limit: MAX_RATE,
+                cause,
             });
         }
         Ok(())
     }
 }
-
-/// The fastest rate (1/s) a parameter set may have, 25,000 times the
-/// paper's (39 /s): at 10^6 /s a second of simulated time is already about
-/// 10^6 steps, so classifying it takes tens of seconds.
-pub const MAX_RATE: f64 = 1e6;
 
 #[cfg(test)]
 mod tests {
@@ -284,16 +304,16 @@ mod tests {
         assert!((p.gamma() - (35_156.0f64 / 100.0).sqrt() / 25.0).abs() < 1e-15);
     }
 
-    /// The paper's fastest rate is about 39 /s (the bound 33.4 rad/s on
-    /// the natural frequencies, c2/m2 = 2.5 /s, friction slope g / vcr
-    /// = 3.5 /s); stiff sets past
-    /// MAX_RATE are refused, each term on its own, and a set just under
-    /// the limit is accepted.
+    /// The paper's fastest rate is about 37 /s (the bound 33.4 rad/s on
+    /// the natural frequencies, c2/m2 = 2.5 /s, friction slope mu g / vcr
+    /// = 1.05 /s); stiff sets past MAX_RATE are refused, each term on its
+    /// own (mu counted: its slope is a term of the Jacobian), and a set
+    /// just under the limit is accepted.
     #[test]
     fn too_stiff_sets_are_refused() {
         let p = Params::default();
         let omega = p.fast_omega_squared().sqrt();
-        let expect = omega + 2.5 + 9.81 / 2.8;
+        let expect = omega + 2.5 + 0.3 * 9.81 / 2.8;
         assert!(
             (p.fastest_rate() - expect).abs() < 1e-12,
             "{}",
@@ -310,14 +330,60 @@ mod tests {
         assert!(!stiff(&|q| q.c2 = 0.5 * MAX_RATE * q.m2));
         assert!(stiff(&|q| q.vcr = 1e-300));
         assert!(stiff(&|q| q.k1 = 1e15));
-        // A huge mu only sticks the body: accepted.
-        assert!(!stiff(&|q| q.mu = 1e308));
+        assert!(stiff(&|q| q.mu = 1e10));
+        assert!(!stiff(&|q| q.mu = 1e4));
         // The cubic law's slope grows as v^2 / vcr^3 past vcr.
         assert!(stiff(&|q| {
             q.vcr = 0.01;
             q.v = 4.0;
         }));
         assert!(!stiff(&|q| q.friction = FrictionKind::Coulomb));
+        assert!(stiff(&|q| *q = q.with_ratios(1e9, 0.75)));
+    }
+
+    /// A striker whose own period is a million fast steps long (gamma =
+    /// 1e-9) is refused naming k2; gamma = 1e-3 is not.
+    #[test]
+    fn a_striker_far_slower_than_the_fastest_rate_is_refused() {
+        let slow = Params::default().with_ratios(0.4, 1e-9);
+        assert!(matches!(
+            slow.validate(),
+            Err(ModelError::ScalesApart {
+                cause: crate::model::StiffCause::Param("k2"),
+                ..
+            })
+        ));
+        assert!(Params::default().with_ratios(0.4, 1e-3).validate().is_ok());
+    }
+
+    /// Initial states out of range are refused naming the component: too
+    /// far, too fast, or reaching velocities where the friction is stiff.
+    #[test]
+    fn far_states_are_refused() {
+        let p = Params::default();
+        assert!(p.validate_state(&[0.0, -1.0, 0.0, 0.0]).is_ok());
+        assert!(p.validate_state(&[1.0, 0.0, 0.1, 2.0]).is_ok());
+        let err = |x: State| p.validate_state(&x).unwrap_err();
+        assert!(matches!(
+            err([1e300, 0.0, 0.0, 0.0]),
+            ModelError::StateOutOfRange { name: "x1", .. }
+        ));
+        assert!(matches!(
+            err([0.0, 0.0, 0.0, -1e7]),
+            ModelError::StateOutOfRange { name: "dx2", .. }
+        ));
+        assert!(matches!(
+            err([1e5, 0.0, 0.0, 0.0]),
+            ModelError::TooStiff {
+                cause: crate::model::StiffCause::State("x1"),
+                ..
+            }
+        ));
+        let coulomb = Params {
+            friction: FrictionKind::Coulomb,
+            ..p
+        };
+        assert!(coulomb.validate_state(&[1e5, 0.0, 0.0, 0.0]).is_ok());
     }
 
     /// Setting the ratios and reading them back round-trips.

@@ -49,6 +49,11 @@ pub struct SimConfig {
     /// This many mode switches inside `zeno_span` seconds is chattering.
     pub zeno_count: usize,
     pub zeno_span: f64,
+    /// Steps (accepted and rejected) one simulator may take in all (None:
+    /// no bound): an analysis bounds its work with it, so that a run the
+    /// rate estimate did not foresee stops with
+    /// [`SimError::StepBudget`] instead of crawling.
+    pub max_steps: Option<u64>,
 }
 
 impl Default for SimConfig {
@@ -60,6 +65,7 @@ impl Default for SimConfig {
             section: None,
             zeno_count: 64,
             zeno_span: 1e-6,
+            max_steps: None,
         }
     }
 }
@@ -94,6 +100,9 @@ impl SimConfig {
                     "needs a finite non-zero normal and direction +1 or -1",
                 );
             }
+        }
+        if self.max_steps == Some(0) {
+            return bad("max_steps", "must be at least 1");
         }
         if self.zeno_count < 2 || self.zeno_span.is_nan() || self.zeno_span <= 0.0 {
             return bad("zeno", "needs a count >= 2 and a positive span");

@@ -124,11 +124,9 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
 
     /// Restarts at (t, x) with the sample grid anchored at t.
     pub fn reset(&mut self, t: f64, x: State) -> Result<(), SimError> {
-        for (name, value) in ["x1", "dx1", "x2", "dx2"].into_iter().zip(x) {
-            if !value.is_finite() {
-                return Err(crate::model::ModelError::StateNotFinite { name, value }.into());
-            }
-        }
+        // Bounded and not stiff where its energy leads: a far state would
+        // otherwise crawl through millions of steps or underflow.
+        self.flow.params().validate_state(&x)?;
         if !t.is_finite() {
             return Err(SimError::Setting {
                 name: "t",
@@ -368,6 +366,15 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
     /// One accepted step, unbounded in time, and the switch and section
     /// crossings in it.
     fn take_step(&mut self) -> Result<(), SimError> {
+        if let Some(budget) = self.cfg.max_steps {
+            let c = self.stepper.counters() + self.retired;
+            if c.accepted + c.rejected >= budget {
+                return Err(SimError::StepBudget {
+                    t: self.t_now,
+                    steps: budget,
+                });
+            }
+        }
         let mut rhs = ModeRhs {
             flow: &self.flow,
             mode: self.mode,

@@ -91,48 +91,79 @@ pub(crate) fn critical_damping(p: &Params) -> Option<f64> {
     Some(0.5 * (lo + hi))
 }
 
+/// What the Hopf curve shares along v: the critical damping d* and the
+/// critical pair's frequency depend on (k1, k2, m1, m2, c2) alone, so a
+/// sweep of many belt speeds computes them once (a million points then
+/// take seconds, not the bisection's minutes).
+#[derive(Debug, Clone, Copy)]
+pub struct HopfCurve {
+    p: Params,
+    /// d* and the frequency there (None: the equilibrium never loses
+    /// stability for d in [0, 1e6]).
+    critical: Option<(f64, f64)>,
+}
+
+impl HopfCurve {
+    pub fn new(p: &Params) -> Self {
+        let critical = critical_damping(p).map(|d| {
+            let omega = eigenvalues4(&jacobian_d(p, d))
+                .iter()
+                .map(|e| e.im.abs())
+                .fold(0.0, f64::max);
+            (d, omega)
+        });
+        Self { p: *p, critical }
+    }
+
+    /// mu on the curve at belt speed v (None if there is none, e.g. v >= vcr).
+    pub fn mu(&self, v: f64) -> Option<f64> {
+        let q = Params { v, ..self.p };
+        q.validate().ok()?;
+        if v <= 0.0 {
+            return None;
+        }
+        let slope = q.friction_law().magnitude_slope(v);
+        if slope.is_nan() || slope >= 0.0 {
+            return None;
+        }
+        let (d, _) = self.critical?;
+        let mu = d / (-q.g * slope);
+        mu.is_finite().then_some(mu)
+    }
+
+    /// The Hopf point at v with its frequency and criticality.
+    pub fn point(&self, v: f64) -> Option<HopfPoint> {
+        let mu = self.mu(v)?;
+        let (d, omega) = self.critical?;
+        let q = Params { v, mu, ..self.p };
+        q.validate().ok()?;
+        let lyapunov = first_lyapunov(&q, &jacobian_d(&q, d), omega)?;
+        let scale = q.g / q.vcr.powi(2);
+        let criticality = if lyapunov < -1e-9 * scale {
+            Criticality::Supercritical
+        } else if lyapunov > 1e-9 * scale {
+            Criticality::Subcritical
+        } else {
+            Criticality::Degenerate
+        };
+        Some(HopfPoint {
+            v,
+            mu,
+            omega,
+            lyapunov,
+            criticality,
+        })
+    }
+}
+
 /// mu on the Hopf curve at belt speed v (None if there is none, e.g. v >= vcr).
 pub fn hopf_mu(p: &Params, v: f64) -> Option<f64> {
-    let q = Params { v, ..*p };
-    q.validate().ok()?;
-    if v <= 0.0 {
-        return None;
-    }
-    let slope = q.friction_law().magnitude_slope(v);
-    if slope.is_nan() || slope >= 0.0 {
-        return None;
-    }
-    let d = critical_damping(&q)?;
-    let mu = d / (-q.g * slope);
-    mu.is_finite().then_some(mu)
+    HopfCurve::new(&Params { v, ..*p }).mu(v)
 }
 
 /// The Hopf point at v with its frequency and criticality.
 pub fn hopf_point(p: &Params, v: f64) -> Option<HopfPoint> {
-    let mu = hopf_mu(p, v)?;
-    let q = Params { v, mu, ..*p };
-    let eq = equilibrium(&q).ok()?;
-    let omega = eq
-        .eigenvalues
-        .iter()
-        .map(|e| e.im.abs())
-        .fold(0.0, f64::max);
-    let lyapunov = first_lyapunov(&q, &eq.jacobian, omega)?;
-    let scale = q.g / q.vcr.powi(2);
-    let criticality = if lyapunov < -1e-9 * scale {
-        Criticality::Supercritical
-    } else if lyapunov > 1e-9 * scale {
-        Criticality::Subcritical
-    } else {
-        Criticality::Degenerate
-    };
-    Some(HopfPoint {
-        v,
-        mu,
-        omega,
-        lyapunov,
-        criticality,
-    })
+    HopfCurve::new(&Params { v, ..*p }).point(v)
 }
 
 type C = Complex<f64>;
@@ -284,6 +315,16 @@ mod tests {
         }
         assert!(hopf_mu(&p, p.vcr).is_none() && hopf_mu(&p, 3.0).is_none());
         assert!(hopf_mu(&p, 0.0).is_none() && hopf_mu(&p, f64::NAN).is_none());
+    }
+
+    /// The shared curve gives the same points as each point on its own.
+    #[test]
+    fn the_shared_curve_matches_single_points() {
+        let p = Params::default();
+        let curve = HopfCurve::new(&p);
+        for v in [0.05, 1.0, 2.75, 3.0] {
+            assert_eq!(curve.point(v), hopf_point(&p, v), "v = {v}");
+        }
     }
 
     /// The equilibrium is stable below mu_H and unstable above it.

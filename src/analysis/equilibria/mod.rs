@@ -6,4 +6,4 @@ pub(super) mod equilibrium;
 pub(super) mod hopf;
 
 pub use equilibrium::{equilibrium, Equilibrium};
-pub use hopf::{hopf_mu, hopf_point, Criticality, HopfPoint};
+pub use hopf::{hopf_mu, hopf_point, Criticality, HopfCurve, HopfPoint};

@@ -52,6 +52,12 @@ pub(super) fn distance(p: &Params, eq: &Equilibrium, x: &State) -> f64 {
         .max(x[3].abs() / w)
 }
 
+/// The steps one classification's run may take: the paper's point takes
+/// about 10^4, a set at the rate limit 10^5 /s about 3 x 10^5 per simulated
+/// second; past this (a few seconds of work) the run stops with
+/// `SimError::StepBudget` (a map cell reports it) instead of crawling.
+pub const CLASSIFY_STEPS: u64 = 2_000_000;
+
 /// The transient from the stuck start; with `settle`, it stops as soon as
 /// the state is within 1e-3 of the stable equilibrium's offset (the test
 /// the whole transient applies), checked every second. Impacts are not
@@ -264,6 +270,7 @@ fn simulate_attractor(
     let cfg = SimConfig {
         tol: Tolerance::new(opts.sim_rtol),
         section: Some(Section::body_velocity_rising()),
+        max_steps: Some(CLASSIFY_STEPS),
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(BodyStriker::new(*p), default_initial_state(p.v), cfg)?;

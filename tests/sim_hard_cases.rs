@@ -219,11 +219,11 @@ fn frictionless_matches_matrix_exponential() {
     }
 }
 
-/// mu so large the springs never reach the static limit: the body stays
+/// mu so large the springs never reach the static limit within the run (x1 = 157 m, at 157 s; mu = 1e4 stays under the stiffness bound, which counts mu g phi'): the body stays
 /// stuck, carried by the belt (x1 = -v t exactly), with no events.
 #[test]
 fn huge_friction_never_slips() {
-    let p = PAPER(1.0, 1e6);
+    let p = PAPER(1.0, 1e4);
     let mut sim = full(
         p,
         default_initial_state(p.v),

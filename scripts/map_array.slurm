@@ -7,9 +7,10 @@
 #
 # Settings (environment, exported by sbatch): STICKSLIP (the binary),
 # MAP_V and MAP_MU (A:B:N grids), MAP_DIR (shared output folder), MAP_FLAGS
-# (extra map flags, e.g. "--adaptive --beta 0.3"), MAP_SHAPE
-# (the shape flags again for the merged PNG's curves, e.g. "--beta 0.3"). The tile count is the
-# array size; the merge step finds it from the files.
+# (extra map flags, e.g. "--adaptive --beta 0.3"). The tile count is the
+# array size; each tile's first line records its map (grid, method,
+# parameters), so the merge step checks the tiles and draws the PNG from
+# them alone.
 #SBATCH --job-name=stickslip-map
 #SBATCH --cpus-per-task=16
 #SBATCH --time=01:00:00
@@ -24,9 +25,8 @@ MAP_FLAGS=${MAP_FLAGS:-}
 mkdir -p "$MAP_DIR"
 
 if [ "${1:-}" = merge ]; then
-    # shellcheck disable=SC2086
     exec "$STICKSLIP" map merge "$MAP_DIR"/tile-*.csv --out "$MAP_DIR/map.csv" \
-        --png "$MAP_DIR/map.png" ${MAP_SHAPE:-}
+        --png "$MAP_DIR/map.png"
 fi
 
 : "${SLURM_ARRAY_TASK_ID:?run as an array job (sbatch --array=1-N)}"

@@ -52,7 +52,7 @@ fn json_outputs_have_the_fields() {
     assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 4);
 }
 
-/// `hopf` and `map` write the documented CSV columns; map tiles concatenate to the full map.
+/// `hopf` and `map` write the documented CSV columns; map tiles merge into the full map.
 #[test]
 fn csv_columns_and_tiles() {
     let dir = std::env::temp_dir().join(format!("stickslip-cli-{}", std::process::id()));
@@ -73,17 +73,24 @@ fn csv_columns_and_tiles() {
         a
     };
     assert_eq!(run(&args(full.to_str().unwrap(), None)).0, 0);
-    let mut joined = String::new();
+    let mut tiles = vec!["map".to_string(), "merge".to_string()];
     for i in 1..=2 {
         let f = dir.join(format!("t{i}.csv"));
         assert_eq!(
             run(&args(f.to_str().unwrap(), Some(&format!("{i}/2")))).0,
             0
         );
-        joined += &std::fs::read_to_string(&f).unwrap();
+        // A tile names itself and its map on its first line, then is a CSV.
+        let text = std::fs::read_to_string(&f).unwrap();
+        assert!(text.starts_with(&format!("# stickslip map --tile {i}/2 {{")));
+        tiles.push(f.to_str().unwrap().to_string());
     }
+    let merged = dir.join("merged.csv");
+    tiles.extend(["--out".to_string(), merged.to_str().unwrap().to_string()]);
+    let tiles: Vec<&str> = tiles.iter().map(String::as_str).collect();
+    assert_eq!(run(&tiles).0, 0);
     let whole = std::fs::read_to_string(&full).unwrap();
     assert!(whole.starts_with("v,mu,regime,period,min_y,stick_fraction,detail\n"));
-    assert_eq!(joined, whole);
+    assert_eq!(std::fs::read_to_string(&merged).unwrap(), whole);
     let _ = std::fs::remove_dir_all(&dir);
 }

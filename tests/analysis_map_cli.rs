@@ -105,6 +105,11 @@ fn adaptive_csv_and_png() {
     assert_eq!(code, 0, "{err}");
     let text = std::fs::read_to_string(&out).unwrap();
     let mut lines = text.lines();
+    // A tile: its own line first (which tile of which map), then the CSV.
+    assert!(lines
+        .next()
+        .unwrap()
+        .starts_with("# stickslip map --tile 1/40 {"));
     assert_eq!(
         lines.next(),
         Some("v,mu,regime,period,min_y,stick_fraction,detail,computed")

@@ -37,8 +37,9 @@ pub use impact::{
     GapPoint, GapSweep, ImpactOrbit, ImpactRegime, MAX_WINDOWS,
 };
 pub use maps::{
-    classify, map_csv, map_header, refined_map, refined_map_levels, regime_map, regime_map_rows,
-    MapCell, MapClass, MapExtent, MapLevel, MapResult, MapStrategy, Progress, MAX_MAP_CELLS,
+    classify, grid_value, grid_values, map_csv, map_header, refined_map, refined_map_levels,
+    regime_map, regime_map_rows, MapCell, MapClass, MapExtent, MapLevel, MapResult, MapStrategy,
+    Progress, MAX_MAP_CELLS,
 };
 pub use options::{AnalysisOptions, Cancel};
 pub use orbits::{

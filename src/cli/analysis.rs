@@ -28,7 +28,7 @@ pub enum AnalysisCommand {
         /// Belt speeds A:B:N.
         #[arg(long, value_parser = parse_range)]
         v: Range,
-        #[arg(long)]
+        #[arg(long, value_parser = super::output::output_file)]
         out: Option<PathBuf>,
         #[arg(long)]
         json: bool,
@@ -53,9 +53,9 @@ pub enum AnalysisCommand {
     },
     /// The curves of Fig. 3 (H, GS, SS): CSV columns curve,v,mu; PNG diagram.
     Curves {
-        #[arg(long)]
+        #[arg(long, value_parser = super::output::output_file)]
         out: Option<PathBuf>,
-        #[arg(long)]
+        #[arg(long, value_parser = super::output::output_file)]
         png: Option<PathBuf>,
         #[command(flatten)]
         shape: ShapeArgs,

@@ -3,11 +3,12 @@
 
 use std::fs::File;
 use std::io::BufWriter;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Duration;
 
 use clap::{Args, Subcommand};
 
+use super::output::{check_outputs, write_whole};
 use super::CliError;
 use crate::app::{App, Drive};
 use crate::render::headless::{write_png, Headless, Image};
@@ -39,13 +40,14 @@ pub struct RenderArgs {
     /// Render this many frames of the running window (1..=10000).
     #[arg(long, allow_hyphen_values = true)]
     pub frames: Option<usize>,
-    /// Frames per second of playback (0 < F <= 100): each frame advances
-    /// the simulation by speed / F seconds, speed being the scene's
-    /// playback speed (simulated seconds per wall-clock second).
-    #[arg(long, default_value_t = 25.0, allow_hyphen_values = true)]
-    pub fps: f64,
+    /// With --frames: frames per second of playback (0 < F <= 100, default
+    /// 25): each frame advances the simulation by speed / F seconds, speed
+    /// being the scene's playback speed (simulated seconds per wall-clock
+    /// second).
+    #[arg(long, allow_hyphen_values = true, requires = "frames")]
+    pub fps: Option<f64>,
     /// With --frames: also write the frames as an animated GIF here.
-    #[arg(long)]
+    #[arg(long, requires = "frames")]
     pub gif: Option<PathBuf>,
 }
 
@@ -78,6 +80,9 @@ pub const MAX_FRAMES: usize = 10_000;
 /// Highest `--fps`: a GIF counts frame delays in hundredths of a second.
 pub const MAX_FPS: f64 = 100.0;
 
+/// `--fps` unless given.
+pub const DEFAULT_FPS: f64 = 25.0;
+
 /// Longest wait for the simulation and the background analysis.
 const RENDER_TIMEOUT: Duration = Duration::from_secs(300);
 
@@ -101,20 +106,20 @@ fn render(args: &RenderArgs) -> Result<(), CliError> {
     if args.frames.is_some() {
         return render_animation(args);
     }
-    if args.gif.is_some() {
-        return Err(CliError::Usage("--gif needs --frames N".into()));
-    }
     let Some(out) = &args.out else {
         return Err(CliError::Usage("--out FILE.png is required".into()));
     };
+    check_outputs(&[("--out", Some(out))], &[])?;
     let scene = Scene::load(&args.scene).map_err(|e| CliError::Usage(e.to_string()))?;
     let (image, failed) = match render_scene(scene, &args.scene, args.t, args.size) {
         Ok(image) => (Some(image), None),
         Err((image, e)) => (image, Some(e)),
     };
     if let Some(image) = image {
-        write_png(&image, out)
-            .map_err(|e| CliError::io(format!("writing {}", out.display()), e))?;
+        write_whole(out, |path| {
+            write_png(&image, path)
+                .map_err(|e| CliError::io(format!("cannot write {}", out.display()), e))
+        })?;
         eprintln!("wrote {} ({}x{})", out.display(), image.width, image.height);
     }
     failed.map_or(Ok(()), Err)
@@ -170,14 +175,20 @@ impl FramePlan {
 
 fn render_animation(args: &RenderArgs) -> Result<(), CliError> {
     let scene = Scene::load(&args.scene).map_err(|e| CliError::Usage(e.to_string()))?;
-    let plan = FramePlan::new(args.t, args.frames.unwrap_or(0), args.fps, scene.speed)?;
+    let fps = args.fps.unwrap_or(DEFAULT_FPS);
+    let plan = FramePlan::new(args.t, args.frames.unwrap_or(0), fps, scene.speed)?;
     if args.out.is_none() && args.gif.is_none() {
         return Err(CliError::Usage(
             "--frames needs --out DIR (PNG frames) and/or --gif FILE".into(),
         ));
     }
+    check_outputs(
+        &[("--gif", args.gif.as_deref())],
+        &[("--out", args.out.as_deref())],
+    )?;
     if let Some(dir) = &args.out {
-        prepare_dir(dir)?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| CliError::Usage(format!("--out {}: {e}", dir.display())))?;
     }
     let [w, h] = args.size;
     let mut gif = match &args.gif {
@@ -222,20 +233,6 @@ fn render_animation(args: &RenderArgs) -> Result<(), CliError> {
         plan.step,
         to.join(" and ")
     );
-    Ok(())
-}
-
-/// Creates the frame folder and checks it takes a file (a user error,
-/// exit code 2, before any frame is rendered).
-fn prepare_dir(dir: &Path) -> Result<(), CliError> {
-    let usage = |e: std::io::Error| {
-        CliError::Usage(format!(
-            "cannot write frames in --out {}: {e}",
-            dir.display()
-        ))
-    };
-    std::fs::create_dir_all(dir).map_err(usage)?;
-    File::create(dir.join(frame_name(0))).map_err(usage)?;
     Ok(())
 }
 

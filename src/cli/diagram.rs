@@ -49,7 +49,7 @@ pub struct DiagramArgs {
     #[arg(long, value_parser = parse_tile)]
     pub tile: Option<(usize, usize)>,
     /// Write the CSV here instead of stdout.
-    #[arg(long)]
+    #[arg(long, value_parser = super::output::output_file)]
     pub out: Option<PathBuf>,
     /// A summary per value (its period on the section, points, note) as JSON on stdout.
     #[arg(long)]

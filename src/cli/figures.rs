@@ -18,7 +18,7 @@ use super::CliError;
 #[derive(Debug, Clone, Args)]
 pub struct FiguresArgs {
     /// Directory the PNG files go to (created if missing).
-    #[arg(long)]
+    #[arg(long, value_parser = super::output::output_folder)]
     pub out: PathBuf,
     /// Only these figures (numbers 3..=17, comma-separated).
     #[arg(long, value_delimiter = ',')]
@@ -37,9 +37,7 @@ pub const FIG11_V: (f64, f64, usize) = (0.6, 2.0, 15);
 pub const FIG11_GAMMA: (f64, f64, usize) = (0.1, 1.0, 19);
 
 fn values((a, b, n): (f64, f64, usize)) -> Vec<f64> {
-    (0..n)
-        .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
-        .collect()
+    analysis::grid_values(a, b, n)
 }
 
 /// Draws figure `n` into DIR/figN.png (whole or not at all).

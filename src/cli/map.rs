@@ -10,10 +10,11 @@ use crate::analysis::{
     self, AnalysisError, AnalysisOptions, MapCell, MapExtent, MapStrategy, Progress, Regime,
 };
 
-use super::output::{write_file, write_whole};
-use super::{parse_range, CliError, ImpactArgs, Range, ShapeArgs};
+mod merge;
+mod tile;
 
-pub use crate::analysis::map_header;
+use super::output::{check_outputs, write_file, write_whole};
+use super::{parse_range, CliError, ImpactArgs, Range, ShapeArgs};
 
 #[derive(Debug, Args)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -26,22 +27,29 @@ pub struct MapArgs {
     /// Friction coefficients A:B:M (the finest grid).
     #[arg(long, value_parser = parse_range, required = true)]
     pub mu: Option<Range>,
-    #[arg(long, required = true)]
+    #[arg(long, required = true, value_parser = super::output::output_file)]
     pub out: Option<PathBuf>,
-    #[arg(long)]
+    #[arg(long, value_parser = super::output::output_file)]
     pub png: Option<PathBuf>,
-    /// Compute only slice I of N (I in 1..=N, slices of mu rows; only
-    /// slice 1 writes the CSV header, so the files concatenate).
+    /// Compute only slice I of N (I in 1..=N, N at most the mu rows;
+    /// slices of mu rows). A tile file starts with a line naming the tile
+    /// and the map; `map merge` joins the N tiles into the map one run
+    /// writes.
     #[arg(long, value_parser = parse_tile)]
     pub tile: Option<(usize, usize)>,
     /// Refine only where the regime changes (quadtree from a coarse grid,
     /// warm-started); the CSV adds the column `computed`.
-    #[arg(long)]
+    #[arg(long, group = "method")]
     pub adaptive: bool,
     /// Classify every cell, but start each from a computed neighbour's
     /// cycle (shooting) instead of a transient from rest.
-    #[arg(long, conflicts_with = "adaptive")]
+    #[arg(long, group = "method")]
     pub warm: bool,
+    /// Classify every cell by brute force: a transient from the stuck
+    /// start, then shooting (the reference the other methods are checked
+    /// against).
+    #[arg(long, group = "method")]
+    pub brute: bool,
     #[command(flatten)]
     pub impact: ImpactArgs,
     #[command(flatten)]
@@ -51,16 +59,18 @@ pub struct MapArgs {
 #[derive(Debug, Subcommand)]
 pub enum MapSub {
     /// Joins tile CSV files (`map --tile I/N`) into one map, in mu order.
+    /// The tiles record the map's grid, method and parameters (their first
+    /// line): the merge refuses tiles of different maps, a missing or
+    /// repeated tile, and cells that are not the grid's or not sane.
     Merge {
-        /// The tiles' CSV files, in any order.
+        /// The tiles' files, in any order.
         #[arg(required = true)]
         tiles: Vec<PathBuf>,
-        #[arg(long)]
+        #[arg(long, value_parser = super::output::output_file)]
         out: PathBuf,
-        #[arg(long)]
+        /// The merged map's figure (with the curves of the tiles' parameters).
+        #[arg(long, value_parser = super::output::output_file)]
         png: Option<PathBuf>,
-        #[command(flatten)]
-        shape: ShapeArgs,
     },
 }
 
@@ -99,7 +109,7 @@ pub const LABELS: [(f64, f64, &str); 4] = [
     (1.2, 0.5, "IV"),
 ];
 
-fn draw_png(
+pub(super) fn draw_png(
     path: &Path,
     p: &crate::model::Params,
     cells: &[MapCell],
@@ -154,17 +164,62 @@ fn check_map_size(nv: usize, rows: usize) -> Result<(), CliError> {
     )))
 }
 
-pub fn run(args: MapArgs) -> Result<(), CliError> {
-    if let Some(MapSub::Merge {
-        tiles,
-        out,
-        png,
-        shape,
-    }) = args.merge
-    {
-        let p = shape.params()?;
-        return merge(&tiles, &out, png.as_deref(), &p);
+/// How `map` classifies the cells (one flag each; [`Method::DEFAULT`]
+/// without one).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Method {
+    Brute,
+    Warm,
+    Adaptive,
+}
+
+impl Method {
+    /// The method without a flag: see the README's map section for the
+    /// measurement that chose it.
+    const DEFAULT: Method = Method::Brute;
+
+    fn of(args: &MapArgs) -> Self {
+        if args.adaptive {
+            Method::Adaptive
+        } else if args.warm {
+            Method::Warm
+        } else if args.brute {
+            Method::Brute
+        } else {
+            Self::DEFAULT
+        }
     }
+
+    /// The flag's name (the tile line records it).
+    fn name(self) -> &'static str {
+        match self {
+            Method::Brute => "brute",
+            Method::Warm => "warm",
+            Method::Adaptive => "adaptive",
+        }
+    }
+
+    /// The quadtree's strategy, None for brute force.
+    fn strategy(self) -> Option<MapStrategy> {
+        match self {
+            Method::Brute => None,
+            Method::Warm => Some(MapStrategy {
+                adaptive: false,
+                warm: true,
+            }),
+            Method::Adaptive => Some(MapStrategy {
+                adaptive: true,
+                warm: true,
+            }),
+        }
+    }
+}
+
+pub fn run(args: MapArgs) -> Result<(), CliError> {
+    if let Some(MapSub::Merge { tiles, out, png }) = &args.merge {
+        return merge::merge(tiles, out, png.as_deref());
+    }
+    let method = Method::of(&args);
     let (Some(v), Some(mu), Some(out)) = (args.v, args.mu, args.out) else {
         return Err(CliError::Usage("map needs --v, --mu and --out".into()));
     };
@@ -184,30 +239,30 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     };
     let (i, n) = args.tile.unwrap_or((1, 1));
     let rows = mu.count;
-    let (r0, r1) = ((i - 1) * rows / n, i * rows / n);
-    check_map_size(v.count, r1.saturating_sub(r0))?;
-    if r0 >= r1 {
+    if n > rows {
         return Err(CliError::Usage(format!(
-            "tile {i}/{n} of {rows} mu rows is empty"
+            "--tile {i}/{n}: more tiles than the {rows} mu rows (at most {rows})"
         )));
     }
+    let tile_rows = tile::tile_rows((i, n), rows);
+    check_map_size(v.count, tile_rows.len())?;
+    check_outputs(
+        &[("--out", Some(&out)), ("--png", args.png.as_deref())],
+        &[],
+    )?;
     let grid = MapExtent {
         v: (v.start, v.end, v.count),
         mu: (mu.start, mu.end, mu.count),
     };
-    let strategy = MapStrategy {
-        adaptive: args.adaptive,
-        warm: args.adaptive || args.warm,
-    };
     let progress = Progress::default();
     let result = std::thread::scope(|s| {
-        let job = s.spawn(|| {
-            if args.adaptive || args.warm {
-                analysis::refined_map(&p, &grid, r0..r1, &opts, strategy, &progress)
+        let job = s.spawn(|| match method.strategy() {
+            Some(strategy) => {
+                analysis::refined_map(&p, &grid, tile_rows.clone(), &opts, strategy, &progress)
                     .map(|m| (m.cells, Some(m.computed)))
-            } else {
-                analysis::regime_map_rows(&p, &grid, r0..r1, &opts, &progress).map(|c| (c, None))
             }
+            None => analysis::regime_map_rows(&p, &grid, tile_rows.clone(), &opts, &progress)
+                .map(|c| (c, None)),
         });
         while !job.is_finished() {
             std::thread::sleep(std::time::Duration::from_millis(200));
@@ -221,7 +276,7 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
         job.join().unwrap_or(Err(AnalysisError::Cancelled))
     });
     let (cells, computed) = result.map_err(cli_err)?;
-    let computed = computed.filter(|_| args.adaptive);
+    let computed = computed.filter(|_| method == Method::Adaptive);
     if let Some(c) = &computed {
         let k = c.iter().filter(|x| **x).count();
         eprintln!(
@@ -230,169 +285,22 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
             100.0 * k as f64 / c.len().max(1) as f64
         );
     }
-    write_file(
-        &out,
-        &analysis::map_csv(&cells, computed.as_deref(), i == 1),
-    )?;
+    let mut text = String::new();
+    if args.tile.is_some() {
+        let info = tile::TileInfo {
+            v: grid.v,
+            mu: grid.mu,
+            method: method.name().into(),
+            params: p,
+            impact,
+        };
+        text = info.line((i, n)) + "\n";
+    }
+    text += &analysis::map_csv(&cells, computed.as_deref(), true);
+    write_file(&out, &text)?;
     if let Some(path) = &args.png {
         draw_png(path, &p, &cells, &opts)?;
     }
-    Ok(())
-}
-
-/// One tile's lines: header (if any) and data lines, as written.
-struct Tile {
-    header: Option<String>,
-    lines: Vec<String>,
-}
-
-fn usage(msg: String) -> CliError {
-    CliError::Usage(msg)
-}
-
-fn read_tile(path: &Path) -> Result<Tile, CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::io(format!("cannot read {}", path.display()), e))?;
-    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
-    let header = match lines.first() {
-        Some(h) if h.starts_with("v,mu,") => Some(lines.remove(0)),
-        _ => None,
-    };
-    if lines.is_empty() {
-        return Err(usage(format!("{} holds no map rows", path.display())));
-    }
-    Ok(Tile { header, lines })
-}
-
-/// The (v, mu) of a data line, as text and as numbers.
-fn key(line: &str, path: &Path, cols: usize) -> Result<(f64, f64), CliError> {
-    let f: Vec<&str> = line.split(',').collect();
-    let num = |s: &str| s.parse::<f64>().ok().filter(|x| x.is_finite());
-    match (f.len() == cols, num(f[0]), f.get(1).and_then(|s| num(s))) {
-        (true, Some(v), Some(mu)) => Ok((v, mu)),
-        _ => Err(usage(format!(
-            "{}: `{line}` is not a map row of {cols} columns",
-            path.display()
-        ))),
-    }
-}
-
-fn cell_of(line: &str) -> Option<MapCell> {
-    let f: Vec<&str> = line.split(',').collect();
-    let num = |s: &str| s.parse::<f64>().ok();
-    let regime = Regime::parse(f.get(2)?).unwrap_or(Regime::Other);
-    Some(MapCell {
-        v: num(f[0])?,
-        mu: num(f[1])?,
-        regime,
-        detail: String::new(),
-        period: f.get(3).and_then(|s| num(s)),
-        min_y: num(f.get(4)?)?,
-        stick_fraction: num(f.get(5)?)?,
-    })
-}
-
-/// Sorts the tiles by mu, checks that they hold the same v columns, do not
-/// overlap and leave no row out, and writes their lines unchanged.
-fn merge(
-    paths: &[PathBuf],
-    out: &Path,
-    png: Option<&Path>,
-    p: &crate::model::Params,
-) -> Result<(), CliError> {
-    let mut tiles = Vec::new();
-    for path in paths {
-        tiles.push((path.clone(), read_tile(path)?));
-    }
-    let header = tiles
-        .iter()
-        .find_map(|(_, t)| t.header.clone())
-        .unwrap_or_else(map_header);
-    if let Some((path, _)) = tiles
-        .iter()
-        .find(|(_, t)| t.header.as_ref().is_some_and(|h| *h != header))
-    {
-        return Err(usage(format!(
-            "{} has other columns than the first tile",
-            path.display()
-        )));
-    }
-    let cols = header.split(',').count();
-    // Rows of each tile: (mu, lines of that row).
-    let mut rows: Vec<(f64, Vec<(f64, String)>)> = Vec::new();
-    // A grid may run either way in mu: keep the direction within the tiles.
-    let mut descending = false;
-    for (path, t) in &tiles {
-        let start = rows.len();
-        for line in &t.lines {
-            let (v, mu) = key(line, path, cols)?;
-            match rows[start..].last_mut() {
-                Some((m, r)) if m.to_bits() == mu.to_bits() => r.push((v, line.clone())),
-                _ => rows.push((mu, vec![(v, line.clone())])),
-            }
-        }
-        if rows.len() > start + 1 {
-            descending = rows[start + 1].0 < rows[start].0;
-        }
-    }
-    let dir = descending;
-    rows.sort_by(|a, b| {
-        if dir {
-            b.0.total_cmp(&a.0)
-        } else {
-            a.0.total_cmp(&b.0)
-        }
-    });
-    let vs: Vec<u64> = rows[0].1.iter().map(|(v, _)| v.to_bits()).collect();
-    for w in rows.windows(2) {
-        if w[0].0 == w[1].0 {
-            return Err(usage(format!(
-                "the row mu = {} is in two tiles (or twice in one)",
-                w[0].0
-            )));
-        }
-    }
-    for (mu, r) in &rows {
-        if r.iter().map(|(v, _)| v.to_bits()).ne(vs.iter().copied()) {
-            return Err(usage(format!(
-                "the row mu = {mu} has other v values than the row mu = {}",
-                rows[0].0
-            )));
-        }
-    }
-    if rows.len() >= 3 {
-        let step = (rows[rows.len() - 1].0 - rows[0].0) / (rows.len() - 1) as f64;
-        if let Some(w) = rows
-            .windows(2)
-            .find(|w| ((w[1].0 - w[0].0) - step).abs() > 1e-6 * step.abs())
-        {
-            return Err(usage(format!(
-                "rows are missing between mu = {} and mu = {} (a tile left out?)",
-                w[0].0, w[1].0
-            )));
-        }
-    }
-    let mut csv = header + "\n";
-    for (_, r) in &rows {
-        for (_, line) in r {
-            csv += line;
-            csv += "\n";
-        }
-    }
-    write_file(out, &csv)?;
-    if let Some(path) = png {
-        let cells: Vec<MapCell> = rows
-            .iter()
-            .flat_map(|(_, r)| r.iter().filter_map(|(_, l)| cell_of(l)))
-            .collect();
-        draw_png(path, p, &cells, &AnalysisOptions::default())?;
-    }
-    eprintln!(
-        "map merge: {} tiles, {} rows of {} cells",
-        tiles.len(),
-        rows.len(),
-        vs.len()
-    );
     Ok(())
 }
 

@@ -32,7 +32,14 @@ use clap::{Parser, Subcommand};
 
 /// Explore friction-driven stick-slip oscillators (Batako, Lalor & Piiroinen 2007).
 #[derive(Debug, Parser)]
-#[command(name = "stickslip", version, about)]
+// A top-level flag given with a subcommand would do nothing (the
+// subcommands take their own): refused by clap, exit code 2.
+#[command(
+    name = "stickslip",
+    version,
+    about,
+    args_conflicts_with_subcommands = true
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,

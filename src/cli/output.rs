@@ -48,7 +48,8 @@ pub fn write_whole<T>(
     let Some(temp) = Temp::beside(path) else {
         return write(path);
     };
-    let done = write(&temp.path).and_then(|value| {
+    let done = write(&temp.path).map_err(|e| temp.named_as(e, path));
+    let done = done.and_then(|value| {
         temp.put_in_place(path)
             .map(|()| value)
             .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))
@@ -84,6 +85,16 @@ impl Temp {
             path: path.with_file_name(t),
             permissions: existing.ok().map(|m| m.permissions()),
         })
+    }
+
+    /// `e` with the temporary path in its message replaced by `path`: a
+    /// figure's error names the file the user asked for.
+    fn named_as(&self, e: CliError, path: &Path) -> CliError {
+        let (from, to) = (self.path.display().to_string(), path.display().to_string());
+        match e {
+            CliError::Failed(m) => CliError::Failed(m.replace(&from, &to)),
+            other => other,
+        }
     }
 
     fn put_in_place(&self, path: &Path) -> io::Result<()> {
@@ -171,5 +182,175 @@ impl Drop for FileOut {
         if let Some(t) = &self.temp {
             let _ = std::fs::remove_file(&t.path);
         }
+    }
+}
+
+/// Why `path` cannot take an output file, checked before any work: a
+/// folder, a missing folder, a place where no file can be created (a
+/// read-only folder, `/proc`). Existing non-files (`/dev/null`, a pipe) are
+/// written directly and pass. The probe is a file created beside `path`
+/// and removed at once, as the temporary file of [`FileOut`] will be.
+pub fn file_problem(path: &Path) -> Option<String> {
+    if path.as_os_str().is_empty() {
+        return Some("an empty path".into());
+    }
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_dir() => return Some("a folder, not a file".into()),
+        Ok(m) if !m.is_file() => return None,
+        _ => {}
+    }
+    let Some(name) = path.file_name() else {
+        return Some("names no file".into());
+    };
+    if path
+        .as_os_str()
+        .to_string_lossy()
+        .ends_with(std::path::MAIN_SEPARATOR)
+    {
+        return Some("names a folder, not a file".into());
+    }
+    let parent = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    match std::fs::metadata(parent) {
+        Ok(m) if m.is_dir() => probe(parent, name),
+        Ok(_) => Some(format!("{} is not a folder", parent.display())),
+        Err(_) => Some(format!("the folder {} does not exist", parent.display())),
+    }
+}
+
+/// Why `dir` cannot take output files: not a folder, or no file can be
+/// created in it or (when missing, as it will be created) in the nearest
+/// existing folder above it.
+pub fn folder_problem(dir: &Path) -> Option<String> {
+    if dir.as_os_str().is_empty() {
+        return Some("an empty path".into());
+    }
+    let mut at = dir;
+    loop {
+        match std::fs::metadata(at) {
+            Ok(m) if m.is_dir() => return probe(at, std::ffi::OsStr::new("probe")),
+            Ok(_) if at == dir => return Some("a file, not a folder".into()),
+            Ok(_) => return Some(format!("{} is a file, not a folder", at.display())),
+            Err(_) if at == Path::new(".") => return Some("no folder to create it in".into()),
+            Err(_) => match at.parent() {
+                Some(p) if !p.as_os_str().is_empty() => at = p,
+                _ => at = Path::new("."),
+            },
+        }
+    }
+}
+
+/// Creates and removes a hidden file `name` in `dir`: None when that works.
+fn probe(dir: &Path, name: &std::ffi::OsStr) -> Option<String> {
+    let mut t = std::ffi::OsString::from(format!(".{}.probe.", std::process::id()));
+    t.push(name);
+    let probe = dir.join(t);
+    match std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&probe)
+    {
+        Ok(_) => {
+            let _ = std::fs::remove_file(&probe);
+            None
+        }
+        Err(e) => Some(format!("no file can be created in {}: {e}", dir.display())),
+    }
+}
+
+/// clap value parser of an output file flag (`--out F`, `--png F`): a
+/// path that cannot take the file is refused while parsing (exit code 2,
+/// the flag named by clap), before any work.
+pub fn output_file(s: &str) -> Result<PathBuf, String> {
+    let path = PathBuf::from(s);
+    file_problem(&path).map_or(Ok(path), Err)
+}
+
+/// clap value parser of an output folder flag (`figures --out DIR`).
+pub fn output_folder(s: &str) -> Result<PathBuf, String> {
+    let path = PathBuf::from(s);
+    folder_problem(&path).map_or(Ok(path), Err)
+}
+
+/// Checks output flags whose kind is known only after parsing (`render
+/// --out` is a file, or a folder with `--frames`), and that no two name the
+/// same file: a usage error (exit code 2) naming the flag and the path.
+pub fn check_outputs(
+    files: &[(&str, Option<&Path>)],
+    folders: &[(&str, Option<&Path>)],
+) -> Result<(), CliError> {
+    let named = |list: &[(&str, Option<&Path>)], problem: fn(&Path) -> Option<String>| {
+        for (flag, path) in list {
+            if let Some(why) = path.and_then(problem) {
+                let path = path
+                    .map(Path::display)
+                    .map(|d| d.to_string())
+                    .unwrap_or_default();
+                return Err(CliError::Usage(format!("{flag} {path}: {why}")));
+            }
+        }
+        Ok(())
+    };
+    named(files, file_problem)?;
+    named(folders, folder_problem)?;
+    distinct_outputs(files)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let d =
+            std::env::temp_dir().join(format!("stickslip-output-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    /// A failed figure names the file asked for, not the temporary file
+    /// it was drawn into, and leaves nothing behind.
+    #[test]
+    fn write_whole_names_the_path_asked_for() {
+        let dir = scratch("whole");
+        let path = dir.join("fig.png");
+        let e = write_whole(&path, |tmp| -> Result<(), CliError> {
+            Err(CliError::Failed(format!(
+                "cannot write {}: disk full",
+                tmp.display()
+            )))
+        })
+        .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!("cannot write {}: disk full", path.display())
+        );
+        assert!(std::fs::read_dir(&dir).unwrap().next().is_none());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Which paths can take an output file or folder, and why not.
+    #[test]
+    fn output_paths_are_judged_before_writing() {
+        let dir = scratch("paths");
+        let file = dir.join("f.csv");
+        std::fs::write(&file, "x").unwrap();
+        assert_eq!(file_problem(&dir.join("new.csv")), None);
+        assert_eq!(file_problem(&file), None);
+        assert_eq!(file_problem(Path::new("/dev/null")), None);
+        assert_eq!(file_problem(&dir).as_deref(), Some("a folder, not a file"));
+        let why = file_problem(&dir.join("no/x.csv")).unwrap();
+        assert!(why.contains("does not exist"), "{why}");
+        assert!(file_problem(Path::new("/proc/x.csv")).is_some());
+        assert!(file_problem(Path::new("")).is_some());
+        assert_eq!(folder_problem(&dir), None);
+        assert_eq!(folder_problem(&dir.join("a/b")), None);
+        assert!(folder_problem(&file).is_some());
+        assert!(folder_problem(&file.join("sub")).is_some());
+        assert!(folder_problem(Path::new("/proc/figs")).is_some());
+        // The probes leave nothing behind.
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -236,15 +236,10 @@ pub struct Range {
 }
 
 impl Range {
+    /// The N values, without float noise ([`crate::analysis::grid_value`]).
     pub fn values(&self) -> impl Iterator<Item = f64> + '_ {
-        let n = self.count;
-        (0..n).map(move |i| {
-            if n == 1 {
-                self.start
-            } else {
-                self.start + (self.end - self.start) * i as f64 / (n - 1) as f64
-            }
-        })
+        let (a, b, n) = (self.start, self.end, self.count);
+        (0..n).map(move |i| crate::analysis::grid_value(a, b, n, i))
     }
 }
 

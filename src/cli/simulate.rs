@@ -43,12 +43,12 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub impact: ImpactArgs,
     /// Samples CSV: t,x1,dx1,x2,dx2,mode.
-    #[arg(long)]
+    #[arg(long, value_parser = super::output::output_file)]
     pub out: Option<std::path::PathBuf>,
     /// Events CSV: t,kind,x1,dx1,x2,dx2,dx1_before,dx2_before (the last two
     /// only for impacts: the velocities just before; the row's state is the
     /// one just after).
-    #[arg(long)]
+    #[arg(long, value_parser = super::output::output_file)]
     pub events: Option<std::path::PathBuf>,
     /// Print a JSON summary (statistics, final state, events count).
     #[arg(long)]

@@ -5,10 +5,12 @@
 
 pub(super) mod adaptive;
 pub(super) mod classify;
+pub(super) mod grid;
 pub(super) mod regime_map;
 
 pub use adaptive::{refined_map, refined_map_levels, MapLevel, MapResult, MapStrategy};
 pub use classify::classify;
+pub use grid::{grid_value, grid_values};
 pub use regime_map::{
     map_csv, map_header, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress,
     MAX_MAP_CELLS,

@@ -42,11 +42,7 @@ impl Default for MapExtent {
 
 impl MapExtent {
     fn axis((a, b, n): (f64, f64, usize), i: usize) -> f64 {
-        if n <= 1 {
-            a
-        } else {
-            a + (b - a) * i as f64 / (n - 1) as f64
-        }
+        super::grid::grid_value(a, b, n, i)
     }
     pub fn v_at(&self, i: usize) -> f64 {
         Self::axis(self.v, i)

@@ -134,10 +134,10 @@ impl StudyParams {
 #[derive(Debug, Clone, Default, Args)]
 pub struct OutputArgs {
     /// Write the CSV here (default: stdout, unless --json).
-    #[arg(long)]
+    #[arg(long, value_parser = super::super::output::output_file)]
     pub out: Option<PathBuf>,
     /// Draw the study's figure into this PNG file.
-    #[arg(long)]
+    #[arg(long, value_parser = super::super::output::output_file)]
     pub png: Option<PathBuf>,
     /// Print JSON on stdout (an object for one point, an array for a sweep).
     #[arg(long)]

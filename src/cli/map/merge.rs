@@ -1,0 +1,243 @@
+//! `map merge`: joins the tile files of `map --tile I/N` into the map one
+//! run writes, byte for byte, after checking that they are the N tiles of
+//! one map, each once, each holding exactly its cells with sane values.
+
+use std::path::{Path, PathBuf};
+
+use crate::analysis::{self, map_header, MapCell, MapClass, MapExtent, Regime};
+
+use super::tile::{tile_rows, TileInfo};
+use super::CliError;
+use crate::cli::output::{check_outputs, write_file};
+
+/// One tile file, checked.
+struct Tile {
+    path: PathBuf,
+    tile: (usize, usize),
+    info: TileInfo,
+    /// Its data lines, as written.
+    lines: Vec<String>,
+}
+
+/// A refusal naming the file (exit code 2).
+fn bad(path: &Path, why: impl std::fmt::Display) -> CliError {
+    CliError::Usage(format!("{}: {why}", path.display()))
+}
+
+/// The header a map of `method` has.
+fn header_of(method: &str) -> String {
+    let h = map_header();
+    if method == "adaptive" {
+        h + ",computed"
+    } else {
+        h
+    }
+}
+
+fn read_tile(path: &Path) -> Result<Tile, CliError> {
+    // A tile that cannot be read is the caller's mistake (exit code 2).
+    let text =
+        std::fs::read_to_string(path).map_err(|e| bad(path, format!("cannot read it: {e}")))?;
+    let mut lines = text.lines();
+    let (tile, info) = lines.next().and_then(TileInfo::parse).ok_or_else(|| {
+        bad(
+            path,
+            "not a tile of `stickslip map --tile I/N` (its first line should be \
+                 `# stickslip map --tile I/N {...}`)",
+        )
+    })?;
+    let header = header_of(&info.method);
+    if lines.next() != Some(header.as_str()) {
+        return Err(bad(path, format!("line 2 should be the header `{header}`")));
+    }
+    let grid = MapExtent {
+        v: info.v,
+        mu: info.mu,
+    };
+    let rows = tile_rows(tile, info.mu.2);
+    let nv = info.v.2;
+    let cols = header.split(',').count();
+    let lines: Vec<String> = lines.map(str::to_string).collect();
+    let want = nv * rows.len();
+    if lines.len() != want {
+        return Err(bad(
+            path,
+            format!(
+                "tile {}/{} of a {nv} x {} map should hold {want} cells, it holds {}",
+                tile.0,
+                tile.1,
+                info.mu.2,
+                lines.len()
+            ),
+        ));
+    }
+    for (k, line) in lines.iter().enumerate() {
+        let at = (grid.v_at(k % nv), grid.mu_at(rows.start + k / nv));
+        check_row(line, at, cols).map_err(|why| bad(path, format!("line {}: {why}", k + 3)))?;
+    }
+    Ok(Tile {
+        path: path.to_path_buf(),
+        tile,
+        info,
+        lines,
+    })
+}
+
+/// Checks one data line: the grid point it should hold, a known regime,
+/// a positive period or none, finite figures (NaN only in a failed cell).
+fn check_row(line: &str, (v, mu): (f64, f64), cols: usize) -> Result<(), String> {
+    let f: Vec<&str> = line.split(',').collect();
+    if f.len() != cols {
+        return Err(format!("`{line}` has {} columns, not {cols}", f.len()));
+    }
+    let num = |s: &str| s.parse::<f64>().ok();
+    if num(f[0]) != Some(v) || num(f[1]) != Some(mu) {
+        return Err(format!(
+            "holds the cell (v, mu) = ({}, {}) where the grid has ({v}, {mu}): \
+             a cell duplicated, missing or from another map",
+            f[0], f[1]
+        ));
+    }
+    if Regime::parse(f[2]).is_none() {
+        return Err(format!("unknown regime `{}`", f[2]));
+    }
+    if !f[3].is_empty() && !num(f[3]).is_some_and(|p| p.is_finite() && p > 0.0) {
+        return Err(format!("the period `{}` is not a positive number", f[3]));
+    }
+    let failed = f[6] == MapClass::Failed.label();
+    for (name, s) in [("min_y", f[4]), ("stick_fraction", f[5])] {
+        match num(s) {
+            Some(x) if x.is_finite() => {}
+            Some(x) if x.is_nan() && failed => {}
+            _ => return Err(format!("{name} `{s}` is not a finite number")),
+        }
+    }
+    if cols > 7 && !matches!(f[7], "true" | "false") {
+        return Err(format!("computed `{}` is not true or false", f[7]));
+    }
+    Ok(())
+}
+
+/// The cell a checked data line shows (for the PNG): the CSV's `detail`
+/// is the class label, so it is turned back into a detail of that class.
+fn cell_of(line: &str) -> Option<MapCell> {
+    let f: Vec<&str> = line.split(',').collect();
+    let num = |s: &str| s.parse::<f64>().ok();
+    let regime = Regime::parse(f.get(2)?)?;
+    let kind = *f.get(6)?;
+    let detail = MapClass::all()
+        .into_iter()
+        .find(|c| regime == Regime::Other && c.label() == kind)
+        .map(|c| match c {
+            MapClass::Failed => "analysis failed".to_string(),
+            MapClass::SlipCrossing => "slip cycle crossing y = 0".to_string(),
+            _ => kind.to_string(),
+        })
+        .unwrap_or_default();
+    Some(MapCell {
+        v: num(f[0])?,
+        mu: num(f[1])?,
+        regime,
+        detail,
+        period: f.get(3).and_then(|s| num(s)),
+        min_y: num(f.get(4)?)?,
+        stick_fraction: num(f.get(5)?)?,
+    })
+}
+
+/// Checks that the tiles are tiles 1..=N of one map, each once, and puts
+/// them in order.
+fn in_order(tiles: Vec<Tile>) -> Result<Vec<Tile>, CliError> {
+    let first = &tiles[0];
+    let n = first.tile.1;
+    for t in &tiles[1..] {
+        if t.tile.1 != n {
+            return Err(bad(
+                &t.path,
+                format!(
+                    "tile {}/{} of a map in {} tiles, but {} is a tile of {n}",
+                    t.tile.0,
+                    t.tile.1,
+                    t.tile.1,
+                    first.path.display()
+                ),
+            ));
+        }
+        if t.info != first.info {
+            return Err(bad(
+                &t.path,
+                format!(
+                    "a tile of another map than {} ({})",
+                    first.path.display(),
+                    t.info.difference(&first.info)
+                ),
+            ));
+        }
+    }
+    let mut slots: Vec<Option<Tile>> = (0..n).map(|_| None).collect();
+    for t in tiles {
+        let i = t.tile.0 - 1;
+        if let Some(other) = &slots[i] {
+            return Err(bad(
+                &t.path,
+                format!("tile {}/{n}, as is {}", i + 1, other.path.display()),
+            ));
+        }
+        slots[i] = Some(t);
+    }
+    let missing: Vec<String> = slots
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.is_none())
+        .map(|(i, _)| format!("{}/{n}", i + 1))
+        .collect();
+    if !missing.is_empty() {
+        let (tiles, are) = match missing.len() {
+            1 => ("tile", "is"),
+            _ => ("tiles", "are"),
+        };
+        return Err(CliError::Usage(format!(
+            "{tiles} {} of the map {are} missing (a map in {n} tiles needs all of them)",
+            missing.join(", ")
+        )));
+    }
+    Ok(slots.into_iter().flatten().collect())
+}
+
+/// `map merge TILES --out F [--png P]`.
+pub fn merge(paths: &[PathBuf], out: &Path, png: Option<&Path>) -> Result<(), CliError> {
+    check_outputs(&[("--out", Some(out)), ("--png", png)], &[])?;
+    let tiles = paths
+        .iter()
+        .map(|p| read_tile(p))
+        .collect::<Result<Vec<_>, _>>()?;
+    if tiles.is_empty() {
+        return Err(CliError::Usage("map merge needs the tile files".into()));
+    }
+    let tiles = in_order(tiles)?;
+    let info = tiles[0].info.clone();
+    let mut csv = header_of(&info.method) + "\n";
+    for line in tiles.iter().flat_map(|t| &t.lines) {
+        csv += line;
+        csv += "\n";
+    }
+    write_file(out, &csv)?;
+    if let Some(path) = png {
+        let cells: Vec<MapCell> = tiles
+            .iter()
+            .flat_map(|t| t.lines.iter().filter_map(|l| cell_of(l)))
+            .collect();
+        let opts = analysis::AnalysisOptions {
+            impact: info.impact,
+            ..analysis::AnalysisOptions::default()
+        };
+        super::draw_png(path, &info.params, &cells, &opts)?;
+    }
+    eprintln!(
+        "map merge: {} tiles, {} rows of {} cells",
+        tiles.len(),
+        info.mu.2,
+        info.v.2
+    );
+    Ok(())
+}

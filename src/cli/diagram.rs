@@ -50,7 +50,7 @@ pub struct DiagramArgs {
     #[arg(long, value_parser = parse_tile)]
     pub tile: Option<(usize, usize)>,
     /// Write the CSV here instead of stdout.
-    #[arg(long)]
+    #[arg(long, value_parser = super::output::output_file)]
     pub out: Option<PathBuf>,
     /// Draw the diagram as a PNG: dots per value (blue up, red down) over
     /// a band of each value's class on the section.

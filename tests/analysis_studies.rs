@@ -5,7 +5,9 @@ use std::f64::consts::TAU;
 use stickslip::analysis::studies::lobes::count_lobes;
 use stickslip::analysis::studies::modes::{linear_modes, ModeKind};
 use stickslip::analysis::studies::modulation::measure as modulation;
-use stickslip::analysis::studies::settle::{cycle_envelope, measure as settled};
+use stickslip::analysis::studies::settle::{
+    cycle_envelope, measure as settled, measure_grouped as grouped,
+};
 use stickslip::analysis::studies::signal::{envelope, lag_and_ratio, spectrum};
 use stickslip::analysis::studies::spectrum::motion_period;
 use stickslip::analysis::studies::{periodicity, Periodicity};
@@ -161,16 +163,53 @@ fn period_detector_on_the_logistic_map() {
 fn motion_period_counts_cycles_not_only_returns() {
     let sections: Vec<f64> = (0..20).map(|i| 1.0 + 0.3 * i as f64).collect();
     let sticks: Vec<f64> = (0..40).map(|i| 1.05 + 0.15 * i as f64).collect();
-    let m = motion_period(&sections, 1, &sticks).unwrap();
-    assert_eq!((m.returns, m.cycles), (1, 2));
+    let m = motion_period(&sections, 1, &sticks, &[]).unwrap();
+    assert_eq!((m.returns, m.cycles, m.impacts), (1, 2, 0));
     assert!((m.seconds - 0.3).abs() < 1e-12, "{}", m.seconds);
     // Period-2 in returns with one stick per return: still 2 cycles, 0.6 s.
-    let m = motion_period(&sections, 2, &sticks[..20]).map(|m| m.cycles);
+    let m = motion_period(&sections, 2, &sticks[..20], &[]).map(|m| m.cycles);
     assert_eq!(m, Some(2));
-    let slip_only = motion_period(&sections, 3, &[]).unwrap();
+    let slip_only = motion_period(&sections, 3, &[], &[]).unwrap();
     assert_eq!(slip_only.cycles, 3);
     assert!((slip_only.seconds - 0.9).abs() < 1e-12);
-    assert_eq!(motion_period(&sections[..2], 2, &sticks), None);
+    assert_eq!(motion_period(&sections[..2], 2, &sticks, &[]), None);
+}
+
+/// An impacting orbit that never sticks, one blow per 0.9 s period and
+/// three section returns in it (the blows reverse the body): one orbit,
+/// period-1 with one impact per period, not period-3.
+#[test]
+fn impacting_motion_is_one_orbit_with_its_impacts() {
+    let sections: Vec<f64> = (0..20).map(|i| 1.0 + 0.3 * i as f64).collect();
+    let impacts: Vec<f64> = (0..7).map(|i| 1.1 + 0.9 * i as f64).collect();
+    let m = motion_period(&sections, 3, &[], &impacts).unwrap();
+    assert_eq!((m.returns, m.cycles, m.impacts), (3, 1, 1));
+    assert!((m.seconds - 0.9).abs() < 1e-12, "{}", m.seconds);
+}
+
+/// Cycles whose amplitudes repeat 1.0, 0.5, 0.7 (what impacts within a
+/// period do to the crossings of x1' = 0) never hold one amplitude, but
+/// their 3-cycle envelope holds 1.0; growing first as 1 - e^(-t), it is
+/// settled (within 5%) where the largest of three reaches 0.95, t = ln 20
+/// (to the 0.1 s spacing of the cycles).
+#[test]
+fn differing_cycles_settle_by_their_envelope() {
+    let pattern = [1.0, 0.5, 0.7];
+    let cycles: Vec<_> = (0..300)
+        .map(|i| {
+            let t = 0.1 * i as f64;
+            stickslip::analysis::studies::settle::Cycle {
+                t,
+                amplitude: pattern[i % 3] * (1.0 - (-t).exp()),
+            }
+        })
+        .collect();
+    assert!(settled(&cycles, 0.95, 3.0, 0.02).is_none());
+    let (s, k) = grouped(&cycles, 0.95, 3.0, 0.02).unwrap();
+    assert_eq!(k, 3);
+    assert!((s.steady_amplitude - 1.0).abs() < 1e-3, "{s:?}");
+    let expect = 20f64.ln();
+    assert!((s.settling_time - expect).abs() <= 0.3, "{s:?} vs {expect}");
 }
 
 /// (1 + m cos(W t)) cos(w t): the depth is m times the attenuation of the

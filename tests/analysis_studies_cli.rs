@@ -205,3 +205,133 @@ fn figures_fig3_is_curves_png() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A settle sweep through v = 0 (no slipping equilibrium for a belt at
+/// rest): that point is a row with its note, the others are answered, and
+/// the sweep exits 0.
+#[test]
+fn settle_sweep_keeps_the_points_that_answer() {
+    let (code, out, err) = run(&["study", "settle", "--v", "0:1:3"]);
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<&str> = out.lines().skip(1).collect();
+    assert_eq!(rows.len(), 3, "{out}");
+    assert!(rows[0].contains("belt at rest"), "{}", rows[0]);
+    for r in &rows[1..] {
+        let f: Vec<&str> = r.split(',').collect();
+        assert!(f[5].parse::<f64>().is_ok(), "{r}");
+    }
+}
+
+/// `--steps` and `--down` set the continuation: without `--continue` they
+/// are refused, named; `--continue` does not take the impacts.
+#[test]
+fn continuation_flags_need_continue() {
+    for (args, says) in [
+        (
+            &["study", "spectrum", "--steps", "5"][..],
+            "--steps sets the continuation and needs --continue",
+        ),
+        (&["study", "spectrum", "--down"], "--down sets"),
+        (
+            &["study", "spectrum", "--steps", "5", "--down"],
+            "--steps and --down set",
+        ),
+        (
+            &[
+                "study",
+                "spectrum",
+                "--continue",
+                "mu",
+                "--impact-gap",
+                "0.03",
+            ],
+            "--impact-gap",
+        ),
+        (
+            &["study", "spectrum", "--continue", "mu", "--steps", "0"],
+            "--steps must lie in 1..=2000",
+        ),
+    ] {
+        let (code, out, err) = run(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(out.is_empty(), "{out}");
+    }
+}
+
+/// `--continue gamma --steps 200` from the default point: the branch up to
+/// where it ended is the CSV (exit 0), and stderr names the parameter as
+/// the user writes it and says where and why the branch ended. At v 2.5,
+/// mu 0.2 there is no cycle: it says the attractor is the stable
+/// equilibrium, at which point, and prints no branch.
+#[test]
+fn continuation_says_where_it_ended() {
+    let (code, out, err) = run(&["study", "spectrum", "--continue", "gamma", "--steps", "200"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("continuing the cycle in gamma (--continue gamma, 200 steps)"),
+        "{err}"
+    );
+    assert!(!err.contains("Gamma"), "{err}");
+    assert!(
+        err.contains("the branch ended after ") && err.contains(" of 200 points, at gamma = "),
+        "{err}"
+    );
+    let rows = out.lines().count() - 1;
+    assert!(rows > 1 && rows < 200, "{out}");
+    let (code, out, err) = run(&[
+        "study",
+        "spectrum",
+        "--v",
+        "2.5",
+        "--mu",
+        "0.2",
+        "--continue",
+        "mu",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("--continue mu at v = 2.5, mu = 0.2") && err.contains("stable equilibrium"),
+        "{err}"
+    );
+    assert!(out.is_empty(), "{out}");
+}
+
+/// The studies take the impact flags of `classify`. At the impact-regime
+/// point the spectrum study's period is classify's impact-1 period within
+/// 1e-5 s (tests/analysis_studies_effects.rs says why), with one impact
+/// per period; settle, modes, lobes and modulation answer with them too.
+#[test]
+fn studies_take_the_impact_flags() {
+    let imp = [
+        "--v",
+        "1",
+        "--mu",
+        "0.3",
+        "--impact-gap",
+        "0.03",
+        "--restitution",
+        "0.5",
+    ];
+    let json = |args: &[&str]| -> serde_json::Value {
+        let (code, out, err) = run(&[args, &imp[..], &["--json"]].concat());
+        assert_eq!(code, 0, "{args:?}: {err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let c = json(&["classify"]);
+    assert_eq!(c["regime"], "impact-1", "{c}");
+    let s = json(&["study", "spectrum"]);
+    assert_eq!(s["period"], "period-1", "{s}");
+    assert_eq!(s["impacts_per_period"], 1, "{s}");
+    let (ts, tc) = (
+        s["period_s"].as_f64().unwrap(),
+        c["period"].as_f64().unwrap(),
+    );
+    assert!((ts - tc).abs() < 1e-5, "{ts} vs {tc}");
+    for study in ["settle", "modes", "lobes", "modulation"] {
+        let r = json(&["study", study]);
+        assert_eq!(r["v"], 1.0, "{study}: {r}");
+    }
+    let l = json(&["study", "lobes"]);
+    assert_eq!(l["period"], "period-1", "{l}");
+}

@@ -58,6 +58,55 @@ fn spectrum_study_runs_from_the_panel() {
     h.get_by_label_contains("6.16 Hz");
 }
 
+/// The impact-regime scene (impacts on: gap 30 mm, r 0.5): Run in the
+/// Studies tab runs the spectrum study with the session's impacts and
+/// says so, before and with the answer. The answer is the impacting orbit
+/// the readout's classification names: period-1 with one impact per
+/// period, the period of shooting on the impact section to the 0.1 ms the
+/// panel shows (the study agrees with it to 1e-5 s,
+/// tests/analysis_studies_effects.rs), not the machine without impacts'
+/// 0.2144 s stick-slip cycle.
+#[test]
+fn studies_run_with_the_sessions_impacts() {
+    let mut h = harness(app("impact-regime"));
+    let said = "with impacts (gap 0.03 m, restitution 0.5)";
+    run_from_panel(&mut h);
+    h.get_by_label_contains(&format!("runs {said}"));
+    let o = h
+        .state()
+        .panels
+        .studies
+        .outcome()
+        .expect("an outcome")
+        .clone();
+    assert!(o.title.ends_with(said), "{}", o.title);
+    assert_eq!(o.effects, said);
+    h.get_by_label(&o.title);
+    let p = h.state().session.params();
+    let law = h
+        .state()
+        .session
+        .requested()
+        .effects
+        .impact
+        .expect("impacts on");
+    let period = match stickslip::analysis::impact_regime(
+        &p,
+        &law,
+        &stickslip::analysis::AnalysisOptions::default(),
+    )
+    .unwrap()
+    {
+        stickslip::analysis::ImpactRegime::Periodic { orbit } => orbit.period,
+        other => panic!("{}", other.label()),
+    };
+    let text = o.summary.join(" ");
+    let shown = format!("period-1, {period:.4} s, 1 impact per period");
+    assert!(text.contains(&shown), "{text} (expected {shown})");
+    assert!(!text.contains("0.2144 s"), "{text}");
+    h.get_by_label_contains(&shown);
+}
+
 /// A gamma sweep of the modes study (0.9 to 1.3, 3 points, beta 0.3): the
 /// lag is plotted per point, and a click on the point at gamma 1.3 sets
 /// gamma = 1.3 in the session (and the simulation takes it).
@@ -195,7 +244,8 @@ fn new_panels_match_their_snapshots() {
         points: 5,
     };
     let p = a.session.params();
-    a.panels.studies.start(&p);
+    let effects = a.session.requested().effects;
+    a.panels.studies.start(&p, &effects);
     assert!(a.panels.studies.worker.wait(WAIT));
     let mut h = rendered(a);
     h.run();

@@ -249,6 +249,9 @@ pub struct CycleProblem {
     pub param: ParamName,
     pub rtol: f64,
     pub t_guess: std::cell::Cell<f64>,
+    /// The parameter value and the error of the last failed return map
+    /// (why the corrector gave up, where the branch ends early).
+    pub last_failure: std::cell::RefCell<Option<(f64, String)>>,
 }
 
 impl CycleProblem {
@@ -260,9 +263,14 @@ impl CycleProblem {
         z: &DVector<f64>,
         lambda: f64,
     ) -> Result<(State, super::shooting::Return, Params), AnalysisError> {
-        let q = self.params(lambda)?;
-        let r = return_map(&q, section_state(z), self.rtol, self.t_guess.get())?;
-        Ok((section_state(z), r, q))
+        let r = self.params(lambda).and_then(|q| {
+            let r = return_map(&q, section_state(z), self.rtol, self.t_guess.get())?;
+            Ok((section_state(z), r, q))
+        });
+        if let Err(e) = &r {
+            self.last_failure.replace(Some((lambda, e.to_string())));
+        }
+        r
     }
 }
 
@@ -317,9 +325,29 @@ pub enum SpecialPoint {
     },
 }
 
+/// A continued branch of cycles, its special points, and why it ended
+/// before the steps asked for (None: it took them all).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Branch {
+    pub points: Vec<BranchPoint>,
+    pub special: Vec<SpecialPoint>,
+    pub stop: Option<BranchStop>,
+}
+
+/// Where and why a branch ended early.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BranchStop {
+    /// The parameter at the last point of the branch.
+    pub last: f64,
+    /// The parameter value that failed, where known.
+    pub at: Option<f64>,
+    pub why: String,
+}
+
 /// Continues a Filippov limit cycle from the orbit through `start` in
 /// `param` from `lambda0` in direction `dir` (+1 or -1); returns the
-/// branch and the special points found on it.
+/// branch and the special points found on it (see [`continue_branch`]
+/// for why it ended).
 pub fn continue_cycles(
     p: &Params,
     param: ParamName,
@@ -329,6 +357,21 @@ pub fn continue_cycles(
     steps: usize,
     opts: &AnalysisOptions,
 ) -> Result<(Vec<BranchPoint>, Vec<SpecialPoint>), AnalysisError> {
+    let b = continue_branch(p, param, start, t_guess, dir, steps, opts)?;
+    Ok((b.points, b.special))
+}
+
+/// [`continue_cycles`], saying where and why the branch ended when it
+/// took fewer than `steps` points: the points up to there are kept.
+pub fn continue_branch(
+    p: &Params,
+    param: ParamName,
+    start: State,
+    t_guess: f64,
+    dir: f64,
+    steps: usize,
+    opts: &AnalysisOptions,
+) -> Result<Branch, AnalysisError> {
     p.validate()?;
     let lambda0 = param.get(p);
     let orbit = crate::analysis::find_orbit(p, start, t_guess, opts)?;
@@ -337,6 +380,7 @@ pub fn continue_cycles(
         param,
         rtol: opts.rtol,
         t_guess: std::cell::Cell::new(orbit.period),
+        last_failure: Default::default(),
     };
     let x = orbit.x0;
     let z0 = DVector::from_vec(vec![x[0], x[2], x[3], lambda0]);
@@ -354,23 +398,44 @@ pub fn continue_cycles(
         points: steps,
         chord: None,
     };
-    let zs = trace(&prob, z0, d.clone(), d, &w, control, &mut |_| true);
+    // A failure the corrector recovered from is not why the branch ends.
+    let mut accepted = |_: &DVector<f64>| {
+        prob.last_failure.take();
+        true
+    };
+    let zs = trace(&prob, z0, d.clone(), d, &w, control, &mut accepted);
     if zs.is_empty() {
         return Err(AnalysisError::NoConvergence {
             what: "cycle continuation",
             why: "the first point did not converge".into(),
         });
     }
-    let mut branch = Vec::new();
+    let mut branch: Vec<BranchPoint> = Vec::new();
+    let mut stop = None;
     for z in &zs {
+        let end = |why: String| BranchStop {
+            last: branch.last().map_or(lambda0, |b| b.lambda),
+            at: Some(z[3]),
+            why,
+        };
         let q = prob.params(z[3])?;
         // The branch shrank onto the equilibrium (a Hopf point): no cycle beyond.
         if super::shooting::at_equilibrium(&q, &section_state(z)) {
+            stop = Some(end(
+                "the cycle shrank onto the equilibrium (a Hopf point): no cycle beyond".into(),
+            ));
             break;
         }
-        let r = return_map(&q, section_state(z), opts.rtol, prob.t_guess.get())?;
+        let r = match return_map(&q, section_state(z), opts.rtol, prob.t_guess.get()) {
+            Ok(r) => r,
+            Err(e) => {
+                stop = Some(end(e.to_string()));
+                break;
+            }
+        };
         let dp = map_jacobian(&q, &r);
         if dp.iter().any(|v| !v.is_finite()) {
+            stop = Some(end("the return map's Jacobian is not finite".into()));
             break;
         }
         let mut mm: Vec<Complex64> = dp.complex_eigenvalues().iter().copied().collect();
@@ -384,7 +449,28 @@ pub fn continue_cycles(
             min_y: r.min_y,
         });
     }
-    Ok((branch.clone(), special_points(&branch)))
+    if stop.is_none() && branch.len() < steps {
+        // The corrector gave up: say on what, if a return map failed.
+        let last = branch.last().map_or(lambda0, |b| b.lambda);
+        stop = Some(match prob.last_failure.take() {
+            Some((at, why)) => BranchStop {
+                last,
+                at: Some(at),
+                why: format!("the corrector failed: {why}"),
+            },
+            None => BranchStop {
+                last,
+                at: None,
+                why: "the corrector did not converge, even with the shortest step".into(),
+            },
+        });
+    }
+    let special = special_points(&branch);
+    Ok(Branch {
+        points: branch,
+        special,
+        stop,
+    })
 }
 
 fn special_points(branch: &[BranchPoint]) -> Vec<SpecialPoint> {

@@ -6,6 +6,6 @@ pub(super) mod continuation;
 pub(super) mod shooting;
 pub(super) mod smooth;
 
-pub use continuation::{continue_cycles, BranchPoint, SpecialPoint};
+pub use continuation::{continue_branch, continue_cycles, BranchPoint, SpecialPoint};
 pub use shooting::{find_orbit, PeriodicOrbit};
 pub use smooth::{slip_cycle, SlipCycle};

@@ -20,6 +20,7 @@ use crate::model::Params;
 
 use super::super::AnalysisError;
 use super::poincare::{periodicity, Periodicity};
+use super::spectrum::motion_period;
 use super::steady::{record_from_start, RunSpec};
 
 /// Settings of the lobe counter.
@@ -168,31 +169,40 @@ pub struct LobesResult {
     pub body: Vec<(f64, f64)>,
 }
 
-/// The lobes study at `p`, from the machine's start.
+impl LobesResult {
+    /// The row of a point without an answer: the parameters, the
+    /// threshold asked for and why.
+    pub fn unanswered(p: &Params, threshold: f64, why: String) -> Self {
+        Self {
+            v: p.v,
+            mu: p.mu,
+            beta: p.beta(),
+            gamma: p.gamma(),
+            lobes: None,
+            symmetric: None,
+            asymmetry: None,
+            small_loops: None,
+            floor_gamma: p.gamma().floor().max(0.0) as u64,
+            period: String::new(),
+            threshold,
+            note: why,
+            portrait: vec![],
+            body: vec![],
+        }
+    }
+}
+
+/// The lobes study at `p`, from the machine's start, with the impacts of
+/// `o.run` if any.
 pub fn lobes(p: &Params, o: &LobeOptions) -> Result<LobesResult, AnalysisError> {
-    if !(o.threshold >= 0.0 && o.threshold < 1.0) {
+    if !(o.threshold > 0.0 && o.threshold < 1.0) {
         return Err(AnalysisError::Setting {
             name: "threshold",
-            why: "must lie in [0, 1)".into(),
+            why: "must lie in (0, 1)".into(),
         });
     }
     let trace = record_from_start(p, &o.run)?;
-    let mut r = LobesResult {
-        v: p.v,
-        mu: p.mu,
-        beta: p.beta(),
-        gamma: p.gamma(),
-        lobes: None,
-        symmetric: None,
-        asymmetry: None,
-        small_loops: None,
-        floor_gamma: p.gamma().floor().max(0.0) as u64,
-        period: String::new(),
-        threshold: o.threshold,
-        note: String::new(),
-        portrait: vec![],
-        body: vec![],
-    };
+    let mut r = LobesResult::unanswered(p, o.threshold, String::new());
     let secs = &trace.sections;
     let size = trace
         .x
@@ -206,7 +216,14 @@ pub fn lobes(p: &Params, o: &LobeOptions) -> Result<LobesResult, AnalysisError> 
         .map(|(_, x)| [x[0], x[2], x[3] / p.omega1()])
         .collect();
     let per = periodicity(&pts, 1e-3 * (size.1 - size.0).max(1e-9), 16);
-    r.period = per.to_string();
+    let times: Vec<f64> = secs.iter().map(|(t, _)| *t).collect();
+    r.period = match per {
+        // Named as the spectrum study names it (stick-slip cycles, or one
+        // impacting orbit however many crossings its blows add).
+        Periodicity::Period(k) => motion_period(&times, k, &trace.stick_times, &trace.impact_times)
+            .map_or_else(|| per.to_string(), |m| format!("period-{}", m.cycles)),
+        Periodicity::NotPeriodic => per.to_string(),
+    };
     let k = match per {
         Periodicity::Period(k) => k,
         Periodicity::NotPeriodic => {

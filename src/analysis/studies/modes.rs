@@ -102,24 +102,36 @@ pub struct ModesResult {
     pub trace: Trace,
 }
 
-/// The modes study at `p`, from the machine's start after `spec.transient`.
+impl ModesResult {
+    /// The row of a point without an answer: the parameters, the linear
+    /// modes and why.
+    pub fn unanswered(p: &Params, why: String) -> Self {
+        Self {
+            v: p.v,
+            mu: p.mu,
+            beta: p.beta(),
+            gamma: p.gamma(),
+            phase_lag_deg: None,
+            amplitude_ratio: None,
+            mode: None,
+            freq_hz: None,
+            linear_modes: linear_modes(p),
+            nearest_linear_mode: None,
+            note: why,
+            trace: Trace::default(),
+        }
+    }
+}
+
+/// The modes study at `p`, from the machine's start after `spec.transient`,
+/// with the impacts of `spec` if any.
 pub fn modes(p: &Params, spec: &RunSpec) -> Result<ModesResult, AnalysisError> {
     let trace = record_from_start(p, spec)?;
     let (x1, x2) = (trace.component(0), trace.component(2));
     let lin = linear_modes(p);
     let mut r = ModesResult {
-        v: p.v,
-        mu: p.mu,
-        beta: p.beta(),
-        gamma: p.gamma(),
-        phase_lag_deg: None,
-        amplitude_ratio: None,
-        mode: None,
-        freq_hz: None,
-        linear_modes: lin,
-        nearest_linear_mode: None,
-        note: String::new(),
         trace,
+        ..ModesResult::unanswered(p, String::new())
     };
     // A body stuck to the belt throughout (y = x1' + v = 0) has no mode:
     // its x1 only follows the belt.

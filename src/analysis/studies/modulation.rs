@@ -113,23 +113,31 @@ pub struct ModulationResult {
     pub trace: Trace,
 }
 
-/// The modulation study at `p`, from the machine's start.
+impl ModulationResult {
+    /// The row of a point without an answer: only the parameters and why.
+    pub fn unanswered(p: &Params, why: String) -> Self {
+        Self {
+            v: p.v,
+            mu: p.mu,
+            beta: p.beta(),
+            gamma: p.gamma(),
+            depth: None,
+            mod_freq_hz: None,
+            carrier_hz: None,
+            mean_envelope: None,
+            note: why,
+            envelope: vec![],
+            trace: Trace::default(),
+        }
+    }
+}
+
+/// The modulation study at `p`, from the machine's start, with the
+/// impacts of `o.run` if any.
 pub fn modulation(p: &Params, o: &ModulationOptions) -> Result<ModulationResult, AnalysisError> {
     let trace = record_from_start(p, &o.run)?;
     let x1 = trace.component(1);
-    let mut r = ModulationResult {
-        v: p.v,
-        mu: p.mu,
-        beta: p.beta(),
-        gamma: p.gamma(),
-        depth: None,
-        mod_freq_hz: None,
-        carrier_hz: None,
-        mean_envelope: None,
-        note: String::new(),
-        envelope: vec![],
-        trace: Trace::default(),
-    };
+    let mut r = ModulationResult::unanswered(p, String::new());
     if x1.iter().map(|v| v.abs()).fold(0.0, f64::max) < 1e-6 {
         r.note = "no oscillation at steady state (equilibrium)".into();
         r.trace = trace;

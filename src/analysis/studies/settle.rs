@@ -8,14 +8,25 @@
 //! (relative) of its mean for `hold` seconds; that mean is the steady
 //! amplitude. The settling time is the time from which on the envelope
 //! stays within `fraction` .. `2 - fraction` of the steady amplitude (for
-//! a growing oscillation: when it first reaches `fraction` of it).
+//! a growing oscillation: when it first reaches `fraction` of it). A
+//! motion whose cycles differ from one another (impacts add crossings of
+//! x1' = 0 within a period; a period-doubled cycle alternates) is read by
+//! its k-cycle envelope, the largest amplitude of the last k cycles, with
+//! the smallest k up to [`MAX_GROUP`] that holds still.
+//!
+//! Time limit. Unless given, it is [`LIMIT_FACTOR`] times the linear
+//! estimate ln(2 v / A_0) / Re(lambda) (a stick-slip cycle's x1' swings
+//! by about v either way, so 2 v bounds the steady amplitude from above),
+//! within [[`LIMIT_FLOOR`], [`LIMIT_CAP`]] s: at v 2.0, mu 0.3 the
+//! motion settles at 288 s, past the 120 s that used to be the limit.
 
 use nalgebra::{Complex, Matrix4, Vector4};
 use serde::Serialize;
 
-use crate::model::Params;
-use crate::sim::effects::Effects;
+use crate::model::{ImpactLaw, Params};
 use crate::sim::{Observer, Sample, SceneSimulator, SimConfig, Tolerance};
+
+use super::steady::effects_of;
 
 use super::super::{equilibrium, AnalysisError};
 
@@ -26,8 +37,9 @@ pub struct SettleOptions {
     pub perturbation: f64,
     /// Fraction of the steady amplitude that counts as settled.
     pub fraction: f64,
-    /// Time limit of the simulation (s).
-    pub t_max: f64,
+    /// Time limit of the simulation (s); None: from the linear estimate
+    /// (see the module docs).
+    pub t_max: Option<f64>,
     /// How long the envelope must hold still to count as steady (s).
     pub hold: f64,
     /// Relative band the envelope must hold within.
@@ -35,6 +47,31 @@ pub struct SettleOptions {
     pub rtol: f64,
     /// Sample step of x1' (s).
     pub dt: f64,
+    /// The impacts of the striker on the body (None: no impacts).
+    pub impact: Option<ImpactLaw>,
+}
+
+/// The derived time limit is this many times the linear estimate.
+pub const LIMIT_FACTOR: f64 = 3.0;
+/// The least derived time limit (s): what the limit was before it was derived.
+pub const LIMIT_FLOOR: f64 = 120.0;
+/// The largest derived time limit (s): next to the Hopf curve Re(lambda)
+/// goes to 0 and the estimate grows without bound; an hour of motion
+/// costs about a second to simulate.
+pub const LIMIT_CAP: f64 = 3600.0;
+/// The most cycles a k-cycle envelope spans.
+pub const MAX_GROUP: usize = 8;
+
+/// The derived time limit for a leading eigenvalue with real part
+/// `growth` (1/s) that the nudge gives an x1' amplitude `a0` (m/s), at
+/// belt speed `v` (see the module docs).
+pub fn derived_limit(growth: f64, a0: f64, v: f64) -> f64 {
+    let estimate = (2.0 * v / a0).ln() / growth;
+    if estimate.is_finite() && estimate > 0.0 {
+        (LIMIT_FACTOR * estimate).clamp(LIMIT_FLOOR, LIMIT_CAP)
+    } else {
+        LIMIT_FLOOR
+    }
 }
 
 impl Default for SettleOptions {
@@ -42,11 +79,12 @@ impl Default for SettleOptions {
         Self {
             perturbation: 1e-4,
             fraction: 0.95,
-            t_max: 120.0,
+            t_max: None,
             hold: 3.0,
             steady_tol: 0.02,
             rtol: 1e-8,
             dt: 1e-3,
+            impact: None,
         }
     }
 }
@@ -65,17 +103,25 @@ impl SettleOptions {
         if !(self.fraction > 0.0 && self.fraction < 1.0) {
             return bad("fraction", "must lie in (0, 1)");
         }
-        if !(self.t_max.is_finite() && self.t_max > 0.0 && self.t_max <= 1e4) {
-            return bad("t-max", "must lie in (0, 1e4] s");
+        if let Some(t) = self.t_max {
+            if !(t.is_finite() && t > 0.0 && t <= 1e4) {
+                return bad("t-max", "must lie in (0, 1e4] s");
+            }
         }
-        if !(self.hold.is_finite() && self.hold > 0.0 && self.hold < self.t_max) {
+        // The derived limit is at least LIMIT_FLOOR.
+        let t_max = self.t_max.unwrap_or(LIMIT_FLOOR);
+        if !(self.hold.is_finite() && self.hold > 0.0 && self.hold < t_max) {
             return bad("hold", "must be positive and shorter than the time limit");
         }
         if !(self.steady_tol > 0.0 && self.steady_tol < 1.0) {
             return bad("steady-tol", "must lie in (0, 1)");
         }
-        if !(self.dt.is_finite() && self.dt > 0.0 && self.t_max / self.dt <= 2e7) {
+        let most = self.t_max.unwrap_or(LIMIT_CAP);
+        if !(self.dt.is_finite() && self.dt > 0.0 && most / self.dt <= 2e7) {
             return bad("dt", "must be positive with t_max / dt <= 2e7");
+        }
+        if let Some(law) = &self.impact {
+            law.validate()?;
         }
         Ok(())
     }
@@ -150,6 +196,29 @@ pub fn measure(cycles: &[Cycle], fraction: f64, hold: f64, steady_tol: f64) -> O
     })
 }
 
+/// [`measure`] of the k-cycle envelope (the largest amplitude of the
+/// last k cycles) for the smallest k in 1..=[`MAX_GROUP`] that holds
+/// still, and that k.
+pub fn measure_grouped(
+    cycles: &[Cycle],
+    fraction: f64,
+    hold: f64,
+    steady_tol: f64,
+) -> Option<(Settled, usize)> {
+    (1..=MAX_GROUP).find_map(|k| {
+        let grouped: Vec<Cycle> = (k - 1..cycles.len())
+            .map(|i| Cycle {
+                t: cycles[i].t,
+                amplitude: cycles[i + 1 - k..=i]
+                    .iter()
+                    .map(|c| c.amplitude)
+                    .fold(0.0, f64::max),
+            })
+            .collect();
+        measure(&grouped, fraction, hold, steady_tol).map(|s| (s, k))
+    })
+}
+
 /// The study's answer at one parameter point.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SettleResult {
@@ -167,11 +236,36 @@ pub struct SettleResult {
     pub steady_amplitude: Option<f64>,
     /// Linear amplitude of x1' in the leading mode at launch (m/s).
     pub initial_amplitude: Option<f64>,
+    /// The time limit the run had (s): given, or derived (None: not run).
+    pub t_max: Option<f64>,
+    /// Cycles per envelope reading (1, or more where cycles differ).
+    pub envelope_cycles: Option<usize>,
     /// Why a number is missing ("" when all are there).
     pub note: String,
     /// x1' against time from launch (sampled), for Fig. 10.
     #[serde(skip)]
     pub trace: Vec<[f64; 2]>,
+}
+
+impl SettleResult {
+    /// The row of a point without an answer: only the parameters and why.
+    pub fn unanswered(p: &Params, why: String) -> Self {
+        Self {
+            v: p.v,
+            mu: p.mu,
+            beta: p.beta(),
+            gamma: p.gamma(),
+            settling_time: None,
+            growth_rate: None,
+            predicted_time: None,
+            steady_amplitude: None,
+            initial_amplitude: None,
+            t_max: None,
+            envelope_cycles: None,
+            note: why,
+            trace: vec![],
+        }
+    }
 }
 
 /// Amplitude of x1' that the leading mode of `j` carries from the initial
@@ -228,17 +322,8 @@ pub fn settle(p: &Params, o: &SettleOptions) -> Result<SettleResult, AnalysisErr
     let eq = equilibrium(p)?;
     let growth = eq.eigenvalues.first().map(|e| e.re);
     let mut r = SettleResult {
-        v: p.v,
-        mu: p.mu,
-        beta: p.beta(),
-        gamma: p.gamma(),
-        settling_time: None,
         growth_rate: growth,
-        predicted_time: None,
-        steady_amplitude: None,
-        initial_amplitude: None,
-        note: String::new(),
-        trace: vec![],
+        ..SettleResult::unanswered(p, String::new())
     };
     if eq.stable {
         r.note = "equilibrium stable: no self-excitation".into();
@@ -247,14 +332,31 @@ pub fn settle(p: &Params, o: &SettleOptions) -> Result<SettleResult, AnalysisErr
     let j = eq.jacobian;
     let dx = Vector4::new(o.perturbation, 0.0, 0.0, 0.0);
     r.initial_amplitude = leading_mode_amplitude(&j, &dx).map(|(_, a)| a);
+    let t_max = o
+        .t_max
+        .unwrap_or_else(|| match (growth, r.initial_amplitude) {
+            (Some(g), Some(a0)) => derived_limit(g, a0, p.v),
+            _ => LIMIT_FLOOR,
+        });
+    r.t_max = Some(t_max);
     let mut x0 = eq.x;
     x0[0] += o.perturbation;
+    if let Some(law) = o.impact.filter(|l| x0[2] - x0[0] > l.gap) {
+        return Err(AnalysisError::Setting {
+            name: "perturbation",
+            why: format!(
+                "moves the body {} m onto the striker, past the gap {} m",
+                o.perturbation.abs(),
+                law.gap
+            ),
+        });
+    }
     let cfg = SimConfig {
         tol: Tolerance::new(o.rtol),
         output_dt: Some(o.dt),
         ..SimConfig::default()
     };
-    let mut sim = SceneSimulator::new(*p, Effects::default(), x0, cfg)?;
+    let mut sim = SceneSimulator::new(*p, effects_of(o.impact), x0, cfg)?;
     let mut rec = Recorder {
         t: vec![],
         dx1: vec![],
@@ -262,10 +364,10 @@ pub fn settle(p: &Params, o: &SettleOptions) -> Result<SettleResult, AnalysisErr
     // Chunks of a few holds: stop as soon as the envelope has held still.
     let chunk = (2.0 * o.hold).max(2.0);
     let mut settled = None;
-    while sim.t() < o.t_max {
-        sim.advance_to((sim.t() + chunk).min(o.t_max), &mut rec)?;
+    while sim.t() < t_max {
+        sim.advance_to((sim.t() + chunk).min(t_max), &mut rec)?;
         let cycles = cycle_envelope(&rec.t, &rec.dx1);
-        if let Some(s) = measure(&cycles, o.fraction, o.hold, o.steady_tol) {
+        if let Some(s) = measure_grouped(&cycles, o.fraction, o.hold, o.steady_tol) {
             settled = Some(s);
             break;
         }
@@ -279,7 +381,8 @@ pub fn settle(p: &Params, o: &SettleOptions) -> Result<SettleResult, AnalysisErr
         .map(|(t, v)| [*t, *v])
         .collect();
     match settled {
-        Some(s) => {
+        Some((s, k)) => {
+            r.envelope_cycles = Some(k);
             r.settling_time = Some(s.settling_time);
             r.steady_amplitude = Some(s.steady_amplitude);
             if let (Some(g), Some(a0)) = (growth, r.initial_amplitude) {
@@ -289,9 +392,12 @@ pub fn settle(p: &Params, o: &SettleOptions) -> Result<SettleResult, AnalysisErr
             }
         }
         None => {
+            let limit = match o.t_max {
+                Some(t) => format!("{t} s"),
+                None => format!("{t_max:.0} s (the limit derived from the linear estimate)"),
+            };
             r.note = format!(
-                "no steady amplitude within {} s (envelope not within {}% for {} s)",
-                o.t_max,
+                "no steady amplitude within {limit} (envelope not within {}% for {} s)",
                 o.steady_tol * 100.0,
                 o.hold
             );

@@ -9,8 +9,9 @@ use serde::Serialize;
 
 use crate::model::{Mode, ParamName, Params, State};
 
+use super::super::orbits::continue_branch;
 use super::super::{
-    attractor_orbit_for, continue_cycles, AnalysisError, AnalysisOptions, BranchPoint, SpecialPoint,
+    attractor_orbit_for, AnalysisError, AnalysisOptions, BranchPoint, SpecialPoint,
 };
 use super::poincare::{periodicity, Periodicity};
 use super::signal::{spectrum as amplitude_spectrum, Peak, Spectrum};
@@ -64,6 +65,10 @@ pub struct SpectrumResult {
     /// The period in seconds and in section returns (None when not periodic).
     pub period_s: Option<f64>,
     pub section_returns: Option<usize>,
+    /// Impacts per period (None: not periodic, or no impacts asked for).
+    pub impacts_per_period: Option<usize>,
+    /// Impacts per second over the window (None: no impacts asked for).
+    pub impacts_per_second: Option<f64>,
     /// Distinct section points among those recorded.
     pub distinct_section_points: usize,
     pub section_points: usize,
@@ -72,6 +77,32 @@ pub struct SpectrumResult {
     pub spectrum: Vec<(f64, f64)>,
     #[serde(skip)]
     pub trace: Trace,
+}
+
+impl SpectrumResult {
+    /// The row of a point without an answer: only the parameters and why.
+    pub fn unanswered(p: &Params, why: String) -> Self {
+        Self {
+            v: p.v,
+            mu: p.mu,
+            beta: p.beta(),
+            gamma: p.gamma(),
+            resolution_hz: 0.0,
+            window: "hann",
+            peaks: vec![],
+            period: String::new(),
+            period_count: None,
+            period_s: None,
+            section_returns: None,
+            impacts_per_period: None,
+            impacts_per_second: None,
+            distinct_section_points: 0,
+            section_points: 0,
+            note: why,
+            spectrum: vec![],
+            trace: Trace::default(),
+        }
+    }
 }
 
 /// Section points scaled to metres: (x1, x2, x2' / omega1).
@@ -100,9 +131,13 @@ pub struct MotionPeriod {
     pub returns: usize,
     /// The period (s): the mean over the whole periods recorded.
     pub seconds: f64,
-    /// Cycles of the body per period: stick-slip cycles (stick events),
-    /// or section returns for a motion that never sticks.
+    /// Cycles of the body per period: stick-slip cycles (stick events);
+    /// for a motion that never sticks, section returns, or 1 when it
+    /// impacts (an impacting orbit is period-1 with some impacts per
+    /// period, as the classifier names it).
     pub cycles: usize,
+    /// Impacts per period (0 without impacts).
+    pub impacts: usize,
 }
 
 /// The period of a motion whose section points repeat every `returns`
@@ -112,11 +147,15 @@ pub struct MotionPeriod {
 /// below x1' = 0 (beta 0.4, gamma 1.2, v 0.45, mu 1.05 does), so counting
 /// returns alone calls it period-1; counting its two stick events per
 /// period calls it period-2, as the doubling from the parent cycle is.
+/// Why not returns with impacts: a blow can reverse the body, adding
+/// crossings of x1' = 0 within one period (three per period at the
+/// impact-regime scene, whose orbit has one impact per period).
 /// None when fewer than `returns + 1` crossings were recorded.
 pub fn motion_period(
     section_times: &[f64],
     returns: usize,
     stick_times: &[f64],
+    impact_times: &[f64],
 ) -> Option<MotionPeriod> {
     let n = section_times.len();
     if returns == 0 || n < returns + 1 {
@@ -125,20 +164,24 @@ pub fn motion_period(
     let whole = (n - 1) / returns;
     let (t0, t1) = (section_times[n - 1 - whole * returns], section_times[n - 1]);
     let seconds = (t1 - t0) / whole as f64;
-    let sticks = stick_times.iter().filter(|&&t| t >= t0 && t < t1).count();
-    let cycles = if sticks == 0 {
-        returns
-    } else {
-        ((sticks as f64 / whole as f64).round() as usize).max(1)
+    let within = |times: &[f64]| times.iter().filter(|&&t| t >= t0 && t < t1).count();
+    let per_period = |n: usize| (n as f64 / whole as f64).round() as usize;
+    let (sticks, impacts) = (within(stick_times), within(impact_times));
+    let cycles = match (sticks, impacts) {
+        (0, 0) => returns,
+        (0, _) => 1,
+        _ => per_period(sticks).max(1),
     };
     Some(MotionPeriod {
         returns,
         seconds,
         cycles,
+        impacts: per_period(impacts),
     })
 }
 
-/// The spectrum study at `p`, from the machine's start.
+/// The spectrum study at `p`, from the machine's start, with the impacts
+/// of `o.run` if any.
 pub fn spectrum(p: &Params, o: &SpectrumOptions) -> Result<SpectrumResult, AnalysisError> {
     let trace = record_from_start(p, &o.run)?;
     let v = trace.component(1);
@@ -156,7 +199,9 @@ pub fn spectrum(p: &Params, o: &SpectrumOptions) -> Result<SpectrumResult, Analy
     let per = periodicity(&pts, tol, o.max_period);
     let section_times: Vec<f64> = trace.sections.iter().map(|(t, _)| *t).collect();
     let motion = match per {
-        Periodicity::Period(k) => motion_period(&section_times, k, &trace.stick_times),
+        Periodicity::Period(k) => {
+            motion_period(&section_times, k, &trace.stick_times, &trace.impact_times)
+        }
         Periodicity::NotPeriodic => None,
     };
     let mut note = String::new();
@@ -178,6 +223,11 @@ pub fn spectrum(p: &Params, o: &SpectrumOptions) -> Result<SpectrumResult, Analy
         period_count: motion.map(|m| m.cycles),
         period_s: motion.map(|m| m.seconds),
         section_returns: motion.map(|m| m.returns),
+        impacts_per_period: motion.filter(|_| o.run.impact.is_some()).map(|m| m.impacts),
+        impacts_per_second: o
+            .run
+            .impact
+            .map(|_| trace.impact_times.len() as f64 / o.run.window),
         distinct_section_points: distinct(&pts, tol),
         section_points: pts.len(),
         note,
@@ -201,6 +251,19 @@ pub struct DoublingScan {
     /// The same for +1 (folds) and segment changes (sliding bifurcations).
     pub folds: Vec<[f64; 2]>,
     pub sliding: Vec<[f64; 2]>,
+    /// Where and why the branch ended before the steps asked for (None:
+    /// it took them all).
+    pub stopped: Option<ScanStop>,
+}
+
+/// Where a continuation ended early, and why.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ScanStop {
+    /// The parameter at the branch's last point.
+    pub last: f64,
+    /// The parameter value that failed, where known.
+    pub at: Option<f64>,
+    pub why: String,
 }
 
 /// One point of the branch, compactly.
@@ -239,7 +302,7 @@ fn summary(b: &BranchPoint) -> BranchSummary {
 
 /// Continues the attracting cycle at `p` in `param` for `steps` steps in
 /// direction `dir` and reports its bifurcations (the existing detector of
-/// [`continue_cycles`]).
+/// [`continue_branch`]), and where and why the branch ended early.
 pub fn doubling_scan(
     p: &Params,
     param: ParamName,
@@ -254,7 +317,8 @@ pub fn doubling_scan(
         });
     }
     let orbit = attractor_orbit_for(p, opts)?;
-    let (branch, special) = continue_cycles(p, param, orbit.x0, orbit.period, dir, steps, opts)?;
+    let found = continue_branch(p, param, orbit.x0, orbit.period, dir, steps, opts)?;
+    let branch = &found.points;
     let interval = |k: usize| [branch[k - 1].lambda, branch[k].lambda];
     let mut scan = DoublingScan {
         param,
@@ -262,8 +326,13 @@ pub fn doubling_scan(
         period_doublings: vec![],
         folds: vec![],
         sliding: vec![],
+        stopped: found.stop.map(|s| ScanStop {
+            last: s.last,
+            at: s.at,
+            why: s.why,
+        }),
     };
-    for s in special {
+    for s in found.special {
         let (index, name) = match s {
             SpecialPoint::PeriodDoubling { index } => {
                 scan.period_doublings.push(interval(index));

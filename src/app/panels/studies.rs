@@ -3,9 +3,10 @@
 //! of v, mu, beta, gamma, on a background [`Worker`] (newest request only,
 //! progress, cancel). A single run shows the study's own plot; a sweep
 //! plots the study's figure against the swept parameter, and clicking a
-//! point of it sets that parameter in the session. Bad input (no points,
-//! gamma <= 0) and studies without an answer (no steady state within the
-//! time limit) show as an error line.
+//! point of it sets that parameter in the session. The studies run with
+//! the session's effects (the impacts, when switched on), and the panel
+//! says which. Bad input (no points, gamma <= 0) and studies without an
+//! answer (no steady state within the time limit) show as an error line.
 
 use egui::Color32;
 use egui_plot::{Line, Plot, PlotPoints, Points};
@@ -22,7 +23,8 @@ use crate::analysis::studies::RunSpec;
 use crate::analysis::AnalysisError;
 use crate::app::session::Session;
 use crate::app::worker::{Job, Worker};
-use crate::model::{ParamName, Params};
+use crate::model::{ImpactLaw, ParamName, Params};
+use crate::sim::effects::Effects;
 
 /// Most points of a sweep (each is a full study).
 pub const MAX_SWEEP_POINTS: usize = 200;
@@ -122,6 +124,19 @@ pub struct StudyRequest {
     /// One set for a single run, several for a sweep.
     pub params: Vec<Params>,
     pub sweep: Option<ParamName>,
+    /// The impacts of the session's effects (None: off).
+    pub impact: Option<ImpactLaw>,
+}
+
+/// Which effects the studies run with, in words.
+pub fn effects_text(impact: Option<&ImpactLaw>) -> String {
+    match impact {
+        Some(l) => format!(
+            "with impacts (gap {} m, restitution {})",
+            l.gap, l.restitution
+        ),
+        None => "without impacts".into(),
+    }
 }
 
 /// A finished study, ready to draw.
@@ -139,6 +154,8 @@ pub struct StudyOutcome {
     pub summary: Vec<String>,
     /// Why the study has no answer (shown as the error line), if so.
     pub problem: Option<String>,
+    /// The effects the study ran with, in words ([`effects_text`]).
+    pub effects: String,
 }
 
 /// Named curves of a plot.
@@ -168,11 +185,20 @@ fn tail(t: &[f64], x: &[[f64; 4]], span: f64, f: impl Fn(&[f64; 4]) -> f64) -> V
         .collect()
 }
 
-fn run_one(kind: StudyKind, p: &Params) -> Result<PointResult, AnalysisError> {
+fn run_one(
+    kind: StudyKind,
+    p: &Params,
+    impact: Option<ImpactLaw>,
+) -> Result<PointResult, AnalysisError> {
     let fmt = |x: Option<f64>, unit: &str| x.map_or("none".into(), |v| format!("{v:.3} {unit}"));
+    let run = |spec: RunSpec| spec.with_impact(impact);
     Ok(match kind {
         StudyKind::Settle => {
-            let r = settle(p, &SettleOptions::default())?;
+            let o = SettleOptions {
+                impact,
+                ..SettleOptions::default()
+            };
+            let r = settle(p, &o)?;
             PointResult {
                 figure: r.settling_time,
                 text: format!(
@@ -190,7 +216,7 @@ fn run_one(kind: StudyKind, p: &Params) -> Result<PointResult, AnalysisError> {
             }
         }
         StudyKind::Modes => {
-            let r = modes(p, &RunSpec::default())?;
+            let r = modes(p, &run(RunSpec::default()))?;
             let tr = &r.trace;
             PointResult {
                 figure: r.phase_lag_deg,
@@ -212,7 +238,14 @@ fn run_one(kind: StudyKind, p: &Params) -> Result<PointResult, AnalysisError> {
             }
         }
         StudyKind::Spectrum => {
-            let r = spectrum(p, &SpectrumOptions::default())?;
+            let d = SpectrumOptions::default();
+            let r = spectrum(
+                p,
+                &SpectrumOptions {
+                    run: run(d.run),
+                    ..d
+                },
+            )?;
             let fmax = r.peaks.iter().map(|q| q.freq_hz).fold(10.0, f64::max) * 1.5;
             let peaks: Vec<String> = r
                 .peaks
@@ -223,10 +256,14 @@ fn run_one(kind: StudyKind, p: &Params) -> Result<PointResult, AnalysisError> {
             PointResult {
                 figure: r.peaks.first().map(|q| q.freq_hz),
                 text: format!(
-                    "{}, {}; lines {} (resolution {:.3} Hz)",
+                    "{}, {}{}; lines {} (resolution {:.3} Hz)",
                     r.period,
                     r.period_s
                         .map_or("no period".into(), |t| format!("{t:.4} s")),
+                    r.impacts_per_period.map_or(String::new(), |k| format!(
+                        ", {k} impact{} per period",
+                        if k == 1 { "" } else { "s" }
+                    )),
                     peaks.join(", "),
                     r.resolution_hz
                 ),
@@ -246,7 +283,14 @@ fn run_one(kind: StudyKind, p: &Params) -> Result<PointResult, AnalysisError> {
             }
         }
         StudyKind::Lobes => {
-            let r = lobes(p, &LobeOptions::default())?;
+            let d = LobeOptions::default();
+            let r = lobes(
+                p,
+                &LobeOptions {
+                    run: run(d.run),
+                    ..d
+                },
+            )?;
             PointResult {
                 figure: r.lobes.map(|k| k as f64),
                 text: format!(
@@ -272,7 +316,14 @@ fn run_one(kind: StudyKind, p: &Params) -> Result<PointResult, AnalysisError> {
             }
         }
         StudyKind::Modulation => {
-            let r = modulation(p, &ModulationOptions::default())?;
+            let d = ModulationOptions::default();
+            let r = modulation(
+                p,
+                &ModulationOptions {
+                    run: run(d.run),
+                    ..d
+                },
+            )?;
             let tr = &r.trace;
             PointResult {
                 figure: r.depth,
@@ -312,7 +363,7 @@ pub fn run_study(req: StudyRequest, job: &Job) -> Option<Result<StudyOutcome, An
         if job.cancelled() {
             return None;
         }
-        rows.push(run_one(req.kind, p));
+        rows.push(run_one(req.kind, p, req.impact));
         job.progress.done.fetch_add(1, Ordering::Relaxed);
     }
     Some(outcome(&req, rows))
@@ -323,6 +374,7 @@ fn outcome(
     rows: Vec<Result<PointResult, AnalysisError>>,
 ) -> Result<StudyOutcome, AnalysisError> {
     let kind = req.kind;
+    let effects = effects_text(req.impact.as_ref());
     let Some(param) = req.sweep else {
         let r = rows
             .into_iter()
@@ -337,7 +389,7 @@ fn outcome(
             }
         });
         return Ok(StudyOutcome {
-            title: format!("{} at the current parameters", kind.name()),
+            title: format!("{} at the current parameters, {effects}", kind.name()),
             x_label,
             y_label,
             curves,
@@ -345,6 +397,7 @@ fn outcome(
             sweep: None,
             summary: vec![r.text],
             problem,
+            effects,
         });
     };
     let mut points = Vec::new();
@@ -369,7 +422,7 @@ fn outcome(
         )
     });
     Ok(StudyOutcome {
-        title: format!("{} swept in {}", kind.name(), param.name()),
+        title: format!("{} swept in {}, {effects}", kind.name(), param.name()),
         x_label: param.name().into(),
         y_label: kind.figure().into(),
         curves: vec![(kind.figure().into(), points.clone())],
@@ -377,6 +430,7 @@ fn outcome(
         sweep: Some(param),
         summary: vec!["click a point to set the parameter there".into()],
         problem,
+        effects,
     })
 }
 
@@ -420,9 +474,10 @@ impl Panel for StudiesPanel {
 }
 
 impl StudiesPanel {
-    /// Starts the study set up in the panel at `p` (what the Run button
-    /// does); a refused input becomes the error line.
-    pub fn start(&mut self, p: &Params) {
+    /// Starts the study set up in the panel at `p` with the impacts of
+    /// `effects` (what the Run button does with the session's); a refused
+    /// input becomes the error line.
+    pub fn start(&mut self, p: &Params, effects: &Effects) {
         self.error = None;
         let params = if self.sweeping {
             self.sweep.params(p)
@@ -434,6 +489,7 @@ impl StudiesPanel {
                 kind: self.kind,
                 params,
                 sweep: self.sweeping.then_some(self.sweep.param),
+                impact: effects.impact,
             },
             Err(e) => {
                 self.error = Some(e.to_string());
@@ -503,7 +559,7 @@ impl StudiesPanel {
         }
         ui.horizontal(|ui| {
             if ui.button("Run study").clicked() {
-                self.start(&session.params());
+                self.start(&session.params(), &session.requested().effects);
             }
             if self.worker.busy() {
                 if ui.button("Cancel").clicked() {
@@ -519,6 +575,16 @@ impl StudiesPanel {
                 ui.ctx().request_repaint();
             }
         });
+        let effects = session.requested().effects;
+        ui.small(format!(
+            "runs {}{}",
+            effects_text(effects.impact.as_ref()),
+            if effects.striker {
+                ""
+            } else {
+                ", with the striker (the studies need it; the scene has it off)"
+            }
+        ));
         if let Some(e) = self.error_line() {
             ui.colored_label(colour(crate::theme::ERROR), e);
         }

@@ -7,11 +7,14 @@ use clap::Args;
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::analysis::studies::steady::transient_for;
+use crate::analysis::studies::RunSpec;
+use crate::analysis::AnalysisError;
 use crate::model::{ParamName, Params};
 use crate::table::csv_text;
 
 use super::super::output::{print, write_file};
-use super::super::{parse_range, BodyArgs, CliError, Range};
+use super::super::{parse_range, BodyArgs, CliError, ImpactArgs, Range};
 
 /// A flag value: one number or a sweep `A:B:N`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -194,27 +197,35 @@ pub fn sweep<R: Send>(name: &str, params: &[Params], f: impl Fn(&Params) -> R + 
     out
 }
 
-/// How long the studies on a steady signal simulate.
+/// How long the studies on a steady signal simulate, and with what.
 #[derive(Debug, Clone, Args)]
 pub struct RunArgs {
-    /// Simulated before recording, from the machine's start (s).
-    #[arg(long, default_value_t = 20.0, allow_hyphen_values = true)]
-    pub transient: f64,
+    /// Simulated before recording, from the machine's start (s) [default:
+    /// 20, or 100 with --impact-gap: impacting motions settle more slowly].
+    #[arg(long, allow_hyphen_values = true)]
+    pub transient: Option<f64>,
     /// Recorded time (s); the spectral resolution is 1 / window.
     #[arg(long, allow_hyphen_values = true)]
     pub window: Option<f64>,
     /// Sample step (s).
     #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
     pub dt: f64,
+    #[command(flatten)]
+    pub impact: ImpactArgs,
 }
 
 impl RunArgs {
-    /// The run these flags ask for, `window` defaulting to `default_window`.
-    pub fn spec(&self, default_window: f64) -> Result<crate::analysis::studies::RunSpec, CliError> {
-        let s = crate::analysis::studies::RunSpec {
-            transient: self.transient,
+    /// The run these flags ask for, `window` defaulting to `default_window`,
+    /// with the impacts of `--impact-gap` / `--restitution`.
+    pub fn spec(&self, default_window: f64) -> Result<RunSpec, CliError> {
+        let impact = self.impact.law()?;
+        let s = RunSpec {
+            transient: self
+                .transient
+                .unwrap_or_else(|| transient_for(impact.as_ref())),
             window: self.window.unwrap_or(default_window),
             dt: self.dt,
+            impact,
             ..Default::default()
         };
         s.validate()?;
@@ -222,13 +233,24 @@ impl RunArgs {
     }
 }
 
-/// Collects per-point results; a single point that failed is an error.
+/// Collects per-point results. A single point that failed is an error; in
+/// a sweep it is a row with only its parameters and the error as its
+/// note (`unanswered` makes that row), so that one point does not lose
+/// the rest.
 pub fn collect<R>(
-    results: Vec<Result<R, crate::analysis::AnalysisError>>,
+    params: &[Params],
+    results: Vec<Result<R, AnalysisError>>,
+    sweep: bool,
+    unanswered: impl Fn(&Params, String) -> R,
 ) -> Result<Vec<R>, CliError> {
-    results
-        .into_iter()
-        .map(|r| r.map_err(CliError::from))
+    params
+        .iter()
+        .zip(results)
+        .map(|(p, r)| match r {
+            Ok(r) => Ok(r),
+            Err(e) if sweep => Ok(unanswered(p, e.to_string())),
+            Err(e) => Err(CliError::from(e)),
+        })
         .collect()
 }
 

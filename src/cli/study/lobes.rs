@@ -82,7 +82,12 @@ pub fn run(a: &LobesArgs) -> Result<(), CliError> {
         threshold: a.threshold,
         symmetry_tol: a.symmetry_tol,
     };
-    let results = collect(sweep("lobes", &pts.params, |p| lobes(p, &o)))?;
+    let results = collect(
+        &pts.params,
+        sweep("lobes", &pts.params, |p| lobes(p, &o)),
+        pts.is_sweep(),
+        |p, why| LobesResult::unanswered(p, o.threshold, why),
+    )?;
     if let Some(png) = &a.output.png {
         write_whole(png, |path| match pts.axes.first() {
             Some((name, xs)) => Ok(draw_sweep(path, name.name(), xs, &results)?),

@@ -74,7 +74,12 @@ pub fn run(a: &ModesArgs) -> Result<(), CliError> {
     let pts = a.params.points(2)?;
     let spec = a.run.spec(10.0)?;
     positive("--span", a.span)?;
-    let results = collect(sweep("modes", &pts.params, |p| modes(p, &spec)))?;
+    let results = collect(
+        &pts.params,
+        sweep("modes", &pts.params, |p| modes(p, &spec)),
+        pts.is_sweep(),
+        ModesResult::unanswered,
+    )?;
     if let Some(png) = &a.output.png {
         write_whole(png, |path| match pts.axes.as_slice() {
             [] => Ok(draw_motion(path, &results[0], a.span)?),

@@ -76,7 +76,12 @@ pub fn run(a: &ModulationArgs) -> Result<(), CliError> {
         run: a.run.spec(ModulationOptions::default().run.window)?,
         min_depth: a.min_depth,
     };
-    let results = collect(sweep("modulation", &pts.params, |p| modulation(p, &o)))?;
+    let results = collect(
+        &pts.params,
+        sweep("modulation", &pts.params, |p| modulation(p, &o)),
+        pts.is_sweep(),
+        ModulationResult::unanswered,
+    )?;
     if let Some(png) = png {
         write_whole(png, |path| Ok(draw(path, &results[0], a.span)?))?;
     }

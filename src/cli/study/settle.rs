@@ -6,12 +6,12 @@ use crate::analysis::figures::studies::settle::{draw_sweeps, draw_traces};
 use crate::analysis::studies::settle::{settle, SettleOptions, SettleResult};
 
 use super::super::output::write_whole;
-use super::super::CliError;
+use super::super::{CliError, ImpactArgs};
 use serde::Serialize;
 
 use crate::table::{note, num, opt, Shown};
 
-use super::common::{emit, sweep, OutputArgs, StudyParams};
+use super::common::{collect, emit, sweep, OutputArgs, StudyParams};
 
 #[derive(Debug, Clone, Args)]
 pub struct SettleArgs {
@@ -23,9 +23,10 @@ pub struct SettleArgs {
     /// Settled at this fraction of the steady amplitude.
     #[arg(long, default_value_t = 0.95, allow_hyphen_values = true)]
     pub fraction: f64,
-    /// Time limit (s).
-    #[arg(long, default_value_t = 120.0, allow_hyphen_values = true)]
-    pub t_max: f64,
+    /// Time limit (s) [default: 3 times the linear estimate
+    /// ln(2 v / A_0) / Re(lambda), within 120 to 3600 s].
+    #[arg(long, allow_hyphen_values = true)]
+    pub t_max: Option<f64>,
     /// Steady: the envelope holds within --steady-tol for this long (s).
     #[arg(long, default_value_t = 3.0, allow_hyphen_values = true)]
     pub hold: f64,
@@ -36,6 +37,8 @@ pub struct SettleArgs {
     /// the settling time against the swept parameter (Fig. 11).
     #[arg(long)]
     pub trace: bool,
+    #[command(flatten)]
+    pub impact: ImpactArgs,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -78,12 +81,16 @@ pub fn run(a: &SettleArgs) -> Result<(), CliError> {
         t_max: a.t_max,
         hold: a.hold,
         steady_tol: a.steady_tol,
+        impact: a.impact.law()?,
         ..SettleOptions::default()
     };
     opts.validate()?;
-    let results = sweep("settle", &pts.params, |p| settle(p, &opts))
-        .into_iter()
-        .collect::<Result<Vec<_>, _>>()?;
+    let results = collect(
+        &pts.params,
+        sweep("settle", &pts.params, |p| settle(p, &opts)),
+        pts.is_sweep(),
+        SettleResult::unanswered,
+    )?;
     if let Some(png) = &a.output.png {
         write_whole(png, |path| match pts.axes.first() {
             Some((name, xs)) if !a.trace => Ok(draw_sweeps(path, &[(name.name(), xs, &results)])?),

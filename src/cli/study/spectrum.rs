@@ -4,9 +4,9 @@ use clap::Args;
 
 use crate::analysis::figures::studies::spectrum::{draw, draw_scan};
 use crate::analysis::studies::spectrum::{
-    doubling_scan, spectrum, BranchSummary, SpectrumOptions, SpectrumResult,
+    doubling_scan, spectrum, BranchSummary, ScanStop, SpectrumOptions, SpectrumResult,
 };
-use crate::analysis::AnalysisOptions;
+use crate::analysis::{AnalysisError, AnalysisOptions};
 use crate::model::{ParamName, Segments};
 
 use super::super::output::{print, write_whole};
@@ -16,7 +16,7 @@ use serde::Serialize;
 use crate::table::{note, num, opt, Shown};
 
 use super::common::{
-    collect, emit, positive, single_failure, single_point_png, sweep, OutputArgs, RunArgs,
+    collect, emit, positive, single_failure, single_point_png, sweep, OutputArgs, Points, RunArgs,
     StudyParams,
 };
 
@@ -35,10 +35,10 @@ pub struct SpectrumArgs {
     /// (or the whole scan with --json); --png draws the multiplier.
     #[arg(long = "continue", value_enum)]
     pub continue_in: Option<ParamName>,
-    /// Continuation steps.
-    #[arg(long, default_value_t = 60, allow_hyphen_values = true)]
-    pub steps: usize,
-    /// Continue towards decreasing values of the parameter.
+    /// Continuation steps (with --continue) [default: 60].
+    #[arg(long, allow_hyphen_values = true)]
+    pub steps: Option<usize>,
+    /// Continue towards decreasing values of the parameter (with --continue).
     #[arg(long)]
     pub down: bool,
     /// Seconds of motion drawn in the PNG.
@@ -63,6 +63,7 @@ struct SpectrumRow<'a> {
     period: &'a str,
     period_s: Option<Shown<f64>>,
     section_returns: Option<usize>,
+    impacts_per_period: Option<usize>,
     distinct_section_points: usize,
     note: Option<&'a str>,
 }
@@ -84,6 +85,7 @@ impl<'a> From<&'a SpectrumResult> for SpectrumRow<'a> {
             period: &r.period,
             period_s: opt(r.period_s),
             section_returns: r.section_returns,
+            impacts_per_period: r.impacts_per_period,
             distinct_section_points: r.distinct_section_points,
             note: note(&r.note),
         }
@@ -123,49 +125,124 @@ pub fn run(a: &SpectrumArgs) -> Result<(), CliError> {
         )));
     }
     positive("--span", a.span)?;
-    if let Some(c) = a.continue_in {
-        if pts.is_sweep() {
-            return Err(CliError::Usage(
-                "--continue takes a single parameter point".into(),
-            ));
-        }
-        let dir = if a.down { -1.0 } else { 1.0 };
-        eprintln!(
-            "spectrum: continuing the cycle in {c:?} ({} steps)",
-            a.steps
-        );
-        let p = &pts.params[0];
-        let scan = doubling_scan(p, c, dir, a.steps, &AnalysisOptions::default())?;
-        if let Some(png) = &a.output.png {
-            write_whole(png, |path| Ok(draw_scan(path, p, &scan)?))?;
-        }
-        // CSV of the branch to --out (or stdout); --json prints the scan.
-        if a.output.json {
-            if a.output.out.is_some() {
-                let file_only = OutputArgs {
-                    json: false,
-                    ..a.output.clone()
-                };
-                emit(&scan.branch, BranchRow::from, true, &file_only)?;
-            }
-            let text =
-                serde_json::to_string_pretty(&scan).map_err(|e| CliError::Failed(e.to_string()))?;
-            print(&(text + "\n"))?;
-        } else {
-            emit(&scan.branch, BranchRow::from, true, &a.output)?;
-        }
-        for [x, y] in &scan.period_doublings {
-            eprintln!("spectrum: a multiplier passes through -1 between {x} and {y}");
-        }
-        return Ok(());
+    match a.continue_in {
+        Some(c) => continuation(a, &pts, c),
+        None => spectra(a, &pts),
     }
+}
+
+/// `--continue NAME`: the branch of the attracting cycle as CSV (or the
+/// scan as JSON), its period doublings and where it ended early on stderr.
+fn continuation(a: &SpectrumArgs, pts: &Points, c: ParamName) -> Result<(), CliError> {
+    let steps = continuation_steps(a)?;
+    if pts.is_sweep() {
+        return Err(CliError::Usage(
+            "--continue takes a single parameter point".into(),
+        ));
+    }
+    if a.run.impact.impact_gap.is_some() {
+        return Err(CliError::Usage(
+            "--continue follows the cycle of the machine without impacts; \
+             it does not take --impact-gap (the impacting orbit: `stickslip orbit --impact-gap`)"
+                .into(),
+        ));
+    }
+    let dir = if a.down { -1.0 } else { 1.0 };
+    let name = c.name();
+    eprintln!("spectrum: continuing the cycle in {name} (--continue {name}, {steps} steps)");
+    let p = &pts.params[0];
+    let scan =
+        doubling_scan(p, c, dir, steps, &AnalysisOptions::default()).map_err(|e| match e {
+            AnalysisError::NotFound(_) | AnalysisError::NoConvergence { .. } => {
+                CliError::Failed(format!(
+                    "--continue {name} at v = {}, mu = {}, beta = {}, gamma = {}: {e}",
+                    p.v,
+                    p.mu,
+                    p.beta(),
+                    p.gamma()
+                ))
+            }
+            e => CliError::from(e),
+        })?;
+    if let Some(png) = &a.output.png {
+        write_whole(png, |path| Ok(draw_scan(path, p, &scan)?))?;
+    }
+    // CSV of the branch to --out (or stdout); --json prints the scan.
+    if a.output.json {
+        if a.output.out.is_some() {
+            let file_only = OutputArgs {
+                json: false,
+                ..a.output.clone()
+            };
+            emit(&scan.branch, BranchRow::from, true, &file_only)?;
+        }
+        let text =
+            serde_json::to_string_pretty(&scan).map_err(|e| CliError::Failed(e.to_string()))?;
+        print(&(text + "\n"))?;
+    } else {
+        emit(&scan.branch, BranchRow::from, true, &a.output)?;
+    }
+    for [x, y] in &scan.period_doublings {
+        eprintln!("spectrum: a multiplier passes through -1 between {name} = {x} and {name} = {y}");
+    }
+    if let Some(s) = &scan.stopped {
+        eprintln!("spectrum: {}", stop_line(name, scan.branch.len(), steps, s));
+    }
+    Ok(())
+}
+
+/// The steps of `--continue`; `--steps` and `--down` without it are refused.
+fn continuation_steps(a: &SpectrumArgs) -> Result<usize, CliError> {
+    if a.continue_in.is_none() {
+        let given: Vec<&str> = [("--steps", a.steps.is_some()), ("--down", a.down)]
+            .iter()
+            .filter(|f| f.1)
+            .map(|f| f.0)
+            .collect();
+        if !given.is_empty() {
+            return Err(CliError::Usage(format!(
+                "{} set{} the continuation and need{} --continue mu|v|gamma",
+                given.join(" and "),
+                if given.len() == 1 { "s" } else { "" },
+                if given.len() == 1 { "s" } else { "" },
+            )));
+        }
+    }
+    let steps = a.steps.unwrap_or(60);
+    if !(1..=2000).contains(&steps) {
+        return Err(CliError::Usage(format!(
+            "--steps must lie in 1..=2000, got {steps}"
+        )));
+    }
+    Ok(steps)
+}
+
+/// Where and why a continuation ended early, in one line.
+pub fn stop_line(name: &str, points: usize, steps: usize, s: &ScanStop) -> String {
+    let at =
+        s.at.filter(|&at| at != s.last)
+            .map_or(String::new(), |at| format!(" (at {name} = {at})"));
+    format!(
+        "the branch ended after {points} of {steps} points, at {name} = {}{at}: {}",
+        s.last, s.why
+    )
+}
+
+/// The spectrum study at every point (no continuation).
+fn spectra(a: &SpectrumArgs, pts: &Points) -> Result<(), CliError> {
+    continuation_steps(a)?;
     let png = single_point_png(&a.output, pts.is_sweep())?;
     let o = SpectrumOptions {
         run: a.run.spec(SpectrumOptions::default().run.window)?,
         max_peaks: a.peaks,
         ..SpectrumOptions::default()
     };
-    let results = collect(sweep("spectrum", &pts.params, |p| spectrum(p, &o)))?;
+    let results = collect(
+        &pts.params,
+        sweep("spectrum", &pts.params, |p| spectrum(p, &o)),
+        pts.is_sweep(),
+        SpectrumResult::unanswered,
+    )?;
     if let Some(png) = png {
         write_whole(png, |path| Ok(draw(path, &results[0], a.span)?))?;
     }

@@ -7,6 +7,7 @@
 mod analysis;
 #[cfg(feature = "app")]
 mod app;
+mod basins;
 mod diagram;
 mod error;
 mod figures;
@@ -20,6 +21,7 @@ mod study;
 pub use analysis::AnalysisCommand;
 #[cfg(feature = "app")]
 pub use app::AppCommand;
+pub use basins::BasinsArgs;
 pub use diagram::DiagramArgs;
 pub use error::CliError;
 pub use figures::FiguresArgs;
@@ -59,6 +61,8 @@ pub enum Command {
     Study(StudyCommand),
     /// A bifurcation (orbit) diagram: the motion on a section at each value of one parameter.
     Diagram(Box<DiagramArgs>),
+    /// Coexisting attractors and their basins: K seeded starts run to their attractors.
+    Basins(Box<BasinsArgs>),
     /// The Lyapunov spectrum of the attractor at one point (with or without impacts).
     Lyapunov(Box<LyapunovArgs>),
     /// Every figure of the paper's results, fig3.png to fig17.png, into --out DIR.
@@ -78,6 +82,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Figures(args)) => figures::run(&args),
         Some(Command::Lyapunov(args)) => lyapunov::run(&args),
         Some(Command::Diagram(args)) => diagram::run(&args),
+        Some(Command::Basins(args)) => basins::run(&args),
         #[cfg(feature = "app")]
         Some(Command::App(cmd)) => app::run(cmd),
         None => open_default(cli.scene, cli.exit_after, cli.paused),

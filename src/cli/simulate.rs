@@ -55,7 +55,8 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
-fn parse_state(s: &str) -> Result<State, String> {
+/// Parses x1,dx1,x2,dx2 (a state, or the basin box's half-widths).
+pub(super) fn parse_state(s: &str) -> Result<State, String> {
     let v: Vec<f64> = s
         .split(',')
         .map(|t| {

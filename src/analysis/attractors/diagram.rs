@@ -38,6 +38,24 @@ pub enum SectionKind {
     Stick,
 }
 
+impl SectionKind {
+    /// The name the CLI and the files spell it with.
+    pub fn name(self) -> &'static str {
+        match self {
+            SectionKind::Impact => "impact",
+            SectionKind::Poincare => "poincare",
+            SectionKind::Stick => "stick",
+        }
+    }
+
+    /// The kind of a [`SectionKind::name`].
+    pub fn parse(s: &str) -> Option<Self> {
+        [Self::Impact, Self::Poincare, Self::Stick]
+            .into_iter()
+            .find(|k| k.name() == s)
+    }
+}
+
 /// Which way a following sweep went.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -156,21 +174,28 @@ impl Observer for Recorder {
         if self.points.len() >= self.want {
             return;
         }
-        let point = match (self.kind, e.kind) {
-            (SectionKind::Impact, kind) => kind.impact().map(|[u1, u2]| SectionPoint {
-                t: e.t,
-                x: [e.x[0], u1, e.x[2], u2],
-                w_before: Some(u2 - u1),
-            }),
-            (SectionKind::Poincare, EventKind::Section)
-            | (SectionKind::Stick, EventKind::Stick) => Some(SectionPoint {
+        let point = section_point(self.kind, e);
+        self.points.extend(point);
+    }
+}
+
+/// The point an event gives on section `kind`, if it is a crossing of it
+/// (on the impact section the state just before the impact).
+pub(super) fn section_point(kind: SectionKind, e: &Event) -> Option<SectionPoint> {
+    match (kind, e.kind) {
+        (SectionKind::Impact, k) => k.impact().map(|[u1, u2]| SectionPoint {
+            t: e.t,
+            x: [e.x[0], u1, e.x[2], u2],
+            w_before: Some(u2 - u1),
+        }),
+        (SectionKind::Poincare, EventKind::Section) | (SectionKind::Stick, EventKind::Stick) => {
+            Some(SectionPoint {
                 t: e.t,
                 x: e.x,
                 w_before: None,
-            }),
-            _ => None,
-        };
-        self.points.extend(point);
+            })
+        }
+        _ => None,
     }
 }
 

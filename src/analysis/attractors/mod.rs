@@ -1,9 +1,18 @@
 //! What the long-run motion is: its Lyapunov spectrum, and how it changes
 //! along a parameter (bifurcation diagrams with attractor following).
 
+mod basin_tile;
+mod basins;
 mod diagram;
 mod lyapunov;
+mod settle;
+mod start_box;
 
+pub use basin_tile::{outcome_line, parse_outcome};
+pub use basins::{
+    basins, group_outcomes, run_starts, run_states, same_attractor, validate_basins,
+    AttractorClass, BasinAttractor, BasinReport, BasinSpec, MATCH_TOL,
+};
 pub use diagram::{
     diagram, period_of, validate as validate_diagram, DiagramColumn, DiagramSpec, Direction,
     SectionKind, SectionPoint,
@@ -12,3 +21,5 @@ pub(crate) use lyapunov::spectrum_from;
 pub use lyapunov::{
     lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
 };
+pub use settle::{recurrence, settle, SettleBudget, Settled, StartOutcome, MAX_PERIOD, RECUR_TOL};
+pub use start_box::{coord_index, StartBox, COORDS};

@@ -62,6 +62,26 @@ pub fn mode(m: Option<ModeKind>) -> Rgb {
     }
 }
 
+/// Fill of attractor `id` (1, 2, ...) in a basin figure: the series
+/// colours, then regime fills, in turn; starts that did not settle take
+/// the transient class's fill.
+pub fn attractor(id: usize, transient: bool) -> Rgb {
+    const TURN: [Rgb; 8] = [
+        line::BLUE,
+        line::RED,
+        line::GREEN,
+        line::PURPLE,
+        fill::SLIP,
+        fill::STICK_SLIP,
+        fill::IMPACT_2,
+        fill::SLIP_CROSSING,
+    ];
+    if transient {
+        return fill::TRANSIENT;
+    }
+    TURN[id.saturating_sub(1) % TURN.len()]
+}
+
 /// A palette entry as plotters' colour.
 pub const fn rgb(c: Rgb) -> RGBColor {
     RGBColor(c[0], c[1], c[2])

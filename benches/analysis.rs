@@ -6,9 +6,16 @@
 //! level) and, with the `app` feature, from the map worker (request to
 //! picture in hand).
 //!
+//! First of all the attractor analyses with impacts (gap 30 mm, r 0.5):
+//! one Lyapunov spectrum over 200 impacts, a 200-value diagram following
+//! and not, basins of 64 starts, and a 64 x 64 impacting map with and
+//! without lambda1 (the ratio measured in this run).
+//!
 //! `cargo bench --no-default-features --bench analysis`. ANALYSIS_BENCH_MAX
 //! caps the brute/warm map side (default 200), ANALYSIS_BENCH_ADAPTIVE the
-//! adaptive map side (default 1024).
+//! adaptive map side (default 1024); ANALYSIS_BENCH_ONLY=attractors stops
+//! after the attractor analyses, ANALYSIS_BENCH_ATTRACTOR_MAP the impacting
+//! map's side (default 64).
 
 use std::time::Instant;
 
@@ -191,10 +198,104 @@ fn impact_map(p: &Params, law: stickslip::sim::effects::ImpactLaw) -> MapTiming 
     }
 }
 
+/// The attractor analyses at v 1.5 m/s with impacts (see the module docs).
+fn attractors() {
+    use stickslip::analysis::{
+        basins, diagram, lyapunov_spectrum, map_lambda1, BasinSpec, DiagramSpec, LyapunovSettings,
+        SectionKind, SettleBudget,
+    };
+    use stickslip::model::{Machine, MachineParam};
+    use stickslip::sim::effects::ImpactLaw;
+    let law = ImpactLaw {
+        gap: 0.03,
+        restitution: 0.5,
+    };
+    let opts = AnalysisOptions {
+        impact: Some(law),
+        ..AnalysisOptions::default()
+    };
+    let p = Params::paper(1.5, 0.55);
+    let m = Machine::new(p, Some(law));
+    println!("\nAttractor analyses with impacts (gap 30 mm, r 0.5), one run each");
+    let settings = LyapunovSettings {
+        impacts: Some(200),
+        time: 1000.0,
+        ..LyapunovSettings::default()
+    };
+    let (s, t) = timed(|| lyapunov_spectrum(&p, &settings, &opts).expect("spectrum"));
+    println!(
+        "{:>44} {t:>8.3} s  ({} impacts in {:.1} s after a 60 s transient, lambda1 {:+.4} /s)",
+        "Lyapunov spectrum, 200 impacts, v 1.5 mu 0.55",
+        s.impacts,
+        s.time,
+        s.largest()
+    );
+    for follow in [false, true] {
+        let spec = DiagramSpec {
+            param: MachineParam::Mu,
+            values: (0..200).map(|i| 0.3 + 0.4 * i as f64 / 199.0).collect(),
+            section: SectionKind::Impact,
+            transient: 60.0,
+            points: 64,
+            follow,
+            both_ways: false,
+        };
+        let (cols, t) = timed(|| diagram(&m, &spec, &opts, &|_, _| {}).expect("diagram"));
+        let short = cols.iter().filter(|c| c.note.is_some()).count();
+        println!(
+            "{:>44} {t:>8.3} s  ({short} values short of 64 impacts, run to their time limit)",
+            format!(
+                "diagram mu 0.3..0.7 x 200, {}",
+                if follow { "following" } else { "not following" }
+            )
+        );
+    }
+    let spec = BasinSpec {
+        starts: 64,
+        seed: 1,
+        half: [0.03, 1.0, 0.03, 1.0],
+        section: SectionKind::Impact,
+        budget: SettleBudget {
+            transient: 100.0,
+            time: 600.0,
+            points: 20_000,
+        },
+        lyapunov_time: 100.0,
+    };
+    let ((report, outcomes), t) = timed(|| basins(&m, &spec, &opts, &|_, _| {}).expect("basins"));
+    let longest = outcomes.iter().map(|o| o.t).fold(0.0, f64::max);
+    let mean = outcomes.iter().map(|o| o.t).sum::<f64>() / outcomes.len() as f64;
+    println!(
+        "{:>44} {t:>8.3} s  ({} attractors; decided after {mean:.0} s on average, the longest {longest:.0} s)",
+        "basins, 64 starts, v 1.5 mu 0.55",
+        report.attractors.len()
+    );
+    let n = env("ANALYSIS_BENCH_ATTRACTOR_MAP", 64);
+    let g = MapExtent {
+        v: (0.2, 2.8, n),
+        mu: (0.05, 0.95, n),
+    };
+    let (cells, tm) =
+        timed(|| regime_map(&Params::default(), &g, &opts, &Progress::default()).unwrap());
+    let (l, tl) = timed(|| map_lambda1(&Params::default(), &cells, &opts).unwrap());
+    let with = l.iter().filter(|x| x.is_some()).count();
+    println!(
+        "{:>44} {tm:>8.3} s without lambda1, {:.3} s with ({:.2}x; lambda1 in {with} of {} cells)",
+        format!("impacting map {n}x{n}"),
+        tm + tl,
+        (tm + tl) / tm,
+        cells.len()
+    );
+}
+
 fn main() {
     let p = Params::default();
     let opts = AnalysisOptions::default();
     println!("threads: {}", rayon::current_num_threads());
+    attractors();
+    if std::env::var("ANALYSIS_BENCH_ONLY").is_ok_and(|s| s == "attractors") {
+        return;
+    }
     #[cfg(feature = "app")]
     {
         use stickslip::sim::effects::ImpactLaw;

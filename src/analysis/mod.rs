@@ -26,10 +26,11 @@ pub mod studies;
 mod types;
 
 pub use attractors::{
-    basins, coord_index, group_outcomes, outcome_line, parse_outcome, recurrence, run_starts,
-    run_states, same_attractor, settle, validate_basins, AttractorClass, BasinAttractor,
-    BasinReport, BasinSpec, SettleBudget, Settled, StartBox, StartOutcome, COORDS, MATCH_TOL,
-    MAX_PERIOD, RECUR_TOL,
+    basins, cell_basin_spec, coexisting_cells, coord_index, group_outcomes, map_lambda1,
+    map_lyapunov_settings, outcome_line, parse_outcome, recurrence, run_starts, run_states,
+    same_attractor, settle, validate_basins, AttractorClass, BasinAttractor, BasinReport,
+    BasinSpec, SettleBudget, Settled, StartBox, StartOutcome, COORDS, MATCH_TOL, MAX_PERIOD,
+    RECUR_TOL,
 };
 pub use attractors::{
     diagram, lyapunov_spectrum, period_of, validate_diagram, DiagramColumn, DiagramSpec, Direction,

@@ -42,6 +42,14 @@ pub struct MapArgs {
     /// cycle (shooting) instead of a transient from rest.
     #[arg(long, conflicts_with = "adaptive")]
     pub warm: bool,
+    /// Run K seeded starts per cell (as `basins --starts K`): a cell where
+    /// two attractors settle is `coexisting`, both in its detail.
+    #[arg(long)]
+    pub starts: Option<usize>,
+    /// Add the column lambda1: each cell's largest Lyapunov exponent (1/s)
+    /// from its own start; empty where it has none (summed chattering).
+    #[arg(long)]
+    pub lyapunov: bool,
     #[command(flatten)]
     pub impact: ImpactArgs,
     #[command(flatten)]
@@ -178,6 +186,11 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
         args.shape.params_with(Some(v.start), Some(mi))?;
     }
     let impact = args.impact.law()?;
+    if args.starts.is_some_and(|k| !(1..=100_000).contains(&k)) {
+        return Err(CliError::Usage(
+            "--starts must lie in 1..=100000 (starts per cell)".into(),
+        ));
+    }
     let opts = AnalysisOptions {
         impact,
         ..AnalysisOptions::default()
@@ -230,14 +243,41 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
             100.0 * k as f64 / c.len().max(1) as f64
         );
     }
-    write_file(
-        &out,
-        &analysis::map_csv(&cells, computed.as_deref(), i == 1),
-    )?;
+    let cells = match args.starts {
+        Some(k) => {
+            eprintln!("map: {k} starts per cell for coexisting attractors");
+            analysis::coexisting_cells(&p, cells, k, &opts).map_err(cli_err)?
+        }
+        None => cells,
+    };
+    let mut csv = analysis::map_csv(&cells, computed.as_deref(), i == 1);
+    if args.lyapunov {
+        eprintln!("map: the largest exponent of {} cells", cells.len());
+        let lambda = analysis::map_lambda1(&p, &cells, &opts).map_err(cli_err)?;
+        csv = with_lambda1(&csv, &lambda, i == 1);
+    }
+    write_file(&out, &csv)?;
     if let Some(path) = &args.png {
         draw_png(path, &p, &cells, &opts)?;
     }
     Ok(())
+}
+
+/// The map's CSV with the column lambda1 appended (empty where None).
+fn with_lambda1(csv: &str, lambda: &[Option<f64>], header: bool) -> String {
+    let mut lines = csv.lines();
+    let mut out = String::with_capacity(csv.len() + 24 * lambda.len());
+    if header {
+        out += lines.next().unwrap_or_default();
+        out += ",lambda1\n";
+    }
+    for (line, l) in lines.zip(lambda) {
+        out += line;
+        out += ",";
+        out += &l.map(|x| x.to_string()).unwrap_or_default();
+        out += "\n";
+    }
+    out
 }
 
 /// One tile's lines: header (if any) and data lines, as written.

@@ -234,6 +234,10 @@ impl MapCell {
     /// impacts per period"), else nothing.
     pub fn kind(&self) -> String {
         match self.regime {
+            // Both attractors, where the detail has no comma to split a CSV line.
+            Regime::Other if self.class() == MapClass::Coexisting && !self.detail.contains(',') => {
+                self.detail.clone()
+            }
             Regime::Other => self.class().label(),
             Regime::Impact1 | Regime::Impact2 | Regime::ImpactMany => self
                 .detail

@@ -1,0 +1,92 @@
+//! Coexisting attractors on a regime map (`map --starts K`): each cell's
+//! basins from K seeded starts ([`basins`]); a cell where two or more
+//! attractors that settled are found becomes `coexisting`, with every one
+//! of them in its detail ("coexisting: periodic 0.2006 s 1 impact |
+//! periodic 6.3419 s 17 impacts"; no commas, so the CSV's lines split as
+//! map merge reads them).
+
+use rayon::prelude::*;
+
+use crate::model::{Machine, Params};
+
+use super::basins::{basins, AttractorClass, BasinAttractor, BasinSpec};
+use super::diagram::SectionKind;
+use super::settle::SettleBudget;
+use crate::analysis::{AnalysisError, AnalysisOptions, MapCell, Regime};
+
+/// The per-cell study: K starts of seed 1 in the default box, the basins
+/// command's budget.
+pub fn cell_basin_spec(starts: usize, impacts: bool) -> BasinSpec {
+    BasinSpec {
+        starts,
+        seed: 1,
+        half: [0.03, 1.0, 0.03, 1.0],
+        section: if impacts {
+            SectionKind::Impact
+        } else {
+            SectionKind::Poincare
+        },
+        budget: SettleBudget {
+            transient: 100.0,
+            time: 600.0,
+            points: 20_000,
+        },
+        lyapunov_time: 100.0,
+    }
+}
+
+/// One attractor in a detail.
+fn short(a: &BasinAttractor) -> String {
+    match (a.period, a.impacts_per_period) {
+        (Some(p), Some(k)) => format!(
+            "{} {p:.4} s {k} impact{} ({:.0}%)",
+            a.class.name(),
+            if k == 1 { "" } else { "s" },
+            100.0 * a.fraction
+        ),
+        _ => format!("{} ({:.0}%)", a.class.name(), 100.0 * a.fraction),
+    }
+}
+
+/// The cells, those with two or more settled attractors among K starts
+/// turned `coexisting` (the others unchanged).
+pub fn coexisting_cells(
+    p: &Params,
+    cells: Vec<MapCell>,
+    starts: usize,
+    opts: &AnalysisOptions,
+) -> Result<Vec<MapCell>, AnalysisError> {
+    let spec = cell_basin_spec(starts, opts.impact.is_some());
+    cells
+        .into_par_iter()
+        .map(|c| {
+            let m = Machine::new(
+                Params {
+                    v: c.v,
+                    mu: c.mu,
+                    ..*p
+                },
+                opts.impact,
+            );
+            let (report, _) = match basins(&m, &spec, opts, &|_, _| {}) {
+                Ok(r) => r,
+                Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
+                Err(_) => return Ok(c),
+            };
+            let settled: Vec<&BasinAttractor> = report
+                .attractors
+                .iter()
+                .filter(|a| a.class != AttractorClass::Transient)
+                .collect();
+            if settled.len() < 2 {
+                return Ok(c);
+            }
+            let names: Vec<String> = settled.iter().map(|a| short(a)).collect();
+            Ok(MapCell {
+                regime: Regime::Other,
+                detail: format!("coexisting: {}", names.join(" | ")),
+                ..c
+            })
+        })
+        .collect()
+}

@@ -232,7 +232,7 @@ fn attractors() {
     );
     for follow in [false, true] {
         let spec = DiagramSpec {
-            param: MachineParam::Mu,
+            param: MachineParam::ALL[1],
             values: (0..200).map(|i| 0.3 + 0.4 * i as f64 / 199.0).collect(),
             section: SectionKind::Impact,
             transient: 60.0,

@@ -26,11 +26,10 @@ pub mod studies;
 mod types;
 
 pub use attractors::{
-    basins, cell_basin_spec, coexisting_cells, coord_index, group_outcomes, map_lambda1,
-    map_lyapunov_settings, outcome_line, parse_outcome, recurrence, run_starts, run_states,
-    same_attractor, settle, validate_basins, AttractorClass, BasinAttractor, BasinReport,
-    BasinSpec, SettleBudget, Settled, StartBox, StartOutcome, COORDS, MATCH_TOL, MAX_PERIOD,
-    RECUR_TOL,
+    basins, coord_index, group_outcomes, outcome_line, parse_outcome, recurrence, run_starts,
+    run_states, same_attractor, settle, validate_basins, AttractorClass, BasinAttractor,
+    BasinReport, BasinSpec, SettleBudget, Settled, StartBox, StartOutcome, COORDS, MATCH_TOL,
+    MAX_PERIOD, RECUR_TOL,
 };
 pub use attractors::{
     diagram, lyapunov_spectrum, period_of, validate_diagram, DiagramColumn, DiagramSpec, Direction,
@@ -44,8 +43,9 @@ pub use impact::{
     GapPoint, GapSweep, ImpactOrbit, ImpactRegime, MAX_WINDOWS,
 };
 pub use maps::{
-    classify, map_csv, map_header, refined_map, refined_map_levels, regime_map, regime_map_rows,
-    MapCell, MapClass, MapExtent, MapLevel, MapResult, MapStrategy, Progress, MAX_MAP_CELLS,
+    cell_basin_spec, classify, coexisting_cells, map_csv, map_header, map_lambda1,
+    map_lyapunov_settings, refined_map, refined_map_levels, regime_map, regime_map_rows, MapCell,
+    MapClass, MapExtent, MapLevel, MapResult, MapStrategy, Progress, MAX_MAP_CELLS,
 };
 pub use options::{AnalysisOptions, Cancel};
 pub use orbits::{

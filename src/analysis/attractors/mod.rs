@@ -3,10 +3,8 @@
 
 mod basin_tile;
 mod basins;
-mod coexisting;
 mod diagram;
 mod lyapunov;
-mod map_lyapunov;
 mod settle;
 mod start_box;
 
@@ -15,7 +13,6 @@ pub use basins::{
     basins, group_outcomes, run_starts, run_states, same_attractor, validate_basins,
     AttractorClass, BasinAttractor, BasinReport, BasinSpec, MATCH_TOL,
 };
-pub use coexisting::{cell_basin_spec, coexisting_cells};
 pub use diagram::{
     diagram, period_of, validate as validate_diagram, DiagramColumn, DiagramSpec, Direction,
     SectionKind, SectionPoint,
@@ -24,6 +21,5 @@ pub(crate) use lyapunov::spectrum_from;
 pub use lyapunov::{
     lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
 };
-pub use map_lyapunov::{map_lambda1, map_lyapunov_settings};
 pub use settle::{recurrence, settle, SettleBudget, Settled, StartOutcome, MAX_PERIOD, RECUR_TOL};
 pub use start_box::{coord_index, StartBox, COORDS};

@@ -5,10 +5,14 @@
 
 pub(super) mod adaptive;
 pub(super) mod classify;
+mod coexisting;
+mod map_lyapunov;
 pub(super) mod regime_map;
 
 pub use adaptive::{refined_map, refined_map_levels, MapLevel, MapResult, MapStrategy};
 pub use classify::classify;
+pub use coexisting::{cell_basin_spec, coexisting_cells};
+pub use map_lyapunov::{map_lambda1, map_lyapunov_settings};
 pub use regime_map::{
     map_csv, map_header, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, Progress,
     MAX_MAP_CELLS,

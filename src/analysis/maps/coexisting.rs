@@ -1,5 +1,5 @@
 //! Coexisting attractors on a regime map (`map --starts K`): each cell's
-//! basins from K seeded starts ([`basins`]); a cell where two or more
+//! basins from K seeded starts ((`basins`)); a cell where two or more
 //! attractors that settled are found becomes `coexisting`, with every one
 //! of them in its detail ("coexisting: periodic 0.2006 s 1 impact |
 //! periodic 6.3419 s 17 impacts"; no commas, so the CSV's lines split as
@@ -9,10 +9,10 @@ use rayon::prelude::*;
 
 use crate::model::{Machine, Params};
 
-use super::basins::{basins, AttractorClass, BasinAttractor, BasinSpec};
-use super::diagram::SectionKind;
-use super::settle::SettleBudget;
-use crate::analysis::{AnalysisError, AnalysisOptions, MapCell, Regime};
+use crate::analysis::{
+    basins, AnalysisError, AnalysisOptions, AttractorClass, BasinAttractor, BasinSpec, MapCell,
+    Regime, SectionKind, SettleBudget,
+};
 
 /// The per-cell study: K starts of seed 1 in the default box, the basins
 /// command's budget.

@@ -7,8 +7,9 @@ use rayon::prelude::*;
 
 use crate::model::Params;
 
-use super::lyapunov::{lyapunov_spectrum, Exponent, LyapunovSettings};
-use crate::analysis::{AnalysisError, AnalysisOptions, MapCell};
+use crate::analysis::{
+    lyapunov_spectrum, AnalysisError, AnalysisOptions, Exponent, LyapunovSettings, MapCell,
+};
 
 /// What one cell's exponent is counted with: the map's transient again
 /// (the frame turns onto the attractor) and 60 s counted.

@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use crate::model::Params;
 
 use crate::analysis::{
-    lyapunov_spectrum, AnalysisError, AnalysisOptions, Exponent, LyapunovSettings, MapCell,
+    lyapunov_spectrum, AnalysisError, AnalysisOptions, LyapunovSettings, MapCell,
 };
 
 /// What one cell's exponent is counted with: the map's transient again
@@ -40,7 +40,7 @@ pub fn map_lambda1(
                 ..*p
             };
             match lyapunov_spectrum(&q, &settings, opts) {
-                Ok(s) => Ok(Some(s.exponents[0]).map(Exponent::value)),
+                Ok(s) => Ok(Some(s.exponents[0].value())),
                 Err(AnalysisError::Cancelled) => Err(AnalysisError::Cancelled),
                 Err(_) => Ok(None),
             }

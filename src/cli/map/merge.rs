@@ -24,14 +24,16 @@ fn bad(path: &Path, why: impl std::fmt::Display) -> CliError {
     CliError::Usage(format!("{}: {why}", path.display()))
 }
 
-/// The header a map of `method` has.
-fn header_of(method: &str) -> String {
-    let h = map_header();
-    if method == "adaptive" {
-        h + ",computed"
-    } else {
-        h
+/// The header a map made so has.
+fn header_of(info: &TileInfo) -> String {
+    let mut h = map_header();
+    if info.method == "adaptive" {
+        h += ",computed";
     }
+    if info.lyapunov {
+        h += ",lambda1";
+    }
+    h
 }
 
 fn read_tile(path: &Path) -> Result<Tile, CliError> {
@@ -46,7 +48,7 @@ fn read_tile(path: &Path) -> Result<Tile, CliError> {
                  `# stickslip map --tile I/N {...}`)",
         )
     })?;
-    let header = header_of(&info.method);
+    let header = header_of(&info);
     if lines.next() != Some(header.as_str()) {
         return Err(bad(path, format!("line 2 should be the header `{header}`")));
     }
@@ -73,7 +75,8 @@ fn read_tile(path: &Path) -> Result<Tile, CliError> {
     }
     for (k, line) in lines.iter().enumerate() {
         let at = (grid.v_at(k % nv), grid.mu_at(rows.start + k / nv));
-        check_row(line, at, cols).map_err(|why| bad(path, format!("line {}: {why}", k + 3)))?;
+        check_row(line, at, cols, (info.method == "adaptive", info.lyapunov))
+            .map_err(|why| bad(path, format!("line {}: {why}", k + 3)))?;
     }
     Ok(Tile {
         path: path.to_path_buf(),
@@ -85,7 +88,12 @@ fn read_tile(path: &Path) -> Result<Tile, CliError> {
 
 /// Checks one data line: the grid point it should hold, a known regime,
 /// a positive period or none, finite figures (NaN only in a failed cell).
-fn check_row(line: &str, (v, mu): (f64, f64), cols: usize) -> Result<(), String> {
+fn check_row(
+    line: &str,
+    (v, mu): (f64, f64),
+    cols: usize,
+    (adaptive, lyapunov): (bool, bool),
+) -> Result<(), String> {
     let f: Vec<&str> = line.split(',').collect();
     if f.len() != cols {
         return Err(format!("`{line}` has {} columns, not {cols}", f.len()));
@@ -112,8 +120,16 @@ fn check_row(line: &str, (v, mu): (f64, f64), cols: usize) -> Result<(), String>
             _ => return Err(format!("{name} `{s}` is not a finite number")),
         }
     }
-    if cols > 7 && !matches!(f[7], "true" | "false") {
+    if adaptive && !matches!(f[7], "true" | "false") {
         return Err(format!("computed `{}` is not true or false", f[7]));
+    }
+    // lambda1: empty (no exponent there), a number, or -inf (a direction
+    // collapsed by sticking).
+    if lyapunov {
+        let l = f[cols - 1];
+        if !(l.is_empty() || num(l).is_some_and(|x| !x.is_nan() && x != f64::INFINITY)) {
+            return Err(format!("lambda1 `{l}` is not a number"));
+        }
     }
     Ok(())
 }
@@ -216,7 +232,7 @@ pub fn merge(paths: &[PathBuf], out: &Path, png: Option<&Path>) -> Result<(), Cl
     }
     let tiles = in_order(tiles)?;
     let info = tiles[0].info.clone();
-    let mut csv = header_of(&info.method) + "\n";
+    let mut csv = header_of(&info) + "\n";
     for line in tiles.iter().flat_map(|t| &t.lines) {
         csv += line;
         csv += "\n";

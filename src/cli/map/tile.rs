@@ -22,6 +22,12 @@ pub struct TileInfo {
     pub method: String,
     pub params: Params,
     pub impact: Option<ImpactLaw>,
+    /// `--starts K`: seeded starts per cell for coexisting attractors.
+    #[serde(default)]
+    pub starts: Option<usize>,
+    /// `--lyapunov`: the column lambda1.
+    #[serde(default)]
+    pub lyapunov: bool,
 }
 
 /// How a tile line starts (a comment for CSV readers that skip them).
@@ -59,6 +65,10 @@ impl TileInfo {
             format!("--mu {} vs {}", axis(self.mu), axis(other.mu))
         } else if self.method != other.method {
             format!("--{} vs --{}", self.method, other.method)
+        } else if self.starts != other.starts {
+            "--starts".into()
+        } else if self.lyapunov != other.lyapunov {
+            "--lyapunov".into()
         } else if self.impact != other.impact {
             "the impact flags (--impact-gap, --restitution)".into()
         } else {

@@ -7,12 +7,24 @@ use crate::model::Params;
 use crate::sim::effects::ImpactLaw;
 use crate::sim::{Method, Tolerance};
 
-/// Slider ranges (the numeric field accepts the same range).
+/// Slider ranges (the numeric field accepts the same range). A value in
+/// use beyond one (a scene's mu = 3) widens that slider to reach it, so a
+/// control never shows another value than the one the simulation runs.
 pub const V_RANGE: (f64, f64) = (0.0, 4.0);
 pub const MU_RANGE: (f64, f64) = (0.0, 1.5);
 /// The impact gap's slider (m, logarithmic) and the restitution's.
 pub const GAP_RANGE: (f64, f64) = (1e-4, 0.2);
 pub const RESTITUTION_RANGE: (f64, f64) = (0.0, 1.0);
+pub const BETA_RANGE: (f64, f64) = (0.05, 2.0);
+pub const GAMMA_RANGE: (f64, f64) = (0.1, 10.0);
+pub const C2_RANGE: (f64, f64) = (0.0, 2000.0);
+pub const VCR_RANGE: (f64, f64) = (0.1, 10.0);
+pub const MASS_RANGE: (f64, f64) = (1.0, 2000.0);
+pub const K1_RANGE: (f64, f64) = (1e3, 1e7);
+pub const K2_RANGE: (f64, f64) = (1e2, 1e7);
+pub const RTOL_RANGE: (f64, f64) = (1e-12, 1e-3);
+pub const MAGNIFICATION_RANGE: (f64, f64) = (1.0, 1000.0);
+pub const TRACE_WINDOW_RANGE: (f64, f64) = (0.5, 60.0);
 /// The gap and restitution the switch turns the impacts on with when the
 /// scene has none (the impact-regime scene's values).
 pub const DEFAULT_LAW: ImpactLaw = ImpactLaw {
@@ -40,21 +52,21 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
         changed |= slider(ui, "v (m/s)", &mut p.v, V_RANGE, false);
         changed |= slider(ui, "mu", &mut p.mu, MU_RANGE, false);
         let (mut beta, mut gamma) = (p.beta(), p.gamma());
-        let b = slider(ui, "beta = m2/m1", &mut beta, (0.05, 2.0), false);
-        let g = slider(ui, "gamma = w2/w1", &mut gamma, (0.1, 10.0), false);
+        let b = slider(ui, "beta = m2/m1", &mut beta, BETA_RANGE, false);
+        let g = slider(ui, "gamma = w2/w1", &mut gamma, GAMMA_RANGE, false);
         if b || g {
             p.set_ratios(beta, gamma);
             changed = true;
         }
-        changed |= slider(ui, "c2 (N s/m)", &mut p.c2, (0.0, 2000.0), false);
-        changed |= slider(ui, "vcr (m/s)", &mut p.vcr, (0.1, 10.0), false);
+        changed |= slider(ui, "c2 (N s/m)", &mut p.c2, C2_RANGE, false);
+        changed |= slider(ui, "vcr (m/s)", &mut p.vcr, VCR_RANGE, false);
         egui::CollapsingHeader::new("Masses and stiffnesses")
             .default_open(false)
             .show(ui, |ui| {
-                changed |= slider(ui, "m1 (kg)", &mut p.m1, (1.0, 2000.0), true);
-                changed |= slider(ui, "m2 (kg)", &mut p.m2, (1.0, 2000.0), true);
-                changed |= slider(ui, "k1 (N/m)", &mut p.k1, (1e3, 1e7), true);
-                changed |= slider(ui, "k2 (N/m)", &mut p.k2, (1e2, 1e7), true);
+                changed |= slider(ui, "m1 (kg)", &mut p.m1, MASS_RANGE, true);
+                changed |= slider(ui, "m2 (kg)", &mut p.m2, MASS_RANGE, true);
+                changed |= slider(ui, "k1 (N/m)", &mut p.k1, K1_RANGE, true);
+                changed |= slider(ui, "k2 (N/m)", &mut p.k2, K2_RANGE, true);
             });
         if ui
             .button("Paper values")
@@ -71,9 +83,10 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
         ui.heading("Integrator");
         let mut cfg = app.requested().config;
         let mut rtol = cfg.tol.rtol;
+        let (lo, hi) = reach(RTOL_RANGE, rtol);
         let mut cfg_changed = ui
             .add(
-                egui::Slider::new(&mut rtol, 1e-12..=1e-3)
+                egui::Slider::new(&mut rtol, lo..=hi)
                     .logarithmic(true)
                     .text("rtol"),
             )
@@ -100,16 +113,10 @@ fn show(app: &mut Session, ui: &mut egui::Ui) {
         ui.separator();
         ui.heading("View");
         let view = app.view_mut();
-        ui.add(
-            egui::Slider::new(&mut view.magnification, 1.0..=1000.0)
-                .logarithmic(true)
-                .text("magnification"),
-        );
-        ui.add(
-            egui::Slider::new(&mut view.trace_window, 0.5..=60.0)
-                .logarithmic(true)
-                .text("trace window (s)"),
-        );
+        let m = &mut view.magnification;
+        slider(ui, "magnification", m, MAGNIFICATION_RANGE, true);
+        let w = &mut view.trace_window;
+        slider(ui, "trace window (s)", w, TRACE_WINDOW_RANGE, true);
     });
 }
 
@@ -145,11 +152,23 @@ fn on_off(b: bool) -> &'static str {
     }
 }
 
-/// A labelled slider with a numeric field; true when the value changed.
+/// `range` widened to reach `value` when the value in use lies beyond it
+/// (a non-finite value leaves it as it is).
+pub fn reach((lo, hi): (f64, f64), value: f64) -> (f64, f64) {
+    if value.is_finite() {
+        (lo.min(value), hi.max(value))
+    } else {
+        (lo, hi)
+    }
+}
+
+/// A labelled slider with a numeric field over `range` (widened to reach
+/// the value in use, see [`reach`]); true when the value changed.
 fn slider(ui: &mut egui::Ui, label: &str, value: &mut f64, range: (f64, f64), log: bool) -> bool {
     let before = *value;
+    let (lo, hi) = reach(range, *value);
     let r = ui.add(
-        egui::Slider::new(value, range.0..=range.1)
+        egui::Slider::new(value, lo..=hi)
             .logarithmic(log)
             .text(label)
             .clamping(egui::SliderClamping::Always),

@@ -74,10 +74,19 @@ fn a_changed_session_saves_and_reopens_identically() {
 
     let now = s.current_scene();
     assert_ne!(now, before, "nothing was changed");
-    assert_eq!(saved, now, "the file does not reopen as the session");
+    // As the session, each number as set (atol = rtol * 1e-3 without the
+    // float noise of that product).
+    let expected = stickslip::app::session::save::saved_form(&now).unwrap();
+    assert_eq!(saved, expected, "the file does not reopen as the session");
     assert_eq!(saved.params, p);
     assert_eq!(saved.sim.method, Method::Dp5);
-    assert_eq!(saved.sim.tol, Tolerance::new(3e-8));
+    assert_eq!(
+        saved.sim.tol,
+        Tolerance {
+            rtol: 3e-8,
+            atol: 3e-11
+        }
+    );
     assert_eq!(saved.speed, 2.5);
     assert_eq!((saved.magnification, saved.trace_window), (12.0, 10.0));
     assert_eq!(saved.map.v, (0.4, 1.6, 7));

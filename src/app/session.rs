@@ -37,6 +37,7 @@ use super::history::History;
 use super::sim_thread::{SimCommand, SimThread};
 
 mod driving;
+pub mod save;
 
 /// How the app is driven.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -281,11 +282,16 @@ impl Session {
         !self.requested.paused && self.sim_alive()
     }
 
-    /// The scene as it stands now: the requested set and the view settings
-    /// over what the file said (its title, description, map region and
-    /// initial state).
+    /// The scene as it stands now: the requested set, the view settings
+    /// and the map's box as the panel shows it (zoomed or not, in the
+    /// file's cell counts) over what the file said (its title, description
+    /// and initial state).
     pub fn current_scene(&self) -> Scene {
         let r = &self.requested;
+        let own = self.scene.map;
+        let map = r
+            .map_region
+            .map_or(own, |m| save::retiled(&m, own.v.2, own.mu.2));
         Scene {
             params: r.params,
             // The ratios are already in the parameters (m2, k2).
@@ -296,21 +302,9 @@ impl Session {
             magnification: self.view.magnification,
             trace_window: self.view.trace_window,
             panels: self.view.panels,
+            map,
             ..self.scene.clone()
         }
-    }
-
-    /// Writes [`Session::current_scene`] as TOML; it reopens identically.
-    pub fn save_scene(&self, path: &std::path::Path) -> Result<(), AppError> {
-        let err = |why: String| AppError::Save {
-            path: path.display().to_string(),
-            why,
-        };
-        let text = self
-            .current_scene()
-            .to_toml()
-            .map_err(|e| err(e.to_string()))?;
-        std::fs::write(path, text).map_err(|e| err(e.to_string()))
     }
 }
 

@@ -8,6 +8,7 @@ pub mod mechanism;
 pub mod phase;
 pub mod phase3d;
 pub mod readout;
+pub mod save;
 pub mod spectrum;
 pub mod studies;
 pub mod tabs;

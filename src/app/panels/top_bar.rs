@@ -1,22 +1,25 @@
 //! The top bar: scene picker, playback (pause, step, speed, reset) and status.
 
+use super::save::SaveState;
 use super::Panel;
 use crate::app::session::{Drive, Session};
 use crate::scene::{SHIPPED, SPEED_RANGE};
 
-/// The top bar's own state: the text of the scene-file field.
+/// The top bar's own state: the text of the scene-file field and the save.
 #[derive(Debug, Default)]
 pub struct TopBar {
     pub scene_path: String,
+    pub save: SaveState,
 }
 
 impl Panel for TopBar {
     fn ui(&mut self, ui: &mut egui::Ui, app: &mut Session) {
-        show(&mut self.scene_path, app, ui);
+        show(self, app, ui);
     }
 }
 
-fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
+fn show(bar: &mut TopBar, app: &mut Session, ui: &mut egui::Ui) {
+    let scene_path = &mut bar.scene_path;
     // Wraps onto a second line in a narrow window rather than cutting off.
     let narrow = ui.available_width() < 1000.0;
     ui.horizontal_wrapped(|ui| {
@@ -44,13 +47,7 @@ fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
         if ui.button("Load").clicked() {
             picked = Some(scene_path.trim().to_string());
         }
-        if ui
-            .button("Save")
-            .on_hover_text("write the current scene to the file named left")
-            .clicked()
-        {
-            save(scene_path, app);
-        }
+        bar.save.button(scene_path, app, ui);
         if let Some(name) = picked {
             app.load_scene(&name);
         }
@@ -75,7 +72,8 @@ fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
             app.reset();
         }
         let mut speed = app.requested().speed;
-        let slider = egui::Slider::new(&mut speed, SPEED_RANGE.0..=SPEED_RANGE.1)
+        let (lo, hi) = super::controls::reach(SPEED_RANGE, speed);
+        let slider = egui::Slider::new(&mut speed, lo..=hi)
             .logarithmic(true)
             .text("x real time")
             .max_decimals(2);
@@ -98,17 +96,7 @@ fn show(scene_path: &mut String, app: &mut Session, ui: &mut egui::Ui) {
         }
     });
     ui.label(egui::RichText::new(app.scene().title.as_str()).small());
-}
-
-/// Saves to the path in the field (a default name when it is empty).
-fn save(scene_path: &mut String, app: &mut Session) {
-    if scene_path.trim().is_empty() {
-        *scene_path = "scene.toml".into();
-    }
-    let path = std::path::PathBuf::from(scene_path.trim());
-    if let Err(e) = app.save_scene(&path) {
-        app.report(e);
-    }
+    bar.save.message(app, ui);
 }
 
 /// The mode colours the mechanism uses, for text.

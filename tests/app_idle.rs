@@ -1,11 +1,13 @@
 //! A paused window is idle: once the map and the readout are done, the
 //! default scene with every panel shown asks for nothing more (issue 18:
 //! it drew two frames a second forever, the map asking for itself again
-//! at 277 and 278 cells as the panel's width followed the map's status).
+//! at 277 and 278 cells as the panel's width followed the map's status),
+//! on the Map tab and on the Diagram tab with a finished diagram.
 
 use std::time::{Duration, Instant};
 
 use egui_kittest::Harness;
+use stickslip::app::panels::tabs::AnalysisTab;
 use stickslip::app::{App, Drive, WINDOW_SIZE};
 use stickslip::scene::Scene;
 
@@ -20,8 +22,10 @@ fn done(app: &App) -> bool {
     map && a.classification().is_some() && !a.busy()
 }
 
-#[test]
-fn paused_default_scene_settles_and_stays_idle() {
+/// The paused default scene with every panel, after `setup` (run on the
+/// app once the first frames are drawn) and once everything it started
+/// is done.
+fn settled(setup: impl FnOnce(&mut App)) -> Harness<'static, State> {
     let scene = Scene::load("default").expect("the default scene");
     let app = App::with_paused(scene, "default", Drive::Live, true);
     let shown = app.session.view().panels;
@@ -37,14 +41,23 @@ fn paused_default_scene_settles_and_stays_idle() {
             },
             (app, Vec::new()),
         );
+    h.run_steps(3);
+    setup(&mut h.state_mut().0);
+    h.run_steps(3);
     let deadline = Instant::now() + Duration::from_secs(300);
-    while !done(&h.state().0) {
-        assert!(Instant::now() < deadline, "the map did not finish");
+    while !done(&h.state().0) || h.state().0.panels.diagram.busy() {
+        assert!(Instant::now() < deadline, "the analysis did not finish");
         h.step();
         std::thread::sleep(Duration::from_millis(20));
     }
     // A few frames for the layout to follow the finished map.
     h.run_steps(3);
+    h
+}
+
+/// Twenty frames later nothing changed, nothing was asked for again and
+/// no frame was asked for.
+fn assert_idle(h: &mut Harness<'static, State>) {
     let region = h.state().0.session.requested().map_region;
     let before = h.state().1.len();
     for _ in 0..20 {
@@ -56,4 +69,25 @@ fn paused_default_scene_settles_and_stays_idle() {
     assert_eq!(changes, 0, "paused and done, yet updates reported changes");
     assert_eq!(s.0.session.requested().map_region, region, "map re-asked");
     assert!(done(&s.0), "analysis started again while idle");
+    assert!(!s.0.panels.diagram.busy(), "the diagram started again");
+    assert!(!h.ctx.has_requested_repaint(), "a frame was asked for");
+}
+
+#[test]
+fn paused_default_scene_settles_and_stays_idle() {
+    let mut h = settled(|_| {});
+    assert_idle(&mut h);
+}
+
+/// On the Diagram tab, with a small diagram run to its end.
+#[test]
+fn paused_on_the_diagram_tab_stays_idle() {
+    let mut h = settled(|app| {
+        app.panels.tab = AnalysisTab::Diagram;
+        let d = &mut app.panels.diagram;
+        (d.transient, d.points) = (5.0, 8);
+        d.run(&app.session, 60);
+    });
+    assert_eq!(h.state().0.panels.diagram.columns().len(), 60);
+    assert_idle(&mut h);
 }

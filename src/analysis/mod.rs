@@ -26,8 +26,9 @@ pub mod studies;
 mod types;
 
 pub use attractors::{
-    diagram, lyapunov_spectrum, period_of, validate_diagram, DiagramColumn, DiagramSpec, Direction,
-    Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate, SectionKind, SectionPoint,
+    diagram, diagram_each, lyapunov_spectrum, period_of, validate_diagram, DiagramColumn,
+    DiagramSpec, Direction, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
+    SectionKind, SectionPoint,
 };
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibria::{equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfPoint};

@@ -106,6 +106,7 @@ impl App {
                         match p.tab {
                             AnalysisTab::Map => p.map.ui(ui, s),
                             AnalysisTab::Studies => p.studies.ui(ui, s),
+                            AnalysisTab::Diagram => p.diagram.ui(ui, s),
                             AnalysisTab::Spectrum => p.spectrum.ui(ui, s),
                             AnalysisTab::Phase3d => p.phase3d.ui(ui, s),
                         }

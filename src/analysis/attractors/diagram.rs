@@ -264,6 +264,19 @@ pub fn diagram(
     opts: &AnalysisOptions,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<DiagramColumn>, AnalysisError> {
+    diagram_each(m, spec, opts, &|done, total, _| progress(done, total))
+}
+
+/// As [`diagram`], handing each column to `each` (with how many are done
+/// of how many) as soon as it is made, so a diagram can be shown as it
+/// fills in (the app's Diagram tab); without following, the columns come
+/// in the order they finish.
+pub fn diagram_each(
+    m: &Machine,
+    spec: &DiagramSpec,
+    opts: &AnalysisOptions,
+    each: &(dyn Fn(usize, usize, &DiagramColumn) + Sync),
+) -> Result<Vec<DiagramColumn>, AnalysisError> {
     validate(m, spec)?;
     let start = default_initial_state(m.params.v);
     let total = spec.values.len() * if spec.both_ways { 2 } else { 1 };
@@ -275,7 +288,9 @@ pub fn diagram(
             .map(|&x| {
                 let c = column(m, x, Direction::Up, start, spec, opts).map(|(c, _)| c);
                 let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                progress(k, total);
+                if let Ok(c) = &c {
+                    each(k, total, c);
+                }
                 c
             })
             .collect();
@@ -292,8 +307,8 @@ pub fn diagram(
         for &v in values {
             let (c, end) = column(m, v, dir, x, spec, opts)?;
             x = end;
+            each(out.len() + 1, total, &c);
             out.push(c);
-            progress(out.len(), total);
         }
     }
     Ok(out)

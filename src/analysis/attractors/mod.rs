@@ -5,8 +5,8 @@ mod diagram;
 mod lyapunov;
 
 pub use diagram::{
-    diagram, period_of, validate as validate_diagram, DiagramColumn, DiagramSpec, Direction,
-    SectionKind, SectionPoint,
+    diagram, diagram_each, period_of, validate as validate_diagram, DiagramColumn, DiagramSpec,
+    Direction, SectionKind, SectionPoint,
 };
 pub(crate) use lyapunov::spectrum_from;
 pub use lyapunov::{

@@ -2,6 +2,7 @@
 //! the shared [`Session`], as egui's demo windows do.
 
 pub mod controls;
+pub mod diagram;
 pub mod error_bar;
 pub mod map;
 pub mod mechanism;
@@ -36,6 +37,7 @@ pub struct Panels {
     pub mechanism: mechanism::MechanismPanel,
     pub tab: tabs::AnalysisTab,
     pub studies: studies::StudiesPanel,
+    pub diagram: diagram::DiagramPanel,
     pub spectrum: spectrum::LiveSpectrum,
     pub phase3d: phase3d::Phase3dPanel,
 }
@@ -53,5 +55,6 @@ impl Panels {
     /// (the per-frame logic calls it after [`Session::update`]).
     pub fn follow(&mut self, session: &Session) {
         self.map.follow(session);
+        self.diagram.follow(session);
     }
 }

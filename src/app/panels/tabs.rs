@@ -1,5 +1,6 @@
 //! The tabs of the analysis area: the regime map, the Studies panel, the
-//! live spectrum or the 3-D phase view above the readout (one at a time, so the 900x600 window
+//! bifurcation diagram, the live spectrum or the 3-D phase view above the
+//! readout (one at a time, so the 900x600 window
 //! keeps its layout).
 
 /// Which panel the analysis area shows above the readout.
@@ -8,15 +9,18 @@ pub enum AnalysisTab {
     #[default]
     Map,
     Studies,
+    /// The bifurcation diagram along one parameter.
+    Diagram,
     Spectrum,
     /// The 3-D time-contained phase view.
     Phase3d,
 }
 
 impl AnalysisTab {
-    pub const ALL: [AnalysisTab; 4] = [
+    pub const ALL: [AnalysisTab; 5] = [
         AnalysisTab::Map,
         AnalysisTab::Studies,
+        AnalysisTab::Diagram,
         AnalysisTab::Spectrum,
         AnalysisTab::Phase3d,
     ];
@@ -25,6 +29,7 @@ impl AnalysisTab {
         match self {
             AnalysisTab::Map => "Map",
             AnalysisTab::Studies => "Studies",
+            AnalysisTab::Diagram => "Diagram",
             AnalysisTab::Spectrum => "Spectrum",
             AnalysisTab::Phase3d => "3-D",
         }

@@ -11,7 +11,7 @@ mod zoom;
 use std::sync::Arc;
 
 use egui::Color32;
-use egui_plot::{Line, Plot, PlotBounds, PlotPoint, PlotPoints, Points, Polygon};
+use egui_plot::{Line, Plot, PlotBounds, PlotPoint, PlotPoints, Points};
 
 use super::Panel;
 use crate::analysis::figures::palette;
@@ -19,14 +19,12 @@ use crate::analysis::{CurveKind, MapClass, MapExtent, Regime};
 use crate::app::analysis::{MapResult, IMPACT_MAP_SIDE};
 use crate::app::session::Session;
 
-pub use zoom::{ViewBox, ZoomHistory};
+pub use zoom::{box_polygon, BoxDrag, Gesture, ViewBox, ZoomHistory};
 
 /// Most cells per axis the panel asks for (its pixels, up to this).
 pub const MAX_SIDE: usize = 400;
 /// Fewest cells per axis (a tiny panel still gets a map).
 const MIN_SIDE: usize = 8;
-/// A drag shorter than this (points, either way) is a click, not a box.
-const MIN_BOX: f32 = 6.0;
 /// Cells per axis the panel's size must change by before the map of the
 /// same box is recomputed: the panel's width follows its contents (the
 /// map's own status line among them) by fractions of a point, and a map
@@ -61,8 +59,8 @@ pub struct MapPanel {
     pub transform: Option<egui_plot::PlotTransform>,
     /// Zooms visited.
     pub zoom: ZoomHistory,
-    /// Where the box being dragged started and where it is now (screen).
-    drag: Option<(egui::Pos2, egui::Pos2)>,
+    /// The box being dragged.
+    drag: BoxDrag,
     picture: picture::Picture,
     /// The path the export buttons write to (extension replaced).
     pub export_path: String,
@@ -149,13 +147,7 @@ impl MapPanel {
             .as_ref()
             .map(|m| self.picture.texture(ui.ctx(), m.clone()));
         // The box being dragged, in (v, mu) by the last frame's transform.
-        let drag = self.drag.zip(self.transform).map(|((a, b), t)| {
-            let at = |p: egui::Pos2| {
-                let q = t.value_from_position(p);
-                [q.x, q.y]
-            };
-            (at(a), at(b))
-        });
+        let drag = self.drag.corners(self.transform);
         // Near square, within what a small or a large window leaves.
         let height = (ui.available_width() * 0.83).clamp(160.0, 420.0);
         let response = Plot::new("regime_map")
@@ -198,14 +190,8 @@ impl MapPanel {
                         );
                     }
                 }
-                if let Some((a, b)) = drag {
-                    let quad = vec![a, [b[0], a[1]], b, [a[0], b[1]]];
-                    plot.polygon(
-                        Polygon::new("zoom box", PlotPoints::new(quad))
-                            .fill_color(Color32::from_rgba_unmultiplied(40, 40, 40, 40))
-                            .stroke(egui::Stroke::new(1.5, Color32::BLACK))
-                            .allow_hover(false),
-                    );
+                if let Some(corners) = drag {
+                    plot.polygon(box_polygon(corners));
                 }
                 plot.points(
                     Points::new("current (v, mu)", PlotPoints::new(vec![here]))
@@ -252,24 +238,7 @@ impl MapPanel {
     /// Back / forward / reset and the progress of the refinement.
     fn toolbar(&mut self, ui: &mut egui::Ui, shown: Option<&MapResult>, current: bool) {
         ui.horizontal(|ui| {
-            if ui
-                .add_enabled(self.zoom.can_back(), egui::Button::new("< back"))
-                .clicked()
-            {
-                self.zoom.back();
-            }
-            if ui
-                .add_enabled(self.zoom.can_forward(), egui::Button::new("forward >"))
-                .clicked()
-            {
-                self.zoom.forward();
-            }
-            if ui
-                .add_enabled(self.zoom.current().is_some(), egui::Button::new("reset"))
-                .clicked()
-            {
-                self.zoom.reset();
-            }
+            self.zoom.buttons(ui);
             let status = match shown {
                 None => "computing the map...".to_string(),
                 Some(_) if !current => "recomputing...".to_string(),
@@ -331,7 +300,7 @@ impl MapPanel {
     }
 
     /// Click: set (v, mu); drag: a zoom box, applied when released (a
-    /// drag shorter than [`MIN_BOX`] either way is a click).
+    /// drag shorter than [`zoom::MIN_BOX`] either way is a click).
     fn interact(
         &mut self,
         app: &mut Session,
@@ -339,47 +308,19 @@ impl MapPanel {
         r: &egui::Response,
         transform: &egui_plot::PlotTransform,
     ) {
-        let at = |pos: egui::Pos2| {
-            let PlotPoint { x, y } = transform.value_from_position(pos);
-            [x, y]
-        };
         let set_point = |app: &mut Session, [x, y]: [f64; 2]| {
             let mut p = app.params();
             p.v = x.max(0.0);
             p.mu = y.max(0.0);
             app.apply_params(p);
         };
-        let pointer = r.interact_pointer_pos();
-        if r.dragged() {
-            let origin = ui.input(|i| i.pointer.press_origin());
-            let from = self.drag.map(|(o, _)| o).or(origin);
-            if let (Some(o), Some(pos)) = (from, pointer) {
-                self.drag = Some((o, pos));
-            }
-        }
-        if r.drag_stopped() {
-            match self.drag.take() {
-                Some((o, last)) => {
-                    let pos = pointer.unwrap_or(last);
-                    let big = (pos.x - o.x).abs() >= MIN_BOX && (pos.y - o.y).abs() >= MIN_BOX;
-                    match ViewBox::from_corners(at(o), at(pos)).filter(|_| big) {
-                        Some(b) => self.zoom.push(Some(b)),
-                        None => set_point(app, at(pos)),
-                    }
-                }
-                None => {
-                    if let Some(pos) = pointer {
-                        set_point(app, at(pos));
-                    }
-                }
-            }
-        } else if r.clicked() {
-            if let Some(pos) = pointer {
-                set_point(app, at(pos));
-            }
-        }
-        if !r.dragged() {
-            self.drag = None;
+        match self.drag.read(ui, r, transform) {
+            Some(Gesture::Box(a, b)) => match ViewBox::from_corners(a, b) {
+                Some(view) => self.zoom.push(Some(view)),
+                None => set_point(app, b),
+            },
+            Some(Gesture::Click(at)) => set_point(app, at),
+            None => {}
         }
     }
 

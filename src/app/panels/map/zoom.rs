@@ -1,4 +1,11 @@
-//! The map's zoom history: back, forward and reset, as a browser's.
+//! Box zoom on a plot: the drag gesture that draws the box, and the zoom
+//! history (back, forward and reset, as a browser's). The map and the
+//! diagram panels share both.
+
+use egui_plot::{PlotPoints, PlotTransform, Polygon};
+
+/// A drag shorter than this (points, either way) is a click, not a box.
+pub const MIN_BOX: f32 = 6.0;
 
 /// A box in (v, mu) as the plot shows it (edges, not cell centres).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -17,14 +24,15 @@ impl ViewBox {
     }
 }
 
-/// Views visited: `None` is the scene's own extent.
+/// Views visited: `None` is the panel's own extent (the scene's map, the
+/// diagram's range). `B` is the panel's box type.
 #[derive(Debug, Clone)]
-pub struct ZoomHistory {
-    views: Vec<Option<ViewBox>>,
+pub struct ZoomHistory<B = ViewBox> {
+    views: Vec<Option<B>>,
     at: usize,
 }
 
-impl Default for ZoomHistory {
+impl<B> Default for ZoomHistory<B> {
     fn default() -> Self {
         Self {
             views: vec![None],
@@ -33,13 +41,13 @@ impl Default for ZoomHistory {
     }
 }
 
-impl ZoomHistory {
-    /// The view shown (None: the scene's extent).
-    pub fn current(&self) -> Option<ViewBox> {
+impl<B: Copy + PartialEq> ZoomHistory<B> {
+    /// The view shown (None: the panel's own extent).
+    pub fn current(&self) -> Option<B> {
         self.views.get(self.at).copied().flatten()
     }
     /// Goes to `view`, dropping the views one could go forward to.
-    pub fn push(&mut self, view: Option<ViewBox>) {
+    pub fn push(&mut self, view: Option<B>) {
         if view == self.current() {
             return;
         }
@@ -47,7 +55,7 @@ impl ZoomHistory {
         self.views.push(view);
         self.at = self.views.len() - 1;
     }
-    /// Back to the scene's extent (itself a step back can undo).
+    /// Back to the panel's own extent (itself a step back can undo).
     pub fn reset(&mut self) {
         self.push(None);
     }
@@ -65,10 +73,113 @@ impl ZoomHistory {
             self.at += 1;
         }
     }
+    /// The back, forward and reset buttons, each enabled when it can act.
+    pub fn buttons(&mut self, ui: &mut egui::Ui) {
+        if ui
+            .add_enabled(self.can_back(), egui::Button::new("< back"))
+            .clicked()
+        {
+            self.back();
+        }
+        if ui
+            .add_enabled(self.can_forward(), egui::Button::new("forward >"))
+            .clicked()
+        {
+            self.forward();
+        }
+        if ui
+            .add_enabled(self.current().is_some(), egui::Button::new("reset"))
+            .clicked()
+        {
+            self.reset();
+        }
+    }
     /// How many views there are and which one is shown.
     pub fn position(&self) -> (usize, usize) {
         (self.at, self.views.len())
     }
+}
+
+/// What the pointer did on a plot this frame, in plot coordinates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Gesture {
+    /// A click, or a drag shorter than [`MIN_BOX`] either way.
+    Click([f64; 2]),
+    /// A box dragged from one corner to the other.
+    Box([f64; 2], [f64; 2]),
+}
+
+/// The box-zoom gesture: where the box being dragged started and where it
+/// is now (screen).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct BoxDrag {
+    drag: Option<(egui::Pos2, egui::Pos2)>,
+}
+
+impl BoxDrag {
+    /// The box being dragged in plot coordinates, by `t` (the last
+    /// frame's transform).
+    pub fn corners(&self, t: Option<PlotTransform>) -> Option<([f64; 2], [f64; 2])> {
+        self.drag.zip(t).map(|((a, b), t)| {
+            let at = |p: egui::Pos2| {
+                let q = t.value_from_position(p);
+                [q.x, q.y]
+            };
+            (at(a), at(b))
+        })
+    }
+
+    /// Follows the drag on the plot's response `r` and says what was done
+    /// when the pointer is released (or clicked).
+    pub fn read(
+        &mut self,
+        ui: &egui::Ui,
+        r: &egui::Response,
+        t: &PlotTransform,
+    ) -> Option<Gesture> {
+        let at = |pos: egui::Pos2| {
+            let q = t.value_from_position(pos);
+            [q.x, q.y]
+        };
+        let pointer = r.interact_pointer_pos();
+        if r.dragged() {
+            let origin = ui.input(|i| i.pointer.press_origin());
+            let from = self.drag.map(|(o, _)| o).or(origin);
+            if let (Some(o), Some(pos)) = (from, pointer) {
+                self.drag = Some((o, pos));
+            }
+        }
+        let mut done = None;
+        if r.drag_stopped() {
+            done = match self.drag.take() {
+                Some((o, last)) => {
+                    let pos = pointer.unwrap_or(last);
+                    let big = (pos.x - o.x).abs() >= MIN_BOX && (pos.y - o.y).abs() >= MIN_BOX;
+                    Some(if big {
+                        Gesture::Box(at(o), at(pos))
+                    } else {
+                        Gesture::Click(at(pos))
+                    })
+                }
+                None => pointer.map(|p| Gesture::Click(at(p))),
+            };
+        } else if r.clicked() {
+            done = pointer.map(|p| Gesture::Click(at(p)));
+        }
+        if !r.dragged() {
+            self.drag = None;
+        }
+        done
+    }
+}
+
+/// The box being dragged, as the plots draw it.
+pub fn box_polygon((a, b): ([f64; 2], [f64; 2])) -> Polygon<'static> {
+    let quad = vec![a, [b[0], a[1]], b, [a[0], b[1]]];
+    Polygon::new("zoom box", PlotPoints::new(quad))
+        .fill_color(egui::Color32::from_rgba_unmultiplied(40, 40, 40, 40))
+        .stroke(egui::Stroke::new(1.5, egui::Color32::BLACK))
+        .allow_hover(false)
 }
 
 #[cfg(test)]
@@ -81,7 +192,7 @@ mod tests {
 
     #[test]
     fn back_forward_and_reset_walk_the_history() {
-        let mut z = ZoomHistory::default();
+        let mut z: ZoomHistory = ZoomHistory::default();
         assert!(!z.can_back() && !z.can_forward() && z.current().is_none());
         z.push(view(1.0));
         z.push(view(2.0));

@@ -1,0 +1,724 @@
+//! The Diagram tab: the bifurcation (orbit) diagram along a line through
+//! the current point. Pick the parameter (any of [`MachineParam::ALL`]),
+//! its range and the section (impact, turning point or stick onset); Run
+//! computes one value per pixel column of the plot on a background
+//! [`Worker`] (newest request only), the columns showing as they finish,
+//! with progress and cancel. Clicking a column sets that parameter in the
+//! session; dragging a box zooms into it, recomputed there at the same
+//! number of columns (full resolution), with back, forward and reset as
+//! on the map. The parameter's current value is marked.
+
+use std::sync::atomic::Ordering;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use egui_plot::{Plot, PlotBounds, PlotPoint, PlotPoints, PlotTransform, Points, VLine};
+
+use super::map::{box_polygon, colour, BoxDrag, Gesture, ViewBox, ZoomHistory};
+use super::Panel;
+use crate::analysis::figures::palette;
+use crate::analysis::{
+    diagram_each, validate_diagram, AnalysisError, AnalysisOptions, CurveKind, DiagramColumn,
+    DiagramSpec, Direction, SectionKind, SectionPoint,
+};
+use crate::app::session::Session;
+use crate::app::worker::{Job, Worker};
+use crate::model::{Machine, MachineParam, ParamName};
+use crate::sim::effects::Effects;
+use crate::sim::Mode;
+
+/// Most columns of a diagram (each value is a run of its own).
+pub const MAX_VALUES: usize = 400;
+/// Fewest columns (a tiny panel still gets a diagram).
+const MIN_VALUES: usize = 8;
+/// Finished diagrams kept, so back and forward find them at once.
+const KEPT: usize = 8;
+
+/// What the vertical axis shows of each section point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Coord {
+    X1,
+    Dx1,
+    X2,
+    Dx2,
+    /// The closing velocity before an impact (the impact section's).
+    WBefore,
+}
+
+impl Coord {
+    pub const ALL: [Coord; 5] = [Coord::X1, Coord::Dx1, Coord::X2, Coord::Dx2, Coord::WBefore];
+
+    /// The short name the picker shows.
+    pub fn name(self) -> &'static str {
+        match self {
+            Coord::X1 => "x1",
+            Coord::Dx1 => "x1'",
+            Coord::X2 => "x2",
+            Coord::Dx2 => "x2'",
+            Coord::WBefore => "w-",
+        }
+    }
+
+    /// The axis label, with the unit.
+    pub fn label(self) -> &'static str {
+        match self {
+            Coord::X1 => "x1 (mm)",
+            Coord::Dx1 => "x1' (m/s)",
+            Coord::X2 => "x2 (mm)",
+            Coord::Dx2 => "x2' (m/s)",
+            Coord::WBefore => "w- = x2' - x1' before impact (m/s)",
+        }
+    }
+
+    /// The point's value on this axis (None: w- off the impact section).
+    pub fn of(self, p: &SectionPoint) -> Option<f64> {
+        match self {
+            Coord::X1 => Some(1e3 * p.x[0]),
+            Coord::Dx1 => Some(p.x[1]),
+            Coord::X2 => Some(1e3 * p.x[2]),
+            Coord::Dx2 => Some(p.x[3]),
+            Coord::WBefore => p.w_before,
+        }
+    }
+
+    /// The telling one for a section: w- at impacts, x1 at the turning
+    /// points (where x1' = 0), x2 at stick onsets (where x1' = v).
+    pub fn for_section(s: SectionKind) -> Self {
+        match s {
+            SectionKind::Impact => Coord::WBefore,
+            SectionKind::Poincare => Coord::X1,
+            SectionKind::Stick => Coord::X2,
+        }
+    }
+}
+
+fn section_label(s: SectionKind) -> &'static str {
+    match s {
+        SectionKind::Impact => "impact",
+        SectionKind::Poincare => "poincare (x1' = 0)",
+        SectionKind::Stick => "stick onset",
+    }
+}
+
+/// What Run fixed: the machine the line goes through and how each value
+/// is recorded; zooms recompute along the same line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DiagramLine {
+    pub machine: Machine,
+    pub param: MachineParam,
+    pub section: SectionKind,
+    pub transient: f64,
+    pub points: usize,
+    pub follow: bool,
+    pub both_ways: bool,
+    /// Columns over any range (the plot's pixel width at Run).
+    pub columns: usize,
+    /// The range Run was given (the unzoomed view).
+    pub range: (f64, f64),
+}
+
+impl DiagramLine {
+    /// The spec over `(a, b)`: `columns` values `a + (b - a) i / (N - 1)`.
+    pub fn spec(&self, (a, b): (f64, f64)) -> DiagramSpec {
+        let n = self.columns.max(2);
+        DiagramSpec {
+            param: self.param,
+            values: (0..n)
+                .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
+                .collect(),
+            section: self.section,
+            transient: self.transient,
+            points: self.points,
+            follow: self.follow,
+            both_ways: self.both_ways && self.follow,
+        }
+    }
+}
+
+/// What the worker is asked: the diagram and where its columns go as they
+/// are made.
+pub struct DiagramRequest {
+    pub machine: Machine,
+    pub spec: DiagramSpec,
+    pub partial: Arc<Mutex<Vec<DiagramColumn>>>,
+}
+
+type Columns = Arc<Vec<DiagramColumn>>;
+type DiagramReply = Result<Columns, AnalysisError>;
+
+/// The worker's job: the diagram, each column handed over as it finishes.
+pub fn run_diagram(req: DiagramRequest, job: &Job) -> Option<DiagramReply> {
+    let opts = AnalysisOptions {
+        cancel: job.cancel.clone(),
+        ..AnalysisOptions::default()
+    };
+    let each = |done: usize, total: usize, c: &DiagramColumn| {
+        job.progress.total.store(total, Ordering::Relaxed);
+        job.progress.done.store(done, Ordering::Relaxed);
+        if let Ok(mut cols) = req.partial.lock() {
+            cols.push(c.clone());
+        }
+    };
+    let result = diagram_each(&req.machine, &req.spec, &opts, &each);
+    (!job.cancelled()).then(|| result.map(Arc::new))
+}
+
+/// A box of the plot: the parameter's range (x) and the coordinate's (y).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlotBox {
+    pub x: (f64, f64),
+    pub y: (f64, f64),
+}
+
+/// The machine the session runs: its parameters and impact law.
+fn machine_of(s: &Session) -> Machine {
+    Machine::new(s.params(), s.requested().effects.impact)
+}
+
+/// A range around the value `q` has in `m`, for a new pick.
+fn around(q: MachineParam, m: &Machine) -> (f64, f64) {
+    let x = q.get(m).unwrap_or(match q {
+        MachineParam::Gap => 0.03,
+        _ => 0.5,
+    });
+    let nice = |y: f64| format!("{y:.2e}").parse().unwrap_or(y);
+    match q {
+        MachineParam::Physical(ParamName::Mu) => ((x - 0.15).max(0.0), x + 0.15),
+        MachineParam::Restitution => ((x - 0.3).max(0.0), (x + 0.3).min(1.0)),
+        _ if x > 0.0 => (nice(0.7 * x), nice(1.3 * x)),
+        _ => (0.0, 1.0),
+    }
+}
+
+/// The panel's own state.
+pub struct DiagramPanel {
+    pub param: MachineParam,
+    pub from: f64,
+    pub to: f64,
+    pub section: SectionKind,
+    /// Seconds before recording, at each value.
+    pub transient: f64,
+    /// Section points recorded per value.
+    pub points: usize,
+    pub follow: bool,
+    pub both_ways: bool,
+    pub coord: Coord,
+    /// Zooms visited (None: the range Run was given).
+    pub zoom: ZoomHistory<PlotBox>,
+    /// The plot's last transform (tests click through it).
+    pub transform: Option<PlotTransform>,
+    /// The column under the pointer.
+    pub hover: Option<String>,
+    /// A refused input or a failed diagram.
+    pub error: Option<String>,
+    drag: BoxDrag,
+    line: Option<DiagramLine>,
+    /// The newest request's range, its columns so far, and whether it was
+    /// cancelled.
+    asked: Option<((f64, f64), Arc<Mutex<Vec<DiagramColumn>>>)>,
+    cancelled: bool,
+    /// Finished diagrams (line, range, columns), oldest first.
+    kept: Vec<(DiagramLine, (f64, f64), Columns)>,
+    worker: Worker<DiagramRequest, DiagramReply>,
+    /// The scene load the settings were made for.
+    scene_serial: Option<u64>,
+}
+
+impl Default for DiagramPanel {
+    fn default() -> Self {
+        Self {
+            param: MachineParam::Physical(ParamName::Mu),
+            from: 0.15,
+            to: 0.45,
+            section: SectionKind::Poincare,
+            transient: 60.0,
+            points: 64,
+            follow: false,
+            both_ways: false,
+            coord: Coord::X1,
+            zoom: ZoomHistory::default(),
+            transform: None,
+            hover: None,
+            error: None,
+            drag: BoxDrag::default(),
+            line: None,
+            asked: None,
+            cancelled: false,
+            kept: Vec::new(),
+            worker: Worker::spawn("stickslip-diagram", run_diagram),
+            scene_serial: None,
+        }
+    }
+}
+
+impl Panel for DiagramPanel {
+    fn ui(&mut self, ui: &mut egui::Ui, session: &mut Session) {
+        self.show(ui, session);
+    }
+}
+
+impl DiagramPanel {
+    /// Starts afresh on a scene load (the settings follow the new scene:
+    /// the section by its impacts, the range around its point).
+    pub fn follow(&mut self, session: &Session) {
+        let serial = session.scene_serial();
+        if self.scene_serial == Some(serial) {
+            return;
+        }
+        if self.scene_serial.is_some() {
+            *self = Self::default();
+        }
+        self.scene_serial = Some(serial);
+        let m = machine_of(session);
+        self.section = if m.impact.is_some() {
+            SectionKind::Impact
+        } else {
+            SectionKind::Poincare
+        };
+        self.coord = Coord::for_section(self.section);
+        (self.from, self.to) = around(self.param, &m);
+    }
+
+    /// Whether a diagram is being computed.
+    pub fn busy(&self) -> bool {
+        self.worker.busy()
+    }
+
+    /// Waits up to `timeout` for the newest diagram (tests).
+    pub fn wait(&mut self, timeout: Duration) -> bool {
+        self.worker.wait(timeout)
+    }
+
+    /// (done, total) of the newest request.
+    pub fn progress(&self) -> (usize, usize) {
+        self.worker.progress()
+    }
+
+    /// The line Run fixed (None before the first Run).
+    pub fn line(&self) -> Option<&DiagramLine> {
+        self.line.as_ref()
+    }
+
+    /// The range shown: the zoom's, or the range Run was given.
+    pub fn range(&self) -> Option<(f64, f64)> {
+        let line = self.line.as_ref()?;
+        Some(self.zoom.current().map_or(line.range, |b| b.x))
+    }
+
+    /// The columns of the range shown (so far, while it is computed).
+    pub fn columns(&self) -> Vec<DiagramColumn> {
+        let (Some(line), Some(range)) = (&self.line, self.range()) else {
+            return Vec::new();
+        };
+        if let Some((_, _, c)) = self.kept.iter().find(|(l, r, _)| l == line && *r == range) {
+            return c.to_vec();
+        }
+        match &self.asked {
+            Some((r, partial)) if *r == range => {
+                partial.lock().map(|c| c.clone()).unwrap_or_default()
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    /// Fixes the line through the current point with the settings shown
+    /// and computes it over the range (what Run does); `columns` values.
+    pub fn run(&mut self, session: &Session, columns: usize) {
+        self.error = None;
+        let machine = machine_of(session);
+        let line = DiagramLine {
+            machine,
+            param: self.param,
+            section: self.section,
+            transient: self.transient,
+            points: self.points,
+            follow: self.follow,
+            both_ways: self.both_ways,
+            columns: columns.clamp(MIN_VALUES, MAX_VALUES),
+            range: (self.from, self.to),
+        };
+        let name = self.param.name();
+        if !(self.from.is_finite() && self.to.is_finite() && self.from < self.to) {
+            self.error = Some(format!(
+                "range: {name} from {} to {} is no range (from < to, both finite)",
+                self.from, self.to
+            ));
+            return;
+        }
+        if let Err(e) = validate_diagram(&machine, &line.spec(line.range)) {
+            self.error = Some(e.to_string());
+            return;
+        }
+        self.zoom = ZoomHistory::default();
+        self.line = Some(line);
+        self.asked = None;
+        self.kept.clear();
+        self.update();
+    }
+
+    /// Takes in a finished diagram and asks for the range shown when it is
+    /// neither kept nor asked for (a zoom, back, forward, Run).
+    fn update(&mut self) {
+        if self.worker.poll() {
+            if let (Some(reply), Some(line), Some((range, _))) =
+                (self.worker.latest(), &self.line, &self.asked)
+            {
+                match &reply.value {
+                    Ok(c) => {
+                        self.kept.push((line.clone(), *range, c.clone()));
+                        if self.kept.len() > KEPT {
+                            self.kept.remove(0);
+                        }
+                    }
+                    Err(e) => self.error = Some(format!("the diagram failed: {e}")),
+                }
+            }
+        }
+        let (Some(line), Some(range)) = (&self.line, self.range()) else {
+            return;
+        };
+        let kept = self.kept.iter().any(|(l, r, _)| l == line && *r == range);
+        let asked = self.asked.as_ref().is_some_and(|(r, _)| *r == range);
+        if kept || asked {
+            return;
+        }
+        let partial = Arc::new(Mutex::new(Vec::new()));
+        let req = DiagramRequest {
+            machine: line.machine,
+            spec: line.spec(range),
+            partial: partial.clone(),
+        };
+        self.cancelled = false;
+        self.asked = Some((range, partial));
+        if let Err(e) = self.worker.request(req) {
+            self.error = Some(e);
+        }
+    }
+
+    fn show(&mut self, ui: &mut egui::Ui, session: &mut Session) {
+        self.update();
+        ui.heading("Bifurcation diagram");
+        self.settings(ui, session);
+        self.toolbar(ui, session);
+        if let Some(e) = &self.error {
+            ui.colored_label(colour(crate::theme::ERROR), e);
+        }
+        let columns = self.columns();
+        self.plot(ui, session, &columns);
+        let help = "click a column: set the parameter; drag a box: zoom";
+        ui.small(self.hover.clone().unwrap_or_else(|| help.into()));
+    }
+
+    /// The parameter, range, section and recording settings, and Run.
+    fn settings(&mut self, ui: &mut egui::Ui, session: &Session) {
+        let m = machine_of(session);
+        ui.horizontal_wrapped(|ui| {
+            let before = self.param;
+            let name = ui.label("along").id;
+            egui::ComboBox::from_id_salt("diagram_param")
+                .width(70.0)
+                .selected_text(self.param.name())
+                .show_ui(ui, |ui| {
+                    for q in MachineParam::ALL {
+                        let usable = q.get(&m).is_some();
+                        ui.add_enabled_ui(usable, |ui| {
+                            ui.selectable_value(&mut self.param, q, q.name())
+                        });
+                    }
+                })
+                .response
+                .labelled_by(name);
+            if self.param != before {
+                (self.from, self.to) = around(self.param, &m);
+            }
+            let speed = 0.002 * (self.to - self.from).abs().max(1e-3);
+            ui.add(
+                egui::DragValue::new(&mut self.from)
+                    .speed(speed)
+                    .prefix("from "),
+            );
+            ui.add(
+                egui::DragValue::new(&mut self.to)
+                    .speed(speed)
+                    .prefix("to "),
+            );
+        });
+        ui.horizontal_wrapped(|ui| {
+            let before = self.section;
+            let name = ui.label("section").id;
+            egui::ComboBox::from_id_salt("diagram_section")
+                .width(80.0)
+                .selected_text(section_label(self.section))
+                .show_ui(ui, |ui| {
+                    for s in [
+                        SectionKind::Impact,
+                        SectionKind::Poincare,
+                        SectionKind::Stick,
+                    ] {
+                        ui.selectable_value(&mut self.section, s, section_label(s));
+                    }
+                })
+                .response
+                .labelled_by(name);
+            if self.section != before {
+                self.coord = Coord::for_section(self.section);
+            }
+            let name = ui.label("shows").id;
+            egui::ComboBox::from_id_salt("diagram_coord")
+                .width(70.0)
+                .selected_text(self.coord.name())
+                .show_ui(ui, |ui| {
+                    for c in Coord::ALL {
+                        ui.selectable_value(&mut self.coord, c, c.name());
+                    }
+                })
+                .response
+                .labelled_by(name);
+        });
+        ui.horizontal_wrapped(|ui| {
+            ui.add(
+                egui::DragValue::new(&mut self.transient)
+                    .range(0.0..=1e4)
+                    .prefix("transient ")
+                    .suffix(" s"),
+            );
+            ui.add(
+                egui::DragValue::new(&mut self.points)
+                    .range(1..=10_000)
+                    .suffix(" points"),
+            );
+            ui.checkbox(&mut self.follow, "follow")
+                .on_hover_text("start each value where the previous one ended");
+            ui.add_enabled(
+                self.follow,
+                egui::Checkbox::new(&mut self.both_ways, "both ways"),
+            )
+            .on_hover_text("sweep up, then down: hysteresis shows");
+        });
+    }
+
+    /// Run, cancel, progress; back, forward, reset.
+    fn toolbar(&mut self, ui: &mut egui::Ui, session: &Session) {
+        ui.horizontal_wrapped(|ui| {
+            if ui.button("Run diagram").clicked() {
+                // One column a pixel of the plot (the panel's width).
+                let ppp = ui.ctx().pixels_per_point();
+                let width = self
+                    .transform
+                    .map_or(ui.available_width(), |t| t.frame().width());
+                self.run(session, (width * ppp).round() as usize);
+            }
+            self.zoom.buttons(ui);
+            if self.worker.busy() && !self.cancelled {
+                if ui.button("Cancel").clicked() {
+                    self.worker.cancel();
+                    self.cancelled = true;
+                }
+                let (done, total) = self.worker.progress();
+                let frac = if total > 0 {
+                    done as f32 / total as f32
+                } else {
+                    0.0
+                };
+                ui.add(
+                    egui::ProgressBar::new(frac)
+                        .desired_width(120.0)
+                        .text(format!("{done}/{total} values")),
+                );
+                ui.ctx().request_repaint_after(Duration::from_millis(100));
+            }
+        });
+        ui.small(self.status(session));
+    }
+
+    /// One line: what is shown and what it was computed with.
+    fn status(&self, session: &Session) -> String {
+        let Some(line) = &self.line else {
+            return "pick the parameter, range and section, then Run".into();
+        };
+        let cols = self.columns();
+        let periodic = cols.iter().filter(|c| c.period.is_some()).count();
+        let empty = cols.iter().filter(|c| c.points.is_empty()).count();
+        let mut s = format!(
+            "{} values of {} on the {} section, {periodic} repeating",
+            cols.len(),
+            line.param.name(),
+            section_label(line.section)
+        );
+        if empty > 0 {
+            s += &format!(", {empty} without a point");
+        }
+        if self.cancelled {
+            s += "; cancelled";
+        }
+        let now = machine_of(session);
+        let same = line
+            .param
+            .get(&line.machine)
+            .and_then(|x| line.param.with(&now, x).ok())
+            .is_some_and(|m| m == line.machine);
+        if !same {
+            s += "; the other parameters changed since: Run to follow them";
+        }
+        s
+    }
+
+    /// The bounds shown: the zoom's box, or the range and the points' span.
+    fn bounds(&self, cols: &[DiagramColumn]) -> Option<PlotBox> {
+        if let Some(b) = self.zoom.current() {
+            return Some(b);
+        }
+        let (a, b) = self.range()?;
+        let pad = 0.02 * (b - a);
+        let ys = cols
+            .iter()
+            .flat_map(|c| c.points.iter())
+            .filter_map(|p| self.coord.of(p));
+        let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), y| {
+            (l.min(y), h.max(y))
+        });
+        let y = if lo.is_finite() && hi > lo {
+            let m = 0.05 * (hi - lo);
+            (lo - m, hi + m)
+        } else if lo.is_finite() {
+            (lo - 1.0, lo + 1.0)
+        } else {
+            (-1.0, 1.0)
+        };
+        Some(PlotBox {
+            x: (a - pad, b + pad),
+            y,
+        })
+    }
+
+    fn plot(&mut self, ui: &mut egui::Ui, session: &mut Session, cols: &[DiagramColumn]) {
+        let bounds = self.bounds(cols);
+        let drag = self.drag.corners(self.transform);
+        let (param, coord) = (
+            self.line.as_ref().map_or(self.param, |l| l.param),
+            self.coord,
+        );
+        let here = param.get(&machine_of(session));
+        let series = |dir: Direction| -> Vec<[f64; 2]> {
+            cols.iter()
+                .filter(|c| c.dir == dir)
+                .flat_map(|c| {
+                    c.points
+                        .iter()
+                        .filter_map(move |p| coord.of(p).map(|y| [c.value, y]))
+                })
+                .collect()
+        };
+        let (up, down) = (series(Direction::Up), series(Direction::Down));
+        let height = (ui.available_width() * 0.8).clamp(160.0, 420.0);
+        let response = Plot::new("bifurcation_diagram")
+            .height(height)
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .allow_boxed_zoom(false)
+            .allow_double_click_reset(false)
+            .x_axis_label(param.label())
+            .y_axis_label(coord.label())
+            .show(ui, |plot| {
+                if let Some(b) = bounds {
+                    plot.set_plot_bounds(PlotBounds::from_min_max([b.x.0, b.y.0], [b.x.1, b.y.1]));
+                }
+                let name = if down.is_empty() {
+                    "section points"
+                } else {
+                    "sweep up"
+                };
+                plot.points(
+                    Points::new(name, PlotPoints::new(up))
+                        .color(colour(palette::curve(CurveKind::GS)))
+                        .radius(1.2),
+                );
+                if !down.is_empty() {
+                    plot.points(
+                        Points::new("sweep down", PlotPoints::new(down))
+                            .color(colour(palette::curve(CurveKind::H)))
+                            .radius(1.2),
+                    );
+                }
+                if let Some(x) = here {
+                    plot.vline(
+                        VLine::new(format!("current {}", param.name()), x)
+                            .color(colour(crate::theme::mode(Mode::SlipPos)))
+                            .style(egui_plot::LineStyle::dashed_loose())
+                            .width(1.5),
+                    );
+                }
+                if let Some(corners) = drag {
+                    plot.polygon(box_polygon(corners));
+                }
+            });
+        let t = response.transform;
+        self.transform = Some(t);
+        let r = &response.response;
+        self.hover = r
+            .hover_pos()
+            .and_then(|pos| nearest(cols, &t, pos))
+            .map(|c| describe(param, c));
+        match self.drag.read(ui, r, &t) {
+            Some(Gesture::Box(a, b)) => {
+                if let Some(v) = ViewBox::from_corners(a, b) {
+                    self.zoom.push(Some(PlotBox { x: v.v, y: v.mu }));
+                }
+            }
+            Some(Gesture::Click(_)) => {
+                let pos = r.interact_pointer_pos().or(r.hover_pos());
+                if let Some(c) = pos.and_then(|p| nearest(cols, &t, p)) {
+                    set_value(session, param, c.value);
+                }
+            }
+            None => {}
+        }
+    }
+}
+
+/// The column nearest `pos` on screen, within 10 points across.
+fn nearest<'a>(
+    cols: &'a [DiagramColumn],
+    t: &PlotTransform,
+    pos: egui::Pos2,
+) -> Option<&'a DiagramColumn> {
+    let x_of = |c: &DiagramColumn| t.position_from_point(&PlotPoint::new(c.value, 0.0)).x;
+    cols.iter()
+        .map(|c| ((x_of(c) - pos.x).abs(), c))
+        .filter(|(d, _)| *d <= 10.0)
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, c)| c)
+}
+
+/// A column in words: its value, its period on the section or its note.
+fn describe(q: MachineParam, c: &DiagramColumn) -> String {
+    let what = match (c.period, &c.note) {
+        (_, Some(note)) => note.clone(),
+        (Some(1), None) => "period 1 on the section".into(),
+        (Some(k), None) => format!("period {k} on the section"),
+        (None, None) => format!("{} points, not repeating", c.points.len()),
+    };
+    format!("{} = {:.5} ({}): {what}", q.name(), c.value, c.dir.name())
+}
+
+/// Sets `q` to `x` in the session's requested set (the parameters, or the
+/// impact law for the gap and the restitution).
+fn set_value(session: &mut Session, q: MachineParam, x: f64) {
+    let effects = session.requested().effects;
+    let now = machine_of(session);
+    match q.with(&now, x) {
+        Ok(m) => {
+            if m.params != now.params {
+                session.apply_params(m.params);
+            }
+            if m.impact != now.impact {
+                session.apply_effects(Effects {
+                    impact: m.impact,
+                    ..effects
+                });
+            }
+        }
+        Err(e) => session.report(e.into()),
+    }
+}

@@ -31,10 +31,11 @@ fn harness(scene: &str) -> Harness<'static, App> {
 /// significant digits a long run of 0s or 9s before a last digit
 /// (`0.0000000000010000000000000002`, `0.30000000000000004`).
 fn noisy(text: &str) -> Option<&str> {
-    text.split(|c: char| !(c.is_ascii_digit() || c == '.')).find(|t| {
-        let digits = t.trim_start_matches(['0', '.']).trim_end_matches('0');
-        digits.contains("00000000") || digits.contains("99999999")
-    })
+    text.split(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .find(|t| {
+            let digits = t.trim_start_matches(['0', '.']).trim_end_matches('0');
+            digits.contains("00000000") || digits.contains("99999999")
+        })
 }
 
 /// The zoomed box and edited parameters survive a save and a load; the

@@ -32,9 +32,9 @@ pub use attractors::{
     MAX_PERIOD, RECUR_TOL,
 };
 pub use attractors::{
-    diagram, lyapunov_spectrum, period_of, validate_diagram, ColumnClass, DiagramColumn,
-    DiagramSpec, Direction, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
-    SectionKind, SectionPoint,
+    diagram, diagram_each, lyapunov_spectrum, period_of, validate_diagram, ColumnClass,
+    DiagramColumn, DiagramSpec, Direction, Exponent, LyapunovSettings, LyapunovSpectrum,
+    RunningEstimate, SectionKind, SectionPoint,
 };
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibria::{

@@ -14,8 +14,8 @@ pub use basins::{
     AttractorClass, BasinAttractor, BasinReport, BasinSpec, MATCH_TOL,
 };
 pub use diagram::{
-    diagram, period_of, validate as validate_diagram, ColumnClass, DiagramColumn, DiagramSpec,
-    Direction, SectionKind, SectionPoint,
+    diagram, diagram_each, period_of, validate as validate_diagram, ColumnClass, DiagramColumn,
+    DiagramSpec, Direction, SectionKind, SectionPoint,
 };
 pub(crate) use lyapunov::spectrum_from;
 pub use lyapunov::{

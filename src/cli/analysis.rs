@@ -36,9 +36,17 @@ pub enum AnalysisCommand {
         shape: ShapeArgs,
     },
     /// The attracting periodic orbit by shooting: period, multipliers, regime.
+    /// With --impact-gap and --continue PARAM --range A:B, the attracting
+    /// impacting orbit continued in PARAM: its branch (CSV), special
+    /// points (fold, period doubling, Neimark-Sacker, grazing, stick onset)
+    /// and why each end ended.
     Orbit {
         #[command(flatten)]
         params: ParamArgs,
+        #[command(flatten)]
+        impact: ImpactArgs,
+        #[command(flatten)]
+        branch: super::orbit_branch::ContinueArgs,
         #[arg(long)]
         json: bool,
     },
@@ -203,8 +211,25 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 print(&csv)
             }
         }
-        AnalysisCommand::Orbit { params, json } => {
+        AnalysisCommand::Orbit {
+            params,
+            impact,
+            branch,
+            json,
+        } => {
             let p = params.params()?;
+            let law = impact.law()?;
+            if branch.param.is_some() {
+                let machine = crate::model::Machine::new(p, law);
+                return super::orbit_branch::run(&machine, &branch, json);
+            }
+            if law.is_some() {
+                return Err(CliError::Usage(
+                    "--impact-gap: orbit gives the impacting orbit with --continue PARAM \
+                     --range A:B; for the attractor at one point use `classify --impact-gap`"
+                        .into(),
+                ));
+            }
             let o = analysis::attractor_orbit_for(&p, &opts).map_err(cli_err)?;
             let (regime, detail) = analysis::cycle_regime(&o);
             if json {

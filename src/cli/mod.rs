@@ -13,6 +13,7 @@ mod error;
 mod figures;
 mod lyapunov;
 mod map;
+mod orbit_branch;
 pub(crate) mod output;
 mod params;
 mod simulate;

@@ -145,6 +145,8 @@ pub struct DiagramRequest {
 
 type Columns = Arc<Vec<DiagramColumn>>;
 type DiagramReply = Result<Columns, AnalysisError>;
+/// The columns of the running request, as the worker finishes them.
+type Filling = Arc<Mutex<Vec<DiagramColumn>>>;
 
 /// The worker's job: the diagram, each column handed over as it finishes.
 pub fn run_diagram(req: DiagramRequest, job: &Job) -> Option<DiagramReply> {
@@ -215,7 +217,7 @@ pub struct DiagramPanel {
     line: Option<DiagramLine>,
     /// The newest request's range, its columns so far, and whether it was
     /// cancelled.
-    asked: Option<((f64, f64), Arc<Mutex<Vec<DiagramColumn>>>)>,
+    asked: Option<((f64, f64), Filling)>,
     cancelled: bool,
     /// Finished diagrams (line, range, columns), oldest first.
     kept: Vec<(DiagramLine, (f64, f64), Columns)>,

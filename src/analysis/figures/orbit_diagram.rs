@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use super::error::{draw_error, write_error, FigureError};
 use super::palette::{column_class, rgb};
-use super::panels::{BLUE_, RED_};
+use super::panels::{draw_key, BLUE_, RED_};
 use crate::analysis::attractors::{ColumnClass, DiagramColumn, Direction, SectionPoint};
 
 /// Which coordinate of a section point the diagram plots upwards.
@@ -189,21 +189,7 @@ pub fn draw_orbit_diagram(path: &Path, d: &OrbitDiagram) -> Result<(), FigureErr
             .label(name)
             .legend(move |(x, y)| Circle::new((x + 8, y), 3, color.filled()));
     }
-    for (label, c) in key(d.columns) {
-        chart
-            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
-            .map_err(fig_err)?
-            .label(label)
-            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 16, y + 5)], c.filled()));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(fig_err)?;
+    draw_key(&mut chart, path, &key(d.columns), 14)?;
     root.present().map_err(write_error(path))?;
     Ok(())
 }

@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -296,22 +297,42 @@ pub fn draw_cells(
             )
         }))
         .map_err(fig_err)?;
-    for (name, color) in legend {
+    let entries: Vec<(String, RGBColor)> =
+        legend.iter().map(|(n, c)| (n.to_string(), *c)).collect();
+    draw_key(&mut chart, path, &entries, 15)?;
+    root.present().map_err(write_error(path))?;
+    Ok(())
+}
+
+/// A chart on f64 axes of a bitmap figure.
+pub(super) type Chart<'a, 'b> =
+    ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The key, upper right: a filled box per entry, after the chart's own
+/// labelled series.
+pub(super) fn draw_key<'a, 'b: 'a>(
+    chart: &mut Chart<'a, 'b>,
+    path: &Path,
+    entries: &[(String, RGBColor)],
+    font: u32,
+) -> Result<(), FigureError> {
+    let fig_err = draw_error(path);
+    let half = font as i32 / 2 - 2;
+    for (name, color) in entries {
         let c = *color;
         chart
             .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
             .map_err(fig_err)?
-            .label(name.to_string())
-            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 16, y + 6)], c.filled()));
+            .label(name.clone())
+            .legend(move |(x, y)| Rectangle::new([(x, y - half), (x + 16, y + half)], c.filled()));
     }
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
-        .label_font(("sans-serif", 15))
+        .label_font(("sans-serif", font))
         .position(SeriesLabelPosition::UpperRight)
         .draw()
         .map_err(fig_err)?;
-    root.present().map_err(write_error(path))?;
     Ok(())
 }

@@ -140,10 +140,13 @@ fn map_cancel_and_bad_input() {
 
 /// A body stuck for the whole run (a crawling belt, or enormous friction)
 /// has a stick fraction of 1, not 0, and the modes study finds no mode
-/// for it (issue 18).
+/// for it (issue 18). (At mu 1e4 and v = 1 m/s the belt drags the body to
+/// its break-away displacement mu m1 g / k1 within the run and it slips:
+/// stick-slip, stick fraction 0.65; at 0.1 m/s it stays stuck. mu 1e10,
+/// the issue's case, is now refused as too stiff.)
 #[test]
 fn body_stuck_throughout_has_stick_fraction_one() {
-    for (v, mu) in [(1e-6, 0.3), (1.0, 1e4)] {
+    for (v, mu) in [(1e-6, 0.3), (0.1, 1e4)] {
         let p = stickslip::model::Params::paper(v, mu);
         let c = stickslip::analysis::classify(&p, &stickslip::analysis::AnalysisOptions::default())
             .expect("a stuck body is classified");

@@ -87,60 +87,32 @@ fn render_refuses_bad_input() {
     }
 }
 
-/// A scene whose simulation fails at once (a non-finite state after the
-/// first step) ends within seconds with the error and a
-/// non-zero exit code, and the PNG shows the error bar (red pixels in the
-/// band under the top bar) as the window does.
+/// A scene whose initial state is far out of range (x1 = 1e300 m) used to
+/// fail in its first step (a non-finite state); the state is now checked
+/// when the scene loads: refused at once, exit code 2, the scene key
+/// `initial` named, no PNG written. (The window's error bar for a scene
+/// that fails is `app_interaction::bad_scene_shows_an_error_and_keeps_running`.)
 #[test]
-fn render_of_a_failing_scene_ends_with_the_error() {
+fn render_of_a_scene_with_a_far_initial_state_is_refused() {
     let dir = std::env::temp_dir().join(format!("stickslip-render-fail-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    // `v = mu = 1e308` was the second failing scene; it is now refused when
-    // the scene loads (too stiff), see `render_of_a_too_stiff_scene_is_refused`.
-    for (k, text) in ["initial = [1e300, 0.0, 0.0, 0.0]\n"]
-        .into_iter()
-        .enumerate()
-    {
-        let scene = dir.join(format!("fail{k}.toml"));
-        std::fs::write(&scene, text).unwrap();
-        let out = dir.join(format!("fail{k}.png"));
-        let start = std::time::Instant::now();
-        let mut child = stickslip()
-            .args(["render", "--t", "2", "--size", "960x600", "--scene"])
-            .arg(&scene)
-            .arg("--out")
-            .arg(&out)
-            .stderr(std::process::Stdio::piped())
-            .spawn()
-            .unwrap();
-        // Poll instead of waiting forever: the bug was a silent hang.
-        let status = loop {
-            if let Some(s) = child.try_wait().unwrap() {
-                break s;
-            }
-            if start.elapsed() > std::time::Duration::from_secs(120) {
-                let _ = child.kill();
-                panic!("{text}: render still running after 120 s");
-            }
-            std::thread::sleep(std::time::Duration::from_millis(100));
-        };
-        let mut err = String::new();
-        std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut err).unwrap();
-        assert!(!status.success(), "{text}: exit {status:?}\n{err}");
-        assert!(err.contains("error:"), "{text}: {err}");
-        assert!(!err.contains("panicked"), "{text}: {err}");
-        let (w, h, rgba) = read_png(&out);
-        assert_eq!((w, h), (960, 600));
-        // The error text is drawn in (220, 60, 60) in the top 80 rows.
-        let red = rgba[..(80 * w as usize * 4)]
-            .chunks(4)
-            .filter(|p| p[0] > 180 && p[1] < 110 && p[2] < 110)
-            .count();
-        assert!(
-            red > 50,
-            "{text}: no error bar in the image ({red} red pixels)"
-        );
-    }
+    let scene = dir.join("far.toml");
+    std::fs::write(&scene, "initial = [1e300, 0.0, 0.0, 0.0]\n").unwrap();
+    let out = dir.join("far.png");
+    let start = std::time::Instant::now();
+    let o = stickslip()
+        .args(["render", "--t", "2", "--size", "960x600", "--scene"])
+        .arg(&scene)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("initial"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(!out.exists());
+    assert!(start.elapsed() < std::time::Duration::from_secs(60));
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -134,7 +134,8 @@ fn parameter_changes_between_slices() {
     assert_eq!(sim.state()[0], before[0]);
     assert_eq!(sim.state()[1], -0.5);
     sim.advance(5.0, &mut ()).unwrap();
-    sim.set_params(Params::paper(0.5, 1e6)).unwrap();
+    // mu 1e4: friction 3e4 times the paper's, within the stiffness bound (1e6 is refused).
+    sim.set_params(Params::paper(0.5, 1e4)).unwrap();
     let mut rec = Recorder::default();
     sim.advance(1.0, &mut rec).unwrap();
     let tail: Vec<_> = rec

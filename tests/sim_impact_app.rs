@@ -21,8 +21,18 @@ const WAIT: Duration = Duration::from_secs(30);
 /// of its width widens the gap from the scene's 30 mm to about 94 mm, and
 /// the simulation thread reports running with that gap; the impact switch
 /// then turns the impacts off in the simulation.
+/// The app's map cache is one per process (8 maps): the tests of this
+/// file run one at a time, so that another test's maps cannot evict the
+/// map `map_follows_the_impact_effect` expects to find cached.
+static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 #[test]
 fn gap_slider_and_switch_change_the_simulation() {
+    let _serial = one_at_a_time();
     let mut h = harness("impact-regime", Drive::Live);
     let before = h.state().session.requested().effects.impact.unwrap().gap;
     let rect = h.get_by_role_and_label(Role::Slider, "gap (m)").rect();
@@ -52,6 +62,7 @@ fn gap_slider_and_switch_change_the_simulation() {
 /// period, where the machine without impacts is a stick-slip cycle (IV).
 #[test]
 fn readout_classifies_with_impacts() {
+    let _serial = one_at_a_time();
     let mut h = harness("impact-regime", Drive::Headless);
     let app = &mut h.state_mut().session;
     app.run_to(0.5, WAIT).unwrap();
@@ -73,6 +84,7 @@ fn readout_classifies_with_impacts() {
 /// the same box); switching them on again shows the first map (cached).
 #[test]
 fn map_follows_the_impact_effect() {
+    let _serial = one_at_a_time();
     use stickslip::analysis::{classify, AnalysisOptions};
     use stickslip::app::analysis::IMPACT_MAP_SIDE;
     use stickslip::app::panels::map::MAX_SIDE;

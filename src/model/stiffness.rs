@@ -164,10 +164,13 @@ impl Params {
             self.damping_rate(),
             self.friction_rate(self.v),
         ];
-        let rate = terms.iter().map(|t| t.rate).sum();
+        // A term past f64 (0 * inf: mu = 0 at v = 1e308) is unbounded, not
+        // NaN, and its cause is the one to name.
+        let unbounded = |r: f64| if r.is_nan() { f64::INFINITY } else { r };
+        let rate = terms.iter().map(|t| unbounded(t.rate)).sum();
         let mut top = terms[0];
         for t in &terms[1..] {
-            if t.rate > top.rate || top.rate.is_nan() {
+            if unbounded(t.rate) > unbounded(top.rate) {
                 top = *t;
             }
         }

@@ -87,6 +87,30 @@ fn render_refuses_bad_input() {
     }
 }
 
+/// Renders the scene `text` to a PNG and returns the exit code, stderr and
+/// whether the PNG was written.
+fn render_scene(name: &str, text: &str) -> (Option<i32>, String, bool) {
+    let dir = std::env::temp_dir().join(format!("stickslip-render-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join(format!("{name}.toml"));
+    std::fs::write(&scene, text).unwrap();
+    let out = dir.join(format!("{name}.png"));
+    let o = stickslip()
+        .args(["render", "--t", "2", "--size", "960x600", "--scene"])
+        .arg(&scene)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let written = out.exists();
+    std::fs::remove_dir_all(&dir).ok();
+    (
+        o.status.code(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+        written,
+    )
+}
+
 /// A scene whose initial state is far out of range (x1 = 1e300 m) used to
 /// fail in its first step (a non-finite state); the state is now checked
 /// when the scene loads: refused at once, exit code 2, the scene key
@@ -94,26 +118,15 @@ fn render_refuses_bad_input() {
 /// that fails is `app_interaction::bad_scene_shows_an_error_and_keeps_running`.)
 #[test]
 fn render_of_a_scene_with_a_far_initial_state_is_refused() {
-    let dir = std::env::temp_dir().join(format!("stickslip-render-fail-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let scene = dir.join("far.toml");
-    std::fs::write(&scene, "initial = [1e300, 0.0, 0.0, 0.0]\n").unwrap();
-    let out = dir.join("far.png");
     let start = std::time::Instant::now();
-    let o = stickslip()
-        .args(["render", "--t", "2", "--size", "960x600", "--scene"])
-        .arg(&scene)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("initial"), "{err}");
-    assert!(!err.contains("panicked"), "{err}");
-    assert!(!out.exists());
+    let (code, err, written) = render_scene("far", "initial = [1e300, 0.0, 0.0, 0.0]\n");
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("initial") && !err.contains("panicked"),
+        "{err}"
+    );
+    assert!(!written);
     assert!(start.elapsed() < std::time::Duration::from_secs(60));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// A scene whose parameters are valid numbers but make the model too stiff
@@ -121,21 +134,8 @@ fn render_of_a_scene_with_a_far_initial_state_is_refused() {
 /// loads, at once, with exit code 2 and the reason, and writes no PNG.
 #[test]
 fn render_of_a_too_stiff_scene_is_refused() {
-    let dir = std::env::temp_dir().join(format!("stickslip-render-stiff-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let scene = dir.join("stiff.toml");
-    std::fs::write(&scene, "[params]\nv = 1e308\nmu = 1e308\n").unwrap();
-    let out = dir.join("stiff.png");
-    let o = stickslip()
-        .args(["render", "--t", "2", "--size", "960x600", "--scene"])
-        .arg(&scene)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
+    let (code, err, written) = render_scene("stiff", "[params]\nv = 1e308\nmu = 1e308\n");
+    assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("too stiff"), "{err}");
-    assert!(!out.exists());
-    std::fs::remove_dir_all(&dir).ok();
+    assert!(!written);
 }

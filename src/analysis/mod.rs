@@ -14,6 +14,7 @@
 
 mod attractors;
 mod curves;
+pub mod design;
 mod equilibria;
 mod error;
 pub mod figures;

@@ -1,0 +1,3 @@
+//! The drill's design instrument: the figure of merit and its optimum.
+
+pub mod optimize;

@@ -1,3 +1,11 @@
-//! The drill's design instrument: the figure of merit and its optimum.
+//! The drill's design instrument: the figure of merit (delivered power,
+//! blow energy, impacts per second) of the attractors at a point, the gap
+//! study built on it, and the optimum over a box with its margins.
 
-pub mod optimize;
+pub(super) mod gap_sweep;
+pub(super) mod merit;
+pub(super) mod optimize;
+
+pub use gap_sweep::{gap_sweep, grazing_gap, GapPoint, GapSweep};
+pub use merit::{merit_at, Merit, MeritClass, MeritStart, WARM_TRANSIENT};
+pub use optimize::{maximize, Evaluated, Maximum, SearchOptions};

@@ -39,8 +39,9 @@ pub use attractors::{
 };
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use design::{
-    gap_sweep, grazing_gap, maximize, merit_at, Evaluated, GapPoint, GapSweep, Maximum, Merit,
-    MeritClass, MeritStart, SearchOptions, WARM_TRANSIENT,
+    gap_sweep, grazing_gap, margins, maximize, merit_at, optimize_power, Evaluated, GapPoint,
+    GapSweep, Limit, Margin, Maximum, Merit, MeritClass, MeritStart, PowerOptimum, SearchOptions,
+    WARM_TRANSIENT,
 };
 pub use equilibria::{
     equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfCurve, HopfPoint,

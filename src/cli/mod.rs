@@ -13,6 +13,7 @@ mod error;
 mod figures;
 mod lyapunov;
 mod map;
+mod optimize;
 mod orbit_branch;
 pub(crate) mod output;
 mod params;
@@ -27,6 +28,7 @@ pub use diagram::DiagramArgs;
 pub use error::CliError;
 pub use figures::FiguresArgs;
 pub use lyapunov::LyapunovArgs;
+pub use optimize::OptimizeArgs;
 pub use params::{parse_range, BodyArgs, ImpactArgs, ParamArgs, Range, ShapeArgs};
 pub use simulate::SimulateArgs;
 pub use study::StudyCommand;
@@ -73,6 +75,9 @@ pub enum Command {
     Basins(Box<BasinsArgs>),
     /// The Lyapunov spectrum of the attractor at one point (with or without impacts).
     Lyapunov(Box<LyapunovArgs>),
+    /// The largest delivered power on a stable attractor over a box of
+    /// parameters, with its margins to a fold, a grazing or a stick onset.
+    Optimize(Box<OptimizeArgs>),
     /// Every figure of the paper's results, fig3.png to fig17.png, into --out DIR.
     Figures(FiguresArgs),
     #[cfg(feature = "app")]
@@ -91,6 +96,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Lyapunov(args)) => lyapunov::run(&args),
         Some(Command::Diagram(args)) => diagram::run(&args),
         Some(Command::Basins(args)) => basins::run(&args),
+        Some(Command::Optimize(args)) => optimize::run(&args),
         #[cfg(feature = "app")]
         Some(Command::App(cmd)) => app::run(cmd),
         None => open_default(cli.scene, cli.exit_after, cli.paused),

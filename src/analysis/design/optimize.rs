@@ -144,7 +144,12 @@ where
 }
 
 fn check(bounds: &[(f64, f64)], opts: &SearchOptions) -> Result<(), AnalysisError> {
-    let bad = |why: String| Err(AnalysisError::Setting { name: "within", why });
+    let bad = |why: String| {
+        Err(AnalysisError::Setting {
+            name: "within",
+            why,
+        })
+    };
     if bounds.is_empty() {
         return bad("nothing to vary".into());
     }
@@ -305,7 +310,10 @@ mod tests {
         // The box's grid has no point on the ridge but the origin.
         let f = |p: &[f64]| -> Result<Option<(f64, ())>, AnalysisError> {
             let s = 0.5 * (p[0] + p[1]);
-            Ok(Some((2.0 * s - 3.0 * (s - 0.6).powi(2) - 10.0 * (p[0] - p[1]).abs(), ())))
+            Ok(Some((
+                2.0 * s - 3.0 * (s - 0.6).powi(2) - 10.0 * (p[0] - p[1]).abs(),
+                (),
+            )))
         };
         let m = maximize(&[(0.0, 0.97), (0.0, 1.0)], &SearchOptions::default(), f).unwrap();
         assert!(m.best.value > 1.5333 - 1e-3, "{:?}", m.best);

@@ -62,8 +62,11 @@ fn parse_bound(s: &str) -> Result<(f64, f64), String> {
     Ok((num(a)?, num(b)?))
 }
 
+/// Each varied parameter with its bounds.
+type SearchBox = Vec<(MachineParam, f64, f64)>;
+
 /// The machine and the box, checked before any work.
-fn setup(args: &OptimizeArgs) -> Result<(Machine, Vec<(MachineParam, f64, f64)>), CliError> {
+fn setup(args: &OptimizeArgs) -> Result<(Machine, SearchBox), CliError> {
     let usage = |m: String| Err(CliError::Usage(m));
     if args.vary.len() != args.within.len() {
         return usage(format!(
@@ -77,7 +80,7 @@ fn setup(args: &OptimizeArgs) -> Result<(Machine, Vec<(MachineParam, f64, f64)>)
             return usage(format!("--vary: `{}` is named twice", p.name()));
         }
     }
-    let vary: Vec<(MachineParam, f64, f64)> = args
+    let vary: SearchBox = args
         .vary
         .iter()
         .zip(&args.within)

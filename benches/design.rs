@@ -29,7 +29,7 @@ fn main() {
         vec![(MachineParam::Gap, 0.03, 0.07), (gamma, 0.5, 1.0)],
     ] {
         let t0 = Instant::now();
-        let o = optimize_power(&m, &vary, &SearchOptions::default(), &opts).expect("optimum");
+        let o = optimize_power(&m, &vary, &SearchOptions::default(), 16, &opts).expect("optimum");
         let t = t0.elapsed().as_secs_f64();
         let names: Vec<String> = o
             .vary

@@ -46,7 +46,7 @@ fn power(gap: f64) -> Option<f64> {
 fn the_gap_optimum_sits_on_the_kink_at_the_stick_onset() {
     let m = machine(0.03);
     let vary = [(MachineParam::Gap, 0.03, 0.07)];
-    let o = optimize_power(&m, &vary, &SearchOptions::default(), &opts(&m)).unwrap();
+    let o = optimize_power(&m, &vary, &SearchOptions::default(), 0, &opts(&m)).unwrap();
     assert!(o.converged, "{o:?}");
     let (g, p) = (o.at[0], o.merit.delivered_power);
     // The sweep in 0.05 mm steps puts it near 0.0545 m, about 32 W.

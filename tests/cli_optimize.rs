@@ -53,6 +53,17 @@ fn bad_boxes_are_refused_naming_the_flag() {
             "--tol",
         ),
         (vec!["--within", "0.03:0.07"], "--vary"),
+        (
+            vec![
+                "--vary",
+                "gap",
+                "--within",
+                "0.03:0.07",
+                "--starts",
+                "20000",
+            ],
+            "--starts",
+        ),
     ] {
         let (code, out, err) = optimize(&extra);
         assert_eq!(code, 2, "{extra:?}: {err}");
@@ -85,4 +96,11 @@ fn a_coarse_run_reports_the_optimum_and_its_margins_as_json() {
     assert_eq!(v["vary"][0], "gap");
     assert!(v["evaluations"].as_u64().unwrap() >= 4);
     assert_eq!(v["margins"][0]["param"], "gap", "{out}");
+    // The seeded starts at the optimum: every one reaches an attractor.
+    let attractors = v["basins"]["attractors"].as_array().unwrap();
+    let starts: u64 = attractors
+        .iter()
+        .map(|a| a["starts"].as_u64().unwrap())
+        .sum();
+    assert_eq!(starts, 16, "{out}");
 }

@@ -36,6 +36,10 @@ pub struct OptimizeArgs {
     /// Stop after this many evaluations (each one run to the attractor).
     #[arg(long, default_value_t = 2000)]
     pub max_evaluations: usize,
+    /// Seeded starts around the equilibrium run at the optimum, to find a
+    /// coexisting attractor (0: skip).
+    #[arg(long, default_value_t = 16)]
+    pub starts: usize,
     /// Print JSON instead of the summary.
     #[arg(long)]
     pub json: bool,
@@ -134,13 +138,20 @@ pub fn run(args: &OptimizeArgs) -> Result<(), CliError> {
         impact: machine.impact,
         ..AnalysisOptions::default()
     };
-    let found = optimize_power(&machine, &vary, &search, &opts).map_err(|e| match e {
-        AnalysisError::Setting { name, why } => CliError::Usage(format!("--{name}: {why}")),
-        AnalysisError::NotFound(why) => CliError::Usage(format!(
-            "--within: no stable attractor that delivers blows in the box ({why})"
-        )),
-        other => other.into(),
-    })?;
+    if args.starts > 10_000 {
+        return Err(CliError::Usage(format!(
+            "--starts: at most 10000, got {}",
+            args.starts
+        )));
+    }
+    let found =
+        optimize_power(&machine, &vary, &search, args.starts, &opts).map_err(|e| match e {
+            AnalysisError::Setting { name, why } => CliError::Usage(format!("--{name}: {why}")),
+            AnalysisError::NotFound(why) => CliError::Usage(format!(
+                "--within: no stable attractor that delivers blows in the box ({why})"
+            )),
+            other => other.into(),
+        })?;
     if args.json {
         let text =
             serde_json::to_string_pretty(&found).map_err(|e| CliError::Failed(e.to_string()))?;
@@ -181,6 +192,25 @@ fn summary(o: &PowerOptimum) -> Result<(), CliError> {
     }
     for g in &o.margins {
         say!("margins in {}: {}", g.param, margin_text(g));
+    }
+    if let Some(b) = &o.basins {
+        let n: usize = b.attractors.iter().map(|a| a.starts).sum();
+        say!(
+            "attractors from {n} starts around the equilibrium: {}",
+            b.attractors.len()
+        );
+        for a in &b.attractors {
+            say!(
+                "  {} {}{}: {:.0} % of the starts",
+                a.class.name(),
+                a.period.map_or(String::new(), |t| format!("{t:.6} s")),
+                a.impacts_per_period.map_or(String::new(), |k| format!(
+                    ", {k} impact{} per period",
+                    if k == 1 { "" } else { "s" }
+                )),
+                100.0 * a.fraction
+            );
+        }
     }
     Ok(())
 }

@@ -8,14 +8,18 @@
 //! not an operating point) and delivers blows. [`maximize`] finds the best;
 //! [`margins`] then continues the optimum's orbit in each varied parameter
 //! and names the nearest fold, grazing, stick onset (or other special
-//! point) on each side.
+//! point) on each side, and [`basins`] from seeded starts around the
+//! equilibrium says whether another attractor coexists there.
 
 use serde::Serialize;
 
 use super::margins::{margins, Margin};
 use super::merit::{merit_at, Merit};
 use super::optimize::{maximize, SearchOptions};
-use crate::analysis::{impact_regime, AnalysisError, AnalysisOptions, ImpactRegime};
+use crate::analysis::{
+    basins, cell_basin_spec, impact_regime, AnalysisError, AnalysisOptions, BasinReport,
+    ImpactRegime,
+};
 use crate::model::{Machine, MachineParam};
 
 /// The optimum and what it took.
@@ -39,6 +43,11 @@ pub struct PowerOptimum {
     pub margins: Vec<Margin>,
     /// Why there are no margins, when there are none.
     pub margin_note: Option<String>,
+    /// The attractors seeded starts around the equilibrium reach at the
+    /// optimum (none asked: `None`): more than one means the operating
+    /// point has a rival, and the basin fraction says how likely a start-up
+    /// lands on it.
+    pub basins: Option<BasinReport>,
 }
 
 /// `machine` with each varied parameter at its value in `at`.
@@ -66,11 +75,13 @@ fn best_stable(machine: &Machine, opts: &AnalysisOptions) -> Result<Option<Merit
 }
 
 /// The largest delivered power over the box `vary` (parameter, lo, hi),
-/// starting from `machine` for the parameters not varied.
+/// starting from `machine` for the parameters not varied; `starts` seeded
+/// starts (0: none) look for a coexisting attractor at the optimum.
 pub fn optimize_power(
     machine: &Machine,
     vary: &[(MachineParam, f64, f64)],
     search: &SearchOptions,
+    starts: usize,
     opts: &AnalysisOptions,
 ) -> Result<PowerOptimum, AnalysisError> {
     if machine.impact.is_none() {
@@ -99,6 +110,10 @@ pub fn optimize_power(
             )),
         ),
     };
+    let basins = match starts {
+        0 => None,
+        k => Some(basins(&best, &cell_basin_spec(k, true), opts, &|_, _| {})?.0),
+    };
     Ok(PowerOptimum {
         vary: vary.iter().map(|(p, _, _)| p.name()).collect(),
         at: found.best.at,
@@ -109,5 +124,6 @@ pub fn optimize_power(
         converged: found.converged,
         margins,
         margin_note,
+        basins,
     })
 }

@@ -40,8 +40,8 @@ fn bad_input_exits_2_naming_the_flag() {
     }
 }
 
-/// Asking for more impacts than the time limit holds is an answer of its
-/// own (exit 1, saying so), not a silent estimate.
+/// Asking for more impacts than the time limit holds is refused (exit 2,
+/// saying so: the impacts asked for do not occur), not a silent estimate.
 #[test]
 fn too_few_impacts_says_so() {
     let (code, _, err) = run(&[
@@ -57,6 +57,6 @@ fn too_few_impacts_says_so() {
         "--impacts",
         "100000",
     ]);
-    assert_eq!(code, 1, "{err}");
+    assert_eq!(code, 2, "{err}");
     assert!(err.contains("impacts"), "{err}");
 }

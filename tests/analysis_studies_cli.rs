@@ -97,7 +97,9 @@ fn modes_json_fields() {
         "--v",
         "0.4",
         "--mu",
-        "0.6",
+        // The scenes' stick-slip point: at mu 0.6 gamma 1.2 decays to the
+        // equilibrium, which the study now refuses (tests/cli_exit_codes.rs).
+        "1.0",
         "--beta",
         "0.3",
         "--gamma",
@@ -289,7 +291,7 @@ fn continuation_says_where_it_ended() {
         "--continue",
         "mu",
     ]);
-    assert_eq!(code, 1, "{err}");
+    assert_eq!(code, 2, "{err}");
     assert!(
         err.contains("--continue mu at v = 2.5, mu = 0.2") && err.contains("stable equilibrium"),
         "{err}"

@@ -283,12 +283,11 @@ fn judge(c: &Case, args: &[String], dir: &Path) -> Result<bool, String> {
     }
     if code != Some(0) {
         // A valid point may have no such object (no cycle for a belt at
-        // rest, no slipping equilibrium at v = 0): said in words, exit 1
-        // or 2, never a parser's refusal of a valid value.
+        // rest, no slipping equilibrium at v = 0): a refusal of that input
+        // in words, exit 2 (README: exit codes), never a parser's refusal
+        // of a valid value.
         let parser = ["invalid value", "unexpected argument", "cannot be used"];
-        if !matches!(code, Some(1 | 2))
-            || !err.starts_with("error: ")
-            || parser.iter().any(|p| err.contains(p))
+        if code != Some(2) || !err.starts_with("error: ") || parser.iter().any(|p| err.contains(p))
         {
             return Err(format!("valid input gave exit {code:?}: {err}"));
         }

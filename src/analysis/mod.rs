@@ -40,7 +40,7 @@ pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibria::{
     equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfCurve, HopfPoint,
 };
-pub use error::AnalysisError;
+pub use error::{step_budget_text, AnalysisError, STIFF_BUDGET_RATE};
 pub use impact::{
     classify_impacting, continue_impact_orbit, find_impact_orbit, gap_sweep, grazing_gap,
     impact_class, impact_regime, BranchEnd, GapPoint, GapSweep, ImpactBranch, ImpactBranchPoint,

@@ -266,7 +266,8 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 impact: impact.law()?,
                 ..opts
             };
-            let c = analysis::classify(&p, &opts).map_err(cli_err)?;
+            let c = analysis::classify(&p, &opts)
+                .map_err(|e| cli_err(e.over_budget(&p, "the classification")))?;
             if json {
                 print_json(&c)
             } else {

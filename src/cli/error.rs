@@ -1,8 +1,8 @@
 use thiserror::Error;
 
 use crate::analysis::figures::FigureError;
-use crate::analysis::AnalysisError;
-use crate::model::ModelError;
+use crate::analysis::{step_budget_text, AnalysisError};
+use crate::model::{ModelError, StiffCause};
 use crate::sim::SimError;
 
 /// Why a command failed; [`CliError::exit_code`] maps it to the process status.
@@ -52,11 +52,49 @@ impl From<AnalysisError> for CliError {
     fn from(e: AnalysisError) -> Self {
         match e {
             AnalysisError::Model(m) => CliError::Model(m),
-            AnalysisError::Setting { .. } => CliError::Usage(e.to_string()),
+            // No such object at a valid point (no cycle: the attractor is
+            // the equilibrium; no orbit to continue): a refusal of that
+            // input, as a bad value is.
+            AnalysisError::Setting { .. } | AnalysisError::NotFound(_) => {
+                CliError::Usage(e.to_string())
+            }
             AnalysisError::Sim(s) => CliError::Sim(s),
+            // Valid input, too costly to follow: a failed run (exit code
+            // 1) that names what to change.
+            AnalysisError::StepBudget {
+                what,
+                t,
+                steps,
+                rate,
+                cause,
+            } => CliError::Failed(step_budget_text(
+                what,
+                t,
+                steps,
+                rate,
+                cause.map(cause_flags),
+            )),
             other => CliError::Failed(other.to_string()),
         }
     }
+}
+
+/// The flags that set a stiffness cause, and which way to move them.
+fn cause_flags(cause: StiffCause) -> String {
+    let name = match cause {
+        StiffCause::Param(name) | StiffCause::State(name) => name,
+    };
+    let flags = match name {
+        "m2" => "--m2 (or --beta)".to_string(),
+        "k2" => "--k2 (or --beta, --gamma)".to_string(),
+        "x1" | "dx1" | "x2" | "dx2" => format!("the initial state's {name}"),
+        other => format!("--{}", other.replace('_', "-")),
+    };
+    let raise = matches!(
+        name,
+        "m1" | "m2" | "vcr" | "stribeck_ratio" | "stribeck_velocity"
+    );
+    format!("{flags}: {} it", if raise { "raise" } else { "lower" })
 }
 
 impl From<FigureError> for CliError {

@@ -44,7 +44,8 @@ pub fn run(args: &LyapunovArgs) -> Result<(), CliError> {
         impact: law,
         ..AnalysisOptions::default()
     };
-    let s = analysis::lyapunov_spectrum(&p, &settings, &opts).map_err(flag_error)?;
+    let s = analysis::lyapunov_spectrum(&p, &settings, &opts)
+        .map_err(|e| flag_error(e.over_budget(&p, "the Lyapunov run")))?;
     let text = if args.json {
         serde_json::to_string_pretty(&s).map_err(|e| CliError::Failed(e.to_string()))?
     } else {

@@ -30,6 +30,11 @@ use crate::sim::{default_initial_state, Event, Observer, SimConfig, Simulator, T
 
 use super::super::{AnalysisError, AnalysisOptions};
 
+/// Steps (of the state and its 4 tangent vectors) one spectrum may take:
+/// the paper's point takes about 300 per simulated second, so this is
+/// hours of its motion, and a few seconds of work.
+pub const SPECTRUM_STEPS: u64 = 1_000_000;
+
 /// One Lyapunov exponent (1/s).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Exponent {
@@ -193,8 +198,11 @@ pub(crate) fn spectrum_from<F: Linearised>(
     s: &LyapunovSettings,
     opts: &AnalysisOptions,
 ) -> Result<LyapunovSpectrum, AnalysisError> {
+    // Bounded work: a stiff set or a long --time stops with the budget's
+    // error (named by the caller) instead of running for hours.
     let cfg = SimConfig {
         tol: Tolerance::new(s.rtol),
+        max_steps: Some(SPECTRUM_STEPS),
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(Variational::wrap(inner), x0, cfg)?;
@@ -213,14 +221,16 @@ pub(crate) fn spectrum_from<F: Linearised>(
     let mut running = Vec::new();
     let t0 = sim.t();
     let count = steps(s.time);
-    let mut t = t0;
+    // Seconds counted so far, time * k / count rounded once (not t - t0),
+    // so the JSON shows 0.05, not 0.050000000000000044.
+    let mut counted = 0.0;
     for k in 1..=count {
         if s.impacts.is_some_and(|n| watch.impacts >= n) {
             break;
         }
         opts.cancel.check()?;
-        t = t0 + s.time * k as f64 / count as f64;
-        sim.advance_to(t, &mut watch)?;
+        counted = s.time * k as f64 / count as f64;
+        sim.advance_to(t0 + counted, &mut watch)?;
         let (nq, logs) = reframe(&mut sim, &q)?;
         q = nq;
         for i in 0..4 {
@@ -230,8 +240,8 @@ pub(crate) fn spectrum_from<F: Linearised>(
             }
         }
         running.push(RunningEstimate {
-            t: t - t0,
-            exponents: estimate(&sums, &collapsed, t - t0),
+            t: counted,
+            exponents: estimate(&sums, &collapsed, counted),
         });
     }
     if s.impacts.is_some_and(|n| watch.impacts < n) {
@@ -242,7 +252,6 @@ pub(crate) fn spectrum_from<F: Linearised>(
             s.impacts.unwrap_or(0)
         )));
     }
-    let counted = t - t0;
     let exponents = estimate(&sums, &collapsed, counted);
     let spread = spread(&running);
     Ok(LyapunovSpectrum {

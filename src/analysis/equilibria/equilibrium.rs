@@ -27,7 +27,8 @@ pub fn equilibrium(p: &Params) -> Result<Equilibrium, AnalysisError> {
     p.validate()?;
     if p.v <= 0.0 {
         return Err(AnalysisError::NotFound(
-            "no slipping equilibrium for a belt at rest (v = 0)".into(),
+            "no slipping equilibrium for a belt at rest (v = 0): the body stays stuck to it, at rest"
+                .into(),
         ));
     }
     let fr = p.static_friction() * p.friction_law().magnitude(p.v);

@@ -23,10 +23,13 @@ use serde::Serialize;
 
 use crate::model::{Params, State};
 use crate::sim::effects::{ImpactEvent, ImpactLaw, Impacting};
-use crate::sim::{default_initial_state, Event, Mode, Observer, SimConfig, Simulator, Tolerance};
+use crate::sim::{
+    default_initial_state, Event, Mode, Observer, SimConfig, SimError, Simulator, Tolerance,
+};
 
 use super::orbit::{find_impact_orbit, ImpactOrbit};
 use crate::analysis::attractors::{spectrum_from, LyapunovSettings, LyapunovSpectrum};
+use crate::analysis::regimes::areas::CLASSIFY_STEPS;
 use crate::analysis::regimes::stick_watch::StickWatch;
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
@@ -249,10 +252,22 @@ pub(crate) fn impact_attractor(
     law: &ImpactLaw,
     opts: &AnalysisOptions,
 ) -> Result<(ImpactRegime, WindowStats), AnalysisError> {
+    watch_attractor(p, law, opts).map_err(|e| e.over_budget(p, "the impacting classification"))
+}
+
+/// [`impact_attractor`] before a spent budget is named.
+fn watch_attractor(
+    p: &Params,
+    law: &ImpactLaw,
+    opts: &AnalysisOptions,
+) -> Result<(ImpactRegime, WindowStats), AnalysisError> {
     p.validate()?;
     law.validate()?;
+    // One budget for the transient and every window: chattering or a
+    // stiff set stops in seconds with the cause named, not after hours.
     let cfg = SimConfig {
         tol: Tolerance::new(opts.sim_rtol.min(1e-8)),
+        max_steps: Some(CLASSIFY_STEPS),
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(Impacting::new(*p, *law), default_initial_state(p.v), cfg)?;
@@ -371,7 +386,11 @@ fn stable_orbit(
     for k in repeats(pre) {
         match find_impact_orbit(p, law, last, k, opts) {
             Ok(orbit) if orbit.stable => return Ok(Some(Box::new(orbit))),
-            Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
+            // Cancelled, or a return too costly to shoot on: the next k
+            // would cost as much.
+            Err(
+                e @ (AnalysisError::Cancelled | AnalysisError::Sim(SimError::StepBudget { .. })),
+            ) => return Err(e),
             _ => {}
         }
     }

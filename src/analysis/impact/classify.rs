@@ -46,7 +46,8 @@ pub fn classify_impacting(
                 impact: None,
                 ..opts.clone()
             };
-            let (mut c, _) = classify_from_rest(p, &plain, false)?;
+            let (mut c, _) = classify_from_rest(p, &plain, false)
+                .map_err(|e| e.over_budget(p, "the classification without impacts"))?;
             c.detail = format!("{}; no impacts (gap wider than the motion)", c.detail);
             c
         }

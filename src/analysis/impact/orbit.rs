@@ -166,9 +166,12 @@ pub(super) fn watched_return(
             "the section point is not closing (w <= 0): no impact there".into(),
         ));
     }
+    // A return is a few periods: past this budget the motion is too fast
+    // (stiff, chattering) to shoot on.
     let cfg = SimConfig {
         tol: Tolerance::new(rtol),
         output_dt: watch,
+        max_steps: Some(crate::analysis::regimes::areas::CLASSIFY_STEPS / 4),
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(Variational::wrap(Impacting::new(*p, *law)), x, cfg)?;

@@ -318,7 +318,7 @@ pub fn attractor_orbit_for(
     p.validate()?;
     if p.v <= 0.0 {
         return Err(AnalysisError::NotFound(
-            "no cycles for a belt at rest".into(),
+            "no cycle for a belt at rest (v = 0): the body stays stuck to it, at rest".into(),
         ));
     }
     let eq = equilibrium(p)?;

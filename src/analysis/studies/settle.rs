@@ -59,6 +59,11 @@ pub const LIMIT_FLOOR: f64 = 120.0;
 /// goes to 0 and the estimate grows without bound; an hour of motion
 /// costs about a second to simulate.
 pub const LIMIT_CAP: f64 = 3600.0;
+/// Steps the settling run may take: the paper's machine takes a few
+/// hundred per simulated second, so the longest limit fits many times; a
+/// set near the rate limit (10^5 /s) stops after a few seconds of work
+/// with the cause named instead of running for an hour.
+pub const SETTLE_STEPS: u64 = 3_000_000;
 /// The most cycles a k-cycle envelope spans.
 pub const MAX_GROUP: usize = 8;
 
@@ -136,30 +141,47 @@ pub struct Cycle {
 
 /// The per-cycle envelope of a signal (see the module docs).
 pub fn cycle_envelope(t: &[f64], x: &[f64]) -> Vec<Cycle> {
-    let n = t.len().min(x.len());
-    let mut out = Vec::new();
-    let mut start = None;
-    for i in 1..n {
-        if x[i - 1] <= 0.0 && x[i] > 0.0 {
-            if let Some(s) = start {
-                let seg = &x[s..i];
-                let (kmax, hi) =
-                    seg.iter()
-                        .enumerate()
-                        .fold(
-                            (0, f64::NEG_INFINITY),
-                            |a, (k, &v)| if v > a.1 { (k, v) } else { a },
-                        );
-                let lo = seg.iter().cloned().fold(f64::INFINITY, f64::min);
-                out.push(Cycle {
-                    t: t[s + kmax],
-                    amplitude: 0.5 * (hi - lo),
-                });
+    let mut e = Envelope::default();
+    e.extend(t, x);
+    e.cycles
+}
+
+/// [`cycle_envelope`] kept as the signal grows: each call reads only the
+/// samples added since the last, so a run checked every few seconds costs
+/// time linear in its length, not quadratic.
+#[derive(Debug, Default, Clone)]
+pub struct Envelope {
+    pub cycles: Vec<Cycle>,
+    /// Samples read so far.
+    read: usize,
+    /// The open cycle: its first sample, the time of its peak, its peak
+    /// and its trough.
+    open: Option<(f64, f64, f64)>,
+}
+
+impl Envelope {
+    /// Reads the samples of `t`, `x` past those read before (the same
+    /// signal, grown).
+    pub fn extend(&mut self, t: &[f64], x: &[f64]) {
+        let n = t.len().min(x.len());
+        for i in self.read.max(1)..n {
+            if x[i - 1] <= 0.0 && x[i] > 0.0 {
+                if let Some((tp, hi, lo)) = self.open {
+                    self.cycles.push(Cycle {
+                        t: tp,
+                        amplitude: 0.5 * (hi - lo),
+                    });
+                }
+                self.open = Some((t[i], x[i], x[i]));
+            } else if let Some((tp, hi, lo)) = &mut self.open {
+                if x[i] > *hi {
+                    (*tp, *hi) = (t[i], x[i]);
+                }
+                *lo = lo.min(x[i]);
             }
-            start = Some(i);
         }
+        self.read = n.max(self.read);
     }
-    out
 }
 
 /// What [`measure`] reads off an envelope.
@@ -354,6 +376,7 @@ pub fn settle(p: &Params, o: &SettleOptions) -> Result<SettleResult, AnalysisErr
     let cfg = SimConfig {
         tol: Tolerance::new(o.rtol),
         output_dt: Some(o.dt),
+        max_steps: Some(SETTLE_STEPS),
         ..SimConfig::default()
     };
     let mut sim = SceneSimulator::new(*p, effects_of(o.impact), x0, cfg)?;
@@ -364,10 +387,13 @@ pub fn settle(p: &Params, o: &SettleOptions) -> Result<SettleResult, AnalysisErr
     // Chunks of a few holds: stop as soon as the envelope has held still.
     let chunk = (2.0 * o.hold).max(2.0);
     let mut settled = None;
+    let mut envelope = Envelope::default();
     while sim.t() < t_max {
-        sim.advance_to((sim.t() + chunk).min(t_max), &mut rec)?;
-        let cycles = cycle_envelope(&rec.t, &rec.dx1);
-        if let Some(s) = measure_grouped(&cycles, o.fraction, o.hold, o.steady_tol) {
+        sim.advance_to((sim.t() + chunk).min(t_max), &mut rec)
+            .map_err(|e| AnalysisError::from(e).over_budget(p, "the settling run"))?;
+        envelope.extend(&rec.t, &rec.dx1);
+        let cycles = &envelope.cycles;
+        if let Some(s) = measure_grouped(cycles, o.fraction, o.hold, o.steady_tol) {
             settled = Some(s);
             break;
         }

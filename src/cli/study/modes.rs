@@ -13,7 +13,7 @@ use crate::model::ParamName;
 use crate::table::{note, num, opt, Shown};
 
 use super::common::{
-    collect, emit, positive, single_failure, sweep, OutputArgs, RunArgs, StudyParams,
+    collect, emit, oscillating, positive, single_failure, sweep, OutputArgs, RunArgs, StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -76,7 +76,9 @@ pub fn run(a: &ModesArgs) -> Result<(), CliError> {
     positive("--span", a.span)?;
     let results = collect(
         &pts.params,
-        sweep("modes", &pts.params, |p| modes(p, &spec)),
+        sweep("modes", &pts.params, |p| {
+            oscillating(p, &spec).and_then(|()| modes(p, &spec))
+        }),
         pts.is_sweep(),
         ModesResult::unanswered,
     )?;

@@ -12,8 +12,8 @@ use serde::Serialize;
 use crate::table::{note, num, opt, Shown};
 
 use super::common::{
-    collect, emit, positive, single_failure, single_point_png, sweep, OutputArgs, RunArgs,
-    StudyParams,
+    collect, emit, oscillating, positive, single_failure, single_point_png, sweep, OutputArgs,
+    RunArgs, StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -78,7 +78,9 @@ pub fn run(a: &ModulationArgs) -> Result<(), CliError> {
     };
     let results = collect(
         &pts.params,
-        sweep("modulation", &pts.params, |p| modulation(p, &o)),
+        sweep("modulation", &pts.params, |p| {
+            oscillating(p, &o.run).and_then(|()| modulation(p, &o))
+        }),
         pts.is_sweep(),
         ModulationResult::unanswered,
     )?;

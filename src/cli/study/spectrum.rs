@@ -16,8 +16,8 @@ use serde::Serialize;
 use crate::table::{note, num, opt, Shown};
 
 use super::common::{
-    collect, emit, positive, single_failure, single_point_png, sweep, OutputArgs, Points, RunArgs,
-    StudyParams,
+    collect, emit, oscillating, positive, single_failure, single_point_png, sweep, OutputArgs,
+    Points, RunArgs, StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -151,17 +151,21 @@ fn continuation(a: &SpectrumArgs, pts: &Points, c: ParamName) -> Result<(), CliE
     let name = c.name();
     eprintln!("spectrum: continuing the cycle in {name} (--continue {name}, {steps} steps)");
     let p = &pts.params[0];
+    let at = |e: &AnalysisError| {
+        format!(
+            "--continue {name} at v = {}, mu = {}, beta = {}, gamma = {}: {e}",
+            p.v,
+            p.mu,
+            p.beta(),
+            p.gamma()
+        )
+    };
+    // No cycle to continue (the attractor is the equilibrium) refuses the
+    // point (exit code 2); a corrector that failed is a failed run.
     let scan =
         doubling_scan(p, c, dir, steps, &AnalysisOptions::default()).map_err(|e| match e {
-            AnalysisError::NotFound(_) | AnalysisError::NoConvergence { .. } => {
-                CliError::Failed(format!(
-                    "--continue {name} at v = {}, mu = {}, beta = {}, gamma = {}: {e}",
-                    p.v,
-                    p.mu,
-                    p.beta(),
-                    p.gamma()
-                ))
-            }
+            AnalysisError::NotFound(_) => CliError::Usage(at(&e)),
+            AnalysisError::NoConvergence { .. } => CliError::Failed(at(&e)),
             e => CliError::from(e),
         })?;
     if let Some(png) = &a.output.png {
@@ -239,7 +243,9 @@ fn spectra(a: &SpectrumArgs, pts: &Points) -> Result<(), CliError> {
     };
     let results = collect(
         &pts.params,
-        sweep("spectrum", &pts.params, |p| spectrum(p, &o)),
+        sweep("spectrum", &pts.params, |p| {
+            oscillating(p, &o.run).and_then(|()| spectrum(p, &o))
+        }),
         pts.is_sweep(),
         SpectrumResult::unanswered,
     )?;

@@ -46,7 +46,7 @@ pub use design::{
 pub use equilibria::{
     equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfCurve, HopfPoint,
 };
-pub use error::AnalysisError;
+pub use error::{step_budget_text, AnalysisError, STIFF_BUDGET_RATE};
 pub use impact::{
     classify_impacting, continue_impact_orbit, find_impact_orbit, impact_class, impact_regime,
     BranchEnd, ImpactBranch, ImpactBranchPoint, ImpactOrbit, ImpactRegime, ImpactSpecialPoint,

@@ -46,6 +46,7 @@ pub use impact::{
     impact_class, impact_regime, BranchEnd, GapPoint, GapSweep, ImpactBranch, ImpactBranchPoint,
     ImpactOrbit, ImpactRegime, ImpactSpecialPoint, SpecialKind, MAX_WINDOWS,
 };
+pub use impact::{continue_slip_cycle, switch_at_doublings, SwitchedBranch};
 pub use maps::{
     cell_basin_spec, classify, coexisting_cells, grid_value, grid_values, map_csv, map_header,
     map_lambda1, map_lyapunov_settings, refined_map, refined_map_levels, regime_map,

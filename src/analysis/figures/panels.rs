@@ -17,6 +17,8 @@ pub enum Style {
     Line,
     Dashed,
     Markers,
+    /// Markers, each with this tag beside it (special points).
+    Tagged(&'static str),
 }
 
 /// One curve of a panel.
@@ -64,7 +66,8 @@ pub const RED_: RGBColor = rgb(line::RED);
 /// Guides: reference lines, the discontinuity surface, the paper's values.
 pub const GREY_: RGBColor = rgb(line::GREY);
 
-fn fit(values: impl Iterator<Item = f64>) -> (f64, f64) {
+/// The range of the finite values with a 5% margin each side ((0, 1) for none).
+pub(super) fn fit(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
@@ -117,6 +120,18 @@ fn draw_panel(
             Style::Dashed => chart.draw_series(DashedLineSeries::new(pts, 6, 5, style)),
             Style::Markers => {
                 chart.draw_series(pts.map(|q| Circle::new(q, 3 + s.width as i32, s.color.filled())))
+            }
+            Style::Tagged(tag) => {
+                let (c, r) = (s.color, 3 + s.width as i32);
+                chart.draw_series(pts.map(move |q| {
+                    EmptyElement::at(q)
+                        + Circle::new((0, 0), r, c.filled())
+                        + Text::new(
+                            tag,
+                            (r + 2, -r - 14),
+                            ("sans-serif", 16).into_font().color(&c),
+                        )
+                }))
             }
         }
         .map_err(fig_err)?;

@@ -17,14 +17,20 @@
 //! test functions prod(m - 1), prod(m + 1) and |m|^2 - 1 of the pair.
 //! Two more are read off a sampled return: the least near miss (an
 //! interior minimum of the gap function between impacts) reaching 0 is a
-//! grazing, where a new impact is born; the least y = x1' + v reaching 0
-//! is the onset of sticking. Both move linearly in the parameter near the
-//! event, so the last two points place them by linear extrapolation.
+//! grazing, where a new impact is born (the near miss moves linearly in
+//! the parameter there, so the last two points of the family place it by
+//! linear extrapolation); the least y = x1' + v reaching 0 is the onset of
+//! sticking, bisected on whether the orbit sticks.
+//!
+//! The driver ([`follow`]) takes any [`CycleMap`]: the impact map here, the
+//! Filippov return map of the cycles without impacts (`branch_smooth`),
+//! the doubled map after a period doubling (`branch_switch`).
 
 use nalgebra::{DMatrix, DVector, Matrix3};
 use num_complex::Complex64;
 use serde::Serialize;
 
+use super::branch_specials::{graze, locate_specials, same_family};
 use super::orbit::{map_jacobian, on_section, watched_return, ImpactOrbit};
 use crate::analysis::orbits::continuation::{trace, Problem, Steps};
 use crate::analysis::orbits::shooting::sort_by_modulus;
@@ -79,7 +85,7 @@ impl SpecialKind {
             SpecialKind::PeriodDoubling => "period doubling",
             SpecialKind::NeimarkSacker => "Neimark-Sacker",
             SpecialKind::Grazing => "grazing",
-            SpecialKind::StickOnset => "stick onset",
+            SpecialKind::StickOnset => "stick onset (grazing-sliding)",
         }
     }
 }
@@ -123,11 +129,12 @@ pub struct ImpactBranch {
 }
 
 /// F(u, lambda) = P(u) - u on the impact section, k impacts per period.
-struct ImpactCycleProblem {
-    machine: Machine,
-    param: MachineParam,
-    k: usize,
-    rtol: f64,
+pub(crate) struct ImpactCycleProblem {
+    pub machine: Machine,
+    pub param: MachineParam,
+    /// Impacts per period.
+    pub k: usize,
+    pub rtol: f64,
 }
 
 impl ImpactCycleProblem {
@@ -142,7 +149,7 @@ impl ImpactCycleProblem {
     }
 
     /// The residual P(u) - u at (u, lambda) and, on request, DP.
-    fn residual(
+    pub(crate) fn residual(
         &self,
         z: &DVector<f64>,
         lambda: f64,
@@ -184,7 +191,7 @@ impl Problem for ImpactCycleProblem {
 
 impl ImpactCycleProblem {
     /// The branch point at z: the orbit's record and its multipliers.
-    fn point(&self, z: &DVector<f64>) -> Result<ImpactBranchPoint, AnalysisError> {
+    fn record(&self, z: &DVector<f64>) -> Result<ImpactBranchPoint, AnalysisError> {
         let (m, law) = self.at(z[3])?;
         let x0 = on_section(&law, [z[0], z[1], z[2]]);
         let watch = m.params.fast_period() / WATCH_PER_PERIOD;
@@ -219,34 +226,57 @@ impl ImpactCycleProblem {
     }
 }
 
-/// The test functions of the multiplier crossings: their signs change at
-/// a fold, a period doubling and a Neimark-Sacker point.
-fn tests(ms: &[Complex64]) -> [f64; 3] {
-    let real = |m: &Complex64| m.im.abs() < 1e-9 * m.norm().max(1.0);
-    let fold = ms
-        .iter()
-        .filter(|m| real(m))
-        .map(|m| m.re - 1.0)
-        .product::<f64>();
-    let pd = ms
-        .iter()
-        .filter(|m| real(m))
-        .map(|m| m.re + 1.0)
-        .product::<f64>();
-    // One factor per conjugate pair (both factors of a pair are equal).
-    let ns = ms
-        .iter()
-        .filter(|m| !real(m) && m.im > 0.0)
-        .map(|m| m.norm_sqr() - 1.0)
-        .product::<f64>();
-    [fold, pd, ns]
+/// A cycle problem a branch follows: F(z) = 0 with z = (three section
+/// coordinates, lambda), and the record of the orbit at a point.
+pub(crate) trait CycleMap: Problem {
+    /// The orbit at z on the branch.
+    fn point(&self, z: &DVector<f64>) -> Result<ImpactBranchPoint, AnalysisError>;
+    /// The z of a recorded point (inverse of [`CycleMap::point`]).
+    fn z_of(&self, p: &ImpactBranchPoint) -> DVector<f64>;
 }
 
-const KINDS: [SpecialKind; 3] = [
-    SpecialKind::Fold,
-    SpecialKind::PeriodDoubling,
-    SpecialKind::NeimarkSacker,
-];
+impl CycleMap for ImpactCycleProblem {
+    fn point(&self, z: &DVector<f64>) -> Result<ImpactBranchPoint, AnalysisError> {
+        self.record(z)
+    }
+    fn z_of(&self, p: &ImpactBranchPoint) -> DVector<f64> {
+        DVector::from_vec(vec![p.x0[0], p.x0[1], p.x0[3], p.value])
+    }
+}
+
+/// Where a branch starts and how it goes: from `z0`, one leg per
+/// (fix, dir) pair (see [`trace`]); two legs are joined into one arc.
+pub(crate) struct Legs {
+    pub z0: DVector<f64>,
+    /// Scales of z's components (the arclength is measured in z / w).
+    pub w: DVector<f64>,
+    pub legs: Vec<(DVector<f64>, DVector<f64>)>,
+}
+
+impl Legs {
+    /// Both ways in lambda from `z0`.
+    pub fn both_ways(z0: DVector<f64>, w: DVector<f64>) -> Self {
+        let along = |d: f64| DVector::from_vec(vec![0.0, 0.0, 0.0, d]);
+        let legs = vec![(along(-1.0), along(-1.0)), (along(1.0), along(1.0))];
+        Legs { z0, w, legs }
+    }
+}
+
+/// The step control of every branch: the first and largest steps in the
+/// scaled arclength (lambda scaled by a twentieth of its range).
+pub(crate) fn branch_steps(points: usize) -> Steps {
+    Steps {
+        ds0: 0.1,
+        ds_max: 0.5,
+        points: points.max(2),
+        chord: None,
+    }
+}
+
+/// The scale of lambda over the range [lo, hi].
+pub(crate) fn lambda_scale((lo, hi): (f64, f64)) -> f64 {
+    (hi - lo) / 20.0
+}
 
 /// Continues the orbit `start` in `param` over [lo, hi] both ways from the
 /// machine's value, with at most `steps` points per leg.
@@ -258,6 +288,36 @@ pub fn continue_impact_orbit(
     steps: usize,
     opts: &AnalysisOptions,
 ) -> Result<ImpactBranch, AnalysisError> {
+    let lambda0 = start_value(machine, param, (lo, hi))?;
+    let prob = ImpactCycleProblem {
+        machine: *machine,
+        param,
+        k: start.impacts,
+        rtol: opts.rtol,
+    };
+    let x = start.x0;
+    let z0 = DVector::from_vec(vec![x[0], x[1], x[3], lambda0]);
+    let w = impact_scales(&x, (lo, hi));
+    follow(&prob, param, Legs::both_ways(z0, w), (lo, hi), steps, opts)
+}
+
+/// Scales of the impact section's coordinates and lambda.
+pub(crate) fn impact_scales(x: &State, range: (f64, f64)) -> DVector<f64> {
+    DVector::from_vec(vec![
+        x[0].abs().max(1e-3),
+        x[1].abs().max(1e-2),
+        x[3].abs().max(1e-2),
+        lambda_scale(range),
+    ])
+}
+
+/// The machine's value of `param`, refused unless inside [lo, hi] with
+/// lo < hi.
+pub(crate) fn start_value(
+    machine: &Machine,
+    param: MachineParam,
+    (lo, hi): (f64, f64),
+) -> Result<f64, AnalysisError> {
     let lambda0 = param.get(machine).ok_or_else(|| AnalysisError::Setting {
         name: "continue",
         why: format!(
@@ -274,40 +334,34 @@ pub fn continue_impact_orbit(
             ),
         });
     }
-    let prob = ImpactCycleProblem {
-        machine: *machine,
-        param,
-        k: start.impacts,
-        rtol: opts.rtol,
-    };
-    let x = start.x0;
-    let z0 = DVector::from_vec(vec![x[0], x[1], x[3], lambda0]);
-    let w = DVector::from_vec(vec![
-        x[0].abs().max(1e-3),
-        x[1].abs().max(1e-2),
-        x[3].abs().max(1e-2),
-        (hi - lo) / 20.0,
-    ]);
-    let control = Steps {
-        ds0: 0.1,
-        ds_max: 0.5,
-        points: steps.max(2),
-        chord: None,
-    };
-    let mut legs: Vec<Vec<(DVector<f64>, ImpactBranchPoint)>> = Vec::new();
-    let mut ends = Vec::new();
-    let mut grazings = Vec::new();
-    for dir in [-1.0, 1.0] {
-        opts.cancel.check()?;
-        let d = DVector::from_vec(vec![0.0, 0.0, 0.0, dir]);
-        let inside = |z: &DVector<f64>| (lo..=hi).contains(&z[3]);
-        // Each point is watched as it comes: a leg stops where the family
-        // ends (a graze turns a near miss into an impact, and the next
-        // point is another orbit).
-        let mut leg: Vec<(DVector<f64>, ImpactBranchPoint)> = Vec::new();
-        let mut jumped: Option<DVector<f64>> = None;
-        let mut failed: Option<String> = None;
-        trace(&prob, z0.clone(), d.clone(), d, &w, control, &mut |z| {
+    Ok(lambda0)
+}
+
+/// One leg traced from `z0`: its points (each watched as it comes), and
+/// why it ended.
+fn leg<P: CycleMap>(
+    prob: &P,
+    start: &Legs,
+    (fix, dir): &(DVector<f64>, DVector<f64>),
+    (lo, hi): (f64, f64),
+    control: Steps,
+    opts: &AnalysisOptions,
+) -> (Vec<(DVector<f64>, ImpactBranchPoint)>, BranchEnd) {
+    let inside = |z: &DVector<f64>| (lo..=hi).contains(&z[3]);
+    // A leg stops where the family ends (a graze turns a near miss into
+    // an impact, and the next point is another orbit).
+    let mut leg: Vec<(DVector<f64>, ImpactBranchPoint)> = Vec::new();
+    let mut jumped: Option<DVector<f64>> = None;
+    let mut failed: Option<String> = None;
+    let (z0, w) = (&start.z0, &start.w);
+    trace(
+        prob,
+        z0.clone(),
+        fix.clone(),
+        dir.clone(),
+        w,
+        control,
+        &mut |z| {
             if opts.cancel.check().is_err() {
                 return false;
             }
@@ -325,48 +379,72 @@ pub fn continue_impact_orbit(
                     false
                 }
             }
-        });
+        },
+    );
+    let last = leg.last().map(|(z, _)| z[3]);
+    let end = match (last, jumped, failed) {
+        (None, _, why) => BranchEnd::Vanished {
+            value: z0[3],
+            why: why.unwrap_or_else(|| "the start did not converge".into()),
+        },
+        (Some(_), Some(zb), _) => BranchEnd::Grazed {
+            value: graze(prob, &leg, &zb, w),
+        },
+        (Some(v), None, Some(why)) => BranchEnd::Vanished { value: v, why },
+        (Some(v), None, None) if !(lo..=hi).contains(&v) => BranchEnd::LeftRange { value: v },
+        (Some(v), None, None) if leg.len() >= control.points => BranchEnd::Budget { value: v },
+        (Some(v), None, None) => BranchEnd::Vanished {
+            value: v,
+            why: "the corrector failed with ever shorter steps".into(),
+        },
+    };
+    (leg, end)
+}
+
+/// The branch of `prob` from `start` over [lo, hi]: its legs joined into
+/// one arc (two legs: from the first leg's end to the second's), the
+/// special points located on it, and why each leg ended.
+pub(crate) fn follow<P: CycleMap>(
+    prob: &P,
+    param: MachineParam,
+    start: Legs,
+    range: (f64, f64),
+    steps: usize,
+    opts: &AnalysisOptions,
+) -> Result<ImpactBranch, AnalysisError> {
+    let control = branch_steps(steps);
+    let mut legs = Vec::new();
+    let mut ends = Vec::new();
+    for fd in &start.legs {
         opts.cancel.check()?;
-        let last = leg.last().map(|(z, _)| z[3]);
-        let end = match (last, jumped, failed) {
-            (None, _, why) => BranchEnd::Vanished {
-                value: lambda0,
-                why: why.unwrap_or_else(|| "the start did not converge".into()),
-            },
-            (Some(_), Some(zb), _) => {
-                let value = graze(&prob, &leg, &zb, &w);
-                grazings.push((value, dir));
-                BranchEnd::Grazed { value }
-            }
-            (Some(v), None, Some(why)) => BranchEnd::Vanished { value: v, why },
-            (Some(v), None, None) if !(lo..=hi).contains(&v) => BranchEnd::LeftRange { value: v },
-            (Some(v), None, None) if leg.len() >= control.points => BranchEnd::Budget { value: v },
-            (Some(v), None, None) => BranchEnd::Vanished {
-                value: v,
-                why: "the corrector failed with ever shorter steps".into(),
-            },
-        };
+        let (l, end) = leg(prob, &start, fd, range, control, opts);
+        opts.cancel.check()?;
+        legs.push(l);
         ends.push(end);
-        legs.push(leg);
     }
-    // One arc from the range's start side to its end side.
-    let (arc, points): (Vec<_>, Vec<_>) = legs
-        .remove(0)
-        .into_iter()
-        .rev()
-        .chain(legs.remove(0).into_iter().skip(1))
-        .unzip();
-    let mut specials = locate_specials(&prob, &arc, &points, &w, opts)?;
-    for (value, dir) in grazings {
-        // The down leg's last point is the arc's first.
-        let at = if dir < 0.0 {
-            0
-        } else {
-            points.len().saturating_sub(1)
+    let joined = legs.len() == 2;
+    let mut legs = legs.into_iter();
+    let first: Vec<_> = legs.next().unwrap_or_default();
+    let (arc, points): (Vec<_>, Vec<_>) = if joined {
+        first
+            .into_iter()
+            .rev()
+            .chain(legs.next().unwrap_or_default().into_iter().skip(1))
+            .unzip()
+    } else {
+        first.into_iter().unzip()
+    };
+    let mut specials = locate_specials(prob, &arc, &points, &start.w, opts)?;
+    let last = points.len().saturating_sub(1);
+    for (n, end) in ends.iter().enumerate() {
+        let BranchEnd::Grazed { value } = end else {
+            continue;
         };
+        // A joined arc's first leg ends at its first point.
+        let at = if joined && n == 0 { 0 } else { last };
         specials.push(ImpactSpecialPoint {
             kind: SpecialKind::Grazing,
-            value,
+            value: *value,
             between: (at, at),
             multipliers: points
                 .get(at)
@@ -380,167 +458,4 @@ pub fn continue_impact_orbit(
         specials,
         ends,
     })
-}
-
-/// Every special point between consecutive branch points.
-fn locate_specials(
-    prob: &ImpactCycleProblem,
-    arc: &[DVector<f64>],
-    points: &[ImpactBranchPoint],
-    w: &DVector<f64>,
-    opts: &AnalysisOptions,
-) -> Result<Vec<ImpactSpecialPoint>, AnalysisError> {
-    let mut out = Vec::new();
-    for i in 1..points.len() {
-        let (a, b) = (&points[i - 1], &points[i]);
-        let (ta, tb) = (tests(&a.multipliers), tests(&b.multipliers));
-        for (n, kind) in KINDS.into_iter().enumerate() {
-            if ta[n].signum() != tb[n].signum() && ta[n] != 0.0 {
-                opts.cancel.check()?;
-                let (value, multipliers) = bisect(prob, &arc[i - 1], &arc[i], n, w)
-                    .unwrap_or_else(|| (0.5 * (a.value + b.value), b.multipliers.clone()));
-                out.push(ImpactSpecialPoint {
-                    kind,
-                    value,
-                    between: (i - 1, i),
-                    multipliers,
-                });
-            }
-        }
-        // The body starts to stick: the least y reaches 0 (a stick event
-        // sets it to 0 exactly).
-        if a.min_y > 1e-12 && b.min_y <= 1e-12 {
-            let value = extrapolated_zero(points, i - 1, |p| p.min_y);
-            out.push(ImpactSpecialPoint {
-                kind: SpecialKind::StickOnset,
-                value: value.clamp(a.value.min(b.value), a.value.max(b.value)),
-                between: (i - 1, i),
-                multipliers: a.multipliers.clone(),
-            });
-        }
-    }
-    Ok(out)
-}
-
-/// Where `f` (positive at point `i`, 0 beyond it) reaches 0: the line
-/// through points i - 1 and i (it moves linearly near the event), or the
-/// midpoint to the next point when there is no point before.
-fn extrapolated_zero(
-    points: &[ImpactBranchPoint],
-    i: usize,
-    f: fn(&ImpactBranchPoint) -> f64,
-) -> f64 {
-    let b = &points[i];
-    let mid = 0.5 * (b.value + points.get(i + 1).map_or(b.value, |n| n.value));
-    let Some(a) = i.checked_sub(1).map(|j| &points[j]) else {
-        return mid;
-    };
-    let (fa, fb) = (f(a), f(b));
-    if fa.is_finite() && fa > fb && fb > 0.0 {
-        b.value + (b.value - a.value) * fb / (fa - fb)
-    } else {
-        mid
-    }
-}
-
-/// Whether `b` continues `a`'s orbit: the period moves by less than a
-/// fifth and a near miss does not vanish (it became an impact).
-fn same_family(a: &ImpactBranchPoint, b: &ImpactBranchPoint) -> bool {
-    (b.period - a.period).abs() < 0.2 * a.period
-        && (a.near_miss.is_infinite() || b.near_miss.is_finite())
-}
-
-/// Where the leg's family ends, between its last point and `zb` (another
-/// orbit). Steps from the last point of the family towards `zb`, halving
-/// the step after each one that lands off the family (Newton near a graze
-/// may land on the other orbit even before it, so a miss only shortens
-/// the step), down to 1e-9 of the scaled arc; then the near miss of the
-/// last two points of the family, extrapolated linearly to 0.
-fn graze(
-    prob: &ImpactCycleProblem,
-    leg: &[(DVector<f64>, ImpactBranchPoint)],
-    zb: &DVector<f64>,
-    w: &DVector<f64>,
-) -> f64 {
-    let n = leg.len() - 1;
-    let (mut a, mut pa) = leg[n].clone();
-    let mut prev = (n > 0).then(|| leg[n - 1].1.clone());
-    let dir = zb - &a;
-    let mut ds = dir.component_div(w).norm() / 2.0;
-    // At most 40 trials: each miss halves the step, so 40 reach 1e-12 of it.
-    for _ in 0..40 {
-        if ds < 1e-9 {
-            break;
-        }
-        let steps = Steps {
-            ds0: ds,
-            ds_max: ds,
-            points: 2,
-            chord: None,
-        };
-        let zs = trace(
-            prob,
-            a.clone(),
-            dir.clone(),
-            dir.clone(),
-            w,
-            steps,
-            &mut |_| true,
-        );
-        let next = zs
-            .get(1)
-            .and_then(|z| prob.point(z).ok().map(|p| (z.clone(), p)));
-        match next {
-            Some((z, p)) if same_family(&pa, &p) && p.near_miss < pa.near_miss => {
-                prev = Some(std::mem::replace(&mut pa, p));
-                a = z;
-            }
-            _ => ds /= 2.0,
-        }
-    }
-    match prev {
-        Some(q) if q.near_miss > pa.near_miss && pa.near_miss.is_finite() => {
-            pa.value + (pa.value - q.value) * pa.near_miss / (q.near_miss - pa.near_miss)
-        }
-        _ => pa.value,
-    }
-}
-
-/// Bisection along the arc between `za` and `zb` on test function `n`,
-/// each trial point corrected onto the branch by one continuation step.
-fn bisect(
-    prob: &ImpactCycleProblem,
-    za: &DVector<f64>,
-    zb: &DVector<f64>,
-    n: usize,
-    w: &DVector<f64>,
-) -> Option<(f64, Vec<Complex64>)> {
-    let (mut a, mut b) = (za.clone(), zb.clone());
-    let mut ta = tests(&prob.point(&a).ok()?.multipliers)[n];
-    let mut last = None;
-    for _ in 0..60 {
-        let ds = (&b - &a).component_div(w).norm() / 2.0;
-        if ds < 1e-10 {
-            break;
-        }
-        let dir = &b - &a;
-        let steps = Steps {
-            ds0: ds,
-            ds_max: ds,
-            points: 2,
-            chord: None,
-        };
-        let zs = trace(prob, a.clone(), dir.clone(), dir, w, steps, &mut |_| true);
-        let mid = zs.get(1)?.clone();
-        let p = prob.point(&mid).ok()?;
-        let tm = tests(&p.multipliers)[n];
-        if tm.signum() == ta.signum() {
-            a = mid;
-            ta = tm;
-        } else {
-            b = mid;
-        }
-        last = Some((p.value, p.multipliers));
-    }
-    last
 }

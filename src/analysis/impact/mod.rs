@@ -4,6 +4,9 @@
 
 pub(super) mod attractor;
 pub(super) mod branch;
+mod branch_smooth;
+mod branch_specials;
+mod branch_switch;
 pub(super) mod classify;
 pub(super) mod gap_sweep;
 pub(super) mod orbit;
@@ -13,6 +16,8 @@ pub use branch::{
     continue_impact_orbit, BranchEnd, ImpactBranch, ImpactBranchPoint, ImpactSpecialPoint,
     SpecialKind,
 };
+pub use branch_smooth::continue_slip_cycle;
+pub use branch_switch::{switch_at_doublings, SwitchedBranch};
 pub use classify::{classify_impacting, impact_class};
 pub use gap_sweep::{gap_sweep, grazing_gap, GapPoint, GapSweep};
 pub use orbit::{find_impact_orbit, ImpactOrbit};

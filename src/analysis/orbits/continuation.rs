@@ -274,6 +274,43 @@ impl CycleProblem {
     }
 }
 
+/// The scales of z = (x1, x2, x2', lambda) for the cycle through `x` on
+/// the section, lambda's given.
+pub(crate) fn cycle_scales(x: &State, lambda: f64) -> DVector<f64> {
+    let scale_x = x[0].abs().max(x[2].abs()).max(1e-4);
+    DVector::from_vec(vec![scale_x, scale_x, x[3].abs().max(1e-3), lambda])
+}
+
+impl CycleProblem {
+    /// The cycles of `p` in `param`, the first return expected near `period`.
+    pub(crate) fn new(p: &Params, param: ParamName, rtol: f64, period: f64) -> Self {
+        CycleProblem {
+            p: *p,
+            param,
+            rtol,
+            t_guess: std::cell::Cell::new(period),
+            last_failure: Default::default(),
+        }
+    }
+    /// The parameters at lambda, validated.
+    pub(crate) fn params_at(&self, lambda: f64) -> Result<Params, AnalysisError> {
+        self.params(lambda)
+    }
+    /// The cycle's parameters and its return map at z (a branch's record).
+    pub(crate) fn returned(
+        &self,
+        z: &DVector<f64>,
+    ) -> Result<(Params, super::shooting::Return), AnalysisError> {
+        let (_, r, q) = self.residual(z, z[3])?;
+        Ok((q, r))
+    }
+}
+
+/// The section state of z = (x1, x2, x2', lambda) (x1' = 0).
+pub(crate) fn cycle_section(z: &DVector<f64>) -> State {
+    section_state(z)
+}
+
 impl Problem for CycleProblem {
     fn dim(&self) -> usize {
         4
@@ -375,22 +412,10 @@ pub fn continue_branch(
     p.validate()?;
     let lambda0 = param.get(p);
     let orbit = crate::analysis::find_orbit(p, start, t_guess, opts)?;
-    let prob = CycleProblem {
-        p: *p,
-        param,
-        rtol: opts.rtol,
-        t_guess: std::cell::Cell::new(orbit.period),
-        last_failure: Default::default(),
-    };
+    let prob = CycleProblem::new(p, param, opts.rtol, orbit.period);
     let x = orbit.x0;
     let z0 = DVector::from_vec(vec![x[0], x[2], x[3], lambda0]);
-    let scale_x = x[0].abs().max(x[2].abs()).max(1e-4);
-    let w = DVector::from_vec(vec![
-        scale_x,
-        scale_x,
-        x[3].abs().max(1e-3),
-        lambda0.abs().max(0.05),
-    ]);
+    let w = cycle_scales(&x, lambda0.abs().max(0.05));
     let d = DVector::from_vec(vec![0.0, 0.0, 0.0, dir.signum()]);
     let control = Steps {
         ds0: 0.05,

@@ -1,0 +1,206 @@
+//! The special points of a branch: the multiplier crossings located by
+//! bisection along the arc, the stick onset and where a family grazes.
+
+use nalgebra::DVector;
+use num_complex::Complex64;
+
+use super::branch::{CycleMap, ImpactBranchPoint, ImpactSpecialPoint, SpecialKind};
+use crate::analysis::orbits::continuation::{trace, Steps};
+use crate::analysis::{AnalysisError, AnalysisOptions};
+
+/// The test functions of the multiplier crossings: their signs change at
+/// a fold, a period doubling and a Neimark-Sacker point. The last is the
+/// product of m_i m_j - 1 over all pairs (real for a real matrix, and
+/// continuous where a complex pair meets on the real axis, which a
+/// product over the complex pairs alone is not); it also vanishes at a
+/// neutral saddle (real m_i m_j = 1), which [`is_neimark_sacker`] drops.
+pub(super) fn tests(ms: &[Complex64]) -> [f64; 3] {
+    let real = |m: &Complex64| m.im.abs() < 1e-9 * m.norm().max(1.0);
+    let fold = ms
+        .iter()
+        .filter(|m| real(m))
+        .map(|m| m.re - 1.0)
+        .product::<f64>();
+    let pd = ms
+        .iter()
+        .filter(|m| real(m))
+        .map(|m| m.re + 1.0)
+        .product::<f64>();
+    let mut ns = Complex64::new(1.0, 0.0);
+    for (i, a) in ms.iter().enumerate() {
+        for b in &ms[i + 1..] {
+            ns *= a * b - 1.0;
+        }
+    }
+    [fold, pd, ns.re]
+}
+
+/// Whether the multipliers at a zero of the last test function are a
+/// Neimark-Sacker point: a complex pair on the unit circle (to 1e-4),
+/// not a neutral saddle.
+fn is_neimark_sacker(ms: &[Complex64]) -> bool {
+    ms.iter()
+        .any(|m| m.im.abs() > 1e-9 * m.norm().max(1.0) && (m.norm() - 1.0).abs() < 1e-4)
+}
+
+/// The least y (m/s) at or below which the orbit sticks.
+const STUCK: f64 = 1e-12;
+
+pub(super) const KINDS: [SpecialKind; 3] = [
+    SpecialKind::Fold,
+    SpecialKind::PeriodDoubling,
+    SpecialKind::NeimarkSacker,
+];
+
+/// Every special point between consecutive branch points.
+pub(super) fn locate_specials<P: CycleMap>(
+    prob: &P,
+    arc: &[DVector<f64>],
+    points: &[ImpactBranchPoint],
+    w: &DVector<f64>,
+    opts: &AnalysisOptions,
+) -> Result<Vec<ImpactSpecialPoint>, AnalysisError> {
+    let mut out = Vec::new();
+    for i in 1..points.len() {
+        let (a, b) = (&points[i - 1], &points[i]);
+        let (ta, tb) = (tests(&a.multipliers), tests(&b.multipliers));
+        for (n, kind) in KINDS.into_iter().enumerate() {
+            if ta[n].signum() != tb[n].signum() && ta[n] != 0.0 {
+                opts.cancel.check()?;
+                let f = |p: &ImpactBranchPoint| tests(&p.multipliers)[n];
+                let (value, multipliers) = bisect(prob, &arc[i - 1], &arc[i], &f, w)
+                    .map(|(_, p)| (p.value, p.multipliers))
+                    .unwrap_or_else(|| (0.5 * (a.value + b.value), b.multipliers.clone()));
+                if kind == SpecialKind::NeimarkSacker && !is_neimark_sacker(&multipliers) {
+                    continue;
+                }
+                out.push(ImpactSpecialPoint {
+                    kind,
+                    value,
+                    between: (i - 1, i),
+                    multipliers,
+                });
+            }
+        }
+        // The body starts (or, along the arc, stops) to stick: the least y
+        // reaches 0 (a stick event sets it to 0 exactly). Bisection on
+        // whether the orbit sticks.
+        let sticks = |p: &ImpactBranchPoint| if p.min_y > STUCK { 1.0 } else { -1.0 };
+        if sticks(a) != sticks(b) {
+            opts.cancel.check()?;
+            let (value, multipliers) = bisect(prob, &arc[i - 1], &arc[i], &sticks, w)
+                .map(|(_, p)| (p.value, p.multipliers))
+                .unwrap_or_else(|| (0.5 * (a.value + b.value), a.multipliers.clone()));
+            out.push(ImpactSpecialPoint {
+                kind: SpecialKind::StickOnset,
+                value,
+                between: (i - 1, i),
+                multipliers,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// Whether `b` continues `a`'s orbit: the period moves by less than a
+/// fifth and a near miss does not vanish (it became an impact).
+pub(super) fn same_family(a: &ImpactBranchPoint, b: &ImpactBranchPoint) -> bool {
+    (b.period - a.period).abs() < 0.2 * a.period
+        && (a.near_miss.is_infinite() || b.near_miss.is_finite())
+}
+
+/// Where the leg's family ends, between its last point and `zb` (another
+/// orbit). Steps from the last point of the family towards `zb`, halving
+/// the step after each one that lands off the family (Newton near a graze
+/// may land on the other orbit even before it, so a miss only shortens
+/// the step), down to 1e-9 of the scaled arc; then the near miss of the
+/// last two points of the family, extrapolated linearly to 0.
+pub(super) fn graze<P: CycleMap>(
+    prob: &P,
+    leg: &[(DVector<f64>, ImpactBranchPoint)],
+    zb: &DVector<f64>,
+    w: &DVector<f64>,
+) -> f64 {
+    let n = leg.len() - 1;
+    let (mut a, mut pa) = leg[n].clone();
+    let mut prev = (n > 0).then(|| leg[n - 1].1.clone());
+    let dir = zb - &a;
+    let mut ds = dir.component_div(w).norm() / 2.0;
+    // At most 40 trials: each miss halves the step, so 40 reach 1e-12 of it.
+    for _ in 0..40 {
+        if ds < 1e-9 {
+            break;
+        }
+        let steps = Steps {
+            ds0: ds,
+            ds_max: ds,
+            points: 2,
+            chord: None,
+        };
+        let zs = trace(
+            prob,
+            a.clone(),
+            dir.clone(),
+            dir.clone(),
+            w,
+            steps,
+            &mut |_| true,
+        );
+        let next = zs
+            .get(1)
+            .and_then(|z| prob.point(z).ok().map(|p| (z.clone(), p)));
+        match next {
+            Some((z, p)) if same_family(&pa, &p) && p.near_miss < pa.near_miss => {
+                prev = Some(std::mem::replace(&mut pa, p));
+                a = z;
+            }
+            _ => ds /= 2.0,
+        }
+    }
+    match prev {
+        Some(q) if q.near_miss > pa.near_miss && pa.near_miss.is_finite() => {
+            pa.value + (pa.value - q.value) * pa.near_miss / (q.near_miss - pa.near_miss)
+        }
+        _ => pa.value,
+    }
+}
+
+/// Bisection along the arc between `za` and `zb` on the sign of `f`,
+/// each trial point corrected onto the branch by one continuation step:
+/// the last trial point and its record.
+pub(super) fn bisect<P: CycleMap>(
+    prob: &P,
+    za: &DVector<f64>,
+    zb: &DVector<f64>,
+    f: &dyn Fn(&ImpactBranchPoint) -> f64,
+    w: &DVector<f64>,
+) -> Option<(DVector<f64>, ImpactBranchPoint)> {
+    let (mut a, mut b) = (za.clone(), zb.clone());
+    let mut ta = f(&prob.point(&a).ok()?);
+    let mut last = None;
+    for _ in 0..60 {
+        let ds = (&b - &a).component_div(w).norm() / 2.0;
+        if ds < 1e-10 {
+            break;
+        }
+        let dir = &b - &a;
+        let steps = Steps {
+            ds0: ds,
+            ds_max: ds,
+            points: 2,
+            chord: None,
+        };
+        let zs = trace(prob, a.clone(), dir.clone(), dir, w, steps, &mut |_| true);
+        let mid = zs.get(1)?.clone();
+        let p = prob.point(&mid).ok()?;
+        let tm = f(&p);
+        if tm.signum() == ta.signum() {
+            a = mid.clone();
+            ta = tm;
+        } else {
+            b = mid.clone();
+        }
+        last = Some((mid, p));
+    }
+    last
+}

@@ -36,10 +36,11 @@ pub enum AnalysisCommand {
         shape: ShapeArgs,
     },
     /// The attracting periodic orbit by shooting: period, multipliers, regime.
-    /// With --impact-gap and --continue PARAM --range A:B, the attracting
-    /// impacting orbit continued in PARAM: its branch (CSV), special
-    /// points (fold, period doubling, Neimark-Sacker, grazing, stick onset)
-    /// and why each end ended.
+    /// With --continue PARAM --range A:B, the attracting orbit (impacting
+    /// with --impact-gap, else the cycle without impacts) continued in
+    /// PARAM: its branch (CSV, --png), special points (fold, period
+    /// doubling, Neimark-Sacker, grazing, stick onset), why each end ended,
+    /// and with --switch the doubled branch at each period doubling.
     Orbit {
         #[command(flatten)]
         params: ParamArgs,

@@ -15,7 +15,8 @@
 //! caps the brute/warm map side (default 200), ANALYSIS_BENCH_ADAPTIVE the
 //! adaptive map side (default 1024); ANALYSIS_BENCH_ONLY=attractors stops
 //! after the attractor analyses, ANALYSIS_BENCH_ATTRACTOR_MAP the impacting
-//! map's side (default 64).
+//! map's side (default 64). ANALYSIS_BENCH_ONLY=branch runs only the
+//! continuation of a branch (`orbit --continue`'s).
 
 use std::time::Instant;
 
@@ -288,14 +289,59 @@ fn attractors() {
     );
 }
 
+/// The continuation of a branch over a parameter range: the period-1
+/// impacting orbit at v 1.5 m/s (gap 30 mm, r 0.5) from mu 0.4 over
+/// mu 0.30..0.55 both ways, its Neimark-Sacker point and grazing located.
+fn branch() {
+    use stickslip::analysis::{continue_impact_orbit, impact_regime, ImpactRegime};
+    use stickslip::model::{Machine, MachineParam, ParamName};
+    use stickslip::sim::effects::ImpactLaw;
+    let law = ImpactLaw {
+        gap: 0.03,
+        restitution: 0.5,
+    };
+    let p = Params::paper(1.5, 0.4);
+    let opts = AnalysisOptions {
+        impact: Some(law),
+        ..AnalysisOptions::default()
+    };
+    let Ok(ImpactRegime::Periodic { orbit }) = impact_regime(&p, &law, &opts) else {
+        panic!("no periodic impacting orbit at the start");
+    };
+    let m = Machine::new(p, Some(law));
+    let mu = MachineParam::Physical(ParamName::Mu);
+    println!(
+        "\nBranch continuation: period-1 impacting orbit, v 1.5, gap 30 mm, r 0.5, mu 0.30..0.55"
+    );
+    println!(
+        "{:>6} {:>10} {:>8} {:>9}",
+        "run", "seconds", "points", "specials"
+    );
+    for run in 1..=3 {
+        let (b, s) = timed(|| {
+            continue_impact_orbit(&m, &orbit, mu, (0.30, 0.55), 200, &opts).expect("branch")
+        });
+        println!(
+            "{run:>6} {s:>10.3} {:>8} {:>9}",
+            b.points.len(),
+            b.specials.len()
+        );
+    }
+}
+
 fn main() {
     let p = Params::default();
     let opts = AnalysisOptions::default();
     println!("threads: {}", rayon::current_num_threads());
+    if std::env::var("ANALYSIS_BENCH_ONLY").is_ok_and(|s| s == "branch") {
+        branch();
+        return;
+    }
     attractors();
     if std::env::var("ANALYSIS_BENCH_ONLY").is_ok_and(|s| s == "attractors") {
         return;
     }
+    branch();
     #[cfg(feature = "app")]
     {
         use stickslip::sim::effects::ImpactLaw;

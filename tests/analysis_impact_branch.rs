@@ -206,7 +206,8 @@ fn line(x: f64, (x0, f0): (f64, f64), (x1, f1): (f64, f64)) -> f64 {
 /// its first two points, extrapolated over the 3e-4 to the doubling, must
 /// give twice the 4-impact period there within 1e-4 (relative; the
 /// curvature over that distance moves it by about 1e-5). The doubled orbit
-/// is stable where the 4-impact orbit is not: a supercritical doubling.
+/// is stable where the 4-impact orbit is not: a supercritical doubling;
+/// it ends at a grazing a few 1e-4 further up.
 #[test]
 fn period_doubling_of_the_four_impact_orbit_switches_to_the_doubled_branch() {
     let law = ImpactLaw {
@@ -255,6 +256,15 @@ fn period_doubling_of_the_four_impact_orbit_switches_to_the_doubled_branch() {
         (t2 - 2.0 * t_pd).abs() < 1e-4 * 2.0 * t_pd,
         "doubled {t2}, twice {t_pd}"
     );
+    // The 8-impact orbit ends where a near miss runs into the gap: a
+    // grazing, not a failure (its last point misses by under 1e-6 m).
+    let last = pts.last().unwrap();
+    assert!(
+        matches!(d.branch.ends[..], [BranchEnd::Grazed { value }] if value >= last.value),
+        "{:?}",
+        d.branch.ends
+    );
+    assert!(last.near_miss < 1e-6, "{}", last.near_miss);
     // Shooting on the 8-impact map (another code path) from the doubled
     // branch's point finds the same orbit.
     let shot =

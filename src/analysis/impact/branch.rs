@@ -30,7 +30,7 @@ use nalgebra::{DMatrix, DVector, Matrix3};
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::branch_specials::{graze, locate_specials, same_family};
+use super::branch_specials::{graze, graze_ahead, locate_specials, same_family};
 use super::orbit::{map_jacobian, on_section, watched_return, ImpactOrbit};
 use crate::analysis::orbits::continuation::{trace, Problem, Steps};
 use crate::analysis::orbits::shooting::sort_by_modulus;
@@ -393,9 +393,12 @@ fn leg<P: CycleMap>(
         (Some(v), None, Some(why)) => BranchEnd::Vanished { value: v, why },
         (Some(v), None, None) if !(lo..=hi).contains(&v) => BranchEnd::LeftRange { value: v },
         (Some(v), None, None) if leg.len() >= control.points => BranchEnd::Budget { value: v },
-        (Some(v), None, None) => BranchEnd::Vanished {
-            value: v,
-            why: "the corrector failed with ever shorter steps".into(),
+        (Some(v), None, None) => match graze_ahead(&leg) {
+            Some(value) => BranchEnd::Grazed { value },
+            None => BranchEnd::Vanished {
+                value: v,
+                why: "the corrector failed with ever shorter steps".into(),
+            },
         },
     };
     (leg, end)

@@ -102,6 +102,21 @@ pub(super) fn locate_specials<P: CycleMap>(
     Ok(out)
 }
 
+/// Where the near miss of the leg's last two points, falling, reaches 0
+/// if that lies within one more such step: the corrector gave up at a
+/// graze (the map is not smooth there) rather than stepping over it.
+pub(super) fn graze_ahead(leg: &[(DVector<f64>, ImpactBranchPoint)]) -> Option<f64> {
+    let [.., (_, a), (_, b)] = leg else {
+        return None;
+    };
+    let (ga, gb) = (a.near_miss, b.near_miss);
+    if !(ga.is_finite() && gb.is_finite() && ga > gb && gb >= 0.0) {
+        return None;
+    }
+    let ahead = gb / (ga - gb);
+    (ahead <= 1.0).then_some(b.value + (b.value - a.value) * ahead)
+}
+
 /// Whether `b` continues `a`'s orbit: the period moves by less than a
 /// fifth and a near miss does not vanish (it became an impact).
 pub(super) fn same_family(a: &ImpactBranchPoint, b: &ImpactBranchPoint) -> bool {

@@ -55,6 +55,11 @@ pub mod line {
     pub const BLUE: Rgb = [20, 90, 200];
     pub const GREEN: Rgb = [20, 140, 40];
     pub const PURPLE: Rgb = [140, 40, 160];
+    /// The impacting orbits' curves, clear of the impacting fills.
+    pub const TEAL: Rgb = [0, 150, 150];
+    pub const CHARCOAL: Rgb = [30, 30, 30];
+    pub const MAGENTA: Rgb = [230, 0, 230];
+    pub const OLIVE: Rgb = [110, 120, 0];
     /// Guides: reference lines, the discontinuity surface, the paper's values.
     pub const GREY: Rgb = [90, 90, 90];
 }

@@ -36,7 +36,10 @@ pub use attractors::{
     DiagramColumn, DiagramSpec, Direction, Exponent, LyapunovSettings, LyapunovSpectrum,
     RunningEstimate, SectionKind, SectionPoint,
 };
-pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
+pub use curves::{
+    fig3_curves, gi_curve, gs_curve, gs_mu, impact_curve_details, impact_curves, ss_curve,
+    CurveWindow, ImpactCurve, CURVE_TOL,
+};
 pub use equilibria::{
     equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfCurve, HopfPoint,
 };

@@ -119,11 +119,33 @@ pub enum CurveKind {
     /// Grazing-impact: the non-impacting cycle's largest x2 - x1 equals
     /// the gap (impacts begin); only with the impact effect on.
     GI,
+    /// Period doubling of an impacting orbit: a multiplier of its impact
+    /// map at -1.
+    PD,
+    /// Fold of impacting orbits: a multiplier of the impact map at +1.
+    #[serde(rename = "fold")]
+    Fold,
+    /// Neimark-Sacker point of an impacting orbit: a complex pair of
+    /// multipliers on the unit circle.
+    NS,
+    /// Grazing on an impacting orbit: a near miss between impacts reaches
+    /// the gap and a new impact is born.
+    #[serde(rename = "GI+")]
+    GIN,
 }
 
 impl CurveKind {
     /// Every curve kind, in legend order.
-    pub const ALL: [CurveKind; 4] = [CurveKind::H, CurveKind::GS, CurveKind::SS, CurveKind::GI];
+    pub const ALL: [CurveKind; 8] = [
+        CurveKind::H,
+        CurveKind::GS,
+        CurveKind::SS,
+        CurveKind::GI,
+        CurveKind::GIN,
+        CurveKind::PD,
+        CurveKind::Fold,
+        CurveKind::NS,
+    ];
 
     pub fn as_str(self) -> &'static str {
         match self {
@@ -131,6 +153,10 @@ impl CurveKind {
             CurveKind::GS => "GS",
             CurveKind::SS => "SS",
             CurveKind::GI => "GI",
+            CurveKind::PD => "PD",
+            CurveKind::Fold => "fold",
+            CurveKind::NS => "NS",
+            CurveKind::GIN => "GI+",
         }
     }
 
@@ -141,6 +167,10 @@ impl CurveKind {
             CurveKind::GS => "GS (grazing-sliding)",
             CurveKind::SS => "SS (switching-sliding)",
             CurveKind::GI => "GI (grazing-impact)",
+            CurveKind::PD => "PD (impacting period doubling)",
+            CurveKind::Fold => "fold (impacting orbits)",
+            CurveKind::NS => "NS (impacting Neimark-Sacker)",
+            CurveKind::GIN => "GI+ (a new impact grazes)",
         }
     }
 }

@@ -59,12 +59,19 @@ pub enum AnalysisCommand {
         #[arg(long)]
         json: bool,
     },
-    /// The curves of Fig. 3 (H, GS, SS): CSV columns curve,v,mu; PNG diagram.
+    /// The curves of Fig. 3 (H, GS, SS): CSV columns curve,v,mu; PNG
+    /// diagram. With --impact-gap also GI and the impacting orbits' curves
+    /// GI+ (a new impact grazes), PD, fold and NS; --json gives each curve
+    /// with its kind and points.
     Curves {
         #[arg(long, value_parser = super::output::output_file)]
         out: Option<PathBuf>,
         #[arg(long, value_parser = super::output::output_file)]
         png: Option<PathBuf>,
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        impact: ImpactArgs,
         #[command(flatten)]
         shape: ShapeArgs,
     },
@@ -285,8 +292,19 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 Ok(())
             }
         }
-        AnalysisCommand::Curves { out, png, shape } => {
+        AnalysisCommand::Curves {
+            out,
+            png,
+            json,
+            impact,
+            shape,
+        } => {
             let p = shape.params()?;
+            let law = impact.law()?;
+            let opts = AnalysisOptions {
+                impact: law,
+                ..opts
+            };
             let curves = analysis::fig3_curves(&p, &opts).map_err(cli_err)?;
             let csv = csv_text(
                 curves.iter().flat_map(|c| {
@@ -302,7 +320,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 write_whole(png, |path| {
                     analysis::figures::draw_diagram(
                         path,
-                        &analysis::figures::diagram_title(None),
+                        &analysis::figures::diagram_title(law.as_ref()),
                         &p,
                         &curves,
                         &[],
@@ -311,9 +329,14 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                     .map_err(CliError::from)
                 })?;
             }
-            match out {
-                Some(path) => write_file(&path, &csv),
-                None => print(&csv),
+            match (out, json) {
+                (Some(path), true) => {
+                    write_file(&path, &csv)?;
+                    print_json(&curves)
+                }
+                (Some(path), false) => write_file(&path, &csv),
+                (None, true) => print_json(&curves),
+                (None, false) => print(&csv),
             }
         }
         AnalysisCommand::Map(args) => super::map::run(*args),

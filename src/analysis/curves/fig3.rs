@@ -9,7 +9,9 @@
 //! With the impact effect on, GI (grazing-impact, where the non-impacting
 //! cycle's largest x2 - x1 reaches the gap) starts where a scan in mu sees
 //! that largest x2 - x1 cross the gap, and is continued both ways on the
-//! augmented shooting system of [`GiProblem`] with the same step control.
+//! augmented shooting system of [`GiProblem`] with the same step control;
+//! and the impacting orbits' curves of [`impact_curves`] over the window
+//! of the figure.
 
 use std::cell::Cell;
 
@@ -18,6 +20,7 @@ use nalgebra::DVector;
 use crate::model::{Params, State};
 
 use super::grazing_impact::{max_gap, on_equilibrium, GiProblem};
+use super::impact_curves::{impact_curves, CurveWindow};
 use crate::analysis::equilibria::hopf::hopf_cycle_guess;
 use crate::analysis::orbits::continuation::{
     trace, ChordTol, GsProblem, Problem, SsProblem, Steps,
@@ -74,6 +77,16 @@ pub fn fig3_curves(p: &Params, opts: &AnalysisOptions) -> Result<Vec<Curve>, Ana
             kind: CurveKind::GI,
             points: gi_curve(p, law.gap, opts).unwrap_or_default(),
         });
+        let window = CurveWindow {
+            v: (0.02 * p.vcr, 0.99 * p.vcr),
+            mu: (0.01, MU_MAX),
+        };
+        match impact_curves(p, law, window, opts) {
+            Ok(c) => curves.extend(c),
+            Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
+            // No impacting orbit to seed from: no such curves.
+            Err(_) => {}
+        }
     }
     Ok(curves)
 }
@@ -273,19 +286,24 @@ fn both_ways(
 ) -> (Vec<DVector<f64>>, Vec<DVector<f64>>) {
     let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v, mu]);
     let w = curve_weights(x);
-    let fix = DVector::from_vec(vec![0.0, 0.0, 0.0, 0.0, 1.0]);
-    let steps = curve_steps(opts);
-    let mut inside = |z: &DVector<f64>| in_window(p, z);
-    let up = trace(
-        prob,
-        z0.clone(),
-        fix.clone(),
-        fix.clone(),
-        &w,
-        steps,
-        &mut inside,
-    );
-    let down = trace(prob, z0, fix.clone(), -fix, &w, steps, &mut inside);
+    trace_both(prob, z0, &w, 4, curve_steps(opts), &mut |z| in_window(p, z))
+}
+
+/// Traces a two-parameter curve from z0 both ways with `trace`: the start
+/// corrected with z[held] fixed, then the leg along +z[held] and the leg
+/// along -z[held], each while `inside` holds.
+pub(super) fn trace_both(
+    prob: &dyn Problem,
+    z0: DVector<f64>,
+    w: &DVector<f64>,
+    held: usize,
+    steps: Steps,
+    inside: &mut dyn FnMut(&DVector<f64>) -> bool,
+) -> (Vec<DVector<f64>>, Vec<DVector<f64>>) {
+    let mut fix = DVector::zeros(z0.len());
+    fix[held] = 1.0;
+    let up = trace(prob, z0.clone(), fix.clone(), fix.clone(), w, steps, inside);
+    let down = trace(prob, z0, fix.clone(), -fix, w, steps, inside);
     (up, down)
 }
 
@@ -294,7 +312,7 @@ pub const CURVE_TOL: [f64; 2] = [0.005, 0.002];
 
 /// Step control of the GS and SS continuations: chords within
 /// [`CURVE_TOL`] (in v or in mu) of the curve, at most 10 x curve_points.
-fn curve_steps(opts: &AnalysisOptions) -> Steps {
+pub(super) fn curve_steps(opts: &AnalysisOptions) -> Steps {
     Steps {
         ds0: 0.5,
         ds_max: 2.0,

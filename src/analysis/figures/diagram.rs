@@ -101,13 +101,15 @@ pub fn draw_diagram(
     let inside = |v: f64, mu: f64| {
         (v_range.0..=v_range.1).contains(&v) && (mu_range.0..=mu_range.1).contains(&mu)
     };
+    // One key entry a kind (the impacting kinds may have several curves).
+    let mut labelled_kinds: Vec<CurveKind> = Vec::new();
     for c in curves {
         let color = curve_color(c.kind);
         let runs = c
             .points
             .split(|q| !inside(q[0], q[1]))
             .filter(|r| r.len() >= 2);
-        let mut labelled = false;
+        let mut labelled = labelled_kinds.contains(&c.kind);
         for run in runs {
             let series = chart
                 .draw_series(LineSeries::new(
@@ -117,6 +119,7 @@ pub fn draw_diagram(
                 .map_err(fig_err)?;
             if !labelled {
                 labelled = true;
+                labelled_kinds.push(c.kind);
                 series.label(c.kind.as_str()).legend(move |(x, y)| {
                     PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
                 });

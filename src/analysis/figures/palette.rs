@@ -61,6 +61,10 @@ pub fn curve(k: CurveKind) -> Rgb {
         CurveKind::GS => line::BLUE,
         CurveKind::SS => line::GREEN,
         CurveKind::GI => line::PURPLE,
+        CurveKind::GIN => line::TEAL,
+        CurveKind::PD => line::CHARCOAL,
+        CurveKind::Fold => line::MAGENTA,
+        CurveKind::NS => line::OLIVE,
     }
 }
 

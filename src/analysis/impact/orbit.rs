@@ -59,7 +59,7 @@ pub struct ImpactOrbit {
 /// Watches one return: impact times and velocities, sticks, contacts, and
 /// (when sampled) the least y = x1' + v and the least gap of a near miss.
 #[derive(Clone)]
-pub(super) struct Impacts {
+pub(crate) struct Impacts {
     pub times: Vec<f64>,
     pub velocities: Vec<f64>,
     pub sticks: usize,
@@ -126,7 +126,7 @@ impl Observer for Impacts {
 }
 
 /// One application of the return map from the pre-impact state x.
-pub(super) struct Return {
+pub(crate) struct Return {
     pub x: State,
     pub t: f64,
     pub phi: Matrix4<f64>,
@@ -135,7 +135,7 @@ pub(super) struct Return {
 }
 
 /// The state on the section for coordinates u = (x1, x1', x2').
-pub(super) fn on_section(law: &ImpactLaw, u: [f64; 3]) -> State {
+pub(crate) fn on_section(law: &ImpactLaw, u: [f64; 3]) -> State {
     [u[0], u[1], u[0] + law.gap, u[2]]
 }
 
@@ -153,7 +153,7 @@ fn impact_return(
 
 /// [`impact_return`], sampled every `watch` s for the least y and the
 /// near misses (None: events only, as the shooting needs).
-pub(super) fn watched_return(
+pub(crate) fn watched_return(
     p: &Params,
     law: &ImpactLaw,
     x: State,
@@ -207,11 +207,23 @@ pub(super) fn watched_return(
 }
 
 /// The return map's Jacobian on u = (x1, x1', x2').
-pub(super) fn map_jacobian(p: &Params, law: &ImpactLaw, r: &Return) -> Matrix3<f64> {
-    let f = Vector4::from(Impacting::new(*p, *law).field_at(r.mode, &r.x));
+pub(crate) fn map_jacobian(p: &Params, law: &ImpactLaw, r: &Return) -> Matrix3<f64> {
+    map_jacobian_at(p, law, r.mode, &r.x, &r.phi)
+}
+
+/// [`map_jacobian`] of a return that ends at x (just before an impact,
+/// in `mode`) with the saltation-corrected monodromy `phi`.
+pub(crate) fn map_jacobian_at(
+    p: &Params,
+    law: &ImpactLaw,
+    mode: Mode,
+    x: &State,
+    phi: &Matrix4<f64>,
+) -> Matrix3<f64> {
+    let f = Vector4::from(Impacting::new(*p, *law).field_at(mode, x));
     let n = Vector4::new(1.0, 0.0, -1.0, 0.0);
     // (I - f n^T / (n^T f)) Phi: remove the time-of-flight component.
-    let full = r.phi - f * (n.transpose() * r.phi) / n.dot(&f);
+    let full = phi - f * (n.transpose() * phi) / n.dot(&f);
     // u -> x: x1 = u0, x1' = u1, x2 = u0 + delta, x2' = u2.
     const ROWS: [usize; 3] = [0, 1, 3];
     Matrix3::from_fn(|i, j| {

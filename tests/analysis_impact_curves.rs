@@ -1,0 +1,169 @@
+//! The impacting orbits' curves in (v, mu), checked by consistency with
+//! the one-parameter branches: around v 1.5 m/s (gap 30 mm, r 0.5) the
+//! period-1 orbit's Neimark-Sacker curve (near mu 0.315) and the curve
+//! where a new impact grazes (near mu 0.536).
+
+use std::sync::OnceLock;
+
+use stickslip::analysis::{
+    continue_impact_orbit, find_impact_orbit, impact_curve_details, regime_map, AnalysisOptions,
+    CurveKind, CurveWindow, CURVE_TOL, ImpactCurve, MapClass, MapExtent, Progress, Regime, SpecialKind,
+};
+use stickslip::model::{Machine, MachineParam, ParamName, Params, State};
+use stickslip::sim::effects::ImpactLaw;
+
+fn law() -> ImpactLaw {
+    ImpactLaw {
+        gap: 0.03,
+        restitution: 0.5,
+    }
+}
+
+fn opts() -> AnalysisOptions {
+    AnalysisOptions {
+        impact: Some(law()),
+        curve_points: 10,
+        ..AnalysisOptions::default()
+    }
+}
+
+/// The curves over a narrow window around v = 1.5 (computed once for
+/// both tests).
+fn curves() -> &'static [ImpactCurve] {
+    static CURVES: OnceLock<Vec<ImpactCurve>> = OnceLock::new();
+    CURVES.get_or_init(|| {
+        let window = CurveWindow {
+            v: (1.44, 1.56),
+            mu: (0.27, 0.58),
+        };
+        let t = std::time::Instant::now();
+        let c = impact_curve_details(&Params::paper(1.5, 0.4), &law(), window, &opts()).unwrap();
+        for x in &c {
+            eprintln!("DEBUG {:?} k {} n {} first {:?} last {:?}", x.kind, x.impacts, x.points.len(), x.points.first(), x.points.last());
+        }
+        eprintln!("DEBUG took {:?}", t.elapsed());
+        c
+    })
+}
+
+/// The special point of `kind` nearest `at` on the branch through the
+/// orbit shot from `x` at (v, mu), continued in `param` over at +- 0.03:
+/// the branch is started on either side of the curve (a grazing family
+/// exists on one side only), from the side whose branch has such a point
+/// within 0.01.
+fn branch_special(
+    v: f64,
+    mu: f64,
+    x: State,
+    k: usize,
+    param: ParamName,
+    kind: SpecialKind,
+) -> f64 {
+    let at = if param == ParamName::Mu { mu } else { v };
+    let mut found = Vec::new();
+    for d in [-0.004, 0.004] {
+        let p = match param {
+            ParamName::Mu => Params::paper(v, mu + d),
+            _ => Params::paper(v + d, mu),
+        };
+        let Ok(orbit) = find_impact_orbit(&p, &law(), x, k, &opts()) else {
+            continue;
+        };
+        let m = Machine::new(p, Some(law()));
+        let range = (at - 0.03, at + 0.03);
+        let Ok(b) = continue_impact_orbit(&m, &orbit, MachineParam::Physical(param), range, 60, &opts())
+        else {
+            continue;
+        };
+        found.extend(
+            b.specials
+                .iter()
+                .filter(|s| s.kind == kind && (s.value - at).abs() < 0.01)
+                .map(|s| s.value),
+        );
+    }
+    found
+        .into_iter()
+        .min_by(|a, b| (a - at).abs().total_cmp(&(b - at).abs()))
+        .unwrap_or_else(|| panic!("no {kind:?} near {param:?} = {at} (v {v}, mu {mu})"))
+}
+
+/// Each curve is one of the branch's special points moved in (v, mu):
+/// at its first and last interior points and one between, the branch in
+/// mu at that v and the branch in v at that mu locate the same special
+/// point within 1e-6 (the curve's corrector and the branch's bisection
+/// solve the same test function, each to ~1e-9; 1e-6 leaves room for the
+/// grazing's extrapolation on the branch side).
+#[test]
+fn curve_points_are_the_branches_special_points() {
+    let cs = curves();
+    for (kind, special) in [
+        (CurveKind::NS, SpecialKind::NeimarkSacker),
+        (CurveKind::GIN, SpecialKind::Grazing),
+    ] {
+        let c = cs
+            .iter()
+            .find(|c| c.kind == kind)
+            .unwrap_or_else(|| panic!("no {kind:?} curve: {cs:#?}"));
+        assert!(c.points.len() >= 3, "{c:?}");
+        let n = c.points.len();
+        for i in [1, n / 2, n - 2] {
+            let [v, mu] = c.points[i];
+            let (x, k) = (c.states[i], c.impacts);
+            let mu_b = branch_special(v, mu, x, k, ParamName::Mu, special);
+            assert!((mu_b - mu).abs() < 1e-6, "{kind:?} at v {v}: mu {mu} vs branch {mu_b}");
+            let v_b = branch_special(v, mu, x, k, ParamName::V, special);
+            assert!((v_b - v).abs() < 1e-6, "{kind:?} at mu {mu}: v {v} vs branch {v_b}");
+        }
+    }
+}
+
+/// mu where a curve's polyline crosses v = 1.5.
+fn mu_at_v15(c: &ImpactCurve) -> f64 {
+    c.points
+        .windows(2)
+        .find_map(|w| {
+            let ([v0, m0], [v1, m1]) = (w[0], w[1]);
+            ((v0 - 1.5) * (v1 - 1.5) <= 0.0 && v0 != v1)
+                .then(|| m0 + (m1 - m0) * (1.5 - v0) / (v1 - v0))
+        })
+        .expect("the curve crosses v = 1.5")
+}
+
+/// The curves cross v = 1.5 where the branch in mu has its special
+/// points (NS 0.31520, the new impact's graze 0.53571), within the
+/// polyline's CURVE_TOL of the curve.
+#[test]
+fn curves_cross_v_1_5_at_the_known_points() {
+    let cs = curves();
+    for (kind, mu) in [(CurveKind::NS, 0.31520), (CurveKind::GIN, 0.53571)] {
+        let c = cs.iter().find(|c| c.kind == kind).unwrap();
+        let m = mu_at_v15(c);
+        assert!((m - mu).abs() < CURVE_TOL[1], "{kind:?}: {m} vs {mu}");
+    }
+}
+
+/// The map's class changes across the NS curve at v = 1.5, where the
+/// cells (each from the stuck start) follow the period-1 orbit: impact-1
+/// above it, where the orbit is stable, and not impact-1 below, where it
+/// has lost stability to a torus. The cells lie 0.01 and 0.02 either
+/// side, beyond the polyline's CURVE_TOL. (Across the GI+ curve at
+/// v = 1.5 the cells do not follow the branch: from the stuck start the
+/// machine settles to another, many-impact orbit already below the graze.)
+#[test]
+fn map_class_changes_across_the_neimark_sacker_curve() {
+    let cs = curves();
+    let c = cs.iter().find(|c| c.kind == CurveKind::NS).unwrap();
+    let mu_ns = mu_at_v15(c);
+    let grid = MapExtent {
+        v: (1.5, 1.5, 1),
+        mu: (mu_ns - 0.02, mu_ns + 0.02, 5),
+    };
+    let cells = regime_map(&Params::paper(1.5, 0.4), &grid, &opts(), &Progress::default()).unwrap();
+    let classes: Vec<MapClass> = cells.iter().map(|c| c.class()).collect();
+    let impact1 = MapClass::Regime(Regime::Impact1);
+    assert_ne!(classes[0], impact1, "{cells:#?}");
+    assert_ne!(classes[1], impact1, "{cells:#?}");
+    assert_eq!(classes[3], impact1, "{cells:#?}");
+    assert_eq!(classes[4], impact1, "{cells:#?}");
+}

@@ -205,6 +205,24 @@ fn bad_continuation_input_exits_with_2() {
     ]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--impact-gap"), "{err}");
+    // Blows measured on the cycle without impacts.
+    let (code, _, err) = run(&[
+        "orbit",
+        "--v",
+        "1",
+        "--mu",
+        "0.17",
+        "--continue",
+        "mu",
+        "--range",
+        "0.153:0.2",
+        "--png",
+        "unused.png",
+        "--measure",
+        "w",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--measure w"), "{err}");
     // Below the Hopf point the equilibrium attracts: no cycle to continue.
     let (code, _, err) = run(&[
         "orbit",

@@ -267,6 +267,14 @@ pub fn run(machine: &Machine, args: &ContinueArgs, json: bool) -> Result<(), Cli
             param.name()
         )));
     }
+    if let (None, Some(m @ (BranchMeasure::W | BranchMeasure::Power))) =
+        (machine.impact, args.measure)
+    {
+        return Err(CliError::Usage(format!(
+            "--measure {}: the cycle without impacts delivers no blows (give --impact-gap)",
+            if m == BranchMeasure::W { "w" } else { "power" }
+        )));
+    }
     check_range(machine, param, range)?;
     distinct_outputs(&[
         ("--out", args.out.as_deref()),

@@ -65,8 +65,9 @@ fn phase_lag_of_two_shifted_sines() {
 }
 
 /// x = cos t + (2 / n) cos(n t) winds n loops per period, each swinging x'
-/// well across the abscissa: the counter finds n; a small ripple that makes
-/// x' barely change sign is left out as small loops.
+/// well across the abscissa: the counter finds n turns. A single turn
+/// with n bumps on it has n lobes (Figs. 15, 16); bumps too shallow to see
+/// are small loops.
 #[test]
 fn lobe_counter_on_curves_with_known_loops() {
     let per = 4000;
@@ -85,19 +86,26 @@ fn lobe_counter_on_curves_with_known_loops() {
         // A cosine series is mirror-symmetric about the abscissa (t -> -t).
         assert!(c.symmetric, "n = {n}: {c:?}");
     }
-    // Small fast loops ride on a big one: they are counted apart.
+    // Bumps on one turn: r = 1 + a cos(n t) shows n lobes where each dips
+    // by 2a = 10% of the radius, however far x' stays from zero; bumps of
+    // 0.4% dip less than LOBE_DEPTH and are counted apart, as small loops.
     let ts: Vec<f64> = (0..2 * per).map(|i| TAU * i as f64 / per as f64).collect();
-    let x: Vec<f64> = ts
-        .iter()
-        .map(|t| t.cos() + 0.002 * (30.0 * t).cos())
-        .collect();
-    let xd: Vec<f64> = ts
-        .iter()
-        .map(|t| -t.sin() - 0.06 * (30.0 * t).sin())
-        .collect();
+    for n in [3usize, 10, 13] {
+        for (a, lobes) in [(0.05, n), (0.002, 1)] {
+            let rad = |t: f64| 1.0 + a * (n as f64 * t).cos();
+            let x: Vec<f64> = ts.iter().map(|&t| rad(t) * t.cos()).collect();
+            let xd: Vec<f64> = ts.iter().map(|&t| -rad(t) * t.sin()).collect();
+            let c = count_lobes(&x, &xd, per, 0.2, 0.02);
+            assert_eq!(c.lobes, lobes, "n = {n}, a = {a}: {c:?}");
+            let small = if lobes == 1 { n } else { 0 };
+            assert_eq!(c.small_loops, small, "n = {n}, a = {a}: {c:?}");
+        }
+    }
+    // An oval is one lobe, with nothing left out.
+    let x: Vec<f64> = ts.iter().map(|t| 0.01 * t.cos()).collect();
+    let xd: Vec<f64> = ts.iter().map(|t| -t.sin()).collect();
     let c = count_lobes(&x, &xd, per, 0.2, 0.02);
-    assert_eq!(c.lobes, 1, "{c:?}");
-    assert!(c.small_loops > 0, "{c:?}");
+    assert_eq!((c.lobes, c.small_loops), (1, 0), "{c:?}");
     // A sine term breaks the mirror symmetry.
     let x: Vec<f64> = ts.iter().map(|t| t.cos() + 0.5 * (2.0 * t).sin()).collect();
     let xd: Vec<f64> = ts.iter().map(|t| -t.sin() + (2.0 * t).cos()).collect();

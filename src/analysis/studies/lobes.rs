@@ -2,13 +2,24 @@
 //!
 //! Definition. Over one period of the steady motion (k returns to the
 //! section x1' = 0 rising for a period-k motion; one return when the
-//! motion is not periodic, said in the note), each maximum of x2 (x2'
-//! crossing zero downwards) closes one clockwise turn of the portrait
-//! (x2, x2'); a loop of the portrait must cross the abscissa (while
-//! x2' > 0 the curve is a graph over x2). A turn is a lobe when x2' swings
-//! from above +h to below -h, h = `threshold` times the largest |x2'| of
-//! the period; the turns whose x2' barely changes sign are the small
-//! loops near the abscissa that the paper leaves out.
+//! motion is not periodic, said in the note) the portrait (x2, x2') is a
+//! closed curve; the striker's own oscillation rides on it as lobes
+//! (floor(gamma) of them, says the paper). A strong one makes turns: each
+//! maximum of x2 (x2' crossing zero downwards) closes one clockwise turn,
+//! and a turn in which x2' swings from above +h to below -h, h =
+//! `threshold` times the largest |x2'|, is a lobe (the turns that barely
+//! cross are the small loops near the abscissa that the paper leaves
+//! out). A weaker one leaves a single turn with bumps on it, and then the
+//! lobes are read off the envelope: the distance of the portrait from the centre of its extents,
+//! both coordinates scaled by the extents, along the period. A lobe is a
+//! local maximum of that envelope whose prominence (its height above the
+//! higher of the two lowest points between it and a higher maximum on
+//! either side, the period taken as cyclic) is at least `threshold` times
+//! the envelope's range and at least [`LOBE_DEPTH`] of its mean. A maximum
+//! shallower than that is a small loop, left out; an envelope without a
+//! lobe (an oval) is one lobe. The bumps are what Figs. 15 and 16 show:
+//! shallow lobes that never bring x2' back across zero, so that counting
+//! turns alone found 1 where 10 and 3 are seen.
 //! The portrait is symmetric when its mirror image in the abscissa,
 //! (x2, -x2'), lies on the portrait: the mean distance from a mirrored
 //! point to the nearest portrait point, in units of the portrait's
@@ -27,7 +38,8 @@ use super::steady::{record_from_start, RunSpec};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LobeOptions {
     pub run: RunSpec,
-    /// Smallest lobe, as a fraction of the largest turn's x2' extent.
+    /// Least prominence of a lobe, as a fraction of the envelope's range
+    /// (see the module docs).
     pub threshold: f64,
     pub symmetry_tol: f64,
 }
@@ -46,16 +58,24 @@ impl Default for LobeOptions {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LobeCount {
     pub lobes: usize,
-    /// Turns left out as small loops.
+    /// Maxima of the envelope too shallow to be lobes.
     pub small_loops: usize,
     pub symmetric: bool,
     /// The mirror distance of the definition.
     pub asymmetry: f64,
 }
 
+/// The least depth of a lobe, as a fraction of the envelope's mean: a
+/// bump shallower than 1% of the portrait's size is not seen.
+pub const LOBE_DEPTH: f64 = 0.01;
+
+/// The least depth of a small loop: below it a maximum is the noise of
+/// the samples.
+const LOOP_DEPTH: f64 = 1e-4;
+
 /// Counts the lobes of a closed curve sampled over one period, `x` and
 /// `xd` at `per_period` samples over [0, T) (further samples are ignored),
-/// the samples taken as cyclic.
+/// the samples taken as cyclic (see the module docs).
 pub fn count_lobes(
     x: &[f64],
     xd: &[f64],
@@ -72,35 +92,119 @@ pub fn count_lobes(
             asymmetry: f64::NAN,
         };
     }
-    let xd = &xd[..n];
+    let (x, xd) = (&x[..n], &xd[..n]);
+    let asymmetry = mirror_distance(x, xd);
+    let symmetric = asymmetry < symmetry_tol;
+    let (turns, crossings) = turns(xd, threshold);
+    if turns >= 2 {
+        return LobeCount {
+            lobes: turns,
+            small_loops: crossings.saturating_sub(turns),
+            symmetric,
+            asymmetry,
+        };
+    }
+    let r = envelope(x, xd);
+    let mean = r.iter().sum::<f64>() / n as f64;
+    let (lo, hi) = extent(&r);
+    let need = (threshold * (hi - lo)).max(LOBE_DEPTH * mean);
+    let proms = prominences(&r);
+    let lobes = proms.iter().filter(|&&p| p >= need).count();
+    let small = proms
+        .iter()
+        .filter(|&&p| p < need && p >= LOOP_DEPTH * mean)
+        .count();
+    LobeCount {
+        lobes: lobes.max(1),
+        small_loops: small,
+        symmetric,
+        asymmetry,
+    }
+}
+
+/// The turns of the portrait in which x2' swings from above +h to below
+/// -h (a Schmitt trigger, cyclic: its state at the start is the last one
+/// the period leaves it in), and every sign change of x2' from + to -,
+/// however small.
+fn turns(xd: &[f64], threshold: f64) -> (usize, usize) {
+    let n = xd.len();
     let h = threshold * xd.iter().map(|v| v.abs()).fold(0.0, f64::max);
-    // Every sign change of x2' from + to -, however small.
-    let raw = (0..n)
+    let crossings = (0..n)
         .filter(|&i| xd[(i + n - 1) % n] > 0.0 && xd[i] <= 0.0)
         .count();
-    // Swings from above +h to below -h (a Schmitt trigger, cyclic: its
-    // state at the start is the last one the period leaves it in).
     let mut high = xd.iter().rev().find(|v| v.abs() > h).map(|v| *v > 0.0);
-    let mut lobes = 0;
+    let mut turns = 0;
     if h > 0.0 {
         for &v in xd {
             if v > h {
                 high = Some(true);
             } else if v < -h {
                 if high == Some(true) {
-                    lobes += 1;
+                    turns += 1;
                 }
                 high = Some(false);
             }
         }
     }
-    let asymmetry = mirror_distance(&x[..n], xd);
-    LobeCount {
-        lobes,
-        small_loops: raw.saturating_sub(lobes),
-        symmetric: asymmetry < symmetry_tol,
-        asymmetry,
+    (turns, crossings)
+}
+
+/// The smallest and largest of `v`.
+fn extent(v: &[f64]) -> (f64, f64) {
+    v.iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        })
+}
+
+/// The distance of each point from the centre of the extents, both
+/// coordinates scaled by their extents.
+fn envelope(x: &[f64], xd: &[f64]) -> Vec<f64> {
+    let scale = |v: &[f64]| {
+        let (lo, hi) = extent(v);
+        (0.5 * (lo + hi), (hi - lo).max(1e-300))
+    };
+    let ((cx, sx), (cy, sy)) = (scale(x), scale(xd));
+    x.iter()
+        .zip(xd)
+        .map(|(a, b)| ((a - cx) / sx).hypot((b - cy) / sy))
+        .collect()
+}
+
+/// The prominence of every local maximum of the cyclic sequence `r`:
+/// its height above the higher of the lowest points between it and the
+/// nearest higher value on each side (the global maximum: above the
+/// global minimum).
+pub fn prominences(r: &[f64]) -> Vec<f64> {
+    let n = r.len();
+    if n < 3 {
+        return vec![];
     }
+    // From the global minimum round to it again, so that no maximum
+    // straddles the ends.
+    let k = (0..n).min_by(|&a, &b| r[a].total_cmp(&r[b])).unwrap_or(0);
+    let s: Vec<f64> = (0..=n).map(|i| r[(k + i) % n]).collect();
+    let mut out = Vec::new();
+    for p in 1..n {
+        if !(s[p] > s[p - 1] && s[p] >= s[p + 1]) {
+            continue;
+        }
+        let base = |step: &dyn Fn(usize) -> Option<usize>| {
+            let (mut i, mut low) = (p, s[p]);
+            while let Some(j) = step(i) {
+                if s[j] > s[p] {
+                    break;
+                }
+                low = low.min(s[j]);
+                i = j;
+            }
+            low
+        };
+        let left = base(&|i| i.checked_sub(1));
+        let right = base(&|i| (i < n).then_some(i + 1));
+        out.push(s[p] - left.max(right));
+    }
+    out
 }
 
 /// Mean distance from the mirrored points (x, -xd) to the curve (x, xd),

@@ -12,7 +12,7 @@ use serde::Serialize;
 use crate::table::{note, num, opt, Shown};
 
 use super::common::{
-    collect, emit, positive, single_failure, sweep, OutputArgs, RunArgs, StudyParams,
+    collect, emit, oscillating, positive, single_failure, sweep, OutputArgs, RunArgs, StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -71,7 +71,7 @@ impl<'a> From<&'a LobesResult> for LobesRow<'a> {
 pub fn run(a: &LobesArgs) -> Result<(), CliError> {
     if !(a.threshold > 0.0 && a.threshold < 1.0) {
         return Err(CliError::Usage(format!(
-            "--threshold is a fraction of the largest turn and must lie in (0, 1), got {}",
+            "--threshold is a fraction of the envelope's range (or of the largest |x2'|) and must lie in (0, 1), got {}",
             a.threshold
         )));
     }
@@ -84,7 +84,9 @@ pub fn run(a: &LobesArgs) -> Result<(), CliError> {
     };
     let results = collect(
         &pts.params,
-        sweep("lobes", &pts.params, |p| lobes(p, &o)),
+        sweep("lobes", &pts.params, |p| {
+            oscillating(p, &o.run).and_then(|()| lobes(p, &o))
+        }),
         pts.is_sweep(),
         |p, why| LobesResult::unanswered(p, o.threshold, why),
     )?;

@@ -91,8 +91,11 @@ pub fn portraits(path: &Path, title: &str, points: &[PointTrace]) -> Result<(), 
         let x = &pt.trace.x;
         let name = format!("{} ({})", pt.label, params_text(&pt.p));
         let last = x[x.len() - 1];
-        // No cycle (no section crossings): the equilibrium, drawn as a point.
-        if pt.trace.sections.len() < 2 {
+        // No cycle (no section crossings, or a ring-down below 1e-3 v left
+        // crossing the section: point I after 200 s): the equilibrium,
+        // drawn as a point (a zero-size loop would be invisible).
+        let swing = span(idx.iter().map(|&i| x[i][1]));
+        if pt.trace.sections.len() < 2 || swing.1 - swing.0 < 1e-3 * pt.p.v {
             let name = format!("{name}: equilibrium");
             let at = |i: usize, j: usize| vec![(last[i] * 1e3, last[j])];
             body.series

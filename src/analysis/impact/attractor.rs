@@ -233,6 +233,8 @@ pub(crate) struct WindowStats {
     /// Length of the window (s) and when it ended.
     pub window: f64,
     pub end: f64,
+    /// The state then: on the attractor (a warm start for a neighbour).
+    pub state: State,
 }
 
 /// Simulates from the machine's start (stuck to the belt at rest) past the
@@ -307,6 +309,7 @@ fn watch_attractor(
         releases: seen.released.len(),
         window,
         end: sim.t(),
+        state: sim.state(),
     };
     let after = sim.flow().tally();
     let rate = (after.impacts - before.impacts) as f64 / window;
@@ -368,6 +371,7 @@ fn watch_attractor(
         }
         pre = more.pre;
         stats.end = sim.t();
+        stats.state = sim.state();
     }
 }
 

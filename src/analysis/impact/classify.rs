@@ -8,10 +8,10 @@
 //! left after the transient the gap is wider than the motion, and the
 //! regime is the one without impacts (I-IV, the detail says so).
 
-use crate::model::Params;
+use crate::model::{Params, State};
 use crate::sim::effects::ImpactLaw;
 
-use super::attractor::{impact_attractor, ImpactRegime, MAX_REPEAT};
+use super::attractor::{impact_attractor, ImpactRegime, WindowStats, MAX_REPEAT};
 use crate::analysis::regimes::areas::classify_from_rest;
 use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
 
@@ -30,7 +30,28 @@ pub fn classify_impacting(
     law: &ImpactLaw,
     opts: &AnalysisOptions,
 ) -> Result<Classification, AnalysisError> {
+    classify_impacting_with(p, law, opts).map(|(c, _, _)| c)
+}
+
+/// [`classify_impacting`], with the regime it named and the state the run
+/// ended in (on the attractor).
+pub(crate) fn classify_impacting_with(
+    p: &Params,
+    law: &ImpactLaw,
+    opts: &AnalysisOptions,
+) -> Result<(Classification, ImpactRegime, State), AnalysisError> {
     let (regime, stats) = impact_attractor(p, law, opts)?;
+    let c = name_regime(p, &regime, &stats, opts)?;
+    Ok((c, regime, stats.state))
+}
+
+/// The classification of what [`impact_attractor`] saw.
+fn name_regime(
+    p: &Params,
+    regime: &ImpactRegime,
+    stats: &WindowStats,
+    opts: &AnalysisOptions,
+) -> Result<Classification, AnalysisError> {
     let base = |regime: Regime, detail: String| Classification {
         regime,
         detail,
@@ -40,7 +61,7 @@ pub fn classify_impacting(
         multipliers: vec![],
         segments: vec![],
     };
-    Ok(match &regime {
+    Ok(match regime {
         ImpactRegime::NoImpacts => {
             let plain = AnalysisOptions {
                 impact: None,

@@ -7,6 +7,7 @@ pub(super) mod branch;
 pub(super) mod classify;
 pub(super) mod gap_sweep;
 pub(super) mod orbit;
+pub(super) mod warm;
 
 pub use attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
 pub use branch::{

@@ -18,7 +18,7 @@ use std::sync::atomic::Ordering;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::model::Params;
+use crate::model::{Params, State};
 
 use super::classify::{classify_cold, classify_warm};
 use crate::analysis::orbits::shooting::PeriodicOrbit;
@@ -112,8 +112,9 @@ fn coarse_intervals(n: usize) -> Vec<(usize, usize)> {
     ends.windows(2).map(|w| (w[0], w[1])).collect()
 }
 
-/// One computed point: its cell and the stable cycle found there.
-type Point = Box<(MapCell, Option<PeriodicOrbit>)>;
+/// One computed point: its cell, the stable cycle found there and (with
+/// impacts) the state its run ended in, on its attractor.
+type Point = Box<(MapCell, Option<PeriodicOrbit>, Option<State>)>;
 
 /// The map of `grid`'s mu rows `rows` (all rows: `0..grid.mu.2`) by
 /// `strategy`. Cancelling through `progress` returns `Err(Cancelled)`.
@@ -173,11 +174,11 @@ pub fn refined_map_levels(
                 let r = if strategy.warm {
                     classify_warm(&q, opts, seed)
                 } else {
-                    classify_cold(&q, opts)
+                    classify_cold(&q, opts).map(|(c, o)| (c, o, None))
                 };
                 let point = match r {
-                    Ok((c, o)) => Box::new((MapCell::from_result(v, mu, Ok(c)), o)),
-                    Err(e) => Box::new((MapCell::from_result(v, mu, Err(e)), None)),
+                    Ok((c, o, x)) => Box::new((MapCell::from_result(v, mu, Ok(c)), o, x)),
+                    Err(e) => Box::new((MapCell::from_result(v, mu, Err(e)), None, None)),
                 };
                 progress.done.fetch_add(1, Ordering::Relaxed);
                 Some((k, point))
@@ -246,6 +247,8 @@ pub fn refined_map_levels(
         let mut next = Vec::new();
         // (point, seed point, all parent corners at the equilibrium)
         let mut todo: Vec<(usize, usize, bool)> = Vec::new();
+        // The parent's corners of each seed point's block, by seed point.
+        let mut parents: Vec<(usize, [usize; 4])> = Vec::new();
         for (b, &m) in blocks.iter().zip(&marked) {
             if !m {
                 fill(b, nv, &points, &mut filled);
@@ -260,7 +263,9 @@ pub fn refined_map_levels(
                 for q in c.corners() {
                     let k = idx(q);
                     if points[k].is_none() {
-                        todo.push((k, nearest_seed(b, q, nv, &points), at_rest));
+                        let s = nearest_seed(b, q, nv, &points);
+                        todo.push((k, s, at_rest));
+                        parents.push((k, b.corners().map(idx)));
                     }
                 }
                 next.push(c);
@@ -268,13 +273,23 @@ pub fn refined_map_levels(
         }
         todo.sort_unstable();
         todo.dedup_by_key(|t| t.0);
+        parents.sort_unstable_by_key(|p| p.0);
+        parents.dedup_by_key(|p| p.0);
+        // With impacts, the attractor states of the parent's corners, one
+        // per class, so that a cell between two attractors tries both.
+        let states: Vec<Vec<State>> = todo
+            .iter()
+            .map(|&(k, s, _)| corner_states(&parents, k, s, &points))
+            .collect();
         let work: Vec<(usize, Seed)> = todo
             .iter()
-            .map(|&(k, s, at_rest)| {
-                let seed = match points[s].as_ref().and_then(|p| p.1.as_ref()) {
-                    Some(o) => Seed::Cycle(o),
-                    None if at_rest => Seed::AtRest,
-                    None => Seed::None,
+            .zip(&states)
+            .map(|(&(k, s, at_rest), xs)| {
+                let seed = match points[s].as_ref().map(|p| &p.1) {
+                    Some(Some(o)) => Seed::Cycle(o),
+                    _ if !xs.is_empty() => Seed::Attractors(xs),
+                    _ if at_rest => Seed::AtRest,
+                    _ => Seed::None,
                 };
                 (k, seed)
             })
@@ -342,14 +357,45 @@ fn fill(b: &Block, nv: usize, points: &[Option<Point>], filled: &mut [Option<usi
     }
 }
 
-/// The corner of `b` nearest to q that has a stable cycle (else the nearest).
+/// The attractor states (with impacts) of the corners of point `k`'s
+/// parent block: the seed corner `s` first, then one more per class the
+/// corners show that it does not.
+fn corner_states(
+    parents: &[(usize, [usize; 4])],
+    k: usize,
+    s: usize,
+    points: &[Option<Point>],
+) -> Vec<State> {
+    let Some(first) = points[s].as_ref().and_then(|p| p.2.map(|x| (&p.0, x))) else {
+        return vec![];
+    };
+    let mut seen = vec![first];
+    let corners = parents
+        .binary_search_by_key(&k, |p| p.0)
+        .map_or([s; 4], |i| parents[i].1);
+    for c in corners {
+        if let Some((cell, Some(x))) = points[c].as_ref().map(|p| (&p.0, p.2)) {
+            if !seen.iter().any(|(d, _)| d.same_class(cell)) {
+                seen.push((cell, x));
+            }
+        }
+    }
+    seen.into_iter().map(|(_, x)| x).collect()
+}
+
+/// The corner of `b` nearest to q that has a stable cycle or an attractor
+/// state (else the nearest).
 fn nearest_seed(b: &Block, q: (usize, usize), nv: usize, points: &[Option<Point>]) -> usize {
     let mut c = b.corners();
     c.sort_by_key(|&(i, j)| i.abs_diff(q.0).pow(2) + j.abs_diff(q.1).pow(2));
     let k = |(i, j): (usize, usize)| j * nv + i;
     c.iter()
         .map(|&x| k(x))
-        .find(|&x| points[x].as_ref().is_some_and(|p| p.1.is_some()))
+        .find(|&x| {
+            points[x]
+                .as_ref()
+                .is_some_and(|p| p.1.is_some() || p.2.is_some())
+        })
         .unwrap_or(k(c[0]))
 }
 

@@ -3,9 +3,10 @@
 //! (`AnalysisOptions::impact`) the impacting classification decides, else
 //! the areas I-IV from the stuck start (or from a neighbour's cycle).
 
-use crate::model::Params;
+use crate::model::{Params, State};
 
 use crate::analysis::impact::classify::classify_impacting;
+use crate::analysis::impact::warm::classify_impacting_seeded;
 use crate::analysis::orbits::shooting::PeriodicOrbit;
 use crate::analysis::regimes::areas::classify_from_rest;
 use crate::analysis::regimes::warm::{classify_from_seed, Seed};
@@ -28,15 +29,25 @@ pub(crate) fn classify_cold(
     classify_from_rest(p, opts, false)
 }
 
-/// [`classify_cold`] warm-started from a neighbour's `seed` (see
-/// [`classify_from_seed`]); with impacts the seed is not used.
+/// A classification, the stable cycle found (without impacts) and the
+/// state an impacting run ended in: the seeds of a cell's neighbours.
+pub(crate) type Seeded = (Classification, Option<PeriodicOrbit>, Option<State>);
+
+/// [`classify_cold`] warm-started from a neighbour's `seed`: without
+/// impacts from its cycle ([`classify_from_seed`]); with impacts from rest
+/// and from the neighbour's attractor state, a cell where the two reach
+/// different attractors being `coexisting` ([`classify_impacting_seeded`]).
 pub(crate) fn classify_warm(
     p: &Params,
     opts: &AnalysisOptions,
     seed: Seed,
-) -> Result<(Classification, Option<PeriodicOrbit>), AnalysisError> {
-    if opts.impact.is_some() {
-        return classify_cold(p, opts);
+) -> Result<Seeded, AnalysisError> {
+    if let Some(law) = &opts.impact {
+        let xs = match seed {
+            Seed::Attractors(xs) => xs,
+            _ => &[],
+        };
+        return classify_impacting_seeded(p, law, opts, xs).map(|(c, end)| (c, None, Some(end)));
     }
-    classify_from_seed(p, opts, seed)
+    classify_from_seed(p, opts, seed).map(|(c, o)| (c, o, None))
 }

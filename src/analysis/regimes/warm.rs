@@ -1,8 +1,9 @@
 //! The warm start of the adaptive maps: a cell classified from its
 //! neighbour's stable cycle instead of the long transient from the stuck
-//! start (without impacts; `maps::classify` keeps those cold).
+//! start (without impacts; with impacts `impact::warm` runs the
+//! neighbour's attractor state beside the run from rest).
 
-use crate::model::Params;
+use crate::model::{Params, State};
 
 use super::areas::{
     classify_from_rest, cycle_regime, distance, equilibrium_classification, from_orbit,
@@ -30,6 +31,9 @@ pub(crate) enum Seed<'a> {
     Cycle(&'a PeriodicOrbit),
     /// The neighbours all settled on their (stable) equilibria.
     AtRest,
+    /// With impacts: the states the neighbours' runs from rest ended in,
+    /// on their attractors, one per class (see `impact::warm`).
+    Attractors(&'a [State]),
     /// Nothing usable: the transient from the stuck start decides.
     None,
 }

@@ -9,6 +9,7 @@ mod branch_specials;
 mod branch_switch;
 pub(super) mod classify;
 pub(super) mod orbit;
+pub(super) mod warm;
 
 pub use attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
 pub use branch::{

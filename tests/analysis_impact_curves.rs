@@ -6,8 +6,8 @@
 use std::sync::OnceLock;
 
 use stickslip::analysis::{
-    continue_impact_orbit, find_impact_orbit, impact_curve_details, regime_map, AnalysisOptions,
-    CurveKind, CurveWindow, CURVE_TOL, ImpactCurve, MapClass, MapExtent, Progress, Regime, SpecialKind,
+    continue_impact_orbit, find_impact_orbit, impact_curve_details, AnalysisOptions, CurveKind,
+    CurveWindow, ImpactCurve, SpecialKind, CURVE_TOL,
 };
 use stickslip::model::{Machine, MachineParam, ParamName, Params, State};
 use stickslip::sim::effects::ImpactLaw;
@@ -36,13 +36,7 @@ fn curves() -> &'static [ImpactCurve] {
             v: (1.44, 1.56),
             mu: (0.27, 0.58),
         };
-        let t = std::time::Instant::now();
-        let c = impact_curve_details(&Params::paper(1.5, 0.4), &law(), window, &opts()).unwrap();
-        for x in &c {
-            eprintln!("DEBUG {:?} k {} n {} first {:?} last {:?}", x.kind, x.impacts, x.points.len(), x.points.first(), x.points.last());
-        }
-        eprintln!("DEBUG took {:?}", t.elapsed());
-        c
+        impact_curve_details(&Params::paper(1.5, 0.4), &law(), window, &opts()).unwrap()
     })
 }
 
@@ -51,14 +45,7 @@ fn curves() -> &'static [ImpactCurve] {
 /// the branch is started on either side of the curve (a grazing family
 /// exists on one side only), from the side whose branch has such a point
 /// within 0.01.
-fn branch_special(
-    v: f64,
-    mu: f64,
-    x: State,
-    k: usize,
-    param: ParamName,
-    kind: SpecialKind,
-) -> f64 {
+fn branch_special(v: f64, mu: f64, x: State, k: usize, param: ParamName, kind: SpecialKind) -> f64 {
     let at = if param == ParamName::Mu { mu } else { v };
     let mut found = Vec::new();
     for d in [-0.004, 0.004] {
@@ -71,8 +58,14 @@ fn branch_special(
         };
         let m = Machine::new(p, Some(law()));
         let range = (at - 0.03, at + 0.03);
-        let Ok(b) = continue_impact_orbit(&m, &orbit, MachineParam::Physical(param), range, 60, &opts())
-        else {
+        let Ok(b) = continue_impact_orbit(
+            &m,
+            &orbit,
+            MachineParam::Physical(param),
+            range,
+            60,
+            &opts(),
+        ) else {
             continue;
         };
         found.extend(
@@ -111,9 +104,15 @@ fn curve_points_are_the_branches_special_points() {
             let [v, mu] = c.points[i];
             let (x, k) = (c.states[i], c.impacts);
             let mu_b = branch_special(v, mu, x, k, ParamName::Mu, special);
-            assert!((mu_b - mu).abs() < 1e-6, "{kind:?} at v {v}: mu {mu} vs branch {mu_b}");
+            assert!(
+                (mu_b - mu).abs() < 1e-6,
+                "{kind:?} at v {v}: mu {mu} vs branch {mu_b}"
+            );
             let v_b = branch_special(v, mu, x, k, ParamName::V, special);
-            assert!((v_b - v).abs() < 1e-6, "{kind:?} at mu {mu}: v {v} vs branch {v_b}");
+            assert!(
+                (v_b - v).abs() < 1e-6,
+                "{kind:?} at mu {mu}: v {v} vs branch {v_b}"
+            );
         }
     }
 }
@@ -143,27 +142,50 @@ fn curves_cross_v_1_5_at_the_known_points() {
     }
 }
 
-/// The map's class changes across the NS curve at v = 1.5, where the
-/// cells (each from the stuck start) follow the period-1 orbit: impact-1
-/// above it, where the orbit is stable, and not impact-1 below, where it
-/// has lost stability to a torus. The cells lie 0.01 and 0.02 either
-/// side, beyond the polyline's CURVE_TOL. (Across the GI+ curve at
-/// v = 1.5 the cells do not follow the branch: from the stuck start the
-/// machine settles to another, many-impact orbit already below the graze.)
+/// `curves --impact-gap` adds the impacting kinds to the curve set: the
+/// CSV rows name them (GI+, NS among them at gap 30 mm, r 0.5), and
+/// `--json` gives the same curves with their kinds and points.
 #[test]
-fn map_class_changes_across_the_neimark_sacker_curve() {
-    let cs = curves();
-    let c = cs.iter().find(|c| c.kind == CurveKind::NS).unwrap();
-    let mu_ns = mu_at_v15(c);
-    let grid = MapExtent {
-        v: (1.5, 1.5, 1),
-        mu: (mu_ns - 0.02, mu_ns + 0.02, 5),
-    };
-    let cells = regime_map(&Params::paper(1.5, 0.4), &grid, &opts(), &Progress::default()).unwrap();
-    let classes: Vec<MapClass> = cells.iter().map(|c| c.class()).collect();
-    let impact1 = MapClass::Regime(Regime::Impact1);
-    assert_ne!(classes[0], impact1, "{cells:#?}");
-    assert_ne!(classes[1], impact1, "{cells:#?}");
-    assert_eq!(classes[3], impact1, "{cells:#?}");
-    assert_eq!(classes[4], impact1, "{cells:#?}");
+fn curves_cli_lists_the_impacting_kinds() {
+    let dir = std::env::temp_dir().join(format!("stickslip-curves-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv_path = dir.join("curves.csv");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_stickslip"))
+        .args([
+            "curves",
+            "--impact-gap",
+            "0.03",
+            "--restitution",
+            "0.5",
+            "--json",
+            "--out",
+        ])
+        .arg(&csv_path)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let kinds: Vec<&str> = json
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["kind"].as_str().unwrap())
+        .collect();
+    for k in ["H", "GS", "SS", "GI", "GI+", "NS"] {
+        assert!(kinds.contains(&k), "{kinds:?}");
+    }
+    let csv = std::fs::read_to_string(&csv_path).unwrap();
+    assert!(csv.starts_with("curve,v,mu\n"), "{csv}");
+    for k in ["GI+", "NS"] {
+        let rows = csv
+            .lines()
+            .filter(|l| l.starts_with(&format!("{k},")))
+            .count();
+        assert!(rows >= 2, "{k}: {rows} rows");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -19,7 +19,7 @@ use crate::model::{Machine, MachineParam, ParamName, Params, State};
 use crate::sim::effects::ImpactLaw;
 
 use super::fig3::{curve_steps, trace_both, CURVE_TOL};
-use super::impact_problems::{Condition, ImpactCurveProblem};
+use super::impact_problems::{pair_on_circle, Condition, ImpactCurveProblem};
 use super::impact_return::near_miss_section;
 use crate::analysis::{
     continue_impact_orbit, impact_regime, AnalysisError, AnalysisOptions, Curve, CurveKind,
@@ -181,7 +181,11 @@ fn seeds(
             let near = [a, b]
                 .into_iter()
                 .filter_map(|i| branch.points.get(i))
-                .min_by(|x, y| (x.value - s.value).abs().total_cmp(&(y.value - s.value).abs()));
+                .min_by(|x, y| {
+                    (x.value - s.value)
+                        .abs()
+                        .total_cmp(&(y.value - s.value).abs())
+                });
             let Some(bp) = near else { continue };
             let q = point(s.value);
             let (x0, nth) = if condition == Condition::Grazing {
@@ -283,6 +287,11 @@ fn trace_seed(
         !cancelled && window.contains(z[3], z[4])
     });
     opts.cancel.check()?;
+    let (up, down) = if seed.condition == Condition::NeimarkSacker {
+        (ns_part(&prob, up), ns_part(&prob, down))
+    } else {
+        (up, down)
+    };
     let zs: Vec<DVector<f64>> = down
         .into_iter()
         .rev()
@@ -295,6 +304,17 @@ fn trace_seed(
         points,
         states,
     }))
+}
+
+/// A leg of the NS test's zero set up to where it stops being a
+/// Neimark-Sacker curve: the pair on the circle turns real (a neutral
+/// saddle, or a strong resonance at +-1 on the way there).
+fn ns_part(prob: &ImpactCurveProblem, leg: Vec<DVector<f64>>) -> Vec<DVector<f64>> {
+    let end = leg
+        .iter()
+        .position(|z| !prob.f(z).is_ok_and(|(_, dp)| pair_on_circle(&dp)))
+        .unwrap_or(leg.len());
+    leg.into_iter().take(end).collect()
 }
 
 /// The points of a traced curve inside the window, each end that left

@@ -74,6 +74,15 @@ pub(crate) fn multiplier_test(c: Condition, dp: &Matrix3<f64>) -> Option<f64> {
     }
 }
 
+/// Whether DP has a complex pair on the unit circle (to 1e-3): the
+/// Neimark-Sacker test's zeros that are the bifurcation, not a neutral
+/// saddle (two real multipliers of product 1).
+pub(crate) fn pair_on_circle(dp: &Matrix3<f64>) -> bool {
+    dp.complex_eigenvalues()
+        .iter()
+        .any(|m| m.im.abs() > 1e-6 * m.norm() && (m.norm() - 1.0).abs() < 1e-3)
+}
+
 /// F(z) = (P(u) - u, condition) for one of the curves.
 pub(crate) struct ImpactCurveProblem {
     pub p: Params,
@@ -96,13 +105,18 @@ impl ImpactCurveProblem {
         };
         q.validate()?;
         if !(q.v > 0.0 && q.mu > 0.0) {
-            return Err(AnalysisError::NotFound("v and mu must stay positive".into()));
+            return Err(AnalysisError::NotFound(
+                "v and mu must stay positive".into(),
+            ));
         }
         Ok(q)
     }
 
     /// F at z and the map's Jacobian there.
-    pub(crate) fn f(&self, z: &DVector<f64>) -> Result<(DVector<f64>, Matrix3<f64>), AnalysisError> {
+    pub(crate) fn f(
+        &self,
+        z: &DVector<f64>,
+    ) -> Result<(DVector<f64>, Matrix3<f64>), AnalysisError> {
         let q = self.params(z)?;
         let u = [z[0], z[1], z[2]];
         let (x, dp, c) = match self.condition {

@@ -190,11 +190,7 @@ pub(crate) fn graze_return(
             "non-finite monodromy (another graze on the orbit)".into(),
         ));
     }
-    Ok(GrazeReturn {
-        x,
-        near_miss,
-        dp,
-    })
+    Ok(GrazeReturn { x, near_miss, dp })
 }
 
 /// Where the k-impact orbit through x0 (pre-impact state) has its least

@@ -3,7 +3,7 @@
 //! renderer and the UI tests alike; the per-frame logic (draining the
 //! channels, starting analysis) is [`App::update`], apart from drawing.
 
-use super::panels::tabs::AnalysisTab;
+use super::panels::tabs::{AnalysisTab, DiagramView};
 use super::panels::{Panel, Panels};
 use super::session::{Drive, Session};
 use crate::scene::Scene;
@@ -106,7 +106,13 @@ impl App {
                         match p.tab {
                             AnalysisTab::Map => p.map.ui(ui, s),
                             AnalysisTab::Studies => p.studies.ui(ui, s),
-                            AnalysisTab::Diagram => p.diagram.ui(ui, s),
+                            AnalysisTab::Diagram => {
+                                p.diagram_view.ui(ui);
+                                match p.diagram_view {
+                                    DiagramView::Orbits => p.diagram.ui(ui, s),
+                                    DiagramView::Branch => p.branch.ui(ui, s),
+                                }
+                            }
                             AnalysisTab::Spectrum => p.spectrum.ui(ui, s),
                             AnalysisTab::Phase3d => p.phase3d.ui(ui, s),
                         }

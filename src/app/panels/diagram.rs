@@ -173,12 +173,12 @@ pub struct PlotBox {
 }
 
 /// The machine the session runs: its parameters and impact law.
-fn machine_of(s: &Session) -> Machine {
+pub(super) fn machine_of(s: &Session) -> Machine {
     Machine::new(s.params(), s.requested().effects.impact)
 }
 
 /// A range around the value `q` has in `m`, for a new pick.
-fn around(q: MachineParam, m: &Machine) -> (f64, f64) {
+pub(super) fn around(q: MachineParam, m: &Machine) -> (f64, f64) {
     let x = q.get(m).unwrap_or(match q {
         MachineParam::Gap => 0.03,
         _ => 0.5,
@@ -190,6 +190,37 @@ fn around(q: MachineParam, m: &Machine) -> (f64, f64) {
         _ if x > 0.0 => (nice(0.7 * x), nice(1.3 * x)),
         _ => (0.0, 1.0),
     }
+}
+
+/// The parameter of a line through `m` and its range: a picker of the
+/// usable parameters (a new pick takes a range around its value) and the
+/// two ends.
+pub(super) fn line_picker(
+    ui: &mut egui::Ui,
+    label: &str,
+    id: &str,
+    (param, from, to): (&mut MachineParam, &mut f64, &mut f64),
+    m: &Machine,
+) {
+    let before = *param;
+    let name = ui.label(label).id;
+    egui::ComboBox::from_id_salt(id)
+        .width(70.0)
+        .selected_text(param.name())
+        .show_ui(ui, |ui| {
+            for q in MachineParam::ALL {
+                let usable = q.get(m).is_some();
+                ui.add_enabled_ui(usable, |ui| ui.selectable_value(param, q, q.name()));
+            }
+        })
+        .response
+        .labelled_by(name);
+    if *param != before {
+        (*from, *to) = around(*param, m);
+    }
+    let speed = 0.002 * (*to - *from).abs().max(1e-3);
+    ui.add(egui::DragValue::new(from).speed(speed).prefix("from "));
+    ui.add(egui::DragValue::new(to).speed(speed).prefix("to "));
 }
 
 /// The panel's own state.
@@ -415,35 +446,8 @@ impl DiagramPanel {
     fn settings(&mut self, ui: &mut egui::Ui, session: &Session) {
         let m = machine_of(session);
         ui.horizontal_wrapped(|ui| {
-            let before = self.param;
-            let name = ui.label("along").id;
-            egui::ComboBox::from_id_salt("diagram_param")
-                .width(70.0)
-                .selected_text(self.param.name())
-                .show_ui(ui, |ui| {
-                    for q in MachineParam::ALL {
-                        let usable = q.get(&m).is_some();
-                        ui.add_enabled_ui(usable, |ui| {
-                            ui.selectable_value(&mut self.param, q, q.name())
-                        });
-                    }
-                })
-                .response
-                .labelled_by(name);
-            if self.param != before {
-                (self.from, self.to) = around(self.param, &m);
-            }
-            let speed = 0.002 * (self.to - self.from).abs().max(1e-3);
-            ui.add(
-                egui::DragValue::new(&mut self.from)
-                    .speed(speed)
-                    .prefix("from "),
-            );
-            ui.add(
-                egui::DragValue::new(&mut self.to)
-                    .speed(speed)
-                    .prefix("to "),
-            );
+            let line = (&mut self.param, &mut self.from, &mut self.to);
+            line_picker(ui, "along", "diagram_param", line, &m);
         });
         ui.horizontal_wrapped(|ui| {
             let before = self.section;
@@ -706,7 +710,7 @@ fn describe(q: MachineParam, c: &DiagramColumn) -> String {
 
 /// Sets `q` to `x` in the session's requested set (the parameters, or the
 /// impact law for the gap and the restitution).
-fn set_value(session: &mut Session, q: MachineParam, x: f64) {
+pub(super) fn set_value(session: &mut Session, q: MachineParam, x: f64) {
     let effects = session.requested().effects;
     let now = machine_of(session);
     match q.with(&now, x) {

@@ -1,6 +1,8 @@
 //! The panels, one file each; each owns its state and draws itself from
 //! the shared [`Session`], as egui's demo windows do.
 
+pub mod basins;
+pub mod branch;
 pub mod controls;
 pub mod diagram;
 pub mod error_bar;
@@ -38,6 +40,9 @@ pub struct Panels {
     pub tab: tabs::AnalysisTab,
     pub studies: studies::StudiesPanel,
     pub diagram: diagram::DiagramPanel,
+    /// The Diagram tab's view: the orbit diagram or the branch.
+    pub diagram_view: tabs::DiagramView,
+    pub branch: branch::BranchPanel,
     pub spectrum: spectrum::LiveSpectrum,
     pub phase3d: phase3d::Phase3dPanel,
 }
@@ -56,5 +61,6 @@ impl Panels {
     pub fn follow(&mut self, session: &Session) {
         self.map.follow(session);
         self.diagram.follow(session);
+        self.branch.follow(session);
     }
 }

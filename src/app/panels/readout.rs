@@ -1,19 +1,26 @@
 //! The readout: regime, period, Floquet multipliers on the unit circle,
-//! stick fraction, events per second and what the chosen accuracy costs.
+//! stick fraction, events per second and what the chosen accuracy costs;
+//! below, on demand, the current point's coexisting attractors
+//! ([`super::basins`]).
 
 use egui::Color32;
 use egui_plot::{Line, Plot, PlotPoints, Points};
 
+use super::basins::BasinsSection;
 use super::Panel;
 use crate::app::session::{Drive, Session};
 use crate::units::{plain, quantity};
 
-#[derive(Debug, Default)]
-pub struct Readout;
+/// The readout's state: its Basins section's.
+#[derive(Default)]
+pub struct Readout {
+    pub basins: BasinsSection,
+}
 
 impl Panel for Readout {
     fn ui(&mut self, ui: &mut egui::Ui, app: &mut Session) {
         show(app, ui);
+        self.basins.ui(ui, app);
     }
 }
 

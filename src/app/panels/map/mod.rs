@@ -364,8 +364,10 @@ impl MapPanel {
     }
 }
 
-/// What the cell under (x, y) holds.
-fn hover_text(map: Option<&MapResult>, x: f64, y: f64) -> String {
+/// What the cell under (x, y) holds. A coexisting cell names every
+/// attractor (its detail lists them) and says whose figures follow: the
+/// classified orbit's, one of them.
+pub fn hover_text(map: Option<&MapResult>, x: f64, y: f64) -> String {
     let at = format!("v = {x:.3}, mu = {y:.3}");
     let Some(m) = map else {
         return at;
@@ -384,10 +386,14 @@ fn hover_text(map: Option<&MapResult>, x: f64, y: f64) -> String {
     } else {
         "filled from its block"
     };
+    let class = c.class();
+    let what = if class == MapClass::Coexisting {
+        format!("{}; the classified orbit's figures:", c.detail)
+    } else {
+        format!("{} ({}),", class.label(), c.detail)
+    };
     format!(
-        "{at}: {} ({}), {period}, stick {:.0}%, min y {:.3} m/s; {how}",
-        c.class().label(),
-        c.detail,
+        "{at}: {what} {period}, stick {:.0}%, min y {:.3} m/s; {how}",
         100.0 * c.stick_fraction,
         c.min_y
     )

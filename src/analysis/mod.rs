@@ -18,6 +18,7 @@ mod equilibria;
 mod error;
 pub mod figures;
 mod impact;
+mod impact_curves;
 mod maps;
 mod options;
 mod orbits;
@@ -36,10 +37,7 @@ pub use attractors::{
     DiagramColumn, DiagramSpec, Direction, Exponent, LyapunovSettings, LyapunovSpectrum,
     RunningEstimate, SectionKind, SectionPoint,
 };
-pub use curves::{
-    fig3_curves, gi_curve, gs_curve, gs_mu, impact_curve_details, impact_curves, ss_curve,
-    CurveWindow, ImpactCurve, CURVE_TOL,
-};
+pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use equilibria::{
     equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfCurve, HopfPoint,
 };
@@ -49,6 +47,7 @@ pub use impact::{
     impact_class, impact_regime, BranchEnd, GapPoint, GapSweep, ImpactBranch, ImpactBranchPoint,
     ImpactOrbit, ImpactRegime, ImpactSpecialPoint, SpecialKind, MAX_WINDOWS,
 };
+pub use impact_curves::{curve_set, impact_curve_details, impact_curves, CurveWindow, ImpactCurve};
 pub use maps::{
     cell_basin_spec, classify, coexisting_cells, grid_value, grid_values, map_csv, map_header,
     map_lambda1, map_lyapunov_settings, refined_map, refined_map_levels, regime_map,

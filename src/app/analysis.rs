@@ -316,7 +316,7 @@ fn map_job(
         levels = lv.levels;
         let _ = tx.send((job.generation, Arc::new(picture(lv, &curves))));
         if curves.is_none() && !job.cancelled() {
-            curves = Some(match analysis::fig3_curves(&p, &opts) {
+            curves = Some(match analysis::curve_set(&p, &opts) {
                 Ok(c) => (c, None),
                 Err(e) => (Vec::new(), Some(e)),
             });

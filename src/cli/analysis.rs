@@ -305,7 +305,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 impact: law,
                 ..opts
             };
-            let curves = analysis::fig3_curves(&p, &opts).map_err(cli_err)?;
+            let curves = analysis::curve_set(&p, &opts).map_err(cli_err)?;
             let csv = csv_text(
                 curves.iter().flat_map(|c| {
                     c.points.iter().map(|q| CurveRow {

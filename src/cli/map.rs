@@ -123,7 +123,7 @@ pub(super) fn draw_png(
     cells: &[MapCell],
     opts: &AnalysisOptions,
 ) -> Result<(), CliError> {
-    let curves = analysis::fig3_curves(p, opts).unwrap_or_default();
+    let curves = analysis::curve_set(p, opts).unwrap_or_default();
     let labels = labels_on(cells);
     let title = analysis::figures::diagram_title(opts.impact.as_ref());
     write_whole(path, |path| {

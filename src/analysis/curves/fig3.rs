@@ -9,9 +9,7 @@
 //! With the impact effect on, GI (grazing-impact, where the non-impacting
 //! cycle's largest x2 - x1 reaches the gap) starts where a scan in mu sees
 //! that largest x2 - x1 cross the gap, and is continued both ways on the
-//! augmented shooting system of [`GiProblem`] with the same step control;
-//! and the impacting orbits' curves of [`impact_curves`] over the window
-//! of the figure.
+//! augmented shooting system of [`GiProblem`] with the same step control.
 
 use std::cell::Cell;
 
@@ -20,7 +18,6 @@ use nalgebra::DVector;
 use crate::model::{Params, State};
 
 use super::grazing_impact::{max_gap, on_equilibrium, GiProblem};
-use super::impact_curves::{impact_curves, CurveWindow};
 use crate::analysis::equilibria::hopf::hopf_cycle_guess;
 use crate::analysis::orbits::continuation::{
     trace, ChordTol, GsProblem, Problem, SsProblem, Steps,
@@ -29,7 +26,7 @@ use crate::analysis::regimes::areas::attractor_orbit;
 use crate::analysis::{hopf_mu, AnalysisError, AnalysisOptions, Curve, CurveKind};
 
 /// Largest mu the curves are followed to.
-const MU_MAX: f64 = 1.2;
+pub(crate) const MU_MAX: f64 = 1.2;
 
 /// The curves of Fig. 3 over the v range where they exist (mu <= 1.2).
 pub fn fig3_curves(p: &Params, opts: &AnalysisOptions) -> Result<Vec<Curve>, AnalysisError> {
@@ -77,16 +74,6 @@ pub fn fig3_curves(p: &Params, opts: &AnalysisOptions) -> Result<Vec<Curve>, Ana
             kind: CurveKind::GI,
             points: gi_curve(p, law.gap, opts).unwrap_or_default(),
         });
-        let window = CurveWindow {
-            v: (0.02 * p.vcr, 0.99 * p.vcr),
-            mu: (0.01, MU_MAX),
-        };
-        match impact_curves(p, law, window, opts) {
-            Ok(c) => curves.extend(c),
-            Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
-            // No impacting orbit to seed from: no such curves.
-            Err(_) => {}
-        }
     }
     Ok(curves)
 }
@@ -292,7 +279,7 @@ fn both_ways(
 /// Traces a two-parameter curve from z0 both ways with `trace`: the start
 /// corrected with z[held] fixed, then the leg along +z[held] and the leg
 /// along -z[held], each while `inside` holds.
-pub(super) fn trace_both(
+pub(crate) fn trace_both(
     prob: &dyn Problem,
     z0: DVector<f64>,
     w: &DVector<f64>,
@@ -312,7 +299,7 @@ pub const CURVE_TOL: [f64; 2] = [0.005, 0.002];
 
 /// Step control of the GS and SS continuations: chords within
 /// [`CURVE_TOL`] (in v or in mu) of the curve, at most 10 x curve_points.
-pub(super) fn curve_steps(opts: &AnalysisOptions) -> Steps {
+pub(crate) fn curve_steps(opts: &AnalysisOptions) -> Steps {
     Steps {
         ds0: 0.5,
         ds_max: 2.0,

@@ -18,9 +18,10 @@ use serde::Serialize;
 use crate::model::{Machine, MachineParam, ParamName, Params, State};
 use crate::sim::effects::ImpactLaw;
 
-use super::fig3::{curve_steps, trace_both, CURVE_TOL};
-use super::impact_problems::{pair_on_circle, Condition, ImpactCurveProblem};
-use super::impact_return::near_miss_section;
+use super::graze_return::near_miss_section;
+use super::problems::{pair_on_circle, Condition, ImpactCurveProblem};
+use crate::analysis::curves::fig3::{curve_steps, trace_both, MU_MAX};
+use crate::analysis::CURVE_TOL;
 use crate::analysis::{
     continue_impact_orbit, impact_regime, AnalysisError, AnalysisOptions, Curve, CurveKind,
     ImpactBranch, ImpactRegime, SpecialKind,
@@ -82,6 +83,26 @@ fn kind_of(c: Condition) -> CurveKind {
         Condition::NeimarkSacker => CurveKind::NS,
         Condition::Grazing => CurveKind::GIN,
     }
+}
+
+/// The curve set: the curves of Fig. 3 ([`fig3_curves`](crate::analysis::fig3_curves))
+/// and, with the impact effect on, the impacting orbits' curves over the
+/// figure's window (none where no impacting orbit seeds them).
+pub fn curve_set(p: &Params, opts: &AnalysisOptions) -> Result<Vec<Curve>, AnalysisError> {
+    let mut curves = crate::analysis::fig3_curves(p, opts)?;
+    if let Some(law) = &opts.impact {
+        let window = CurveWindow {
+            v: (0.02 * p.vcr, 0.99 * p.vcr),
+            mu: (0.01, MU_MAX),
+        };
+        match impact_curves(p, law, window, opts) {
+            Ok(c) => curves.extend(c),
+            Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
+            // No impacting orbit to seed from: no such curves.
+            Err(_) => {}
+        }
+    }
+    Ok(curves)
 }
 
 /// The curves of the impacting orbits in `window`, as the curve set's

@@ -27,7 +27,7 @@
 //!   is kept only where its seed was a complex pair on the circle.)
 //! * grazing of a new impact: g_min / delta, the least gap at the near
 //!   miss, on the map extended through the graze (see
-//!   [`super::impact_return`]): a simple zero where the near miss moves
+//!   [`super::graze_return`]): a simple zero where the near miss moves
 //!   through the gap with nonzero speed.
 //!
 //! The orbit block of DF is DP - I; the condition's row and the parameter
@@ -41,7 +41,7 @@ use nalgebra::{DMatrix, DVector, Matrix3};
 use crate::model::Params;
 use crate::sim::effects::ImpactLaw;
 
-use super::impact_return::graze_return;
+use super::graze_return::graze_return;
 use crate::analysis::impact::orbit::{map_jacobian, on_section, watched_return};
 use crate::analysis::orbits::continuation::{section_jacobian, Problem};
 use crate::analysis::AnalysisError;

@@ -19,6 +19,7 @@ mod equilibria;
 mod error;
 pub mod figures;
 mod impact;
+mod impact_curves;
 mod maps;
 mod options;
 mod orbits;
@@ -37,10 +38,7 @@ pub use attractors::{
     DiagramColumn, DiagramSpec, Direction, Exponent, LyapunovSettings, LyapunovSpectrum,
     RunningEstimate, SectionKind, SectionPoint,
 };
-pub use curves::{
-    fig3_curves, gi_curve, gs_curve, gs_mu, impact_curve_details, impact_curves, ss_curve,
-    CurveWindow, ImpactCurve, CURVE_TOL,
-};
+pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use design::{
     gap_sweep, grazing_gap, margins, maximize, merit_at, optimize_power, Evaluated, GapPoint,
     GapSweep, Limit, Margin, Maximum, Merit, MeritClass, MeritStart, PowerOptimum, SearchOptions,
@@ -56,6 +54,7 @@ pub use impact::{
     SpecialKind, MAX_WINDOWS,
 };
 pub use impact::{continue_slip_cycle, switch_at_doublings, SwitchedBranch};
+pub use impact_curves::{curve_set, impact_curve_details, impact_curves, CurveWindow, ImpactCurve};
 pub use maps::{
     cell_basin_spec, classify, coexisting_cells, grid_value, grid_values, map_csv, map_header,
     map_lambda1, map_lyapunov_settings, refined_map, refined_map_levels, regime_map,

@@ -14,6 +14,7 @@
 
 mod attractors;
 mod curves;
+mod design;
 mod equilibria;
 mod error;
 pub mod figures;
@@ -37,14 +38,18 @@ pub use attractors::{
     RunningEstimate, SectionKind, SectionPoint,
 };
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
+pub use design::{
+    gap_sweep, grazing_gap, merit_at, GapPoint, GapSweep, Merit, MeritClass, MeritStart,
+    WARM_TRANSIENT,
+};
 pub use equilibria::{
     equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfCurve, HopfPoint,
 };
 pub use error::AnalysisError;
 pub use impact::{
-    classify_impacting, continue_impact_orbit, find_impact_orbit, gap_sweep, grazing_gap,
-    impact_class, impact_regime, BranchEnd, GapPoint, GapSweep, ImpactBranch, ImpactBranchPoint,
-    ImpactOrbit, ImpactRegime, ImpactSpecialPoint, SpecialKind, MAX_WINDOWS,
+    classify_impacting, continue_impact_orbit, find_impact_orbit, impact_class, impact_regime,
+    BranchEnd, ImpactBranch, ImpactBranchPoint, ImpactOrbit, ImpactRegime, ImpactSpecialPoint,
+    SpecialKind, MAX_WINDOWS,
 };
 pub use maps::{
     cell_basin_spec, classify, coexisting_cells, grid_value, grid_values, map_csv, map_header,

@@ -249,13 +249,24 @@ pub(crate) fn impact_attractor(
     law: &ImpactLaw,
     opts: &AnalysisOptions,
 ) -> Result<(ImpactRegime, WindowStats), AnalysisError> {
+    impact_attractor_from(p, law, default_initial_state(p.v), opts)
+}
+
+/// [`impact_attractor`] from the state `x0` instead of the stuck start
+/// (a warm start on a neighbour's orbit).
+pub(crate) fn impact_attractor_from(
+    p: &Params,
+    law: &ImpactLaw,
+    x0: State,
+    opts: &AnalysisOptions,
+) -> Result<(ImpactRegime, WindowStats), AnalysisError> {
     p.validate()?;
     law.validate()?;
     let cfg = SimConfig {
         tol: Tolerance::new(opts.sim_rtol.min(1e-8)),
         ..SimConfig::default()
     };
-    let mut sim = Simulator::new(Impacting::new(*p, *law), default_initial_state(p.v), cfg)?;
+    let mut sim = Simulator::new(Impacting::new(*p, *law), x0, cfg)?;
     // In 1 s slices, so a cancelled request stops soon.
     while sim.t() < opts.transient {
         opts.cancel.check()?;

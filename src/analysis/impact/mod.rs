@@ -1,11 +1,10 @@
 //! The machine with the impact effect on: impacting orbits by shooting on
-//! the impact section, the attractor reached with impacts and its regime,
-//! and the gap study (what the impacts do as the gap varies).
+//! the impact section, the attractor reached with impacts and its regime
+//! (the gap study is the design part's).
 
 pub(super) mod attractor;
 pub(super) mod branch;
 pub(super) mod classify;
-pub(super) mod gap_sweep;
 pub(super) mod orbit;
 
 pub use attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
@@ -14,5 +13,4 @@ pub use branch::{
     SpecialKind,
 };
 pub use classify::{classify_impacting, impact_class};
-pub use gap_sweep::{gap_sweep, grazing_gap, GapPoint, GapSweep};
 pub use orbit::{find_impact_orbit, ImpactOrbit};

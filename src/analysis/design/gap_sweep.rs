@@ -7,8 +7,9 @@ use serde::Serialize;
 use crate::model::Params;
 use crate::sim::effects::ImpactLaw;
 
-use super::attractor::{impact_regime, ImpactRegime};
+use super::merit::{Merit, MeritStart};
 use crate::analysis::curves::grazing_impact::{max_gap, on_equilibrium};
+use crate::analysis::impact::{impact_regime, ImpactRegime};
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// The gap at which impacts begin: max(x2 - x1) over the non-impacting
@@ -78,48 +79,17 @@ pub fn gap_sweep(
     })
 }
 
+/// The gap study's row: the merit of the attractor from the stuck start.
 fn gap_point(gap: f64, regime: &ImpactRegime) -> GapPoint {
-    let mut point = GapPoint {
+    let m = Merit::from_regime(regime, MeritStart::Rest, f64::NAN);
+    GapPoint {
         gap,
-        regime: regime.label(),
-        impacts_per_period: None,
-        period: None,
-        impact_velocity: 0.0,
-        impacts_per_second: 0.0,
-        delivered_power: 0.0,
-        multipliers: Vec::new(),
-    };
-    match regime {
-        ImpactRegime::NoImpacts | ImpactRegime::ContactHeld => {}
-        ImpactRegime::Periodic { orbit } => {
-            let n = orbit.impact_velocities.len().max(1) as f64;
-            point.impacts_per_period = Some(orbit.impacts);
-            point.period = Some(orbit.period);
-            point.impact_velocity = orbit.impact_velocities.iter().sum::<f64>() / n;
-            point.impacts_per_second = orbit.impacts as f64 / orbit.period;
-            point.delivered_power = orbit.delivered_power;
-            point.multipliers = orbit.multipliers.clone();
-        }
-        ImpactRegime::ChatterContact {
-            period,
-            impacts_per_second,
-            impact_velocity,
-            delivered_power,
-            ..
-        } => {
-            point.period = Some(*period);
-            point.impact_velocity = *impact_velocity;
-            point.impacts_per_second = *impacts_per_second;
-            point.delivered_power = *delivered_power;
-        }
-        ImpactRegime::Chaotic { rates, .. }
-        | ImpactRegime::QuasiPeriodic { rates, .. }
-        | ImpactRegime::Transient { rates, .. }
-        | ImpactRegime::Irregular { rates } => {
-            point.impact_velocity = rates.impact_velocity;
-            point.impacts_per_second = rates.impacts_per_second;
-            point.delivered_power = rates.delivered_power;
-        }
+        regime: m.label,
+        impacts_per_period: m.impacts_per_period,
+        period: m.period,
+        impact_velocity: m.impact_velocity,
+        impacts_per_second: m.impacts_per_second,
+        delivered_power: m.delivered_power,
+        multipliers: m.multipliers,
     }
-    point
 }

@@ -39,8 +39,9 @@ pub use attractors::{
 };
 pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
 pub use design::{
-    gap_sweep, grazing_gap, merit_at, GapPoint, GapSweep, Merit, MeritClass, MeritStart,
-    WARM_TRANSIENT,
+    design_csv, design_header, design_machine, design_rows, gap_sweep, grazing_gap, merit_at,
+    validate_design, DesignAxis, DesignCell, GapPoint, GapSweep, Merit, MeritClass, MeritStart,
+    DESIGN_COLUMNS, WARM_TRANSIENT,
 };
 pub use equilibria::{
     equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfCurve, HopfPoint,

@@ -4,6 +4,7 @@
 //! entry each regime, class, curve and mode takes, in the PNGs and the
 //! app's panels alike (`palette`).
 
+pub mod design;
 pub mod diagram;
 mod error;
 pub mod orbit_diagram;
@@ -11,6 +12,7 @@ pub mod palette;
 pub mod panels;
 pub mod studies;
 
+pub use design::{draw_design, DesignPixel};
 pub use diagram::{diagram_title, draw_diagram};
 pub use error::FigureError;
 pub use orbit_diagram::{draw_orbit_diagram, Measure, OrbitDiagram};

@@ -5,7 +5,8 @@
 # (or a figure) changes, and look at the pictures before committing them.
 #
 #   bash scripts/readme-pictures.sh            # all of them
-#   SKIP_BENCH=1 bash scripts/readme-pictures.sh   # not the work-precision plot (~1 min)
+#   SKIP_BENCH=1 bash scripts/readme-pictures.sh   # not the work-precision plot (~70 s run,
+#                                                  # plus building diffsol the first time)
 #
 # Needs a display-less wgpu adapter for the screenshot (Mesa lavapipe, as
 # the snapshot tests do).
@@ -24,9 +25,11 @@ bin=target/release/stickslip
 "$bin" render --scene default --t 6 --size 1280x800 --out "$out/screenshot.png"
 # The paper's figures 3 to 17 (fig3.png is also `stickslip curves --png`).
 "$bin" figures --out "$out"
-# The work-precision plot (also rewrites work_precision.csv).
+# The work-precision plot (also rewrites work_precision.csv), with the
+# diffsol peers the README's picture and table compare against: without
+# --features peers the bench draws the event-driven and smoothed lines only.
 if [ "${SKIP_BENCH:-0}" != 1 ]; then
-    cargo bench --bench work_precision
+    cargo bench --bench work_precision --features peers
 fi
 
 # Every picture the README shows must be new.

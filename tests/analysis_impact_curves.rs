@@ -6,8 +6,8 @@
 use std::sync::OnceLock;
 
 use stickslip::analysis::{
-    continue_impact_orbit, find_impact_orbit, impact_curve_details, AnalysisOptions, CurveKind,
-    CurveWindow, ImpactCurve, SpecialKind, CURVE_TOL,
+    continue_impact_orbit, design_rows, find_impact_orbit, impact_curve_details, AnalysisOptions,
+    CurveKind, CurveWindow, DesignAxis, ImpactCurve, Merit, MeritClass, SpecialKind, CURVE_TOL,
 };
 use stickslip::model::{Machine, MachineParam, ParamName, Params, State};
 use stickslip::sim::effects::ImpactLaw;
@@ -139,6 +139,62 @@ fn curves_cross_v_1_5_at_the_known_points() {
         let c = cs.iter().find(|c| c.kind == kind).unwrap();
         let m = mu_at_v15(c);
         assert!((m - mu).abs() < CURVE_TOL[1], "{kind:?}: {m} vs {mu}");
+    }
+}
+
+/// The map's class changes across the GI+ curve where its cells follow
+/// the period-1 branch: a row of the design map along mu at v = 1.5, each
+/// cell warm-started from the one before (as a map row follows a branch),
+/// starts on the period-1 orbit from rest at mu 0.44. Every cell below the
+/// curve holds that orbit (one impact per period, T near 0.62 s); every
+/// cell above it, warm-started from the last one below, holds another
+/// attractor: the orbit of one impact ends at the curve.
+#[test]
+fn the_map_class_changes_across_the_grazing_curve() {
+    let gi = curves().iter().find(|c| c.kind == CurveKind::GIN).unwrap();
+    let mu_c = mu_at_v15(gi);
+    let period_1 = |m: &Merit| {
+        m.class == MeritClass::Periodic
+            && m.impacts_per_period == Some(1)
+            && m.period.is_some_and(|t| (0.55..0.7).contains(&t))
+    };
+    let x = DesignAxis {
+        param: MachineParam::Physical(ParamName::Mu),
+        start: 0.44,
+        end: 0.56,
+        count: 25,
+    };
+    let y = DesignAxis {
+        param: MachineParam::Physical(ParamName::V),
+        start: 1.5,
+        end: 1.6,
+        count: 1,
+    };
+    let m = Machine::new(Params::paper(1.5, 0.44), Some(law()));
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let row = design_rows(&m, (&x, &y), 0..1, &opts(), &done).unwrap();
+    assert_eq!(row.len(), 25);
+    // Leave the curve's polyline tolerance either side.
+    let (below, above): (Vec<_>, Vec<_>) = row
+        .iter()
+        .filter(|c| (c.x - mu_c).abs() > CURVE_TOL[1])
+        .partition(|c| c.x < mu_c);
+    assert!(below.len() >= 15 && above.len() >= 3, "mu_c {mu_c}");
+    for c in &below {
+        assert!(
+            c.merits.iter().any(period_1),
+            "mu {} below the curve (mu {mu_c}) left the period-1 branch: {:?}",
+            c.x,
+            c.merits
+        );
+    }
+    for c in &above {
+        assert!(
+            !c.merits.iter().any(period_1),
+            "mu {} above the curve (mu {mu_c}) still on the period-1 orbit: {:?}",
+            c.x,
+            c.merits
+        );
     }
 }
 

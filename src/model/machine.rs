@@ -90,6 +90,18 @@ impl MachineParam {
     /// `m` with this parameter at `x`, validated.
     pub fn with(self, m: &Machine, x: f64) -> Result<Machine, ModelError> {
         let mut out = *m;
+        // beta and gamma set m2 and k2 from x and x^2: a negative ratio
+        // would read back as its opposite, so it is refused here.
+        let ratio = matches!(
+            self,
+            MachineParam::Physical(ParamName::Beta | ParamName::Gamma)
+        );
+        if ratio && !(x.is_finite() && x > 0.0) {
+            return Err(ModelError::Setting {
+                name: self.name(),
+                why: format!("must be positive, got {x}"),
+            });
+        }
         match self {
             MachineParam::Physical(p) => out.params = p.with(&m.params, x),
             MachineParam::Gap | MachineParam::Restitution => {
@@ -114,6 +126,23 @@ impl MachineParam {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A ratio that `with` cannot read back (beta or gamma not positive)
+    /// is refused, naming the parameter.
+    #[test]
+    fn non_positive_ratios_are_refused() {
+        let m = Machine::new(Params::default(), None);
+        for q in [ParamName::Beta, ParamName::Gamma] {
+            for x in [-1.0, 0.0, f64::NAN] {
+                let e = MachineParam::Physical(q).with(&m, x).unwrap_err();
+                assert!(e.to_string().contains(q.name()), "{e}");
+            }
+        }
+        let g = MachineParam::Physical(ParamName::Gamma)
+            .with(&m, 0.7)
+            .unwrap();
+        assert!((g.params.gamma() - 0.7).abs() < 1e-12);
+    }
 
     /// Every parameter reads back what `with` set; the law's are refused
     /// with impacts off, and names parse case-insensitively.

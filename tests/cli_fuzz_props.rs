@@ -60,6 +60,18 @@ const X0: Kind = Kind {
     valid: &["0,0,0,0", "0.01,0,0,0", "-0.02,0.1,0,0"],
     bad: &["nan,0,0,0", "1,2,3", "inf,0,0,0", "a,b,c,d"],
 };
+/// A box A:B of one parameter (optimize's --within).
+const BOUNDS: Kind = Kind {
+    valid: &["0.04:0.06", "0.05:0.052"],
+    bad: &[
+        "0.06:0.04",
+        "0.05:0.05",
+        "-1:0.05",
+        "nan:0.05",
+        "0.05",
+        "0.04:0.06,0.5:1",
+    ],
+};
 /// An output file (`@` is the case's scratch folder).
 const FILE: Kind = Kind {
     valid: &["@/out.csv"],
@@ -160,6 +172,36 @@ const SUBS: &[Sub] = &[
         args: &["lyapunov", "--json", "--transient", "1", "--time", "2"],
         flags: &[("--v", &V, None), ("--mu", &MU, None)],
         documented: &["\"-inf\""],
+    },
+    Sub {
+        args: &[
+            "optimize", "--vary", "gap", "--scan", "3", "--tol", "0.01", "--starts", "0",
+        ],
+        flags: &[
+            ("--within", &BOUNDS, Some("0.04:0.06")),
+            ("--v", &V, None),
+            ("--mu", &MU, None),
+        ],
+        documented: &[],
+    },
+    Sub {
+        args: &[
+            "design",
+            "--x",
+            "gap",
+            "0.04:0.06:2",
+            "--y",
+            "gamma",
+            "0.7:0.8:2",
+            "--transient",
+            "5",
+        ],
+        flags: &[
+            ("--v", &V, None),
+            ("--mu", &MU, None),
+            ("--out", &FILE, None),
+        ],
+        documented: &[],
     },
     Sub {
         args: &["study", "spectrum", "--transient", "1", "--window", "2"],

@@ -8,7 +8,9 @@
 //! x1' = 0 section too. After each chunk the section points are searched
 //! for a recurrence: the smallest k <= [`MAX_PERIOD`] with which each of the
 //! last 2k points (at least 8) repeats the one k before it, to
-//! [`RECUR_TOL`] of the state's size. Such a start has settled on a cycle
+//! [`RECUR_TOL`] of the state's size, and whose points stay apart at each
+//! divisor of k (a slow spiral onto a smaller cycle is not yet one). Such
+//! a start has settled on a cycle
 //! of k section points; its period is the time between two repeats. A
 //! start whose velocities stay below 1e-6 m/s through a chunk has come to
 //! rest (the slipping equilibrium, or the striker resting on the body).
@@ -126,18 +128,36 @@ impl Observer for Watch {
     }
 }
 
+/// How much farther apart than their repeat error a cycle's points must
+/// stay at every proper divisor of its period (see [`recurrence`]).
+const DISTINCT: f64 = 10.0;
+
 /// The smallest k <= [`MAX_PERIOD`] with which each of the last
-/// max(2k, 8) points repeats the one k before it.
+/// max(2k, 8) points repeats the one k before it, when the cycle is
+/// decided: at every proper divisor d of k the points must stay
+/// [`DISTINCT`] times farther apart than they repeat at k. Without that
+/// test a slow spiral onto a cycle of one point (complex multipliers a
+/// quarter turn apart, |rho| near 1) passes for a cycle of four: four
+/// steps bring it back nearly in place before one step does. Such a
+/// start is undecided (`None`) until it has converged.
 pub fn recurrence(points: &[SectionPoint]) -> Option<usize> {
     let n = points.len();
-    (1..=MAX_PERIOD).find(|&k| {
+    let lag = |k: usize, m: usize| {
+        (n - m..n).map(move |i| {
+            let (a, b) = (&points[i - k].x, &points[i].x);
+            distance(a, b) / scale(b)
+        })
+    };
+    let k = (1..=MAX_PERIOD).find(|&k| {
         let m = (2 * k).max(8);
-        n >= m + k
-            && (n - m..n).all(|i| {
-                let (a, b) = (&points[i - k].x, &points[i].x);
-                distance(a, b) < RECUR_TOL * scale(b)
-            })
-    })
+        n >= m + k && lag(k, m).all(|e| e < RECUR_TOL)
+    })?;
+    let m = (2 * k).max(8);
+    let repeat = lag(k, m).fold(0.0, f64::max);
+    let distinct = (1..k)
+        .filter(|d| k % d == 0)
+        .all(|d| lag(d, m).all(|e| e > DISTINCT * repeat));
+    distinct.then_some(k)
 }
 
 /// Max-norm distance of two states.
@@ -236,5 +256,65 @@ fn cycle(kind: SectionKind, pts: &[SectionPoint], k: usize, impacts: &[(f64, f64
         period: t1 - t0,
         impacts: w.len(),
         w,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Points c + delta rho^n in the (x1, x1') plane, n from `from`.
+    fn spiral(rho: (f64, f64), delta: f64, from: usize, count: usize) -> Vec<SectionPoint> {
+        let (r, phi) = rho;
+        (from..from + count)
+            .map(|n| {
+                let (a, b) = (r.powi(n as i32) * delta, phi * n as f64);
+                SectionPoint {
+                    t: n as f64,
+                    x: [0.01 + a * b.cos(), 0.5 + a * b.sin(), 0.0, 0.0],
+                    w_before: None,
+                }
+            })
+            .collect()
+    }
+
+    /// The spiral of v 0.9, mu 0.2575 (gap 1.5 mm, r 0.2): multipliers
+    /// -0.097 +- 0.940i, |rho| 0.945 at 95.9 degrees. Where four steps
+    /// repeat to RECUR_TOL but one step does not, it is undecided, not a
+    /// cycle of four; once one step repeats it is the cycle of one.
+    #[test]
+    fn a_slow_spiral_is_not_taken_for_a_longer_cycle() {
+        let rho = (0.945_f64, 95.9_f64.to_radians());
+        // Find where lag 4 first passes and lag 1 still fails.
+        let lag = |p: &[SectionPoint], k: usize| {
+            let n = p.len();
+            (n - 8..n)
+                .map(|i| distance(&p[i - k].x, &p[i].x) / scale(&p[i].x))
+                .fold(0.0, f64::max)
+        };
+        let from = (0..400)
+            .find(|&f| {
+                let p = spiral(rho, 0.05, f, 40);
+                lag(&p, 4) < RECUR_TOL && lag(&p, 1) >= RECUR_TOL
+            })
+            .expect("a window where only lag 4 repeats");
+        assert_eq!(recurrence(&spiral(rho, 0.05, from, 40)), None);
+        let settled = (from..2000)
+            .find(|&f| recurrence(&spiral(rho, 0.05, f, 40)).is_some())
+            .unwrap();
+        assert_eq!(recurrence(&spiral(rho, 0.05, settled, 40)), Some(1));
+    }
+
+    /// A true cycle of four distinct points is one.
+    #[test]
+    fn a_cycle_of_four_points_is_found() {
+        let pts: Vec<SectionPoint> = (0..40)
+            .map(|n| SectionPoint {
+                t: n as f64,
+                x: [0.01 * (n % 4) as f64, 0.5, 0.0, 0.0],
+                w_before: None,
+            })
+            .collect();
+        assert_eq!(recurrence(&pts), Some(4));
     }
 }

@@ -401,7 +401,9 @@ fn stable_orbit(
     };
     for k in repeats(pre) {
         match find_impact_orbit(p, law, last, k, opts) {
-            Ok(orbit) if orbit.stable => return Ok(Some(Box::new(orbit))),
+            Ok(orbit) if orbit.stable => {
+                return Ok(Some(Box::new(least_period(p, law, orbit, opts))))
+            }
             // Cancelled, or a return too costly to shoot on: the next k
             // would cost as much.
             Err(
@@ -411,6 +413,37 @@ fn stable_orbit(
         }
     }
     Ok(None)
+}
+
+/// `orbit` on its least number of impacts. Shooting on k impacts also
+/// converges on an orbit of d impacts (d dividing k) run k/d times, and
+/// the window's states can repeat first at such a k: a slow spiral onto
+/// the orbit (complex multipliers near a quarter turn) comes back nearly
+/// in place after four impacts before it does after one. Where the
+/// closing velocities repeat every d impacts and shooting on d closes on
+/// the same orbit (k/d of its periods make the first's), that is the
+/// orbit.
+fn least_period(
+    p: &Params,
+    law: &ImpactLaw,
+    orbit: ImpactOrbit,
+    opts: &AnalysisOptions,
+) -> ImpactOrbit {
+    let k = orbit.impacts;
+    let w = &orbit.impact_velocities;
+    for d in (1..k).filter(|d| k % d == 0) {
+        let repeats = (d..w.len()).all(|i| (w[i] - w[i - d]).abs() <= 1e-6 * w[i].abs() + 1e-9);
+        if !repeats {
+            continue;
+        }
+        if let Ok(o) = find_impact_orbit(p, law, orbit.x0, d, opts) {
+            let cover = o.period * (k / d) as f64;
+            if o.stable && (cover - orbit.period).abs() <= 1e-6 * orbit.period {
+                return o;
+            }
+        }
+    }
+    orbit
 }
 
 /// No orbit closes on the window's impacts and there are no contacts: the

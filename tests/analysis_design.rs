@@ -87,3 +87,55 @@ fn warm_start_on_the_same_orbit_adds_nothing() {
     let err = merit_at(&plain, None, &opts).unwrap_err().to_string();
     assert!(err.contains("impact-gap"), "{err}");
 }
+
+/// Along gap at v = 1.5 m/s, mu = 0.3, gamma = 0.55: from the stuck start
+/// gap 80 mm settles on a 5-impact orbit, while the warm start from the
+/// 4-impact orbit of gap 75 mm dies out to motion without impacts; the
+/// design row reports both attractors in that cell, the stuck start's
+/// first, and the tile of one row equals the row of the whole map.
+#[test]
+fn a_row_reports_coexisting_attractors() {
+    use std::sync::atomic::AtomicUsize;
+    use stickslip::analysis::{design_rows, DesignAxis};
+    use stickslip::model::{MachineParam, ParamName};
+    let mut p = Params {
+        v: 1.5,
+        mu: 0.3,
+        ..Params::default()
+    };
+    p.set_ratios(p.beta(), 0.55);
+    let law = ImpactLaw {
+        gap: 0.075,
+        restitution: 0.5,
+    };
+    let m = Machine::new(p, Some(law));
+    let x = DesignAxis {
+        param: MachineParam::Gap,
+        start: 0.075,
+        end: 0.08,
+        count: 2,
+    };
+    let y = DesignAxis {
+        param: MachineParam::Physical(ParamName::C2),
+        start: p.c2,
+        end: 2.0 * p.c2,
+        count: 2,
+    };
+    let opts = AnalysisOptions {
+        impact: m.impact,
+        ..AnalysisOptions::default()
+    };
+    let done = AtomicUsize::new(0);
+    let cells = design_rows(&m, (&x, &y), 0..1, &opts, &done).unwrap();
+    assert_eq!(cells.len(), 2);
+    assert!(!cells[0].coexisting(), "{:?}", cells[0].merits);
+    let c = &cells[1];
+    assert!(c.coexisting(), "{:?}", c.merits);
+    assert_eq!(c.merits[0].start, MeritStart::Rest);
+    assert_eq!(c.merits[0].impacts_per_period, Some(5));
+    assert_eq!(c.merits[1].start, MeritStart::Neighbour);
+    assert_eq!(c.merits[1].class, MeritClass::NoImpacts);
+    assert_eq!(c.merits[1].delivered_power, 0.0);
+    let both = design_rows(&m, (&x, &y), 0..2, &opts, &done).unwrap();
+    assert_eq!(both[..2], cells[..]);
+}

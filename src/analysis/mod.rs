@@ -42,9 +42,10 @@ pub use curves::{
     CurveWindow, ImpactCurve, CURVE_TOL,
 };
 pub use design::{
-    gap_sweep, grazing_gap, margins, maximize, merit_at, optimize_power, Evaluated, GapPoint,
-    GapSweep, Limit, Margin, Maximum, Merit, MeritClass, MeritStart, PowerOptimum, SearchOptions,
-    WARM_TRANSIENT,
+    design_csv, design_header, design_machine, design_rows, gap_sweep, grazing_gap, margins,
+    maximize, merit_at, optimize_power, validate_design, DesignAxis, DesignCell, Evaluated,
+    GapPoint, GapSweep, Limit, Margin, Maximum, Merit, MeritClass, MeritStart, PowerOptimum,
+    SearchOptions, DESIGN_COLUMNS, WARM_TRANSIENT,
 };
 pub use equilibria::{
     equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfCurve, HopfPoint,

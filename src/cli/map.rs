@@ -10,8 +10,8 @@ use crate::analysis::{
     self, AnalysisError, AnalysisOptions, MapCell, MapExtent, MapStrategy, Progress, Regime,
 };
 
-mod merge;
-mod tile;
+pub(super) mod merge;
+pub(super) mod tile;
 
 use super::output::{check_outputs, write_file, write_whole};
 use super::{parse_range, CliError, ImpactArgs, Range, ShapeArgs};

@@ -8,6 +8,7 @@ mod analysis;
 #[cfg(feature = "app")]
 mod app;
 mod basins;
+mod design;
 mod diagram;
 mod error;
 mod figures;
@@ -24,6 +25,7 @@ pub use analysis::AnalysisCommand;
 #[cfg(feature = "app")]
 pub use app::AppCommand;
 pub use basins::BasinsArgs;
+pub use design::DesignArgs;
 pub use diagram::DiagramArgs;
 pub use error::CliError;
 pub use figures::FiguresArgs;
@@ -71,6 +73,8 @@ pub enum Command {
     Study(StudyCommand),
     /// A bifurcation (orbit) diagram: the motion on a section at each value of one parameter.
     Diagram(Box<DiagramArgs>),
+    /// The drill's figure of merit over two parameters: delivered power, blow energy, impacts per second, class.
+    Design(Box<DesignArgs>),
     /// Coexisting attractors and their basins: K seeded starts run to their attractors.
     Basins(Box<BasinsArgs>),
     /// The Lyapunov spectrum of the attractor at one point (with or without impacts).
@@ -97,6 +101,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Diagram(args)) => diagram::run(&args),
         Some(Command::Basins(args)) => basins::run(&args),
         Some(Command::Optimize(args)) => optimize::run(&args),
+        Some(Command::Design(args)) => design::run(&args),
         #[cfg(feature = "app")]
         Some(Command::App(cmd)) => app::run(cmd),
         None => open_default(cli.scene, cli.exit_after, cli.paused),

@@ -181,14 +181,26 @@ impl Merit {
         m
     }
 
-    /// Whether two merits are one attractor: the same class and impacts
-    /// per period, periods within 1e-4 and powers within 1e-3 (relative;
+    /// Whether two merits are one attractor. Two repeating motions
+    /// (periodic, chatter-contact) are when their impacts per period
+    /// agree, their periods within 1e-4 and powers within 1e-3 (relative;
     /// far below what tells two orbits of the machine apart, far above
-    /// the shooting's and the window's noise).
+    /// the shooting's and the window's noise). Motions that do not repeat
+    /// (chaotic, quasi-periodic, transient, irregular) and those without
+    /// impacts are told apart by class alone: a window's averages of the
+    /// same chaotic attractor differ from start to start.
     pub fn same_attractor(&self, other: &Merit) -> bool {
         let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol * a.abs().max(b.abs()) + 1e-12;
-        self.class == other.class
-            && self.impacts_per_period == other.impacts_per_period
+        if self.class != other.class {
+            return false;
+        }
+        if !matches!(
+            self.class,
+            MeritClass::Periodic | MeritClass::ChatterContact
+        ) {
+            return true;
+        }
+        self.impacts_per_period == other.impacts_per_period
             && match (self.period, other.period) {
                 (Some(a), Some(b)) => close(a, b, 1e-4),
                 (None, None) => true,

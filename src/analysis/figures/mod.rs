@@ -5,6 +5,7 @@
 //! app's panels alike (`palette`).
 
 pub mod branch;
+pub mod design;
 pub mod diagram;
 mod error;
 pub mod orbit_diagram;
@@ -13,6 +14,7 @@ pub mod panels;
 pub mod studies;
 
 pub use branch::{draw_branch, BranchMeasure};
+pub use design::{draw_design, DesignPixel};
 pub use diagram::{diagram_title, draw_diagram};
 pub use error::FigureError;
 pub use orbit_diagram::{draw_orbit_diagram, Measure, OrbitDiagram};

@@ -98,6 +98,28 @@ pub fn attractor(id: usize, transient: bool) -> Rgb {
     TURN[id.saturating_sub(1) % TURN.len()]
 }
 
+/// Fill of a heat map value `t` in [0, 1] (the design map's power over
+/// its largest): the ramp from the coexisting yellow through the impact
+/// oranges to the chaotic dark, light to dark as the value grows.
+pub fn heat(t: f64) -> Rgb {
+    const RAMP: [Rgb; 4] = [
+        fill::COEXISTING,
+        fill::IMPACT_2,
+        line::PURPLE,
+        fill::CHAOTIC,
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let at = t * (RAMP.len() - 1) as f64;
+    let i = (at.floor() as usize).min(RAMP.len() - 2);
+    let f = at - i as f64;
+    let (a, b) = (RAMP[i], RAMP[i + 1]);
+    std::array::from_fn(|k| (a[k] as f64 + f * (b[k] as f64 - a[k] as f64)).round() as u8)
+}
+
 /// A palette entry as plotters' colour.
 pub const fn rgb(c: Rgb) -> RGBColor {
     RGBColor(c[0], c[1], c[2])

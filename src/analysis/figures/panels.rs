@@ -269,6 +269,27 @@ pub fn draw_cells(
     cells: &[(f64, f64, RGBColor)],
     legend: &[(&str, RGBColor)],
 ) -> Result<(), FigureError> {
+    draw_cells_over(path, title, axes, cells, legend, &Overlay::default())
+}
+
+/// What is drawn in black over a cell map: line segments (boundaries),
+/// dots (marked cells) and texts (labels) at data coordinates.
+#[derive(Debug, Clone, Default)]
+pub struct Overlay {
+    pub segments: Vec<[(f64, f64); 2]>,
+    pub dots: Vec<(f64, f64)>,
+    pub texts: Vec<(f64, f64, String)>,
+}
+
+/// [`draw_cells`] with `overlay` drawn over the cells.
+pub fn draw_cells_over(
+    path: &Path,
+    title: &str,
+    axes: (&str, &str),
+    cells: &[(f64, f64, RGBColor)],
+    legend: &[(&str, RGBColor)],
+    overlay: &Overlay,
+) -> Result<(), FigureError> {
     crate::plot::register_fonts();
     let fig_err = draw_error(path);
     let step = |vals: Vec<f64>| {
@@ -310,6 +331,31 @@ pub fn draw_cells(
                 ],
                 c.2.filled(),
             )
+        }))
+        .map_err(fig_err)?;
+    chart
+        .draw_series(
+            overlay
+                .segments
+                .iter()
+                .map(|s| PathElement::new(s.to_vec(), BLACK.stroke_width(2))),
+        )
+        .map_err(fig_err)?;
+    chart
+        .draw_series(
+            overlay
+                .dots
+                .iter()
+                .map(|&d| Circle::new(d, 3, BLACK.filled())),
+        )
+        .map_err(fig_err)?;
+    // Labels on a white box, readable over any fill (about 8 px a letter).
+    chart
+        .draw_series(overlay.texts.iter().map(|(x, y, t)| {
+            let w = 8 * t.chars().count() as i32 + 6;
+            EmptyElement::at((*x, *y))
+                + Rectangle::new([(0, -9), (w, 9)], WHITE.mix(0.85).filled())
+                + Text::new(t.clone(), (3, -8), ("sans-serif", 15).into_font())
         }))
         .map_err(fig_err)?;
     let entries: Vec<(String, RGBColor)> =

@@ -1,22 +1,23 @@
-//! `map merge`: joins the tile files of `map --tile I/N` into the map one
-//! run writes, byte for byte, after checking that they are the N tiles of
-//! one map, each once, each holding exactly its cells with sane values.
+//! `map merge` (and `design merge`): joins the tile files of `--tile I/N`
+//! into the map one run writes, byte for byte, after checking that they
+//! are the N tiles of one map, each once, each holding exactly its cells
+//! with sane values ([`Tiled::check_line`]).
 
 use std::path::{Path, PathBuf};
 
-use crate::analysis::{self, map_header, MapCell, MapClass, MapExtent, Regime};
+use crate::analysis::{self, MapCell, MapClass, Regime};
 
-use super::tile::{tile_rows, TileInfo};
+use super::tile::{tile_rows, TileInfo, Tiled};
 use super::CliError;
 use crate::cli::output::{check_outputs, write_file};
 
 /// One tile file, checked.
-struct Tile {
+pub(crate) struct Tile<T> {
     path: PathBuf,
     tile: (usize, usize),
-    info: TileInfo,
+    info: T,
     /// Its data lines, as written.
-    lines: Vec<String>,
+    pub lines: Vec<String>,
 }
 
 /// A refusal naming the file (exit code 2).
@@ -24,58 +25,42 @@ fn bad(path: &Path, why: impl std::fmt::Display) -> CliError {
     CliError::Usage(format!("{}: {why}", path.display()))
 }
 
-/// The header a map made so has.
-fn header_of(info: &TileInfo) -> String {
-    let mut h = map_header();
-    if info.method == "adaptive" {
-        h += ",computed";
-    }
-    if info.lyapunov {
-        h += ",lambda1";
-    }
-    h
-}
-
-fn read_tile(path: &Path) -> Result<Tile, CliError> {
+fn read_tile<T: Tiled>(path: &Path) -> Result<Tile<T>, CliError> {
     // A tile that cannot be read is the caller's mistake (exit code 2).
     let text =
         std::fs::read_to_string(path).map_err(|e| bad(path, format!("cannot read it: {e}")))?;
     let mut lines = text.lines();
-    let (tile, info) = lines.next().and_then(TileInfo::parse).ok_or_else(|| {
+    let (tile, info) = lines.next().and_then(T::parse_tile_line).ok_or_else(|| {
+        let command = T::COMMAND;
         bad(
             path,
-            "not a tile of `stickslip map --tile I/N` (its first line should be \
-                 `# stickslip map --tile I/N {...}`)",
+            format!(
+                "not a tile of `stickslip {command} --tile I/N` (its first line should be \
+                 `# stickslip {command} --tile I/N {{...}}`)"
+            ),
         )
     })?;
-    let header = header_of(&info);
+    let header = info.header();
     if lines.next() != Some(header.as_str()) {
         return Err(bad(path, format!("line 2 should be the header `{header}`")));
     }
-    let grid = MapExtent {
-        v: info.v,
-        mu: info.mu,
-    };
-    let rows = tile_rows(tile, info.mu.2);
-    let nv = info.v.2;
-    let cols = header.split(',').count();
+    let (total_rows, per_row) = info.shape();
+    let rows = tile_rows(tile, total_rows);
     let lines: Vec<String> = lines.map(str::to_string).collect();
-    let want = nv * rows.len();
+    let want = per_row * rows.len();
     if lines.len() != want {
         return Err(bad(
             path,
             format!(
-                "tile {}/{} of a {nv} x {} map should hold {want} cells, it holds {}",
+                "tile {}/{} of a {per_row} x {total_rows} map should hold {want} cells, it holds {}",
                 tile.0,
                 tile.1,
-                info.mu.2,
                 lines.len()
             ),
         ));
     }
     for (k, line) in lines.iter().enumerate() {
-        let at = (grid.v_at(k % nv), grid.mu_at(rows.start + k / nv));
-        check_row(line, at, cols, (info.method == "adaptive", info.lyapunov))
+        info.check_line(rows.start * per_row + k, line)
             .map_err(|why| bad(path, format!("line {}: {why}", k + 3)))?;
     }
     Ok(Tile {
@@ -88,7 +73,7 @@ fn read_tile(path: &Path) -> Result<Tile, CliError> {
 
 /// Checks one data line: the grid point it should hold, a known regime,
 /// a positive period or none, finite figures (NaN only in a failed cell).
-fn check_row(
+pub(super) fn check_row(
     line: &str,
     (v, mu): (f64, f64),
     cols: usize,
@@ -163,7 +148,7 @@ fn cell_of(line: &str) -> Option<MapCell> {
 
 /// Checks that the tiles are tiles 1..=N of one map, each once, and puts
 /// them in order.
-fn in_order(tiles: Vec<Tile>) -> Result<Vec<Tile>, CliError> {
+fn in_order<T: Tiled>(tiles: Vec<Tile<T>>) -> Result<Vec<Tile<T>>, CliError> {
     let first = &tiles[0];
     let n = first.tile.1;
     for t in &tiles[1..] {
@@ -190,7 +175,7 @@ fn in_order(tiles: Vec<Tile>) -> Result<Vec<Tile>, CliError> {
             ));
         }
     }
-    let mut slots: Vec<Option<Tile>> = (0..n).map(|_| None).collect();
+    let mut slots: Vec<Option<Tile<T>>> = (0..n).map(|_| None).collect();
     for t in tiles {
         let i = t.tile.0 - 1;
         if let Some(other) = &slots[i] {
@@ -220,23 +205,36 @@ fn in_order(tiles: Vec<Tile>) -> Result<Vec<Tile>, CliError> {
     Ok(slots.into_iter().flatten().collect())
 }
 
-/// `map merge TILES --out F [--png P]`.
-pub fn merge(paths: &[PathBuf], out: &Path, png: Option<&Path>) -> Result<(), CliError> {
-    check_outputs(&[("--out", Some(out)), ("--png", png)], &[])?;
+/// Reads and checks tile files of one map of `T`'s command, in order;
+/// the map's settings, the tiles, and the merged CSV (header and every
+/// line, byte for byte as one run writes them).
+pub(crate) fn merge_tiles<T: Tiled>(
+    paths: &[PathBuf],
+) -> Result<(T, Vec<Tile<T>>, String), CliError> {
     let tiles = paths
         .iter()
-        .map(|p| read_tile(p))
+        .map(|p| read_tile::<T>(p))
         .collect::<Result<Vec<_>, _>>()?;
     if tiles.is_empty() {
-        return Err(CliError::Usage("map merge needs the tile files".into()));
+        return Err(CliError::Usage(format!(
+            "{} merge needs the tile files",
+            T::COMMAND
+        )));
     }
     let tiles = in_order(tiles)?;
     let info = tiles[0].info.clone();
-    let mut csv = header_of(&info) + "\n";
+    let mut csv = info.header() + "\n";
     for line in tiles.iter().flat_map(|t| &t.lines) {
         csv += line;
         csv += "\n";
     }
+    Ok((info, tiles, csv))
+}
+
+/// `map merge TILES --out F [--png P]`.
+pub fn merge(paths: &[PathBuf], out: &Path, png: Option<&Path>) -> Result<(), CliError> {
+    check_outputs(&[("--out", Some(out)), ("--png", png)], &[])?;
+    let (info, tiles, csv) = merge_tiles::<TileInfo>(paths)?;
     write_file(out, &csv)?;
     if let Some(path) = png {
         let cells: Vec<MapCell> = tiles

@@ -16,7 +16,10 @@
 //! adaptive map side (default 1024); ANALYSIS_BENCH_ONLY=attractors stops
 //! after the attractor analyses, ANALYSIS_BENCH_ATTRACTOR_MAP the impacting
 //! map's side (default 64). ANALYSIS_BENCH_ONLY=branch runs only the
-//! continuation of a branch (`orbit --continue`'s).
+//! continuation of a branch (`orbit --continue`'s); ANALYSIS_BENCH_ONLY=design
+//! runs only the design map (`stickslip design` over gap and gamma at v 1.5
+//! m/s, mu 0.3, r 0.5, warm-started rows), ANALYSIS_BENCH_DESIGN its side
+//! (default 64).
 
 use std::time::Instant;
 
@@ -329,6 +332,44 @@ fn branch() {
     }
 }
 
+/// A side x side design map over gap 5..120 mm and gamma 0.3..1.2 at
+/// v = 1.5 m/s, mu = 0.3, r = 0.5 (the README's gamma study).
+fn design_map() {
+    use stickslip::analysis::{design_rows, DesignAxis};
+    use stickslip::model::{Machine, MachineParam, ParamName};
+    let side = env("ANALYSIS_BENCH_DESIGN", 64);
+    let law = stickslip::sim::effects::ImpactLaw {
+        gap: 0.03,
+        restitution: 0.5,
+    };
+    let p = Params {
+        v: 1.5,
+        mu: 0.3,
+        ..Params::default()
+    };
+    let m = Machine::new(p, Some(law));
+    let axis = |param, start, end| DesignAxis {
+        param,
+        start,
+        end,
+        count: side,
+    };
+    let x = axis(MachineParam::Gap, 0.005, 0.12);
+    let y = axis(MachineParam::Physical(ParamName::Gamma), 0.3, 1.2);
+    let opts = AnalysisOptions {
+        impact: m.impact,
+        ..AnalysisOptions::default()
+    };
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let (cells, s) = timed(|| design_rows(&m, (&x, &y), 0..side, &opts, &done));
+    let cells = cells.expect("the design map");
+    let coexisting = cells.iter().filter(|c| c.coexisting()).count();
+    println!(
+        "\nDesign map {side} x {side} (gap, gamma), warm rows: {s:.2} s, {:.1} ms a cell, {coexisting} coexisting",
+        1e3 * s / cells.len().max(1) as f64
+    );
+}
+
 fn main() {
     let p = Params::default();
     let opts = AnalysisOptions::default();
@@ -337,11 +378,16 @@ fn main() {
         branch();
         return;
     }
+    if std::env::var("ANALYSIS_BENCH_ONLY").is_ok_and(|s| s == "design") {
+        design_map();
+        return;
+    }
     attractors();
     if std::env::var("ANALYSIS_BENCH_ONLY").is_ok_and(|s| s == "attractors") {
         return;
     }
     branch();
+    design_map();
     #[cfg(feature = "app")]
     {
         use stickslip::sim::effects::ImpactLaw;

@@ -111,6 +111,7 @@ impl App {
                                 match p.diagram_view {
                                     DiagramView::Orbits => p.diagram.ui(ui, s),
                                     DiagramView::Branch => p.branch.ui(ui, s),
+                                    DiagramView::Design => p.design.ui(ui, s),
                                 }
                             }
                             AnalysisTab::Spectrum => p.spectrum.ui(ui, s),

@@ -12,12 +12,12 @@
 use std::time::Duration;
 
 use egui_plot::{
-    Line, LineStyle, MarkerShape, Plot, PlotBounds, PlotPoint, PlotPoints, PlotTransform, Points,
-    Text, VLine,
+    Line, LineStyle, MarkerShape, PlotBounds, PlotPoint, PlotPoints, PlotTransform, Points, Text,
+    VLine,
 };
 
-use super::diagram::{around, line_picker, machine_of, set_value};
-use super::map::colour;
+use super::diagram::{around, line_picker, machine_of, new_scene, set_value};
+use super::map::{colour, still_plot};
 use super::Panel;
 use crate::analysis::figures::palette;
 use crate::analysis::{
@@ -206,14 +206,9 @@ impl Panel for BranchPanel {
 impl BranchPanel {
     /// Starts afresh on a scene load, the range around the new point.
     pub fn follow(&mut self, session: &Session) {
-        let serial = session.scene_serial();
-        if self.scene_serial == Some(serial) {
+        if !new_scene(self, |p| &mut p.scene_serial, session) {
             return;
         }
-        if self.scene_serial.is_some() {
-            *self = Self::default();
-        }
-        self.scene_serial = Some(serial);
         (self.from, self.to) = around(self.param, &machine_of(session));
     }
 
@@ -416,13 +411,7 @@ impl BranchPanel {
         };
         let bounds = PlotBounds::from_min_max([a - pad, y.0], [b + pad, y.1]);
         let height = (ui.available_width() * 0.8).clamp(160.0, 420.0);
-        let response = Plot::new("branch_plot")
-            .height(height)
-            .allow_drag(false)
-            .allow_zoom(false)
-            .allow_scroll(false)
-            .allow_boxed_zoom(false)
-            .allow_double_click_reset(false)
+        let response = still_plot("branch_plot", height)
             .x_axis_label(param.label())
             .y_axis_label(measure.label())
             .show(ui, |plot| {

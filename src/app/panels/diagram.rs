@@ -12,9 +12,9 @@ use std::sync::atomic::Ordering;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-use egui_plot::{Plot, PlotBounds, PlotPoint, PlotPoints, PlotTransform, Points, VLine};
+use egui_plot::{PlotBounds, PlotPoint, PlotPoints, PlotTransform, Points, VLine};
 
-use super::map::{box_polygon, colour, BoxDrag, Gesture, ViewBox, ZoomHistory};
+use super::map::{box_polygon, colour, still_plot, BoxDrag, Gesture, ViewBox, ZoomHistory};
 use super::Panel;
 use crate::analysis::figures::palette;
 use crate::analysis::{
@@ -172,6 +172,26 @@ pub struct PlotBox {
     pub y: (f64, f64),
 }
 
+/// Whether the session loaded another scene since `panel` last looked
+/// (its scene serial at `serial`): then a panel that had followed an
+/// earlier scene starts afresh from its default, and the serial is noted.
+pub(super) fn new_scene<P: Default>(
+    panel: &mut P,
+    serial: impl Fn(&mut P) -> &mut Option<u64>,
+    session: &Session,
+) -> bool {
+    let now = session.scene_serial();
+    let seen = *serial(panel);
+    if seen == Some(now) {
+        return false;
+    }
+    if seen.is_some() {
+        *panel = P::default();
+    }
+    *serial(panel) = Some(now);
+    true
+}
+
 /// The machine the session runs: its parameters and impact law.
 pub(super) fn machine_of(s: &Session) -> Machine {
     Machine::new(s.params(), s.requested().effects.impact)
@@ -294,14 +314,9 @@ impl DiagramPanel {
     /// Starts afresh on a scene load (the settings follow the new scene:
     /// the section by its impacts, the range around its point).
     pub fn follow(&mut self, session: &Session) {
-        let serial = session.scene_serial();
-        if self.scene_serial == Some(serial) {
+        if !new_scene(self, |p| &mut p.scene_serial, session) {
             return;
         }
-        if self.scene_serial.is_some() {
-            *self = Self::default();
-        }
-        self.scene_serial = Some(serial);
         let m = machine_of(session);
         self.section = if m.impact.is_some() {
             SectionKind::Impact
@@ -617,13 +632,7 @@ impl DiagramPanel {
         };
         let (up, down) = (series(Direction::Up), series(Direction::Down));
         let height = (ui.available_width() * 0.8).clamp(160.0, 420.0);
-        let response = Plot::new("bifurcation_diagram")
-            .height(height)
-            .allow_drag(false)
-            .allow_zoom(false)
-            .allow_scroll(false)
-            .allow_boxed_zoom(false)
-            .allow_double_click_reset(false)
+        let response = still_plot("bifurcation_diagram", height)
             .x_axis_label(param.label())
             .y_axis_label(coord.label())
             .show(ui, |plot| {
@@ -711,20 +720,24 @@ fn describe(q: MachineParam, c: &DiagramColumn) -> String {
 /// Sets `q` to `x` in the session's requested set (the parameters, or the
 /// impact law for the gap and the restitution).
 pub(super) fn set_value(session: &mut Session, q: MachineParam, x: f64) {
+    match q.with(&machine_of(session), x) {
+        Ok(m) => set_machine(session, m),
+        Err(e) => session.report(e.into()),
+    }
+}
+
+/// Makes `m` the session's requested machine: its parameters and its
+/// impact law, each sent only when it changed.
+pub(super) fn set_machine(session: &mut Session, m: Machine) {
     let effects = session.requested().effects;
     let now = machine_of(session);
-    match q.with(&now, x) {
-        Ok(m) => {
-            if m.params != now.params {
-                session.apply_params(m.params);
-            }
-            if m.impact != now.impact {
-                session.apply_effects(Effects {
-                    impact: m.impact,
-                    ..effects
-                });
-            }
-        }
-        Err(e) => session.report(e.into()),
+    if m.params != now.params {
+        session.apply_params(m.params);
+    }
+    if m.impact != now.impact {
+        session.apply_effects(Effects {
+            impact: m.impact,
+            ..effects
+        });
     }
 }

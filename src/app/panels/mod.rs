@@ -4,6 +4,7 @@
 pub mod basins;
 pub mod branch;
 pub mod controls;
+pub mod design;
 pub mod diagram;
 pub mod error_bar;
 pub mod map;
@@ -40,9 +41,10 @@ pub struct Panels {
     pub tab: tabs::AnalysisTab,
     pub studies: studies::StudiesPanel,
     pub diagram: diagram::DiagramPanel,
-    /// The Diagram tab's view: the orbit diagram or the branch.
+    /// The Diagram tab's view: the orbit diagram, the branch or the design map.
     pub diagram_view: tabs::DiagramView,
     pub branch: branch::BranchPanel,
+    pub design: design::DesignPanel,
     pub spectrum: spectrum::LiveSpectrum,
     pub phase3d: phase3d::Phase3dPanel,
 }
@@ -62,5 +64,6 @@ impl Panels {
         self.map.follow(session);
         self.diagram.follow(session);
         self.branch.follow(session);
+        self.design.follow(session);
     }
 }

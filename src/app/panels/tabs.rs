@@ -53,21 +53,24 @@ impl AnalysisTab {
     }
 }
 
-/// What the Diagram tab shows: the orbit diagram along a line, or the
-/// branch of the current orbit continued along it.
+/// What the Diagram tab shows: the orbit diagram along a line, the
+/// branch of the current orbit continued along it, or the design map over
+/// two parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum DiagramView {
     #[default]
     Orbits,
     Branch,
+    Design,
 }
 
 impl DiagramView {
-    /// The two views' switch, atop the tab.
+    /// The views' switch, atop the tab.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             ui.selectable_value(self, DiagramView::Orbits, "orbit diagram");
             ui.selectable_value(self, DiagramView::Branch, "branch");
+            ui.selectable_value(self, DiagramView::Design, "design");
         });
     }
 }

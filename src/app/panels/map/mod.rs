@@ -5,7 +5,7 @@
 //! reset through the zoom history, hover to read a cell, export CSV / PNG.
 
 mod export;
-mod picture;
+pub(super) mod picture;
 mod zoom;
 
 use std::sync::Arc;
@@ -36,6 +36,17 @@ pub fn colour([r, g, b]: crate::theme::Rgb) -> Color32 {
     Color32::from_rgb(r, g, b)
 }
 
+/// A plot that keeps still: the panels zoom and click themselves.
+pub fn still_plot(id: &str, height: f32) -> Plot<'_> {
+    Plot::new(id)
+        .height(height)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+}
+
 /// Shading of each regime (the figures' too, see [`palette`]).
 pub fn regime_colour(r: Regime) -> Color32 {
     colour(palette::regime(r))
@@ -61,7 +72,7 @@ pub struct MapPanel {
     pub zoom: ZoomHistory,
     /// The box being dragged.
     drag: BoxDrag,
-    picture: picture::Picture,
+    picture: picture::Picture<picture::Same<MapResult>>,
     /// The path the export buttons write to (extension replaced).
     pub export_path: String,
     /// What the last export did, or why it failed.
@@ -143,20 +154,16 @@ impl MapPanel {
         self.toolbar(ui, shown.as_deref(), current);
         let view = self.view(app);
         let here = [app.params().v, app.params().mu];
-        let texture = shown
-            .as_ref()
-            .map(|m| self.picture.texture(ui.ctx(), m.clone()));
+        let texture = shown.as_ref().map(|m| {
+            let key = picture::Same(m.clone());
+            self.picture
+                .texture(ui.ctx(), "regime-map", key, || picture::map_image(m))
+        });
         // The box being dragged, in (v, mu) by the last frame's transform.
         let drag = self.drag.corners(self.transform);
         // Near square, within what a small or a large window leaves.
         let height = (ui.available_width() * 0.83).clamp(160.0, 420.0);
-        let response = Plot::new("regime_map")
-            .height(height)
-            .allow_drag(false)
-            .allow_zoom(false)
-            .allow_scroll(false)
-            .allow_boxed_zoom(false)
-            .allow_double_click_reset(false)
+        let response = still_plot("regime_map", height)
             .x_axis_label("v (m/s)")
             .y_axis_label("mu")
             .show(ui, |plot| {
@@ -399,22 +406,26 @@ pub fn hover_text(map: Option<&MapResult>, x: f64, y: f64) -> String {
     )
 }
 
+/// A legend chip: `label` on `fill`, in dark or white text as the fill
+/// is light or dark, never broken across lines.
+pub fn chip(ui: &mut egui::Ui, label: &str, fill: Color32) {
+    let light = fill.r() as u32 + fill.g() as u32 + fill.b() as u32 > 330;
+    let text = egui::RichText::new(format!(" {label} "))
+        .background_color(fill)
+        .color(if light {
+            colour(crate::theme::ON_REGIME)
+        } else {
+            Color32::WHITE
+        });
+    ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend));
+}
+
 /// Every class the classifier has and every curve of the set shown.
 fn legend(ui: &mut egui::Ui, shown: Option<&MapResult>) {
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 6.0;
         for c in MapClass::all() {
-            let fill = class_colour(c);
-            let light = fill.r() as u32 + fill.g() as u32 + fill.b() as u32 > 330;
-            let text = egui::RichText::new(format!(" {} ", c.label()))
-                .background_color(fill)
-                .color(if light {
-                    colour(crate::theme::ON_REGIME)
-                } else {
-                    Color32::WHITE
-                });
-            // One chip a class, never broken across lines.
-            ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend));
+            chip(ui, &c.label(), class_colour(c));
         }
         let mut kinds: Vec<CurveKind> = Vec::new();
         for c in shown.map_or(&[][..], |m| &m.curves[..]) {

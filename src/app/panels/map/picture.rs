@@ -1,43 +1,74 @@
-//! The map's cells as one texture (a pixel per cell), rebuilt only when
-//! another picture arrives.
+//! A picture of cells as one texture (a pixel per cell), remade only when
+//! its key says another picture arrived: the regime map's and the design
+//! map's.
 
 use std::sync::Arc;
 
-use egui::{ColorImage, TextureHandle, TextureOptions};
+use egui::{Color32, ColorImage, TextureHandle, TextureOptions};
 
 use super::class_colour;
 use crate::app::analysis::MapResult;
 
-/// The texture of the last picture drawn.
-#[derive(Default)]
-pub struct Picture {
-    shown: Option<(Arc<MapResult>, TextureHandle)>,
+/// The texture of the last picture drawn and the key it was made for.
+pub struct Picture<K> {
+    shown: Option<(K, TextureHandle)>,
 }
 
-impl Picture {
-    /// The texture of `map` (made when `map` is not the one drawn last).
-    pub fn texture(&mut self, ctx: &egui::Context, map: Arc<MapResult>) -> egui::TextureId {
-        if let Some((m, t)) = &self.shown {
-            if Arc::ptr_eq(m, &map) {
+impl<K> Default for Picture<K> {
+    fn default() -> Self {
+        Self { shown: None }
+    }
+}
+
+impl<K: PartialEq> Picture<K> {
+    /// The texture for `key`, made by `image` when `key` is not the one
+    /// drawn last.
+    pub fn texture(
+        &mut self,
+        ctx: &egui::Context,
+        name: &str,
+        key: K,
+        image: impl FnOnce() -> ColorImage,
+    ) -> egui::TextureId {
+        if let Some((k, t)) = &self.shown {
+            if *k == key {
                 return t.id();
             }
         }
-        let tex = ctx.load_texture("regime-map", image(&map), TextureOptions::NEAREST);
+        let tex = ctx.load_texture(name, image(), TextureOptions::NEAREST);
         let id = tex.id();
-        self.shown = Some((map, tex));
+        self.shown = Some((key, tex));
         id
     }
 }
 
-/// Row 0 of the image is the top of the plot: the largest mu.
-fn image(m: &MapResult) -> ColorImage {
-    let (nv, nm) = (m.extent.v.2, m.extent.mu.2);
-    let mut pixels = Vec::with_capacity(nv * nm);
-    for row in (0..nm).rev() {
-        for col in 0..nv {
-            let c = m.cells.get(row * nv + col).map(|c| class_colour(c.class()));
-            pixels.push(c.unwrap_or(egui::Color32::TRANSPARENT));
+/// A value compared by identity: a new picture is a new `Arc`.
+pub struct Same<T>(pub Arc<T>);
+
+impl<T> PartialEq for Same<T> {
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+/// `nx` x `ny` cells, `fill(col, row)` each; row 0 is the plot's bottom
+/// (the smallest y), so the image's first row is the top row of cells.
+pub fn cells_image(nx: usize, ny: usize, fill: impl Fn(usize, usize) -> Color32) -> ColorImage {
+    let mut pixels = Vec::with_capacity(nx * ny);
+    for row in (0..ny).rev() {
+        for col in 0..nx {
+            pixels.push(fill(col, row));
         }
     }
-    ColorImage::new([nv, nm], pixels)
+    ColorImage::new([nx, ny], pixels)
+}
+
+/// The regime map's picture: each cell's class shade.
+pub fn map_image(m: &MapResult) -> ColorImage {
+    let nv = m.extent.v.2;
+    cells_image(nv, m.extent.mu.2, |col, row| {
+        m.cells
+            .get(row * nv + col)
+            .map_or(Color32::TRANSPARENT, |c| class_colour(c.class()))
+    })
 }

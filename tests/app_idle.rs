@@ -4,7 +4,8 @@
 //! at 277 and 278 cells as the panel's width followed the map's status),
 //! on the Map tab, on the Diagram tab with a finished diagram, and on its
 //! branch view with a finished branch and a finished basins study in the
-//! readout (the impacting scene, without its map).
+//! readout, and on its design view with a finished design map and
+//! optimum (the impacting scene, without its map).
 
 use std::time::{Duration, Instant};
 
@@ -28,7 +29,7 @@ fn done(app: &App) -> bool {
 /// Whether a panel's own worker is still running.
 fn panels_busy(app: &App) -> bool {
     let p = &app.panels;
-    p.diagram.busy() || p.branch.busy() || p.readout.basins.busy()
+    p.diagram.busy() || p.branch.busy() || p.design.busy() || p.readout.basins.busy()
 }
 
 /// The paused default scene with every panel, after `setup` (run on the
@@ -125,5 +126,27 @@ fn paused_on_the_branch_view_stays_idle() {
     let p = &h.state().0.panels;
     assert!(p.branch.branch().is_some_and(|b| b.points.len() > 2));
     assert!(p.readout.basins.result().is_some_and(|r| r.result.is_ok()));
+    assert_idle(&mut h);
+}
+
+/// On the Diagram tab's design view, with a 3 x 3 design map and the
+/// optimum over its box finished.
+#[test]
+fn paused_on_the_design_view_stays_idle() {
+    let mut scene = Scene::load("impact-regime").expect("the impacting scene");
+    scene.panels.map = false;
+    let mut h = settled_on(scene, |app| {
+        app.panels.tab = AnalysisTab::Diagram;
+        app.panels.diagram_view = DiagramView::Design;
+        let d = &mut app.panels.design;
+        (d.x_from, d.x_to, d.nx) = (0.04, 0.06, 3);
+        (d.y_from, d.y_to, d.ny) = (0.6, 0.8, 3);
+        d.run(&app.session);
+        d.refine(&app.session);
+    });
+    let d = &h.state().0.panels.design;
+    assert_eq!(d.progress(), (9, 9));
+    assert!(d.optimum().is_some_and(|o| o.result.is_ok()));
+    assert!(d.marks.best.is_some() && d.marks.optimum.is_some());
     assert_idle(&mut h);
 }

@@ -32,6 +32,9 @@ fn scene() -> Scene {
 fn small(d: &mut DesignPanel) {
     assert_eq!(d.x, MachineParam::Gap, "the gap along x by default");
     assert_eq!(d.y, MachineParam::Physical(ParamName::Gamma));
+    // The scene's gap (30 mm) and gamma lie in the default ranges.
+    assert_eq!((d.x_from, d.x_to, d.nx), (0.02, 0.07, 24));
+    assert_eq!((d.y_from, d.y_to, d.ny), (0.5, 1.0, 24));
     (d.x_from, d.x_to, d.nx) = (0.04, 0.06, 4);
     (d.y_from, d.y_to, d.ny) = (0.6, 0.8, 4);
 }

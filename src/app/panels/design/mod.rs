@@ -121,12 +121,12 @@ impl Panel for DesignPanel {
     }
 }
 
-/// The default range of `q` when it holds the current value, else one
-/// around it.
+/// The default range of `q`, or one around the current value when that
+/// lies outside it (with impacts off the law's keep the default).
 fn range_for(q: MachineParam, m: &Machine, default: (f64, f64)) -> (f64, f64) {
     match q.get(m) {
-        Some(v) if (default.0..=default.1).contains(&v) => default,
-        _ => around(q, m),
+        Some(v) if !(default.0..=default.1).contains(&v) => around(q, m),
+        _ => default,
     }
 }
 

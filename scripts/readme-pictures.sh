@@ -25,6 +25,11 @@ bin=target/release/stickslip
 "$bin" render --scene default --t 6 --size 1280x800 --out "$out/screenshot.png"
 # The paper's figures 3 to 17 (fig3.png is also `stickslip curves --png`).
 "$bin" figures --out "$out"
+# The design map over (gap, gamma) of the gamma 0.7 claim (README).
+"$bin" design --x gap 0.005:0.12:24 --y gamma 0.3:1.2:37 --v 1.5 --mu 0.3 \
+    --impact-gap 0.03 --restitution 0.5 --transient 100 \
+    --out "$stamp.csv" --png "$out/design-gamma-gap.png"
+rm -f "$stamp.csv"
 # The work-precision plot (also rewrites work_precision.csv), with the
 # diffsol peers the README's picture and table compare against: without
 # --features peers the bench draws the event-driven and smoothed lines only.

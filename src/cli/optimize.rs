@@ -10,6 +10,7 @@ use crate::analysis::{
 use crate::model::{Machine, MachineParam};
 use crate::sim::effects::ImpactLaw;
 
+use super::orbit_branch::parse_interval;
 use super::output::{print, say};
 use super::{CliError, ImpactArgs, ParamArgs};
 
@@ -25,7 +26,7 @@ pub struct OptimizeArgs {
     #[arg(long, value_delimiter = ',', value_parser = MachineParam::parse, required = true)]
     pub vary: Vec<MachineParam>,
     /// Their bounds, in the same order: A:B[,C:D,...] with A < B.
-    #[arg(long, value_delimiter = ',', value_parser = parse_bound, required = true, allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', value_parser = parse_interval, required = true, allow_hyphen_values = true)]
     pub within: Vec<(f64, f64)>,
     /// Values per parameter in the first scan of the box.
     #[arg(long, default_value_t = 9)]
@@ -49,21 +50,6 @@ pub struct OptimizeArgs {
     /// and no --impact-gap, the search starts at the gap's lower bound.
     #[command(flatten)]
     pub impact: ImpactArgs,
-}
-
-/// `A:B`, both finite (the order is checked with the flag's name).
-fn parse_bound(s: &str) -> Result<(f64, f64), String> {
-    let (a, b) = s
-        .split_once(':')
-        .ok_or_else(|| format!("expected A:B, got `{s}`"))?;
-    let num = |t: &str| {
-        t.trim()
-            .parse::<f64>()
-            .ok()
-            .filter(|x| x.is_finite())
-            .ok_or_else(|| format!("`{t}` is not a finite number"))
-    };
-    Ok((num(a)?, num(b)?))
 }
 
 /// Each varied parameter with its bounds.
@@ -90,9 +76,6 @@ fn setup(args: &OptimizeArgs) -> Result<(Machine, SearchBox), CliError> {
         .zip(&args.within)
         .map(|(&p, &(lo, hi))| (p, lo, hi))
         .collect();
-    if let Some((p, lo, hi)) = vary.iter().find(|(_, lo, hi)| lo >= hi) {
-        return usage(format!("--within: {} needs A < B, got {lo}:{hi}", p.name()));
-    }
     let params = args.params.params()?;
     let law = match args.impact.law()? {
         Some(law) => law,

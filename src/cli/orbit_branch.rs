@@ -56,7 +56,7 @@ pub struct ContinueArgs {
 }
 
 /// `A:B` with A < B, both finite.
-fn parse_interval(s: &str) -> Result<(f64, f64), String> {
+pub(super) fn parse_interval(s: &str) -> Result<(f64, f64), String> {
     let (a, b) = s
         .split_once(':')
         .ok_or_else(|| format!("expected A:B, got `{s}`"))?;

@@ -287,8 +287,9 @@ pub fn switched(method: PeerMethod, p: &Params, rtol: f64, x0: State) -> Result<
             |x, _p, _t, v, out| {
                 Counts::bump(&counts.jvp);
                 let j = p.jacobian(mode.get(), &[x[0], x[1], x[2], x[3]]);
-                for (o, row) in out.iter_mut().zip(&j) {
-                    *o = row.iter().zip(v).map(|(a, b)| a * b).sum();
+                let v: Vec<f64> = v.into_iter().copied().collect();
+                for (i, o) in out.iter_mut().enumerate() {
+                    *o = (0..4).map(|k| j[(i, k)] * v[k]).sum();
                 }
             },
         )

@@ -1,13 +1,15 @@
 //! The impacting orbits' curves in (v, mu), checked by consistency with
 //! the one-parameter branches: around v 1.5 m/s (gap 30 mm, r 0.5) the
 //! period-1 orbit's Neimark-Sacker curve (near mu 0.315) and the curve
-//! where a new impact grazes (near mu 0.536).
+//! where a new impact grazes (near mu 0.536); and, over the whole map
+//! window, the fold and period-doubling curves near v 0.43-0.52 m/s.
 
 use std::sync::OnceLock;
 
 use stickslip::analysis::{
     continue_impact_orbit, design_rows, find_impact_orbit, impact_curve_details, AnalysisOptions,
-    CurveKind, CurveWindow, DesignAxis, ImpactCurve, Merit, MeritClass, SpecialKind, CURVE_TOL,
+    BranchEnd, CurveKind, CurveWindow, DesignAxis, ImpactCurve, Merit, MeritClass, SpecialKind,
+    CURVE_TOL,
 };
 use stickslip::model::{Machine, MachineParam, ParamName, Params, State};
 use stickslip::sim::effects::ImpactLaw;
@@ -40,79 +42,179 @@ fn curves() -> &'static [ImpactCurve] {
     })
 }
 
-/// The special point of `kind` nearest `at` on the branch through the
-/// orbit shot from `x` at (v, mu), continued in `param` over at +- 0.03:
-/// the branch is started on either side of the curve (a grazing family
-/// exists on one side only), from the side whose branch has such a point
-/// within 0.01.
-fn branch_special(v: f64, mu: f64, x: State, k: usize, param: ParamName, kind: SpecialKind) -> f64 {
+/// The curves over the map's whole window (as `curves --impact-gap 0.03`
+/// draws them): the fold and PD curves lie near v 0.43-0.52 m/s only.
+fn map_window_curves() -> &'static [ImpactCurve] {
+    static CURVES: OnceLock<Vec<ImpactCurve>> = OnceLock::new();
+    CURVES.get_or_init(|| {
+        let p = Params::paper(1.5, 0.4);
+        let window = CurveWindow {
+            v: (0.02 * p.vcr, 0.99 * p.vcr),
+            mu: (0.01, 1.2),
+        };
+        impact_curve_details(&p, &law(), window, &opts()).unwrap()
+    })
+}
+
+/// Where the branch through the orbit shot from `x` at (v, mu), continued
+/// in `param` over at +- 0.03, has its special point of `kind` nearest
+/// `at`. The branch is started on either side of the curve (a grazing
+/// family exists on one side only), 0.004 away, and nearer (0.001,
+/// 0.0002, 0) where neither side's orbit converges. Each special point
+/// within 0.01 counts. Where none is found and `ends` is set, the nearest
+/// end of a branch that vanished (its corrector failed) within 0.01
+/// counts instead, marked as such.
+fn branch_special(
+    (v, mu): (f64, f64),
+    (x, k): (State, usize),
+    param: ParamName,
+    kind: SpecialKind,
+    ends: bool,
+) -> Option<(f64, bool)> {
     let at = if param == ParamName::Mu { mu } else { v };
-    let mut found = Vec::new();
-    for d in [-0.004, 0.004] {
-        let p = match param {
-            ParamName::Mu => Params::paper(v, mu + d),
-            _ => Params::paper(v + d, mu),
-        };
-        let Ok(orbit) = find_impact_orbit(&p, &law(), x, k, &opts()) else {
-            continue;
-        };
-        let m = Machine::new(p, Some(law()));
-        let range = (at - 0.03, at + 0.03);
-        let Ok(b) = continue_impact_orbit(
-            &m,
-            &orbit,
-            MachineParam::Physical(param),
-            range,
-            60,
-            &opts(),
-        ) else {
-            continue;
-        };
-        found.extend(
-            b.specials
-                .iter()
-                .filter(|s| s.kind == kind && (s.value - at).abs() < 0.01)
-                .map(|s| s.value),
-        );
+    let near = |value: f64| (value - at).abs() < 0.01;
+    let (mut found, mut vanished) = (Vec::new(), Vec::new());
+    for pair in [
+        [-0.004, 0.004],
+        [-0.001, 0.001],
+        [-0.0002, 0.0002],
+        [0.0, 0.0],
+    ] {
+        for d in pair {
+            let p = match param {
+                ParamName::Mu => Params::paper(v, mu + d),
+                _ => Params::paper(v + d, mu),
+            };
+            let Ok(orbit) = find_impact_orbit(&p, &law(), x, k, &opts()) else {
+                continue;
+            };
+            let m = Machine::new(p, Some(law()));
+            let range = (at - 0.03, at + 0.03);
+            let Ok(b) = continue_impact_orbit(
+                &m,
+                &orbit,
+                MachineParam::Physical(param),
+                range,
+                60,
+                &opts(),
+            ) else {
+                continue;
+            };
+            found.extend(
+                b.specials
+                    .iter()
+                    .filter(|s| s.kind == kind && near(s.value))
+                    .map(|s| s.value),
+            );
+            vanished.extend(b.ends.iter().filter_map(|e| match e {
+                BranchEnd::Vanished { value, .. } if near(*value) => Some(*value),
+                _ => None,
+            }));
+        }
+        if !found.is_empty() {
+            break;
+        }
     }
-    found
-        .into_iter()
-        .min_by(|a, b| (a - at).abs().total_cmp(&(b - at).abs()))
-        .unwrap_or_else(|| panic!("no {kind:?} near {param:?} = {at} (v {v}, mu {mu})"))
+    let nearest = |xs: Vec<f64>| {
+        xs.into_iter()
+            .min_by(|a, b| (a - at).abs().total_cmp(&(b - at).abs()))
+    };
+    match nearest(found) {
+        Some(value) => Some((value, false)),
+        None if ends => nearest(vanished).map(|value| (value, true)),
+        None => None,
+    }
 }
 
 /// Each curve is one of the branch's special points moved in (v, mu):
 /// at its first and last interior points and one between, the branch in
 /// mu at that v and the branch in v at that mu locate the same special
-/// point within 1e-6 (the curve's corrector and the branch's bisection
+/// point within 1e-6 of the curve (the curve's corrector and the branch's bisection
 /// solve the same test function, each to ~1e-9; 1e-6 leaves room for the
 /// grazing's extrapolation on the branch side).
 #[test]
 fn curve_points_are_the_branches_special_points() {
-    let cs = curves();
-    for (kind, special) in [
-        (CurveKind::NS, SpecialKind::NeimarkSacker),
-        (CurveKind::GIN, SpecialKind::Grazing),
-    ] {
-        let c = cs
-            .iter()
-            .find(|c| c.kind == kind)
-            .unwrap_or_else(|| panic!("no {kind:?} curve: {cs:#?}"));
-        assert!(c.points.len() >= 3, "{c:?}");
-        let n = c.points.len();
-        for i in [1, n / 2, n - 2] {
-            let [v, mu] = c.points[i];
-            let (x, k) = (c.states[i], c.impacts);
-            let mu_b = branch_special(v, mu, x, k, ParamName::Mu, special);
-            assert!(
-                (mu_b - mu).abs() < 1e-6,
-                "{kind:?} at v {v}: mu {mu} vs branch {mu_b}"
-            );
-            let v_b = branch_special(v, mu, x, k, ParamName::V, special);
-            assert!(
-                (v_b - v).abs() < 1e-6,
-                "{kind:?} at mu {mu}: v {v} vs branch {v_b}"
-            );
+    check_against_branches(
+        curves(),
+        &[
+            (CurveKind::NS, SpecialKind::NeimarkSacker),
+            (CurveKind::GIN, SpecialKind::Grazing),
+        ],
+        false,
+    );
+}
+
+/// The same consistency for the period-doubling and fold curves, which
+/// lie near v 0.43-0.52 m/s over mu 0.18-1.2: every PD and fold curve
+/// of the map's window, at three points each.
+#[test]
+fn pd_and_fold_curve_points_are_the_branches_special_points() {
+    let cs = map_window_curves();
+    let kinds: Vec<CurveKind> = cs.iter().map(|c| c.kind).collect();
+    assert!(
+        kinds.contains(&CurveKind::PD) && kinds.contains(&CurveKind::Fold),
+        "{kinds:?}"
+    );
+    check_against_branches(
+        cs,
+        &[
+            (CurveKind::PD, SpecialKind::PeriodDoubling),
+            (CurveKind::Fold, SpecialKind::Fold),
+        ],
+        true,
+    );
+}
+
+fn check_against_branches(cs: &[ImpactCurve], kinds: &[(CurveKind, SpecialKind)], every: bool) {
+    for &(kind, special) in kinds {
+        let mine: Vec<&ImpactCurve> = cs.iter().filter(|c| c.kind == kind).collect();
+        assert!(!mine.is_empty(), "no {kind:?} curve: {cs:#?}");
+        for c in mine {
+            assert!(c.points.len() >= 3, "{c:?}");
+            let n = c.points.len();
+            // The end points are cut at the window's edge by linear
+            // interpolation along a chord (within CURVE_TOL, not on the
+            // curve); every corrected point lies between them.
+            let interior: Vec<usize> = if every {
+                (1..n - 1).collect()
+            } else {
+                vec![1, n / 2, n - 2]
+            };
+            let mut ended = 0;
+            for i in interior {
+                let [v, mu] = c.points[i];
+                let (x, k) = (c.states[i], c.impacts);
+                // The curve's unit tangent from its neighbours: where the
+                // curve runs nearly along a line (sin of the angle between
+                // them small) the line meets it at a near-double root, and
+                // a distance d from the curve moves the crossing by
+                // d / sin along the line. So the claim is the distance,
+                // |difference| x sin < 1e-6; on the more transverse line
+                // sin >= 0.707, so there the parameter agrees within 1.5e-6.
+                let (a, b) = (c.points[i - 1], c.points[i + 1]);
+                let (tv, tm) = (b[0] - a[0], b[1] - a[1]);
+                let len = tv.hypot(tm);
+                for (param, at, sin) in [
+                    (ParamName::Mu, mu, tv.abs() / len),
+                    (ParamName::V, v, tm.abs() / len),
+                ] {
+                    let (value, end) = branch_special((v, mu), (x, k), param, special, every)
+                        .unwrap_or_else(|| {
+                            panic!("no {special:?} near {param:?} = {at} (v {v}, mu {mu})")
+                        });
+                    ended += usize::from(end);
+                    assert!(
+                        (value - at).abs() * sin < 1e-6,
+                        "{kind:?} point {i} (v {v}, mu {mu}): {param:?} {at} vs branch {value} \
+                         (sin {sin}, a vanished end: {end})"
+                    );
+                }
+            }
+            // A branch ends at the curve instead of passing its special
+            // point only at the curve's corner with the stick onset (the
+            // fold's first few points at v 0.5166, mu 0.1835): at most 4
+            // of a curve's points.
+            assert!(ended <= 4, "{kind:?}: {ended} branches ended at the curve");
         }
     }
 }

@@ -204,3 +204,51 @@ fn bad_design_input_exits_with_2() {
     ]);
     assert_eq!(code, 2, "{err}");
 }
+
+/// `--json` carries the impacting orbits' curves in the map's plane,
+/// seeded from its stable periodic cells, and `--png` draws them: over
+/// (gap 40-70 mm, gamma 0.55-0.75) at v 1.5, mu 0.3 the period-1 orbit's
+/// PD and NS curves, every point inside the plane.
+#[test]
+fn json_and_png_carry_the_curves_of_the_plane() {
+    let dir = tmp("curves");
+    let png = dir.join("design.png");
+    let (code, out, err) = run(&[
+        "design",
+        "--x",
+        "gap",
+        "0.04:0.07:4",
+        "--y",
+        "gamma",
+        "0.55:0.75:5",
+        "--v",
+        "1.5",
+        "--mu",
+        "0.3",
+        "--impact-gap",
+        "0.05",
+        "--json",
+        "--png",
+        s(&png),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let json: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let curves = json["curves"].as_array().expect("a curves array");
+    let kinds: Vec<&str> = curves.iter().filter_map(|c| c["kind"].as_str()).collect();
+    for k in ["PD", "NS"] {
+        assert!(kinds.contains(&k), "{kinds:?}");
+    }
+    for c in curves {
+        for p in c["points"].as_array().unwrap() {
+            let (a, b) = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+            assert!(
+                (0.04..=0.07).contains(&a) && (0.55..=0.75).contains(&b),
+                "{a}, {b}"
+            );
+        }
+    }
+    assert!(err.contains("design: curves: "), "{err}");
+    let bytes = std::fs::read(&png).unwrap();
+    assert!(bytes.starts_with(b"\x89PNG"), "not a PNG");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -55,7 +55,10 @@ pub use impact::{
     SpecialKind, MAX_WINDOWS,
 };
 pub use impact::{continue_slip_cycle, switch_at_doublings, SwitchedBranch};
-pub use impact_curves::{curve_set, impact_curve_details, impact_curves, CurveWindow, ImpactCurve};
+pub use impact_curves::{
+    curve_set, impact_curve_details, impact_curves, plane_impact_curves, CurvePlane, CurveWindow,
+    ImpactCurve, PlaneStart,
+};
 pub use maps::{
     cell_basin_spec, classify, coexisting_cells, grid_value, grid_values, map_csv, map_header,
     map_lambda1, map_lyapunov_settings, refined_map, refined_map_levels, regime_map,

@@ -12,7 +12,8 @@ use serde::Serialize;
 
 use crate::analysis::figures::{draw_design, DesignPixel};
 use crate::analysis::{
-    self, design_csv, design_machine, AnalysisError, AnalysisOptions, DesignAxis, DesignCell, Merit,
+    self, design_csv, design_machine, AnalysisError, AnalysisOptions, Curve, CurvePlane,
+    DesignAxis, DesignCell, Merit, PlaneStart,
 };
 use crate::model::{Machine, MachineParam};
 use crate::sim::effects::ImpactLaw;
@@ -43,7 +44,8 @@ pub struct DesignArgs {
     /// JSON instead of CSV: every cell's attractors in full, and the best.
     #[arg(long, conflicts_with = "tile")]
     pub json: bool,
-    /// The heat map of the power with the class boundaries.
+    /// The heat map of the power with the class boundaries and the
+    /// impacting orbits' curves in the plane.
     #[arg(long, value_parser = output_file)]
     pub png: Option<PathBuf>,
     /// Compute only slice I of N of the y rows; `design merge` joins the
@@ -180,6 +182,8 @@ struct DesignJson<'a> {
     transient: f64,
     /// The largest delivered power on a stable attractor.
     best: Option<Best<'a>>,
+    /// The impacting orbits' curves in the plane (points in (x, y)).
+    curves: &'a [Curve],
     cells: &'a [DesignCell],
 }
 
@@ -205,12 +209,108 @@ fn best(cells: &[DesignCell]) -> Option<Best<'_>> {
         })
 }
 
-/// Draws the heat map (through a temporary file).
+/// The fewest cells a family needs to seed curves: one the map resolves.
+/// (A family of a cell or two is often a long orbit, k = 8 say, whose
+/// branches take 10 s and more each.)
+const FAMILY_CELLS: usize = 3;
+
+/// Up to three cells of each periodic family the map found stable (the
+/// same impacts per period and a period within 10 %) on at least
+/// [`FAMILY_CELLS`] cells, spread over its cells in row order: the
+/// curves' starts.
+fn curve_starts(cells: &[DesignCell]) -> Vec<PlaneStart> {
+    type Family = (usize, f64, Vec<PlaneStart>);
+    let mut families: Vec<Family> = Vec::new();
+    for c in cells {
+        for m in &c.merits {
+            let (Some(k), Some(t), Some(x0), true) =
+                (m.impacts_per_period, m.period, m.orbit_state, m.stable)
+            else {
+                continue;
+            };
+            let start = PlaneStart {
+                at: [c.x, c.y],
+                x0,
+                impacts: k,
+            };
+            let same = |f: &&mut Family| f.0 == k && (f.1 - t).abs() < 0.1 * f.1;
+            match families.iter_mut().find(same) {
+                Some(f) => f.2.push(start),
+                None => families.push((k, t, vec![start])),
+            }
+        }
+    }
+    families
+        .into_iter()
+        .filter(|(_, _, v)| v.len() >= FAMILY_CELLS)
+        .flat_map(|(_, _, v)| {
+            let n = v.len();
+            let mut picks = vec![0, n / 2, n - 1];
+            picks.dedup();
+            picks.into_iter().map(move |i| v[i])
+        })
+        .collect()
+}
+
+/// The impacting orbits' fold, PD, NS and GI+ curves in the map's plane,
+/// seeded also from the map's stable periodic cells (none, with a note,
+/// where no branch through it has such a point or the continuation
+/// fails).
+fn plane_curves(
+    machine: &Machine,
+    (x, y): (&DesignAxis, &DesignAxis),
+    starts: &[PlaneStart],
+    transient: f64,
+) -> Vec<Curve> {
+    let opts = AnalysisOptions {
+        transient,
+        impact: machine.impact,
+        ..AnalysisOptions::default()
+    };
+    let (lo_hi, ylo_hi) = (
+        (x.start.min(x.end), x.start.max(x.end)),
+        (y.start.min(y.end), y.start.max(y.end)),
+    );
+    // A quarter of a cell: the polyline is drawn over the cells.
+    let cell = |a: &DesignAxis, (lo, hi): (f64, f64)| (hi - lo) / (a.count.max(2) - 1) as f64 / 4.0;
+    let plane = CurvePlane {
+        axes: [x.param, y.param],
+        ranges: [lo_hi, ylo_hi],
+        chord: [cell(x, lo_hi), cell(y, ylo_hi)],
+    };
+    eprintln!("design: tracing the impacting orbits' curves in the plane");
+    match analysis::plane_impact_curves(machine, plane, starts, &opts) {
+        Ok(cs) => {
+            let names: Vec<&str> = cs.iter().map(|c| c.kind.as_str()).collect();
+            eprintln!(
+                "design: curves: {}",
+                if names.is_empty() {
+                    "none".into()
+                } else {
+                    names.join(", ")
+                }
+            );
+            cs.into_iter()
+                .map(|c| Curve {
+                    kind: c.kind,
+                    points: c.points,
+                })
+                .collect()
+        }
+        Err(e) => {
+            eprintln!("design: no curves drawn: {e}");
+            Vec::new()
+        }
+    }
+}
+
+/// Draws the heat map and the curves (through a temporary file).
 fn draw_png(
     path: &Path,
     (x, y): (&DesignAxis, &DesignAxis),
     law: &ImpactLaw,
     pixels: &[DesignPixel],
+    curves: &[Curve],
 ) -> Result<(), CliError> {
     let title = format!(
         "Delivered power (W), r = {}: black lines class boundaries, dots coexisting",
@@ -218,7 +318,8 @@ fn draw_png(
     );
     let (xl, yl) = (x.param.label(), y.param.label());
     write_whole(path, |path| {
-        draw_design(path, &title, (&xl, &yl), (x.count, y.count), pixels).map_err(CliError::from)
+        draw_design(path, &title, (&xl, &yl), (x.count, y.count), pixels, curves)
+            .map_err(CliError::from)
     })
 }
 
@@ -304,6 +405,11 @@ pub fn run(args: &DesignArgs) -> Result<(), CliError> {
             b.merit.label
         );
     }
+    let curves = if args.json || args.png.is_some() {
+        plane_curves(&machine, (&x, &y), &curve_starts(&cells), args.transient)
+    } else {
+        Vec::new()
+    };
     let text = if args.json {
         let doc = DesignJson {
             x: &x,
@@ -311,6 +417,7 @@ pub fn run(args: &DesignArgs) -> Result<(), CliError> {
             machine: &machine,
             transient: args.transient,
             best: top,
+            curves: &curves,
             cells: &cells,
         };
         serde_json::to_string_pretty(&doc).map_err(|e| CliError::Failed(e.to_string()))? + "\n"
@@ -334,7 +441,7 @@ pub fn run(args: &DesignArgs) -> Result<(), CliError> {
     }
     if let Some(path) = &args.png {
         let pixels: Vec<DesignPixel> = cells.iter().map(DesignPixel::from).collect();
-        draw_png(path, (&x, &y), &law, &pixels)?;
+        draw_png(path, (&x, &y), &law, &pixels, &curves)?;
     }
     Ok(())
 }

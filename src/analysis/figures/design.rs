@@ -1,16 +1,18 @@
 //! The design map's PNG: the delivered power as a heat map (the palette's
 //! ramp), the boundaries between attractor classes in black, each class
-//! named once, and a dot on each cell with coexisting attractors. Drawn
-//! with the cell maps' [`draw_cells_over`].
+//! named once, a dot on each cell with coexisting attractors, and the
+//! impacting orbits' fold, PD, NS and GI+ curves in the plane in their
+//! palette colours, a key entry each. Drawn with the cell maps'
+//! [`draw_cells_over`].
 
 use std::path::Path;
 
 use plotters::style::RGBColor;
 
 use super::error::FigureError;
-use super::palette::{heat, rgb};
-use super::panels::{draw_cells_over, Overlay};
-use crate::analysis::{DesignCell, MeritClass};
+use super::palette::{self, heat, rgb};
+use super::panels::{draw_cells_over, Overlay, OverlayLine};
+use crate::analysis::{Curve, CurveKind, DesignCell, MeritClass};
 use crate::theme::fill;
 
 /// What one cell shows: its place, its class, its power, whether two
@@ -101,14 +103,35 @@ fn overlay(pixels: &[DesignPixel], (nx, ny): (usize, usize)) -> Overlay {
     o
 }
 
+/// The curves as the overlay's polylines, one key entry a kind.
+fn curve_lines(curves: &[Curve]) -> Vec<OverlayLine> {
+    let mut named: Vec<CurveKind> = Vec::new();
+    curves
+        .iter()
+        .filter(|c| c.points.len() >= 2)
+        .map(|c| {
+            let name = (!named.contains(&c.kind)).then(|| {
+                named.push(c.kind);
+                c.kind.label().to_string()
+            });
+            OverlayLine {
+                points: c.points.iter().map(|p| (p[0], p[1])).collect(),
+                color: rgb(palette::curve(c.kind)),
+                name,
+            }
+        })
+        .collect()
+}
+
 /// Draws the design map of `nx` x `ny` cells (row order, y outer) with
-/// the axis names `axes`.
+/// the axis names `axes`, and `curves` (points in the same axes) over it.
 pub fn draw_design(
     path: &Path,
     title: &str,
     axes: (&str, &str),
     (nx, ny): (usize, usize),
     pixels: &[DesignPixel],
+    curves: &[Curve],
 ) -> Result<(), FigureError> {
     if nx == 0 || ny == 0 || pixels.len() != nx * ny {
         return Err(FigureError::Draw {
@@ -142,12 +165,7 @@ pub fn draw_design(
         names.push(("failed".into(), rgb(fill::FAILED)));
     }
     let legend: Vec<(&str, RGBColor)> = names.iter().map(|(n, c)| (n.as_str(), *c)).collect();
-    draw_cells_over(
-        path,
-        title,
-        axes,
-        &cells,
-        &legend,
-        &overlay(pixels, (nx, ny)),
-    )
+    let mut over = overlay(pixels, (nx, ny));
+    over.lines = curve_lines(curves);
+    draw_cells_over(path, title, axes, &cells, &legend, &over)
 }

@@ -272,13 +272,24 @@ pub fn draw_cells(
     draw_cells_over(path, title, axes, cells, legend, &Overlay::default())
 }
 
-/// What is drawn in black over a cell map: line segments (boundaries),
-/// dots (marked cells) and texts (labels) at data coordinates.
+/// What is drawn over a cell map at data coordinates: in black, line
+/// segments (boundaries), dots (marked cells) and texts (labels); and
+/// coloured polylines with key entries (curves).
 #[derive(Debug, Clone, Default)]
 pub struct Overlay {
     pub segments: Vec<[(f64, f64); 2]>,
     pub dots: Vec<(f64, f64)>,
     pub texts: Vec<(f64, f64, String)>,
+    pub lines: Vec<OverlayLine>,
+}
+
+/// A polyline over the cells in its colour, with its key entry (None: the
+/// entry is another polyline's).
+#[derive(Debug, Clone)]
+pub struct OverlayLine {
+    pub points: Vec<(f64, f64)>,
+    pub color: RGBColor,
+    pub name: Option<String>,
 }
 
 /// [`draw_cells`] with `overlay` drawn over the cells.
@@ -349,6 +360,20 @@ pub fn draw_cells_over(
                 .map(|&d| Circle::new(d, 3, BLACK.filled())),
         )
         .map_err(fig_err)?;
+    for line in &overlay.lines {
+        let c = line.color;
+        let series = chart
+            .draw_series(std::iter::once(PathElement::new(
+                line.points.clone(),
+                c.stroke_width(3),
+            )))
+            .map_err(fig_err)?;
+        if let Some(name) = &line.name {
+            series.label(name.clone()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 16, y)], c.stroke_width(3))
+            });
+        }
+    }
     // Labels on a white box, readable over any fill (about 8 px a letter).
     chart
         .draw_series(overlay.texts.iter().map(|(x, y, t)| {

@@ -182,7 +182,8 @@ pub(super) fn graze<P: CycleMap>(
 
 /// Bisection along the arc between `za` and `zb` on the sign of `f`,
 /// each trial point corrected onto the branch by one continuation step:
-/// the last trial point and its record.
+/// the last trial point reached and its record (None only when the first
+/// trial fails).
 pub(super) fn bisect<P: CycleMap>(
     prob: &P,
     za: &DVector<f64>,
@@ -206,8 +207,15 @@ pub(super) fn bisect<P: CycleMap>(
             chord: None,
         };
         let zs = trace(prob, a.clone(), dir.clone(), dir, w, steps, &mut |_| true);
-        let mid = zs.get(1)?.clone();
-        let p = prob.point(&mid).ok()?;
+        // A trial the corrector cannot reach (a step of a few 1e-9 can
+        // fail where the finite-difference Jacobian is coarser) ends the
+        // bisection at the last trial that it reached, not at nothing.
+        let Some(mid) = zs.get(1).cloned() else {
+            return last;
+        };
+        let Ok(p) = prob.point(&mid) else {
+            return last;
+        };
         let tm = f(&p);
         if tm.signum() == ta.signum() {
             a = mid.clone();

@@ -1,8 +1,10 @@
-//! The impacting orbits' bifurcation curves in (v, mu): fold, period
-//! doubling, Neimark-Sacker and the grazing where a new impact is born.
+//! The impacting orbits' bifurcation curves in a plane of two machine
+//! parameters (a, b) — (v, mu) for the map, any pair for a design map:
+//! fold, period doubling, Neimark-Sacker and the grazing where a new
+//! impact is born.
 //!
 //! Seeds come from one-parameter branches ([`continue_impact_orbit`]):
-//! along three lines v = const (in mu) and one line mu = const (in v)
+//! along three lines a = const (in b) and one line b = const (in a)
 //! through the window, each from the stable impacting orbit the machine
 //! settles to on the line. Every special point of those kinds starts a
 //! curve: the augmented system of [`super::impact_problems`] is corrected
@@ -13,6 +15,7 @@
 //! already traced (within twice [`CURVE_TOL`]) starts nothing.
 
 use nalgebra::DVector;
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::model::{Machine, MachineParam, ParamName, Params, State};
@@ -21,10 +24,11 @@ use crate::sim::effects::ImpactLaw;
 use super::graze_return::near_miss_section;
 use super::problems::{pair_on_circle, Condition, ImpactCurveProblem};
 use crate::analysis::curves::fig3::{curve_steps, trace_both, MU_MAX};
+use crate::analysis::orbits::continuation::{ChordTol, Steps};
 use crate::analysis::CURVE_TOL;
 use crate::analysis::{
-    continue_impact_orbit, impact_regime, AnalysisError, AnalysisOptions, Curve, CurveKind,
-    ImpactBranch, ImpactRegime, SpecialKind,
+    continue_impact_orbit, find_impact_orbit, impact_regime, AnalysisError, AnalysisOptions, Curve,
+    CurveKind, ImpactBranch, ImpactRegime, SpecialKind,
 };
 
 /// The (v, mu) rectangle the curves are seeded and traced in.
@@ -35,10 +39,6 @@ pub struct CurveWindow {
 }
 
 impl CurveWindow {
-    fn contains(&self, v: f64, mu: f64) -> bool {
-        (self.v.0..=self.v.1).contains(&v) && (self.mu.0..=self.mu.1).contains(&mu)
-    }
-
     fn validate(&self) -> Result<(), AnalysisError> {
         for (name, (lo, hi)) in [("v", self.v), ("mu", self.mu)] {
             if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && lo < hi) {
@@ -52,7 +52,91 @@ impl CurveWindow {
     }
 }
 
-/// A traced curve of impacting orbits: its (v, mu) points and, at each,
+/// A rectangle in the plane of two machine parameters: the first is the
+/// horizontal axis (a, z[3]), the second the vertical (b, z[4]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CurvePlane {
+    pub axes: [MachineParam; 2],
+    pub ranges: [(f64, f64); 2],
+    /// The polyline's chord tolerance on each axis: the map's
+    /// [`CURVE_TOL`] in (v, mu); a design map's a quarter of a cell.
+    pub chord: [f64; 2],
+}
+
+impl From<CurveWindow> for CurvePlane {
+    fn from(w: CurveWindow) -> Self {
+        CurvePlane {
+            axes: [
+                MachineParam::Physical(ParamName::V),
+                MachineParam::Physical(ParamName::Mu),
+            ],
+            ranges: [w.v, w.mu],
+            chord: CURVE_TOL,
+        }
+    }
+}
+
+impl CurvePlane {
+    fn contains(&self, a: f64, b: f64) -> bool {
+        (self.ranges[0].0..=self.ranges[0].1).contains(&a)
+            && (self.ranges[1].0..=self.ranges[1].1).contains(&b)
+    }
+
+    fn validate(&self) -> Result<(), AnalysisError> {
+        for (axis, (lo, hi)) in self.axes.iter().zip(self.ranges) {
+            if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && lo < hi) {
+                return Err(AnalysisError::Setting {
+                    name: axis.name(),
+                    why: format!("the curves' window needs 0 < A < B, got {lo}:{hi}"),
+                });
+            }
+        }
+        if !self.chord.iter().all(|c| c.is_finite() && *c > 0.0) {
+            return Err(AnalysisError::Setting {
+                name: self.axes[0].name(),
+                why: format!(
+                    "the curves' chord tolerance must be positive, got {:?}",
+                    self.chord
+                ),
+            });
+        }
+        if self.axes[0] == self.axes[1] {
+            return Err(AnalysisError::Setting {
+                name: self.axes[0].name(),
+                why: "the curves' plane needs two different parameters".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Per axis, the pseudo-arclength scale of the parameter: v and mu
+    /// keep the map's (0.1, 0.05 of its window); another parameter gets
+    /// the same share of its range, 1/25.
+    fn scales(&self) -> [f64; 2] {
+        let mut w = [0.0; 2];
+        for (i, (axis, (lo, hi))) in self.axes.iter().zip(self.ranges).enumerate() {
+            w[i] = match axis {
+                MachineParam::Physical(ParamName::V) => 0.1,
+                MachineParam::Physical(ParamName::Mu) => 0.05,
+                _ => 0.04 * (hi - lo),
+            };
+        }
+        w
+    }
+}
+
+/// An impacting orbit known at a point of the plane (a design map's
+/// stable periodic cell): the lines through it are scanned too, so a
+/// family the window's fixed lines miss still seeds its curves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlaneStart {
+    pub at: [f64; 2],
+    /// The state just before the orbit's first impact.
+    pub x0: State,
+    pub impacts: usize,
+}
+
+/// A traced curve of impacting orbits: its points in the plane (v, mu for the map) and, at each,
 /// the state just before the impact the system is shot from.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ImpactCurve {
@@ -70,9 +154,10 @@ struct Seed {
     /// The grazing near miss's maximum of x2 - x1 after u's impact.
     nth: usize,
     u: [f64; 3],
-    v: f64,
-    mu: f64,
-    /// Index of the parameter held on the branch's line (3: v, 4: mu).
+    /// The point in the plane.
+    a: f64,
+    b: f64,
+    /// Index of the parameter held on the branch's line (3: a, 4: b).
     held: usize,
 }
 
@@ -133,63 +218,104 @@ pub fn impact_curve_details(
     p.validate()?;
     law.validate()?;
     window.validate()?;
+    plane_impact_curves(&Machine::new(*p, Some(*law)), window.into(), &[], opts)
+}
+
+/// The same curves in any plane of two machine parameters, the others
+/// as in `base` (impacts on): a design map's curves, seeded from the
+/// lines through each of `starts` where given. Given starts, only the special
+/// points where the branch's orbit is stable on one side seed a curve
+/// (the bounds of the attractors a design map shows, not the
+/// bifurcations of orbits that never attract).
+pub fn plane_impact_curves(
+    base: &Machine,
+    plane: CurvePlane,
+    starts: &[PlaneStart],
+    opts: &AnalysisOptions,
+) -> Result<Vec<ImpactCurve>, AnalysisError> {
+    base.validate()?;
+    plane.validate()?;
+    if base.impact.is_none() {
+        return Err(AnalysisError::Setting {
+            name: "impact-gap",
+            why: "the impacting orbits' curves need impacts on".into(),
+        });
+    }
+    let tol = plane.chord;
     let mut out: Vec<ImpactCurve> = Vec::new();
-    for seed in seeds(p, law, &window, opts)? {
+    for seed in seeds(base, &plane, starts, opts)? {
         opts.cancel.check()?;
         let kind = kind_of(seed.condition);
         if out
             .iter()
-            .any(|c| c.kind == kind && c.impacts == seed.k && passes_near(c, seed.v, seed.mu))
+            .any(|c| c.kind == kind && c.impacts == seed.k && passes_near(c, seed.a, seed.b, tol))
         {
             continue;
         }
-        if let Some(c) = trace_seed(p, law, &window, &seed, opts)? {
+        if let Some(c) = trace_seed(base, &plane, &seed, opts)? {
             out.push(c);
         }
     }
     Ok(out)
 }
 
-/// The lines scanned: (the parameter varied, the value of the other).
-fn lines(window: &CurveWindow) -> Vec<(ParamName, f64)> {
+/// The lines scanned: (the axis varied, 0 or 1, and the other's value).
+fn lines(plane: &CurvePlane) -> Vec<(usize, f64)> {
     let at = |(lo, hi): (f64, f64), f: f64| lo + f * (hi - lo);
-    let mut out: Vec<(ParamName, f64)> = [0.25, 0.5, 0.75]
+    let mut out: Vec<(usize, f64)> = [0.25, 0.5, 0.75]
         .into_iter()
-        .map(|f| (ParamName::Mu, at(window.v, f)))
+        .map(|f| (1, at(plane.ranges[0], f)))
         .collect();
-    out.push((ParamName::V, at(window.mu, 0.5)));
+    out.push((0, at(plane.ranges[1], 0.5)));
     out
 }
 
-/// The special points of the branches along [`lines`].
+/// The special points of the branches along [`lines`], or along the two
+/// lines through each start.
 fn seeds(
-    p: &Params,
-    law: &ImpactLaw,
-    window: &CurveWindow,
+    base: &Machine,
+    plane: &CurvePlane,
+    starts: &[PlaneStart],
     opts: &AnalysisOptions,
 ) -> Result<Vec<Seed>, AnalysisError> {
+    // The window's fixed lines, each from the attractor at its middle;
+    // given starts (a design map's cells, which know the attractors
+    // already), the two lines through each start instead. Each line's
+    // branch is independent: they run in parallel.
+    let jobs: Vec<(usize, f64, Option<&PlaneStart>)> = if starts.is_empty() {
+        lines(plane)
+            .into_iter()
+            .map(|(v, o)| (v, o, None))
+            .collect()
+    } else {
+        starts
+            .iter()
+            .flat_map(|s| [1, 0].map(|v| (v, s.at[1 - v], Some(s))))
+            .collect()
+    };
+    let found: Vec<Result<Option<_>, AnalysisError>> = jobs
+        .par_iter()
+        .map(|&(varied, other, start)| {
+            opts.cancel.check()?;
+            let Ok(on_line) = plane.axes[1 - varied].with(base, other) else {
+                return Ok(None);
+            };
+            let branch = match start {
+                None => line_branch(&on_line, plane.axes[varied], plane.ranges[varied], opts)?,
+                Some(s) => start_branch(&on_line, plane, varied, s, opts)?,
+            };
+            Ok(branch.map(|b| (varied, other, on_line, b)))
+        })
+        .collect();
+    let mut branches = Vec::new();
+    for f in found {
+        branches.extend(f?);
+    }
     let mut out = Vec::new();
-    for (varied, other) in lines(window) {
-        opts.cancel.check()?;
-        let (range, held) = match varied {
-            ParamName::Mu => (window.mu, 3),
-            _ => (window.v, 4),
-        };
-        let point = |x: f64| match varied {
-            ParamName::Mu => Params {
-                v: other,
-                mu: x,
-                ..*p
-            },
-            _ => Params {
-                v: x,
-                mu: other,
-                ..*p
-            },
-        };
-        let Some(branch) = line_branch(law, range, varied, point, opts)? else {
-            continue;
-        };
+    for (varied, other, on_line, branch) in branches {
+        // Varying the second axis holds the first (z[3]), and back.
+        let held = if varied == 1 { 3 } else { 4 };
+        let param = plane.axes[varied];
         for s in &branch.specials {
             let condition = match s.kind {
                 SpecialKind::Fold => Condition::Fold,
@@ -198,8 +324,17 @@ fn seeds(
                 SpecialKind::Grazing => Condition::Grazing,
                 SpecialKind::StickOnset => continue,
             };
-            let (a, b) = s.between;
-            let near = [a, b]
+            let (ia, ib) = s.between;
+            // From a design map's starts, only the bounds of attractors:
+            // the orbit is stable on one side of the special point.
+            let attracting = [ia, ib]
+                .into_iter()
+                .filter_map(|i| branch.points.get(i))
+                .any(|p| p.stable);
+            if !starts.is_empty() && !attracting {
+                continue;
+            }
+            let near = [ia, ib]
                 .into_iter()
                 .filter_map(|i| branch.points.get(i))
                 .min_by(|x, y| {
@@ -208,23 +343,31 @@ fn seeds(
                         .total_cmp(&(y.value - s.value).abs())
                 });
             let Some(bp) = near else { continue };
-            let q = point(s.value);
             let (x0, nth) = if condition == Condition::Grazing {
                 // Shot from the impact before the near miss that grazes.
-                match near_miss_section(&point(bp.value), law, bp.x0, bp.impacts, opts.rtol) {
+                let Ok(m) = param.with(&on_line, bp.value) else {
+                    continue;
+                };
+                let Some(law) = m.impact else { continue };
+                match near_miss_section(&m.params, &law, bp.x0, bp.impacts, opts.rtol) {
                     Some(x) => x,
                     None => continue,
                 }
             } else {
                 (bp.x0, 0)
             };
+            let (a, b) = if varied == 1 {
+                (other, s.value)
+            } else {
+                (s.value, other)
+            };
             out.push(Seed {
                 condition,
                 k: bp.impacts,
                 nth,
                 u: [x0[0], x0[1], x0[3]],
-                v: q.v,
-                mu: q.mu,
+                a,
+                b,
                 held,
             });
         }
@@ -232,25 +375,27 @@ fn seeds(
     Ok(out)
 }
 
-/// The branch along one line, from the stable impacting orbit the machine
-/// settles to at the line's middle (or, failing that, a quarter from
-/// either end); None where there is none.
+/// The branch in `param` along one line, from the stable impacting orbit
+/// the machine settles to at the line's middle (or, failing that, a
+/// quarter from either end); None where there is none.
 fn line_branch(
-    law: &ImpactLaw,
+    on_line: &Machine,
+    param: MachineParam,
     (lo, hi): (f64, f64),
-    varied: ParamName,
-    point: impl Fn(f64) -> Params,
     opts: &AnalysisOptions,
 ) -> Result<Option<ImpactBranch>, AnalysisError> {
     for f in [0.5, 0.25, 0.75] {
-        let q = point(lo + f * (hi - lo));
-        let orbit = match impact_regime(&q, law, opts) {
+        let Ok(machine) = param.with(on_line, lo + f * (hi - lo)) else {
+            continue;
+        };
+        let Some(law) = machine.impact else {
+            return Ok(None);
+        };
+        let orbit = match impact_regime(&machine.params, &law, opts) {
             Ok(ImpactRegime::Periodic { orbit }) if orbit.stable => orbit,
             Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
             _ => continue,
         };
-        let machine = Machine::new(q, Some(*law));
-        let param = MachineParam::Physical(varied);
         let steps = 4 * opts.curve_points.max(2);
         match continue_impact_orbit(&machine, &orbit, param, (lo, hi), steps, opts) {
             Ok(b) => return Ok(Some(b)),
@@ -261,9 +406,38 @@ fn line_branch(
     Ok(None)
 }
 
-/// Whether (v, mu) lies within twice [`CURVE_TOL`] of the curve's polyline.
-fn passes_near(c: &ImpactCurve, v: f64, mu: f64) -> bool {
-    let s = |q: [f64; 2]| [(q[0] - v) / CURVE_TOL[0], (q[1] - mu) / CURVE_TOL[1]];
+/// The branch in axis `varied` along the line through `start`, from its
+/// orbit shot again there; None where the shooting or the continuation
+/// fails.
+fn start_branch(
+    on_line: &Machine,
+    plane: &CurvePlane,
+    varied: usize,
+    start: &PlaneStart,
+    opts: &AnalysisOptions,
+) -> Result<Option<ImpactBranch>, AnalysisError> {
+    let param = plane.axes[varied];
+    let Ok(machine) = param.with(on_line, start.at[varied]) else {
+        return Ok(None);
+    };
+    let Some(law) = machine.impact else {
+        return Ok(None);
+    };
+    let Ok(orbit) = find_impact_orbit(&machine.params, &law, start.x0, start.impacts, opts) else {
+        return Ok(None);
+    };
+    let steps = 4 * opts.curve_points.max(2);
+    match continue_impact_orbit(&machine, &orbit, param, plane.ranges[varied], steps, opts) {
+        Ok(b) => Ok(Some(b)),
+        Err(AnalysisError::Cancelled) => Err(AnalysisError::Cancelled),
+        Err(_) => Ok(None),
+    }
+}
+
+/// Whether (a, b) lies within twice the chord tolerance of the curve's
+/// polyline.
+fn passes_near(c: &ImpactCurve, a: f64, b: f64, tol: [f64; 2]) -> bool {
+    let s = |q: [f64; 2]| [(q[0] - a) / tol[0], (q[1] - b) / tol[1]];
     c.points.windows(2).any(|w| {
         let (a, b) = (s(w[0]), s(w[1]));
         let d = [b[0] - a[0], b[1] - a[1]];
@@ -279,33 +453,37 @@ fn passes_near(c: &ImpactCurve, v: f64, mu: f64) -> bool {
 
 /// Traces the curve through one seed both ways across the window.
 fn trace_seed(
-    p: &Params,
-    law: &ImpactLaw,
-    window: &CurveWindow,
+    base: &Machine,
+    plane: &CurvePlane,
     seed: &Seed,
     opts: &AnalysisOptions,
 ) -> Result<Option<ImpactCurve>, AnalysisError> {
     let prob = ImpactCurveProblem {
-        p: *p,
-        law: *law,
+        base: *base,
+        axes: plane.axes,
         k: seed.k,
         nth: seed.nth,
         rtol: opts.rtol,
         condition: seed.condition,
     };
     let u = seed.u;
-    let z0 = DVector::from_vec(vec![u[0], u[1], u[2], seed.v, seed.mu]);
+    let (scale, tol) = (plane.scales(), plane.chord);
+    let z0 = DVector::from_vec(vec![u[0], u[1], u[2], seed.a, seed.b]);
     let w = DVector::from_vec(vec![
         u[0].abs().max(1e-3),
         u[1].abs().max(1e-2),
         u[2].abs().max(1e-2),
-        0.1,
-        0.05,
+        scale[0],
+        scale[1],
     ]);
+    let steps = Steps {
+        chord: Some(ChordTol { idx: [3, 4], tol }),
+        ..curve_steps(opts)
+    };
     let mut cancelled = false;
-    let (up, down) = trace_both(&prob, z0, &w, seed.held, curve_steps(opts), &mut |z| {
+    let (up, down) = trace_both(&prob, z0, &w, seed.held, steps, &mut |z| {
         cancelled |= opts.cancel.check().is_err();
-        !cancelled && window.contains(z[3], z[4])
+        !cancelled && plane.contains(z[3], z[4])
     });
     opts.cancel.check()?;
     let (up, down) = if seed.condition == Condition::NeimarkSacker {
@@ -318,7 +496,7 @@ fn trace_seed(
         .rev()
         .chain(up.into_iter().skip(1))
         .collect();
-    let (points, states) = clipped(window, law, &zs);
+    let (points, states) = clipped(plane, &prob, &zs);
     Ok((points.len() >= 2).then(|| ImpactCurve {
         kind: kind_of(seed.condition),
         impacts: seed.k,
@@ -341,11 +519,11 @@ fn ns_part(prob: &ImpactCurveProblem, leg: Vec<DVector<f64>>) -> Vec<DVector<f64
 /// The points of a traced curve inside the window, each end that left
 /// it cut at the window's edge (z interpolated linearly along the chord).
 fn clipped(
-    window: &CurveWindow,
-    law: &ImpactLaw,
+    plane: &CurvePlane,
+    prob: &ImpactCurveProblem,
     zs: &[DVector<f64>],
 ) -> (Vec<[f64; 2]>, Vec<State>) {
-    let inside = |z: &DVector<f64>| window.contains(z[3], z[4]);
+    let inside = |z: &DVector<f64>| plane.contains(z[3], z[4]);
     let mut kept: Vec<DVector<f64>> = Vec::new();
     for (k, z) in zs.iter().enumerate() {
         if inside(z) {
@@ -359,7 +537,7 @@ fn clipped(
             .filter_map(|i| zs.get(i))
             .find(|n| inside(n));
         let Some(a) = neighbour else { continue };
-        let t = [(3, window.v), (4, window.mu)]
+        let t = [(3, plane.ranges[0]), (4, plane.ranges[1])]
             .into_iter()
             .flat_map(|(i, (lo, hi))| [(i, lo), (i, hi)])
             .filter_map(|(i, edge)| {
@@ -369,10 +547,22 @@ fn clipped(
             .fold(1.0_f64, f64::min);
         kept.push(a + (z - a) * t);
     }
-    let points = kept.iter().map(|z| [z[3], z[4]]).collect();
-    let states = kept
-        .iter()
-        .map(|z| crate::analysis::impact::orbit::on_section(law, [z[0], z[1], z[2]]))
-        .collect();
+    // The section's x2 = x1 + delta at each point's own gap (it moves
+    // when the gap is an axis); a clipped end keeps its inside neighbour's.
+    let mut points = Vec::new();
+    let mut states = Vec::new();
+    let Some(mut law) = prob.base.impact else {
+        return (points, states);
+    };
+    for z in &kept {
+        if let Ok((_, at)) = prob.machine(z) {
+            law = at;
+        }
+        points.push([z[3], z[4]]);
+        states.push(crate::analysis::impact::orbit::on_section(
+            &law,
+            [z[0], z[1], z[2]],
+        ));
+    }
     (points, states)
 }

@@ -1,12 +1,13 @@
-//! The augmented shooting systems of the impacting orbits' curves in
-//! (v, mu).
+//! The augmented shooting systems of the impacting orbits' curves in a
+//! plane of two machine parameters (a, b): (v, mu) for the map, any two
+//! of v, mu, beta, gamma, c2, vcr, gap, restitution for a design map.
 //!
-//! Unknowns z = (u, v, mu), u = (x1, x1', x2') just before an impact
+//! Unknowns z = (u, a, b), u = (x1, x1', x2') just before an impact
 //! (x2 = x1 + delta); P is the k-impact map (see the impact module's
 //! orbit shooting) and DP its saltation-corrected Jacobian. Each curve is
 //!
 //! ```text
-//! F(z) = (P(u; v, mu) - u, c(z)) = 0,   4 equations in 5 unknowns,
+//! F(z) = (P(u; a, b) - u, c(z)) = 0,   4 equations in 5 unknowns,
 //! ```
 //!
 //! with the defining condition c:
@@ -38,7 +39,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3};
 
-use crate::model::Params;
+use crate::model::{Machine, MachineParam, Params};
 use crate::sim::effects::ImpactLaw;
 
 use super::graze_return::graze_return;
@@ -85,8 +86,10 @@ pub(crate) fn pair_on_circle(dp: &Matrix3<f64>) -> bool {
 
 /// F(z) = (P(u) - u, condition) for one of the curves.
 pub(crate) struct ImpactCurveProblem {
-    pub p: Params,
-    pub law: ImpactLaw,
+    /// The machine the plane's two parameters are set in (impacts on).
+    pub base: Machine,
+    /// The plane's parameters: z[3] sets the first, z[4] the second.
+    pub axes: [MachineParam; 2],
     /// Impacts per period.
     pub k: usize,
     /// For the grazing: which maximum of x2 - x1 after the section's
@@ -97,19 +100,21 @@ pub(crate) struct ImpactCurveProblem {
 }
 
 impl ImpactCurveProblem {
-    fn params(&self, z: &DVector<f64>) -> Result<Params, AnalysisError> {
-        let q = Params {
-            v: z[3],
-            mu: z[4],
-            ..self.p
-        };
-        q.validate()?;
-        if !(q.v > 0.0 && q.mu > 0.0) {
-            return Err(AnalysisError::NotFound(
-                "v and mu must stay positive".into(),
-            ));
+    /// The parameters and the impact law at z (validated; every axis
+    /// stays positive, as the scan's parameters do).
+    pub(crate) fn machine(&self, z: &DVector<f64>) -> Result<(Params, ImpactLaw), AnalysisError> {
+        if !(z[3] > 0.0 && z[4] > 0.0) {
+            return Err(AnalysisError::NotFound(format!(
+                "{} and {} must stay positive",
+                self.axes[0].name(),
+                self.axes[1].name()
+            )));
         }
-        Ok(q)
+        let m = self.axes[0].with(&self.axes[1].with(&self.base, z[4])?, z[3])?;
+        let law = m.impact.ok_or_else(|| {
+            AnalysisError::NotFound("the impacting curves need impacts on".into())
+        })?;
+        Ok((m.params, law))
     }
 
     /// F at z and the map's Jacobian there.
@@ -117,17 +122,17 @@ impl ImpactCurveProblem {
         &self,
         z: &DVector<f64>,
     ) -> Result<(DVector<f64>, Matrix3<f64>), AnalysisError> {
-        let q = self.params(z)?;
+        let (q, law) = self.machine(z)?;
         let u = [z[0], z[1], z[2]];
         let (x, dp, c) = match self.condition {
             Condition::Grazing => {
-                let r = graze_return(&q, &self.law, u, (self.k, self.nth), self.rtol)?;
-                (r.x, r.dp, r.near_miss / self.law.gap)
+                let r = graze_return(&q, &law, u, (self.k, self.nth), self.rtol)?;
+                (r.x, r.dp, r.near_miss / law.gap)
             }
             c => {
-                let x0 = on_section(&self.law, u);
-                let r = watched_return(&q, &self.law, x0, self.k, self.rtol, None)?;
-                let dp = map_jacobian(&q, &self.law, &r);
+                let x0 = on_section(&law, u);
+                let r = watched_return(&q, &law, x0, self.k, self.rtol, None)?;
+                let dp = map_jacobian(&q, &law, &r);
                 (r.x, dp, multiplier_test(c, &dp).unwrap_or(f64::NAN))
             }
         };

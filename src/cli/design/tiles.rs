@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::analysis::figures::DesignPixel;
 use crate::analysis::{design_header, grid_value, DesignAxis, MeritClass};
-use crate::model::{MachineParam, Params};
+use crate::model::{Machine, MachineParam, Params};
 use crate::sim::effects::ImpactLaw;
 
 use super::super::map::merge::merge_tiles;
@@ -188,7 +188,11 @@ pub fn merge(paths: &[PathBuf], out: &Path, png: Option<&Path>) -> Result<(), Cl
             .iter()
             .flat_map(|t| t.lines.iter().filter_map(|l| pixel_of(l)))
             .collect();
-        super::draw_png(path, (&x, &y), &info.impact, &pixels)?;
+        let machine = Machine::new(info.params, Some(info.impact));
+        // The merged CSV holds no orbit states: the curves are seeded from
+        // the window's own lines only.
+        let curves = super::plane_curves(&machine, (&x, &y), &[], info.transient);
+        super::draw_png(path, (&x, &y), &info.impact, &pixels, &curves)?;
     }
     eprintln!(
         "design merge: {} tiles, {} rows of {} cells",

@@ -58,17 +58,6 @@ impl BranchMeasure {
     }
 }
 
-/// The tag drawn beside a special point.
-pub fn tag(k: SpecialKind) -> &'static str {
-    match k {
-        SpecialKind::Fold => "F",
-        SpecialKind::PeriodDoubling => "PD",
-        SpecialKind::NeimarkSacker => "NS",
-        SpecialKind::Grazing => "G",
-        SpecialKind::StickOnset => "S",
-    }
-}
-
 /// The branches' colours in turn (the first branch blue, a doubled one red).
 const BRANCH: [RGBColor; 3] = [rgb(line::BLUE), rgb(line::RED), rgb(line::PURPLE)];
 /// The special points' colour.
@@ -162,8 +151,8 @@ pub fn draw_branch(
         }
     }
     for (kind, at) in marks {
-        let label = format!("{} {}", tag(kind), kind.label());
-        series.push(Series::line(&label, at, MARK, 2).styled(Style::Tagged(tag(kind))));
+        let label = format!("{} {}", kind.tag(), kind.label());
+        series.push(Series::line(&label, at, MARK, 2).styled(Style::Tagged(kind.tag())));
     }
     let panel = Panel {
         title: String::new(),

@@ -79,6 +79,18 @@ pub enum SpecialKind {
 }
 
 impl SpecialKind {
+    /// The short tag beside a special point on a branch plot (the PNG's
+    /// and the app's).
+    pub fn tag(self) -> &'static str {
+        match self {
+            SpecialKind::Fold => "F",
+            SpecialKind::PeriodDoubling => "PD",
+            SpecialKind::NeimarkSacker => "NS",
+            SpecialKind::Grazing => "G",
+            SpecialKind::StickOnset => "S",
+        }
+    }
+
     pub fn label(self) -> &'static str {
         match self {
             SpecialKind::Fold => "fold",

@@ -22,7 +22,7 @@ use super::Panel;
 use crate::analysis::figures::palette;
 use crate::analysis::{
     self, AnalysisError, AnalysisOptions, BranchEnd, CurveKind, ImpactBranch, ImpactBranchPoint,
-    ImpactRegime, SpecialKind,
+    ImpactRegime,
 };
 use crate::app::session::Session;
 use crate::app::worker::{Job, Worker};
@@ -92,17 +92,6 @@ impl Measure {
             Measure::MinY => one(p.min_y),
             Measure::NearMiss => one(1e3 * p.near_miss),
         }
-    }
-}
-
-/// The plot's short label of a special point.
-pub fn special_label(k: SpecialKind) -> &'static str {
-    match k {
-        SpecialKind::Fold => "F",
-        SpecialKind::PeriodDoubling => "PD",
-        SpecialKind::NeimarkSacker => "NS",
-        SpecialKind::Grazing => "G",
-        SpecialKind::StickOnset => "S",
     }
 }
 
@@ -352,7 +341,7 @@ impl BranchPanel {
                 let specials: Vec<String> = b
                     .specials
                     .iter()
-                    .map(|p| format!("{} at {:.4}", special_label(p.kind), p.value))
+                    .map(|p| format!("{} at {:.4}", p.kind.tag(), p.value))
                     .collect();
                 let ends: Vec<String> = b.ends.iter().map(|e| end_text(name, e)).collect();
                 format!(
@@ -518,7 +507,7 @@ pub fn specials(b: &ImpactBranch, m: Measure) -> Vec<(&'static str, [f64; 2])> {
             } else {
                 0.0
             };
-            Some((special_label(s.kind), [s.value, yp + f * (yq - yp)]))
+            Some((s.kind.tag(), [s.value, yp + f * (yq - yp)]))
         })
         .collect()
 }

@@ -24,7 +24,7 @@ use std::time::Instant;
 
 use stickslip::analysis::{
     fig3_curves, refined_map, refined_map_levels, regime_map, AnalysisOptions, MapCell, MapExtent,
-    MapResult, MapStrategy, Progress,
+    MapResult, MapStrategy,
 };
 use stickslip::model::Params;
 
@@ -73,15 +73,7 @@ fn cpu_seconds() -> Option<f64> {
 }
 
 fn brute(p: &Params, n: usize) -> (Vec<MapCell>, f64) {
-    timed(|| {
-        regime_map(
-            p,
-            &grid(n),
-            &AnalysisOptions::default(),
-            &Progress::default(),
-        )
-        .unwrap()
-    })
+    timed(|| regime_map(p, &grid(n), &AnalysisOptions::default()).unwrap())
 }
 
 fn refined(p: &Params, n: usize, adaptive: bool) -> (MapResult, f64) {
@@ -89,17 +81,7 @@ fn refined(p: &Params, n: usize, adaptive: bool) -> (MapResult, f64) {
         adaptive,
         warm: true,
     };
-    timed(|| {
-        refined_map(
-            p,
-            &grid(n),
-            0..n,
-            &AnalysisOptions::default(),
-            s,
-            &Progress::default(),
-        )
-        .unwrap()
-    })
+    timed(|| refined_map(p, &grid(n), 0..n, &AnalysisOptions::default(), s).unwrap())
 }
 
 fn classified(m: &MapResult) -> usize {
@@ -124,8 +106,7 @@ fn first_picture(p: &Params) -> (f64, f64) {
         warm: true,
     };
     let opts = AnalysisOptions::default();
-    let progress = Progress::default();
-    refined_map_levels(p, &g, 0..g.mu.2, &opts, s, &progress, &mut |_| {
+    refined_map_levels(p, &g, 0..g.mu.2, &opts, s, &mut |_| {
         first.get_or_insert(t.elapsed().as_secs_f64());
     })
     .unwrap();
@@ -243,7 +224,7 @@ fn attractors() {
             follow,
             both_ways: false,
         };
-        let (cols, t) = timed(|| diagram(&m, &spec, &opts, &|_, _| {}).expect("diagram"));
+        let (cols, t) = timed(|| diagram(&m, &spec, &opts).expect("diagram"));
         let short = cols.iter().filter(|c| c.note.is_some()).count();
         println!(
             "{:>44} {t:>8.3} s  ({short} values short of 64 impacts, run to their time limit)",
@@ -265,7 +246,7 @@ fn attractors() {
         },
         lyapunov_time: 100.0,
     };
-    let ((report, outcomes), t) = timed(|| basins(&m, &spec, &opts, &|_, _| {}).expect("basins"));
+    let ((report, outcomes), t) = timed(|| basins(&m, &spec, &opts).expect("basins"));
     let longest = outcomes.iter().map(|o| o.t).fold(0.0, f64::max);
     let mean = outcomes.iter().map(|o| o.t).sum::<f64>() / outcomes.len() as f64;
     println!(
@@ -278,8 +259,7 @@ fn attractors() {
         v: (0.2, 2.8, n),
         mu: (0.05, 0.95, n),
     };
-    let (cells, tm) =
-        timed(|| regime_map(&Params::default(), &g, &opts, &Progress::default()).unwrap());
+    let (cells, tm) = timed(|| regime_map(&Params::default(), &g, &opts).unwrap());
     let (l, tl) = timed(|| map_lambda1(&Params::default(), &cells, &opts).unwrap());
     let with = l.iter().filter(|x| x.is_some()).count();
     println!(
@@ -359,8 +339,7 @@ fn design_map() {
         impact: m.impact,
         ..AnalysisOptions::default()
     };
-    let done = std::sync::atomic::AtomicUsize::new(0);
-    let (cells, s) = timed(|| design_rows(&m, (&x, &y), 0..side, &opts, &done));
+    let (cells, s) = timed(|| design_rows(&m, (&x, &y), 0..side, &opts));
     let cells = cells.expect("the design map");
     let coexisting = cells.iter().filter(|c| c.coexisting()).count();
     println!(

@@ -32,9 +32,10 @@ FLAGS=${FLAGS:-}
 mkdir -p "$DIR"
 
 if [ "${1:-}" = merge ]; then
+    # FLAGS is a list of words (SC2086: split on purpose).
+    # shellcheck disable=SC2086
     case $JOB in
         diagram) cat "$DIR"/tile-*.csv > "$DIR/$JOB.csv" ;;
-        # shellcheck disable=SC2086
         basins) "$STICKSLIP" basins $FLAGS --merge "$DIR"/tile-*.csv > "$DIR/$JOB.csv" ;;
         map) exec "$STICKSLIP" map merge "$DIR"/tile-*.csv --out "$DIR/$JOB.csv" ;;
         *) echo "unknown JOB $JOB" >&2; exit 2 ;;
@@ -47,12 +48,10 @@ I=$SLURM_ARRAY_TASK_ID
 N=${SLURM_ARRAY_TASK_COUNT:?}
 export RAYON_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}
 OUT="$DIR/tile-$(printf %05d "$I").csv"
+# shellcheck disable=SC2086
 case $JOB in
-    # shellcheck disable=SC2086
     diagram) "$STICKSLIP" diagram $FLAGS --tile "$I/$N" --out "$OUT" ;;
-    # shellcheck disable=SC2086
     basins) "$STICKSLIP" basins $FLAGS --tile "$I/$N" --out "$OUT" ;;
-    # shellcheck disable=SC2086
     map) "$STICKSLIP" map $FLAGS --lyapunov --tile "$I/$N" --out "$OUT" ;;
     *) echo "unknown JOB $JOB" >&2; exit 2 ;;
 esac

@@ -95,7 +95,6 @@ fn warm_start_on_the_same_orbit_adds_nothing() {
 /// first, and the tile of one row equals the row of the whole map.
 #[test]
 fn a_row_reports_coexisting_attractors() {
-    use std::sync::atomic::AtomicUsize;
     use stickslip::analysis::{design_rows, DesignAxis};
     use stickslip::model::{MachineParam, ParamName};
     let mut p = Params {
@@ -125,8 +124,7 @@ fn a_row_reports_coexisting_attractors() {
         impact: m.impact,
         ..AnalysisOptions::default()
     };
-    let done = AtomicUsize::new(0);
-    let cells = design_rows(&m, (&x, &y), 0..1, &opts, &done).unwrap();
+    let cells = design_rows(&m, (&x, &y), 0..1, &opts).unwrap();
     assert_eq!(cells.len(), 2);
     assert!(!cells[0].coexisting(), "{:?}", cells[0].merits);
     let c = &cells[1];
@@ -136,6 +134,6 @@ fn a_row_reports_coexisting_attractors() {
     assert_eq!(c.merits[1].start, MeritStart::Neighbour);
     assert_eq!(c.merits[1].class, MeritClass::NoImpacts);
     assert_eq!(c.merits[1].delivered_power, 0.0);
-    let both = design_rows(&m, (&x, &y), 0..2, &opts, &done).unwrap();
+    let both = design_rows(&m, (&x, &y), 0..2, &opts).unwrap();
     assert_eq!(both[..2], cells[..]);
 }

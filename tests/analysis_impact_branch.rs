@@ -7,8 +7,8 @@
 
 use stickslip::analysis::{
     attractor_orbit_for, continue_impact_orbit, continue_slip_cycle, find_impact_orbit,
-    impact_regime, slip_cycle, switch_at_doublings, AnalysisOptions, BranchEnd, ImpactBranch,
-    ImpactBranchPoint, ImpactOrbit, ImpactRegime, ImpactSpecialPoint, SpecialKind,
+    impact_regime, slip_cycle, switch_at_doublings, AnalysisOptions, Branch, BranchEnd,
+    BranchPoint, ImpactOrbit, ImpactRegime, SpecialKind, SpecialPoint,
 };
 use stickslip::model::{Machine, MachineParam, ParamName, Params, State};
 use stickslip::sim::effects::{ImpactLaw, Impacting};
@@ -30,7 +30,7 @@ fn impact_branch(
     k: usize,
     range: (f64, f64),
     steps: usize,
-) -> (ImpactOrbit, ImpactBranch, Machine, AnalysisOptions) {
+) -> (ImpactOrbit, Branch, Machine, AnalysisOptions) {
     let p = Params::paper(1.5, 0.4);
     let opts = AnalysisOptions {
         impact: Some(law),
@@ -47,13 +47,13 @@ fn impact_branch(
 
 /// The period-1 orbit the machine settles to at mu 0.4, and its branch
 /// in mu over [0.1, 0.7].
-fn branch() -> (ImpactOrbit, ImpactBranch) {
+fn branch() -> (ImpactOrbit, Branch) {
     let (orbit, b, _, _) = impact_branch(law(), 1, (0.1, 0.7), 300);
     (orbit, b)
 }
 
 /// The cycle without impacts the machine `p` settles to, continued in mu.
-fn smooth_branch(p: Params, range: (f64, f64), steps: usize) -> ImpactBranch {
+fn smooth_branch(p: Params, range: (f64, f64), steps: usize) -> Branch {
     let orbit = attractor_orbit_for(&p, &AnalysisOptions::default()).unwrap();
     let m = Machine::new(p, None);
     continue_slip_cycle(&m, &orbit, MU, range, steps, &AnalysisOptions::default()).unwrap()
@@ -168,14 +168,14 @@ fn period_one_branch_in_mu_has_its_neimark_sacker_point_and_grazings() {
 }
 
 /// The special points of `kind` on the branch: exactly one.
-fn the_one(b: &ImpactBranch, kind: SpecialKind) -> Vec<&ImpactSpecialPoint> {
+fn the_one(b: &Branch, kind: SpecialKind) -> Vec<&SpecialPoint> {
     let found: Vec<_> = b.specials.iter().filter(|s| s.kind == kind).collect();
     assert_eq!(found.len(), 1, "{:#?}", b.specials);
     found
 }
 
 /// The distance of the nearest multiplier from -1.
-fn off_minus_one(s: &ImpactSpecialPoint) -> f64 {
+fn off_minus_one(s: &SpecialPoint) -> f64 {
     s.multipliers
         .iter()
         .map(|m| (m.re + 1.0).hypot(m.im))
@@ -183,7 +183,7 @@ fn off_minus_one(s: &ImpactSpecialPoint) -> f64 {
 }
 
 /// The most negative real multiplier of a point.
-fn most_negative(p: &ImpactBranchPoint) -> f64 {
+fn most_negative(p: &BranchPoint) -> f64 {
     p.multipliers
         .iter()
         .filter(|m| m.im.abs() < 1e-9)

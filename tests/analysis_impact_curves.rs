@@ -273,8 +273,7 @@ fn the_map_class_changes_across_the_grazing_curve() {
         count: 1,
     };
     let m = Machine::new(Params::paper(1.5, 0.44), Some(law()));
-    let done = std::sync::atomic::AtomicUsize::new(0);
-    let row = design_rows(&m, (&x, &y), 0..1, &opts(), &done).unwrap();
+    let row = design_rows(&m, (&x, &y), 0..1, &opts()).unwrap();
     assert_eq!(row.len(), 25);
     // Leave the curve's polyline tolerance either side.
     let (below, above): (Vec<_>, Vec<_>) = row

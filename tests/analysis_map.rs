@@ -2,7 +2,7 @@
 
 use stickslip::analysis::{
     refined_map, refined_map_levels, regime_map, regime_map_rows, AnalysisError, AnalysisOptions,
-    MapCell, MapExtent, MapStrategy, Progress, MAX_MAP_CELLS,
+    JobContext, MapCell, MapExtent, MapStrategy, MAX_MAP_CELLS,
 };
 use stickslip::model::Params;
 
@@ -15,7 +15,7 @@ fn grid(n: usize) -> MapExtent {
 }
 
 fn brute(p: &Params, g: &MapExtent) -> Vec<MapCell> {
-    regime_map(p, g, &AnalysisOptions::default(), &Progress::default()).unwrap()
+    regime_map(p, g, &AnalysisOptions::default()).unwrap()
 }
 
 fn refined(
@@ -30,7 +30,6 @@ fn refined(
         0..g.mu.2,
         &AnalysisOptions::default(),
         MapStrategy { adaptive, warm },
-        &Progress::default(),
     )
     .unwrap()
 }
@@ -85,11 +84,8 @@ fn coarse_then_fine_converges_to_brute_force() {
         warm: true,
     };
     let opts = AnalysisOptions::default();
-    let progress = Progress::default();
-    let last = refined_map_levels(&p, &g, 0..40, &opts, strategy, &progress, &mut |l| {
-        pictures.push(l)
-    })
-    .unwrap();
+    let last =
+        refined_map_levels(&p, &g, 0..40, &opts, strategy, &mut |l| pictures.push(l)).unwrap();
     assert!(pictures.len() >= 3, "{} pictures", pictures.len());
     let share = |m: &stickslip::analysis::MapResult| {
         m.computed.iter().filter(|c| **c).count() as f64 / m.cells.len() as f64
@@ -157,16 +153,7 @@ fn tile_rows_equal_the_whole_map() {
     let whole = brute(&p, &g);
     let mut joined = Vec::new();
     for rows in [0..2, 2..5, 5..7] {
-        joined.extend(
-            regime_map_rows(
-                &p,
-                &g,
-                rows,
-                &AnalysisOptions::default(),
-                &Progress::default(),
-            )
-            .unwrap(),
-        );
+        joined.extend(regime_map_rows(&p, &g, rows, &AnalysisOptions::default()).unwrap());
     }
     assert_eq!(joined, whole);
 }
@@ -185,7 +172,7 @@ fn refined_map_bad_input() {
     let bad_rows = [0..0, 3..2, 5..9];
     for rows in bad_rows {
         assert!(matches!(
-            refined_map(&p, &g, rows, &opts, s, &Progress::default()),
+            refined_map(&p, &g, rows, &opts, s),
             Err(AnalysisError::Setting { .. })
         ));
     }
@@ -195,26 +182,27 @@ fn refined_map_bad_input() {
     };
     const { assert!(MAX_MAP_CELLS < 100_000 * 100_000) };
     assert!(matches!(
-        refined_map(&p, &huge, 0..100_000, &opts, s, &Progress::default()),
+        refined_map(&p, &huge, 0..100_000, &opts, s),
         Err(AnalysisError::Setting { .. })
     ));
     assert!(matches!(
-        regime_map(&p, &huge, &opts, &Progress::default()),
+        regime_map(&p, &huge, &opts),
         Err(AnalysisError::Setting { .. })
     ));
-    let progress = Progress::default();
-    progress
-        .cancel
-        .store(true, std::sync::atomic::Ordering::Relaxed);
+    let cancelled = AnalysisOptions {
+        cancel: JobContext::new(),
+        ..AnalysisOptions::default()
+    };
+    cancelled.cancel.cancel();
     assert!(matches!(
-        refined_map(&p, &g, 0..8, &opts, s, &progress),
+        refined_map(&p, &g, 0..8, &cancelled, s),
         Err(AnalysisError::Cancelled)
     ));
     let nan = MapExtent {
         v: (f64::NAN, 2.0, 4),
         mu: (0.1, 1.0, 4),
     };
-    assert!(refined_map(&p, &nan, 0..4, &opts, s, &Progress::default()).is_err());
+    assert!(refined_map(&p, &nan, 0..4, &opts, s).is_err());
 }
 
 /// Coexisting attractors are reported by the warm-started map, not hidden

@@ -7,7 +7,7 @@
 //! so a cell between two corners on different orbits, started from both,
 //! finds both.
 
-use stickslip::analysis::{refined_map, AnalysisOptions, MapExtent, MapStrategy, Progress, Regime};
+use stickslip::analysis::{refined_map, AnalysisOptions, MapExtent, MapStrategy, Regime};
 use stickslip::model::{ImpactLaw, Params};
 
 fn coexisting(strategy: MapStrategy) -> Vec<String> {
@@ -25,15 +25,7 @@ fn coexisting(strategy: MapStrategy) -> Vec<String> {
         v: (1.5, 1.5, 1),
         mu: (0.47, 0.53, 17),
     };
-    let map = refined_map(
-        &Params::default(),
-        &grid,
-        0..17,
-        &opts,
-        strategy,
-        &Progress::default(),
-    )
-    .unwrap();
+    let map = refined_map(&Params::default(), &grid, 0..17, &opts, strategy).unwrap();
     map.cells
         .iter()
         .filter(|c| c.regime == Regime::Other && c.detail.starts_with("coexisting: "))

@@ -127,22 +127,21 @@ fn period_matches_long_simulation() {
 #[test]
 fn continuation_detects_sliding_bifurcation() {
     let p = Params::paper(2.0, 0.3);
-    let o = attractor_orbit_for(&p, &opts()).unwrap();
-    let (branch, special) =
-        continue_cycles(&p, ParamName::Mu, o.x0, o.period, 1.0, 20, &opts()).unwrap();
+    let scan =
+        stickslip::analysis::studies::spectrum::doubling_scan(&p, ParamName::Mu, 1.0, 20, &opts())
+            .unwrap();
+    let branch = &scan.branch;
     assert!(branch.len() > 3);
     let gs = gs_curve(&p, &opts()).unwrap();
     let mu_gs = gs_mu(&gs, 2.0).unwrap();
-    let hit = special.iter().find_map(|s| match s {
-        SpecialPoint::Sliding { index, .. } => Some(*index),
-        _ => None,
-    });
     let lams: Vec<(f64, usize)> = branch
         .iter()
         .map(|b| (b.lambda, b.segments.len()))
         .collect();
-    let k = hit.unwrap_or_else(|| panic!("no segment change along the branch {lams:?}"));
-    let (lo, hi) = (branch[k - 1].lambda, branch[k].lambda);
+    let [lo, hi] = *scan
+        .sliding
+        .first()
+        .unwrap_or_else(|| panic!("no segment change along the branch {lams:?}"));
     assert!(
         lo.min(hi) <= mu_gs * 1.001 && lo.max(hi) >= mu_gs * 0.999,
         "GS {mu_gs} not in [{lo}, {hi}]"

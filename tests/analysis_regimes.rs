@@ -54,7 +54,7 @@ fn map_agrees_with_curves() {
         v: (0.1, 2.6, 11),
         mu: (0.05, 1.1, 8),
     };
-    let cells = regime_map(&p, &grid, &opts, &Progress::default()).unwrap();
+    let cells = regime_map(&p, &grid, &opts).unwrap();
     let (dv, dm) = (0.25, 0.15);
     let near = |v: f64, mu: f64| {
         curves.iter().any(|c| {
@@ -118,23 +118,24 @@ fn map_agrees_with_curves() {
 #[test]
 fn map_cancel_and_bad_input() {
     let p = Params::default();
-    let progress = Progress::default();
-    progress
-        .cancel
-        .store(true, std::sync::atomic::Ordering::Relaxed);
+    let cancelled = AnalysisOptions {
+        cancel: JobContext::new(),
+        ..AnalysisOptions::default()
+    };
+    cancelled.cancel.cancel();
     let grid = MapExtent {
         v: (0.1, 2.0, 4),
         mu: (0.1, 1.0, 4),
     };
     assert!(matches!(
-        regime_map(&p, &grid, &AnalysisOptions::default(), &progress),
+        regime_map(&p, &grid, &cancelled),
         Err(AnalysisError::Cancelled)
     ));
     let bad = MapExtent {
         v: (f64::NAN, 2.0, 4),
         mu: (0.1, 1.0, 0),
     };
-    assert!(regime_map(&p, &bad, &AnalysisOptions::default(), &Progress::default()).is_err());
+    assert!(regime_map(&p, &bad, &AnalysisOptions::default()).is_err());
     assert!(classify(&Params::paper(1.0, f64::NAN), &AnalysisOptions::default()).is_err());
 }
 

@@ -4,7 +4,7 @@
 
 use std::time::{Duration, Instant};
 
-use stickslip::analysis::{AnalysisOptions, Cancel};
+use stickslip::analysis::{AnalysisOptions, JobContext};
 use stickslip::app::analysis::Analysis;
 use stickslip::model::Params;
 use stickslip::scene::MapExtent;
@@ -21,7 +21,7 @@ fn slow() -> Analysis {
 
 /// Waits (at most a minute, so a broken build fails instead of hanging)
 /// until `token` has counted `n` checks.
-fn wait_checks(token: &Cancel, n: u64) {
+fn wait_checks(token: &JobContext, n: u64) {
     let start = Instant::now();
     while token.checks().0 < n {
         assert!(

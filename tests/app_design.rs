@@ -11,6 +11,8 @@ use std::time::{Duration, Instant};
 
 #[path = "app_common/mod.rs"]
 mod app_common;
+#[path = "cli_common/mod.rs"]
+mod cli_common;
 
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
@@ -219,4 +221,51 @@ fn design_view_matches_its_snapshot() {
         .threshold(0.6)
         .max_failed_pixels(400);
     h.snapshot_options("design-panel", &options);
+}
+
+/// The design view and `stickslip design --json` over the same 4 x 4 grid
+/// of the same machine pick the same best cell: the analysis'
+/// [`best_cell`](stickslip::analysis::best_cell) (the largest power on a
+/// stable attractor, any attractor of a cell), and the view's status line
+/// names its power as the CLI's JSON does.
+#[test]
+fn design_view_and_cli_pick_the_same_best_cell() {
+    let mut h = harness(scene());
+    small(&mut h.state_mut().panels.design);
+    h.run_steps(1);
+    h.get_by_label("Run design map").click();
+    finish(&mut h);
+    let d = &h.state().panels.design;
+    assert!(d.error.is_none(), "{:?}", d.error);
+    let shown = d.marks.best.expect("the view marks a best cell");
+    let args = [
+        "design",
+        "--x",
+        "gap",
+        "0.04:0.06:4",
+        "--y",
+        "gamma",
+        "0.6:0.8:4",
+        "--v",
+        "1",
+        "--mu",
+        "0.3",
+        "--impact-gap",
+        "0.03",
+        "--restitution",
+        "0.5",
+        "--json",
+    ];
+    let (code, out, err) = cli_common::run(&args);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    let best = &doc["best"];
+    let at = [best["x"].as_f64(), best["y"].as_f64()];
+    assert_eq!(
+        at,
+        [Some(shown[0]), Some(shown[1])],
+        "CLI {best} vs view {shown:?}"
+    );
+    let power = best["merit"]["delivered_power"].as_f64().expect("a power");
+    h.get_by_label_contains(&format!("best stable cell {power:.4} W"));
 }

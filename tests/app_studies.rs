@@ -8,6 +8,8 @@ use std::time::Duration;
 
 #[path = "app_common/mod.rs"]
 mod app_common;
+#[path = "cli_common/mod.rs"]
+mod cli_common;
 
 use egui_kittest::kittest::Queryable;
 use egui_kittest::{Harness, SnapshotOptions, SnapshotResults};
@@ -294,4 +296,28 @@ fn phase3d_view_matches_its_snapshots() {
     );
     results.add(h.try_snapshot_options("phase3d-turned", &options));
     results.unwrap();
+}
+
+/// At a stable equilibrium (the point-i scene: the paper's point I,
+/// v 2.5, mu 0.2) the Studies tab and `stickslip study modes` refuse
+/// alike: the analysis' guard
+/// ([`Study::run`](stickslip::analysis::studies::Study::run)) says there
+/// is no oscillation at steady state, in the same words, and the CLI
+/// exits with 2.
+#[test]
+fn studies_tab_and_cli_refuse_a_stable_equilibrium_alike() {
+    let mut h = harness(app("point-i"));
+    h.state_mut().panels.studies.kind = StudyKind::Modes;
+    h.run_steps(2);
+    run_from_panel(&mut h);
+    let s = &h.state().panels.studies;
+    let line = s.error_line().expect("the tab refuses");
+    assert!(line.contains("no oscillation at steady state"), "{line}");
+    assert!(s.outcome().is_none());
+    let (code, _, err) = cli_common::run(&["study", "modes", "--v", "2.5", "--mu", "0.2"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains(&line),
+        "the CLI says `{err}`, the tab `{line}`"
+    );
 }

@@ -696,3 +696,77 @@ fn impact_scenes_show_what_they_say() {
         assert!((w[k] / w[k - 1] - 0.2).abs() < 0.03, "{w:?}");
     }
 }
+
+/// Stops the run once it has seen `nth` events that `pick` picks.
+struct StopAt {
+    pick: fn(&Event) -> bool,
+    nth: usize,
+    seen: Vec<Event>,
+}
+
+impl Observer for StopAt {
+    fn event(&mut self, e: &Event) {
+        if (self.pick)(e) {
+            self.seen.push(*e);
+        }
+    }
+    fn control(&self) -> std::ops::ControlFlow<()> {
+        if self.seen.len() >= self.nth {
+            std::ops::ControlFlow::Break(())
+        } else {
+            std::ops::ControlFlow::Continue(())
+        }
+    }
+}
+
+/// An observer's `Break` ends the run at the event: on a section, where a
+/// run to the crossing's time ends, bit for bit; after an impact, at the
+/// state after it, the one before it as a run to the impact's time leaves
+/// it (so no run needs to be cut in chunks, cloned and run again).
+#[test]
+fn an_observer_stops_the_run_at_an_event() {
+    use stickslip::sim::{Section, Stop};
+    let p = Params::paper(1.0, 0.3);
+    let l = law(PAPER_GAP, 0.5);
+    let x0 = default_initial_state(p.v);
+    let c = SimConfig {
+        section: Some(Section::body_velocity_rising()),
+        output_dt: Some(1e-3),
+        ..cfg(1e-9, Method::Dp5)
+    };
+    let mut a = impacting(p, l, x0, c);
+    let mut on_section = StopAt {
+        pick: |e| e.kind == EventKind::Section,
+        nth: 3,
+        seen: Vec::new(),
+    };
+    a.advance_to(100.0, &mut on_section).unwrap();
+    assert_eq!(a.stop(), Stop::AtEvent);
+    let ts = on_section.seen[2].t;
+    assert_eq!(a.t(), ts);
+    let mut b = impacting(p, l, x0, c);
+    b.advance_to(ts, &mut ()).unwrap();
+    assert_eq!(a.full_state(), b.full_state());
+    assert_eq!(b.stop(), Stop::No);
+
+    let mut a = impacting(p, l, x0, c);
+    let mut on_impact = StopAt {
+        pick: |e| e.kind.impact().is_some(),
+        nth: 4,
+        seen: Vec::new(),
+    };
+    a.advance_to(100.0, &mut on_impact).unwrap();
+    assert_eq!(on_impact.seen.len(), 4, "{:?}", on_impact.seen);
+    let hit = on_impact.seen[3];
+    let Stop::AfterSwitch { t, mode, y } = a.stop() else {
+        panic!("not stopped at the impact: {:?}", a.stop());
+    };
+    assert_eq!((t, a.t(), a.state()), (hit.t, hit.t, hit.x));
+    let mut b = impacting(p, l, x0, c);
+    b.advance_to(t, &mut ()).unwrap();
+    assert_eq!((b.full_state(), b.mode()), (&y, mode));
+    // The run goes on from the stop as it would have without it.
+    a.advance_to(2.0 * t, &mut ()).unwrap();
+    b.advance_to(2.0 * t, &mut ()).unwrap();
+    assert_eq!(a.full_state(), b.full_state());
+}

@@ -19,6 +19,10 @@ pub enum AnalysisError {
     /// Bad analysis settings (grid, options).
     #[error("bad setting `{name}`: {why}")]
     Setting { name: &'static str, why: String },
+    /// A broken invariant of the analysis itself (a bug, not the input's
+    /// fault): the run failed.
+    #[error("internal error: {0}")]
+    Internal(String),
     /// The caller asked a long computation to stop.
     #[error("cancelled")]
     Cancelled,

@@ -13,6 +13,7 @@
 //! below, the folders' own paths only for `figures` and `studies`.
 
 mod attractors;
+mod continuation;
 mod curves;
 mod design;
 mod equilibria;
@@ -20,6 +21,7 @@ mod error;
 pub mod figures;
 mod impact;
 mod impact_curves;
+mod job;
 mod maps;
 mod options;
 mod orbits;
@@ -36,9 +38,17 @@ pub use attractors::{
 pub use attractors::{
     diagram, diagram_each, lyapunov_spectrum, period_of, validate_diagram, ColumnClass,
     DiagramColumn, DiagramSpec, Direction, Exponent, LyapunovSettings, LyapunovSpectrum,
-    RunningEstimate, SectionKind, SectionPoint,
+    RunningEstimate, SectionCoord, SectionKind, SectionPoint,
 };
-pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
+pub use continuation::{
+    Branch, BranchEnd, BranchPoint, Measure as BranchMeasure, SpecialKind, SpecialPoint, CURVE_TOL,
+    MAX_BRANCH_STEPS,
+};
+pub use curves::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve};
+pub use design::{
+    best_cell, class_text, design_curve_starts, design_marks, design_plane, BestCell, ClassKey,
+    DesignMarks, DesignPixel,
+};
 pub use design::{
     design_csv, design_header, design_machine, design_rows, gap_sweep, grazing_gap, margins,
     maximize, merit_at, optimize_power, validate_design, DesignAxis, DesignCell, Evaluated,
@@ -50,24 +60,22 @@ pub use equilibria::{
 };
 pub use error::{step_budget_text, AnalysisError, STIFF_BUDGET_RATE};
 pub use impact::{
-    classify_impacting, continue_impact_orbit, find_impact_orbit, impact_class, impact_regime,
-    BranchEnd, ImpactBranch, ImpactBranchPoint, ImpactOrbit, ImpactRegime, ImpactSpecialPoint,
-    SpecialKind, MAX_WINDOWS,
+    branch_start, classify_impacting, continue_impact_orbit, find_impact_orbit, impact_class,
+    impact_regime, BranchStart, ImpactOrbit, ImpactRegime, MAX_WINDOWS,
 };
-pub use impact::{continue_slip_cycle, switch_at_doublings, SwitchedBranch};
+pub use impact::{switch_at_doublings, SwitchedBranch};
 pub use impact_curves::{
     curve_set, impact_curve_details, impact_curves, plane_impact_curves, CurvePlane, CurveWindow,
     ImpactCurve, PlaneStart,
 };
+pub use job::JobContext;
 pub use maps::{
-    cell_basin_spec, classify, coexisting_cells, grid_value, grid_values, map_csv, map_header,
-    map_lambda1, map_lyapunov_settings, refined_map, refined_map_levels, regime_map,
-    regime_map_rows, MapCell, MapClass, MapExtent, MapLevel, MapResult, MapStrategy, Progress,
+    cell_basin_spec, classify, coexisting_cells, fig3_labels_on, grid_value, grid_values, map_csv,
+    map_header, map_lambda1, map_lyapunov_settings, refined_map, refined_map_levels, regime_map,
+    regime_map_rows, MapCell, MapClass, MapExtent, MapLevel, MapResult, MapStrategy, FIG3_LABELS,
     MAX_MAP_CELLS,
 };
-pub use options::{AnalysisOptions, Cancel};
-pub use orbits::{
-    continue_cycles, find_orbit, slip_cycle, BranchPoint, PeriodicOrbit, SlipCycle, SpecialPoint,
-};
+pub use options::AnalysisOptions;
+pub use orbits::{continue_slip_cycle, find_orbit, slip_cycle, PeriodicOrbit, SlipCycle};
 pub use regimes::{attractor_orbit_for, cycle_regime};
 pub use types::{Classification, Curve, CurveKind, Regime};

@@ -14,7 +14,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
 use crate::analysis::{
-    self, AnalysisError, AnalysisOptions, Cancel, Classification, Curve, MapCell, MapExtent,
+    self, AnalysisError, AnalysisOptions, Classification, Curve, JobContext, MapCell, MapExtent,
     MapLevel, MapStrategy,
 };
 use crate::model::Params;
@@ -260,7 +260,7 @@ impl Analysis {
 
     /// The stop token of the newest classification request (its check
     /// counter shows how much work ran after a cancel).
-    pub fn classify_token(&self) -> Cancel {
+    pub fn classify_token(&self) -> JobContext {
         self.classify.cancel_token()
     }
 
@@ -288,7 +288,7 @@ fn map_job(
         return Some(Ok(m));
     }
     let opts = AnalysisOptions {
-        cancel: job.cancel.clone(),
+        cancel: job.context.clone(),
         impact,
         ..AnalysisOptions::default()
     };
@@ -323,15 +323,7 @@ fn map_job(
         }
     };
     let rows = 0..extent.mu.2;
-    let map = analysis::refined_map_levels(
-        &p,
-        &extent,
-        rows,
-        &opts,
-        strategy,
-        &job.progress,
-        &mut on_level,
-    );
+    let map = analysis::refined_map_levels(&p, &extent, rows, &opts, strategy, &mut on_level);
     let map = match map {
         Ok(m) => m,
         Err(AnalysisError::Cancelled) => return None,
@@ -363,7 +355,7 @@ fn classify_job(
     job: &Job,
 ) -> Option<ClassifyResult> {
     let opts = AnalysisOptions {
-        cancel: job.cancel.clone(),
+        cancel: job.context.clone(),
         impact,
         ..opts.clone()
     };

@@ -8,30 +8,36 @@
 //! newest request is dropped, so dragging a slider never queues work. The
 //! thread is named, and dropping the worker cancels and joins it.
 
-use std::sync::atomic::Ordering;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
-use std::sync::Arc;
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use crate::analysis::{Cancel, Progress};
+use crate::analysis::{AnalysisOptions, JobContext};
 
-/// What the job function gets beside its request: cancellation and
-/// progress (shared with the UI, which shows `done / total`).
+/// What the job function gets beside its request: its number and its
+/// job context (stop request and progress, shared with the UI, which
+/// shows `done / total`).
 pub struct Job {
     /// The request's number (see [`Worker::request`]).
     pub generation: u64,
-    /// Set `total` and count `done`; stop soon after `cancel` is set.
-    pub progress: Arc<Progress>,
-    /// The same stop request as a token an analysis checks as it goes
-    /// (put it in [`AnalysisOptions::cancel`](crate::analysis::AnalysisOptions)).
-    pub cancel: Cancel,
+    /// The request's context: an analysis run with it (see
+    /// [`Job::options`]) stops soon after a newer request and reports
+    /// its progress to the UI.
+    pub context: JobContext,
 }
 
 impl Job {
     /// Whether a newer request (or dropping the worker) cancelled this one.
     pub fn cancelled(&self) -> bool {
-        self.cancel.is_cancelled() || self.progress.cancel.load(Ordering::Relaxed)
+        self.context.is_cancelled()
+    }
+
+    /// The default analysis options in this job's context.
+    pub fn options(&self) -> AnalysisOptions {
+        AnalysisOptions {
+            cancel: self.context.clone(),
+            ..AnalysisOptions::default()
+        }
     }
 }
 
@@ -45,8 +51,7 @@ pub struct Reply<T> {
 struct Request<Q> {
     generation: u64,
     input: Q,
-    progress: Arc<Progress>,
-    cancel: Cancel,
+    context: JobContext,
 }
 
 /// Handle to one latest-request-wins background thread.
@@ -58,10 +63,8 @@ pub struct Worker<Q, T> {
     rx: Receiver<Reply<T>>,
     handle: Option<JoinHandle<()>>,
     generation: u64,
-    /// The newest request's progress (also its cancel flag).
-    progress: Arc<Progress>,
-    /// The newest request's stop token.
-    cancel: Cancel,
+    /// The newest request's context (stop request and progress).
+    context: JobContext,
     pending: bool,
     latest: Option<Reply<T>>,
     /// The thread could not start: every request is refused with this.
@@ -82,8 +85,7 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
                 while let Some(r) = newest(&req_rx) {
                     let ctx = Job {
                         generation: r.generation,
-                        progress: r.progress,
-                        cancel: r.cancel,
+                        context: r.context,
                     };
                     if ctx.cancelled() {
                         continue;
@@ -108,8 +110,7 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
             rx,
             handle,
             generation: 0,
-            progress: Arc::new(Progress::default()),
-            cancel: Cancel::new(),
+            context: JobContext::new(),
             pending: false,
             latest: None,
             spawn_error,
@@ -121,8 +122,7 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
     pub fn request(&mut self, input: Q) -> Result<u64, String> {
         self.stop_running();
         self.generation += 1;
-        self.progress = Arc::new(Progress::default());
-        self.cancel = Cancel::new();
+        self.context = JobContext::new();
         let Some(tx) = &self.tx else {
             return Err(self
                 .spawn_error
@@ -132,8 +132,7 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
         let req = Request {
             generation: self.generation,
             input,
-            progress: self.progress.clone(),
-            cancel: self.cancel.clone(),
+            context: self.context.clone(),
         };
         self.pending = tx.send(req).is_ok();
         if self.pending {
@@ -151,14 +150,13 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
     }
 
     fn stop_running(&self) {
-        self.progress.cancel.store(true, Ordering::Relaxed);
-        self.cancel.cancel();
+        self.context.cancel();
     }
 
-    /// The newest request's stop token (its check counter tells how much
+    /// The newest request's context (its check counter tells how much
     /// work the job did after a cancel).
-    pub fn cancel_token(&self) -> Cancel {
-        self.cancel.clone()
+    pub fn cancel_token(&self) -> JobContext {
+        self.context.clone()
     }
 
     /// Takes in finished replies without blocking; true when the newest
@@ -223,17 +221,13 @@ impl<Q: Send + 'static, T: Send + 'static> Worker<Q, T> {
 
     /// (done, total) of the newest request, as its job reported.
     pub fn progress(&self) -> (usize, usize) {
-        (
-            self.progress.done.load(Ordering::Relaxed),
-            self.progress.total.load(Ordering::Relaxed),
-        )
+        self.context.progress()
     }
 }
 
 impl<Q, T> Drop for Worker<Q, T> {
     fn drop(&mut self) {
-        self.progress.cancel.store(true, Ordering::Relaxed);
-        self.cancel.cancel();
+        self.context.cancel();
         self.tx = None;
         if let Some(h) = self.handle.take() {
             let _ = h.join();
@@ -259,7 +253,7 @@ mod tests {
     /// reply is kept and the stale ones are never started.
     #[test]
     fn only_the_newest_request_is_served() {
-        let started = Arc::new(std::sync::Mutex::new(Vec::new()));
+        let started = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
         let seen = started.clone();
         let mut w: Worker<u32, u32> = Worker::spawn("test-worker", move |q, job| {
             seen.lock().ok()?.push(q);

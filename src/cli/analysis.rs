@@ -6,7 +6,7 @@ use clap::Subcommand;
 use num_complex::Complex64;
 use serde::Serialize;
 
-use crate::analysis::{self, AnalysisError, AnalysisOptions, Criticality};
+use crate::analysis::{self, AnalysisOptions, Criticality};
 use crate::analysis::{PeriodicOrbit, Regime};
 use crate::model::{Segments, State};
 use crate::table::{csv_text, num, opt, Shown};
@@ -80,10 +80,6 @@ pub enum AnalysisCommand {
     /// v,mu,regime,period,min_y,stick_fraction,detail (+ computed when adaptive);
     /// `map merge` joins tiles.
     Map(Box<super::map::MapArgs>),
-}
-
-fn cli_err(e: AnalysisError) -> CliError {
-    e.into()
 }
 
 fn print_json(v: &impl Serialize) -> Result<(), CliError> {
@@ -176,14 +172,12 @@ struct OrbitJson<'a> {
     detail: &'a str,
 }
 
-use super::map::LABELS;
-
 pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
     let opts = AnalysisOptions::default();
     match cmd {
         AnalysisCommand::Equilibrium { params, json } => {
             let p = params.params()?;
-            let eq = analysis::equilibrium(&p).map_err(cli_err)?;
+            let eq = analysis::equilibrium(&p).map_err(CliError::from)?;
             if json {
                 print_json(&EquilibriumJson {
                     position: eq.x,
@@ -238,7 +232,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                         .into(),
                 ));
             }
-            let o = analysis::attractor_orbit_for(&p, &opts).map_err(cli_err)?;
+            let o = analysis::attractor_orbit_for(&p, &opts).map_err(CliError::from)?;
             let (regime, detail) = analysis::cycle_regime(&o);
             if json {
                 print_json(&OrbitJson {
@@ -275,7 +269,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 ..opts
             };
             let c = analysis::classify(&p, &opts)
-                .map_err(|e| cli_err(e.over_budget(&p, "the classification")))?;
+                .map_err(|e| CliError::from(e.over_budget(&p, "the classification")))?;
             if json {
                 print_json(&c)
             } else {
@@ -307,7 +301,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                 impact: law,
                 ..opts
             };
-            let curves = analysis::curve_set(&p, &opts).map_err(cli_err)?;
+            let curves = analysis::curve_set(&p, &opts).map_err(CliError::from)?;
             let csv = csv_text(
                 curves.iter().flat_map(|c| {
                     c.points.iter().map(|q| CurveRow {
@@ -326,7 +320,7 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                         &p,
                         &curves,
                         &[],
-                        &LABELS,
+                        &analysis::FIG3_LABELS,
                     )
                     .map_err(CliError::from)
                 })?;

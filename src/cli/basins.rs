@@ -8,14 +8,15 @@ use serde::Serialize;
 use crate::analysis::figures::palette;
 use crate::analysis::figures::panels::draw_cells;
 use crate::analysis::{
-    self, AnalysisError, AnalysisOptions, AttractorClass, BasinReport, BasinSpec, SectionKind,
-    SettleBudget, StartBox, StartOutcome, COORDS,
+    self, AnalysisError, AnalysisOptions, AttractorClass, BasinReport, BasinSpec, JobContext,
+    SectionKind, SettleBudget, StartBox, StartOutcome, COORDS,
 };
 use crate::model::{Machine, State};
 use crate::table::{csv_text, num, Shown};
 
 use super::map::parse_tile;
 use super::output::{print, write_file, write_whole};
+use super::progress::Meter;
 use super::{CliError, ImpactArgs, ParamArgs};
 
 /// Runs K seeded starts from a box around the equilibrium to their
@@ -101,13 +102,6 @@ fn parse_slice(s: &str) -> Result<(usize, usize), CliError> {
     }
 }
 
-fn flag_error(e: AnalysisError) -> CliError {
-    match e {
-        AnalysisError::Setting { name, why } => CliError::Usage(format!("--{name}: {why}")),
-        other => other.into(),
-    }
-}
-
 /// One CSV row.
 #[derive(Serialize, Default)]
 struct Row {
@@ -140,14 +134,8 @@ fn tile_range(k: usize, (i, n): (usize, usize)) -> std::ops::Range<usize> {
     start..start + q + usize::from(i <= r)
 }
 
-fn progress(done: usize, total: usize) {
-    if total >= 20 && (done % (total / 20).max(1) == 0 || done == total) {
-        eprint!("\rbasins: {done}/{total} starts");
-        if done == total {
-            eprintln!();
-        }
-    }
-}
+/// The starts' progress, shown for runs of 20 starts or more.
+const METER: Meter = Meter::new("basins", "starts").at_least(20);
 
 pub fn run(args: &BasinsArgs) -> Result<(), CliError> {
     let machine = Machine::new(args.params.params()?, args.impact.law()?);
@@ -167,7 +155,7 @@ pub fn run(args: &BasinsArgs) -> Result<(), CliError> {
         },
         lyapunov_time: args.lyapunov_time,
     };
-    let start_box = analysis::validate_basins(&machine, &spec).map_err(flag_error)?;
+    let start_box = analysis::validate_basins(&machine, &spec).map_err(CliError::from)?;
     if !(args.lyapunov_time.is_finite() && (1.0..=1e5).contains(&args.lyapunov_time)) {
         return Err(CliError::Usage(format!(
             "--lyapunov-time must lie in [1, 1e5] s, got {}",
@@ -187,7 +175,10 @@ pub fn run(args: &BasinsArgs) -> Result<(), CliError> {
         None => None,
     };
     let fingerprint = format!("# settings {machine:?} {spec:?}");
-    let opts = AnalysisOptions::default();
+    let opts = AnalysisOptions {
+        cancel: JobContext::new(),
+        ..AnalysisOptions::default()
+    };
     let outcomes = if let Some(paths) = &args.merge {
         read_tiles(paths, &fingerprint, spec.starts)?
     } else {
@@ -200,8 +191,12 @@ pub fn run(args: &BasinsArgs) -> Result<(), CliError> {
                 spec.starts
             )));
         }
-        analysis::run_starts(&machine, &spec, &start_box, range, &opts, &progress)
-            .map_err(flag_error)?
+        METER
+            .run(&opts.cancel, || {
+                analysis::run_starts(&machine, &spec, &start_box, range, &opts)
+            })
+            .unwrap_or(Err(AnalysisError::Cancelled))
+            .map_err(CliError::from)?
     };
     if let (Some((i, n)), Some(out)) = (args.tile, &args.out) {
         let mut text = format!("# stickslip basins tile {i}/{n}\n{fingerprint}\n");
@@ -215,12 +210,16 @@ pub fn run(args: &BasinsArgs) -> Result<(), CliError> {
     let grid_states = slice.map(|s| start_box.slice(&machine, s, args.grid));
     if let Some(states) = &grid_states {
         eprintln!("basins: the slice, {} starts", states.len());
-        let found = analysis::run_states(&machine, &spec, states, spec.starts, &opts, &progress)
-            .map_err(flag_error)?;
+        let found = METER
+            .run(&opts.cancel, || {
+                analysis::run_states(&machine, &spec, states, spec.starts, &opts)
+            })
+            .unwrap_or(Err(AnalysisError::Cancelled))
+            .map_err(CliError::from)?;
         all.extend(found.into_iter().flatten());
     }
     let report = analysis::group_outcomes(&machine, &spec, start_box, &all, spec.starts, &opts)
-        .map_err(flag_error)?;
+        .map_err(CliError::from)?;
     eprint!("{}", summary(&spec, &report));
     let csv = csv_text(rows(&all[..spec.starts], &report), true);
     match &args.out {
@@ -401,19 +400,8 @@ fn draw_slice(
     let mut cells = Vec::with_capacity(states.len());
     let mut found_at = found.iter().zip(&r.assignment[first..]).peekable();
     let n = (states.len() as f64).sqrt().round() as usize;
-    let centre = r.start_box.center;
-    for (k, x) in states.iter().enumerate() {
-        let g = r.start_box.half;
-        let at = |c: usize, i: usize| {
-            centre[c]
-                + g[c]
-                    * if n <= 1 {
-                        0.0
-                    } else {
-                        2.0 * i as f64 / (n - 1) as f64 - 1.0
-                    }
-        };
-        let (u, w) = (at(a, k % n), at(b, k / n));
+    let points = r.start_box.slice_points((a, b), n);
+    for (k, (x, &[u, w])) in states.iter().zip(&points).enumerate() {
         let c = match (x, found_at.peek()) {
             (Some(_), Some((o, &id))) if o.index == first + k => {
                 found_at.next();

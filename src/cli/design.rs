@@ -5,15 +5,15 @@
 //! rows that `design merge` joins byte for byte.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::{Args, Subcommand};
 use serde::Serialize;
 
-use crate::analysis::figures::{draw_design, DesignPixel};
+use crate::analysis::figures::draw_design;
 use crate::analysis::{
-    self, design_csv, design_machine, AnalysisError, AnalysisOptions, Curve, CurvePlane,
-    DesignAxis, DesignCell, Merit, PlaneStart,
+    self, best_cell, design_csv, design_curve_starts, design_machine, design_marks, design_plane,
+    AnalysisError, AnalysisOptions, BestCell, Curve, DesignAxis, DesignCell, DesignPixel,
+    JobContext, PlaneStart,
 };
 use crate::model::{Machine, MachineParam};
 use crate::sim::effects::ImpactLaw;
@@ -22,6 +22,7 @@ use super::map::parse_tile;
 use super::map::tile::{tile_rows, Tiled};
 use super::output::{check_outputs, output_file, print, write_file, write_whole};
 use super::params::check_point;
+use super::progress::Meter;
 use super::{parse_range, CliError, ImpactArgs, ParamArgs};
 
 mod tiles;
@@ -181,75 +182,10 @@ struct DesignJson<'a> {
     machine: &'a Machine,
     transient: f64,
     /// The largest delivered power on a stable attractor.
-    best: Option<Best<'a>>,
+    best: Option<BestCell<'a>>,
     /// The impacting orbits' curves in the plane (points in (x, y)).
     curves: &'a [Curve],
     cells: &'a [DesignCell],
-}
-
-#[derive(Serialize)]
-struct Best<'a> {
-    x: f64,
-    y: f64,
-    merit: &'a Merit,
-}
-
-/// The largest delivered power on a stable attractor over every cell's
-/// attractors.
-fn best(cells: &[DesignCell]) -> Option<Best<'_>> {
-    cells
-        .iter()
-        .flat_map(|c| c.merits.iter().map(move |m| (c, m)))
-        .filter(|(_, m)| m.stable && m.delivered_power.is_finite())
-        .max_by(|a, b| a.1.delivered_power.total_cmp(&b.1.delivered_power))
-        .map(|(c, m)| Best {
-            x: c.x,
-            y: c.y,
-            merit: m,
-        })
-}
-
-/// The fewest cells a family needs to seed curves: one the map resolves.
-/// (A family of a cell or two is often a long orbit, k = 8 say, whose
-/// branches take 10 s and more each.)
-const FAMILY_CELLS: usize = 3;
-
-/// Up to three cells of each periodic family the map found stable (the
-/// same impacts per period and a period within 10 %) on at least
-/// [`FAMILY_CELLS`] cells, spread over its cells in row order: the
-/// curves' starts.
-fn curve_starts(cells: &[DesignCell]) -> Vec<PlaneStart> {
-    type Family = (usize, f64, Vec<PlaneStart>);
-    let mut families: Vec<Family> = Vec::new();
-    for c in cells {
-        for m in &c.merits {
-            let (Some(k), Some(t), Some(x0), true) =
-                (m.impacts_per_period, m.period, m.orbit_state, m.stable)
-            else {
-                continue;
-            };
-            let start = PlaneStart {
-                at: [c.x, c.y],
-                x0,
-                impacts: k,
-            };
-            let same = |f: &&mut Family| f.0 == k && (f.1 - t).abs() < 0.1 * f.1;
-            match families.iter_mut().find(same) {
-                Some(f) => f.2.push(start),
-                None => families.push((k, t, vec![start])),
-            }
-        }
-    }
-    families
-        .into_iter()
-        .filter(|(_, _, v)| v.len() >= FAMILY_CELLS)
-        .flat_map(|(_, _, v)| {
-            let n = v.len();
-            let mut picks = vec![0, n / 2, n - 1];
-            picks.dedup();
-            picks.into_iter().map(move |i| v[i])
-        })
-        .collect()
 }
 
 /// The impacting orbits' fold, PD, NS and GI+ curves in the map's plane,
@@ -267,17 +203,7 @@ fn plane_curves(
         impact: machine.impact,
         ..AnalysisOptions::default()
     };
-    let (lo_hi, ylo_hi) = (
-        (x.start.min(x.end), x.start.max(x.end)),
-        (y.start.min(y.end), y.start.max(y.end)),
-    );
-    // A quarter of a cell: the polyline is drawn over the cells.
-    let cell = |a: &DesignAxis, (lo, hi): (f64, f64)| (hi - lo) / (a.count.max(2) - 1) as f64 / 4.0;
-    let plane = CurvePlane {
-        axes: [x.param, y.param],
-        ranges: [lo_hi, ylo_hi],
-        chord: [cell(x, lo_hi), cell(y, ylo_hi)],
-    };
+    let plane = design_plane(x, y);
     eprintln!("design: tracing the impacting orbits' curves in the plane");
     match analysis::plane_impact_curves(machine, plane, starts, &opts) {
         Ok(cs) => {
@@ -304,7 +230,8 @@ fn plane_curves(
     }
 }
 
-/// Draws the heat map and the curves (through a temporary file).
+/// Draws the heat map, the analysis' marks over `pixels` (row order, all
+/// computed) and the curves (through a temporary file).
 fn draw_png(
     path: &Path,
     (x, y): (&DesignAxis, &DesignAxis),
@@ -312,23 +239,17 @@ fn draw_png(
     pixels: &[DesignPixel],
     curves: &[Curve],
 ) -> Result<(), CliError> {
+    let cells: Vec<Option<DesignPixel>> = pixels.iter().cloned().map(Some).collect();
+    let marks = design_marks(x, y, &cells);
     let title = format!(
         "Delivered power (W), r = {}: black lines class boundaries, dots coexisting",
         law.restitution
     );
     let (xl, yl) = (x.param.label(), y.param.label());
     write_whole(path, |path| {
-        draw_design(path, &title, (&xl, &yl), (x.count, y.count), pixels, curves)
+        draw_design(path, &title, (&xl, &yl), (x, y), pixels, &marks, curves)
             .map_err(CliError::from)
     })
-}
-
-fn cli_err(e: AnalysisError) -> CliError {
-    match e {
-        AnalysisError::Model(m) => CliError::Model(m),
-        AnalysisError::Setting { .. } => CliError::Usage(e.to_string()),
-        other => CliError::Failed(other.to_string()),
-    }
 }
 
 pub fn run(args: &DesignArgs) -> Result<(), CliError> {
@@ -379,21 +300,17 @@ pub fn run(args: &DesignArgs) -> Result<(), CliError> {
     let opts = AnalysisOptions {
         transient: args.transient,
         impact: machine.impact,
+        cancel: JobContext::new(),
         ..AnalysisOptions::default()
     };
-    let done = AtomicUsize::new(0);
-    let total = x.count * rows.len();
-    let result = std::thread::scope(|s| {
-        let job = s.spawn(|| analysis::design_rows(&machine, (&x, &y), rows.clone(), &opts, &done));
-        while !job.is_finished() {
-            std::thread::sleep(std::time::Duration::from_millis(200));
-            eprint!("\rdesign: {}/{total} cells", done.load(Ordering::Relaxed));
-        }
-        eprintln!();
-        job.join().unwrap_or(Err(AnalysisError::Cancelled))
-    });
-    let cells = result.map_err(cli_err)?;
-    let top = best(&cells);
+    opts.cancel.start(x.count * rows.len());
+    let result = Meter::new("design", "cells")
+        .run(&opts.cancel, || {
+            analysis::design_rows(&machine, (&x, &y), rows.clone(), &opts)
+        })
+        .unwrap_or(Err(AnalysisError::Cancelled));
+    let cells = result.map_err(CliError::from)?;
+    let top = best_cell(&cells);
     if let Some(b) = &top {
         eprintln!(
             "design: best stable power {:.4} W at {} = {}, {} = {} ({})",
@@ -406,7 +323,12 @@ pub fn run(args: &DesignArgs) -> Result<(), CliError> {
         );
     }
     let curves = if args.json || args.png.is_some() {
-        plane_curves(&machine, (&x, &y), &curve_starts(&cells), args.transient)
+        plane_curves(
+            &machine,
+            (&x, &y),
+            &design_curve_starts(&cells),
+            args.transient,
+        )
     } else {
         Vec::new()
     };

@@ -5,15 +5,17 @@ use std::path::PathBuf;
 use clap::Args;
 use serde::Serialize;
 
-use crate::analysis::figures::{draw_orbit_diagram, Measure, OrbitDiagram};
+use crate::analysis::figures::{draw_orbit_diagram, OrbitDiagram};
+use crate::analysis::SectionCoord;
 use crate::analysis::{
-    self, AnalysisError, AnalysisOptions, DiagramColumn, DiagramSpec, SectionKind,
+    self, AnalysisError, AnalysisOptions, DiagramColumn, DiagramSpec, JobContext, SectionKind,
 };
 use crate::model::{Machine, MachineParam};
 use crate::table::{num, opt, Shown};
 
 use super::map::parse_tile;
 use super::output::{distinct_outputs, print, write_file, write_whole};
+use super::progress::Meter;
 use super::{parse_range, CliError, ImpactArgs, ParamArgs, Range};
 
 /// The long-run motion on a section at each value of one parameter: CSV
@@ -59,7 +61,7 @@ pub struct DiagramArgs {
     /// What the PNG plots upwards. Default: w (the closing velocity) on
     /// the impact section, x1 on the others.
     #[arg(long, value_enum, requires = "png")]
-    pub measure: Option<Measure>,
+    pub measure: Option<SectionCoord>,
     /// A summary per value (its period on the section, points, note) as JSON on stdout.
     #[arg(long)]
     pub json: bool,
@@ -95,10 +97,10 @@ struct Summary<'a> {
     note: Option<&'a str>,
 }
 
+/// A model error here comes from a value of `--range`: say so.
 fn flag_error(e: AnalysisError) -> CliError {
     match e {
-        AnalysisError::Setting { name, why } => CliError::Usage(format!("--{name}: {why}")),
-        AnalysisError::Model(m) => CliError::Usage(format!("--range: {m}")),
+        AnalysisError::Model(m) => CliError::from(m).context("--range"),
         other => other.into(),
     }
 }
@@ -150,15 +152,14 @@ pub fn run(args: &DiagramArgs) -> Result<(), CliError> {
         ("--out", args.out.as_deref()),
         ("--png", args.png.as_deref()),
     ])?;
-    let progress = |done: usize, total: usize| {
-        if total >= 20 && done % (total / 20).max(1) == 0 {
-            eprint!("\rdiagram: {done}/{total} values");
-            if done == total {
-                eprintln!();
-            }
-        }
+    let opts = AnalysisOptions {
+        cancel: JobContext::new(),
+        ..AnalysisOptions::default()
     };
-    let columns = analysis::diagram(&machine, &spec, &AnalysisOptions::default(), &progress)
+    let columns = Meter::new("diagram", "values")
+        .at_least(20)
+        .run(&opts.cancel, || analysis::diagram(&machine, &spec, &opts))
+        .unwrap_or(Err(AnalysisError::Cancelled))
         .map_err(flag_error)?;
     if columns.iter().all(|c| c.points.is_empty()) {
         return Err(CliError::Usage(format!(
@@ -222,15 +223,16 @@ pub fn run(args: &DiagramArgs) -> Result<(), CliError> {
 
 /// The PNG's measure: as asked (w- only where there are impacts to close
 /// on), or w- on the impact section and x1 on the others.
-fn png_measure(args: &DiagramArgs, section: SectionKind) -> Result<Measure, CliError> {
+fn png_measure(args: &DiagramArgs, section: SectionKind) -> Result<SectionCoord, CliError> {
     match (args.measure, section) {
-        (Some(Measure::W), SectionKind::Impact) | (None, SectionKind::Impact) => Ok(Measure::W),
-        (Some(Measure::W), other) => Err(CliError::Usage(format!(
-            "--measure w: the closing velocity exists only on the impact section, not on `{}`",
-            section_name(other)
-        ))),
+        (Some(SectionCoord::W), other) if other != SectionKind::Impact => {
+            Err(CliError::Usage(format!(
+                "--measure w: the closing velocity exists only on the impact section, not on `{}`",
+                section_name(other)
+            )))
+        }
         (Some(m), _) => Ok(m),
-        (None, _) => Ok(Measure::X1),
+        (None, s) => Ok(SectionCoord::for_section(s)),
     }
 }
 

@@ -20,6 +20,10 @@ pub enum CliError {
         context: String,
         source: std::io::Error,
     },
+    /// The object asked for does not exist at valid input: no cycle to
+    /// continue, no attractor in the box (exit code 2, as a bad value is).
+    #[error("{0}")]
+    NotFound(String),
     /// Anything else that stopped a run (exit code 1).
     #[error("{0}")]
     Failed(String),
@@ -30,12 +34,26 @@ pub enum CliError {
 }
 
 impl CliError {
+    /// The one exit-code rule: 2 for bad input or an object that does not
+    /// exist, 1 for a run that failed, 0 for a closed stdout.
     pub fn exit_code(&self) -> i32 {
         match self {
-            CliError::Usage(_) | CliError::Model(_) => 2,
+            CliError::Usage(_) | CliError::Model(_) | CliError::NotFound(_) => 2,
             CliError::Sim(SimError::Model(_) | SimError::Setting { .. }) => 2,
             CliError::StdoutClosed => 0,
             _ => 1,
+        }
+    }
+
+    /// The same error with `context` before its message (the flag or the
+    /// point it concerns), keeping its exit code.
+    pub fn context(self, context: impl std::fmt::Display) -> Self {
+        let text = format!("{context}: {self}");
+        match self.exit_code() {
+            0 => self,
+            2 if matches!(self, CliError::NotFound(_)) => CliError::NotFound(text),
+            2 => CliError::Usage(text),
+            _ => CliError::Failed(text),
         }
     }
 
@@ -48,16 +66,17 @@ impl CliError {
 }
 
 impl From<AnalysisError> for CliError {
-    /// Bad settings are the user's (exit code 2); a failed run is not.
+    /// The only mapping from an analysis error to the CLI's: bad settings
+    /// are the user's and name their flag (exit code 2); an object that does
+    /// not exist at valid input is refused (exit code 2); a run that failed
+    /// is exit code 1.
     fn from(e: AnalysisError) -> Self {
         match e {
             AnalysisError::Model(m) => CliError::Model(m),
-            // No such object at a valid point (no cycle: the attractor is
-            // the equilibrium; no orbit to continue): a refusal of that
-            // input, as a bad value is.
-            AnalysisError::Setting { .. } | AnalysisError::NotFound(_) => {
-                CliError::Usage(e.to_string())
+            AnalysisError::Setting { name, why } => {
+                CliError::Usage(format!("--{}: {why}", name.replace('_', "-")))
             }
+            AnalysisError::NotFound(why) => CliError::NotFound(why),
             AnalysisError::Sim(s) => CliError::Sim(s),
             // Valid input, too costly to follow: a failed run (exit code
             // 1) that names what to change.
@@ -74,7 +93,9 @@ impl From<AnalysisError> for CliError {
                 rate,
                 cause.map(cause_flags),
             )),
-            other => CliError::Failed(other.to_string()),
+            other @ (AnalysisError::NoConvergence { .. }
+            | AnalysisError::Cancelled
+            | AnalysisError::Internal(_)) => CliError::Failed(other.to_string()),
         }
     }
 }

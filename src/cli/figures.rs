@@ -55,7 +55,14 @@ fn draw_figure(n: u32, path: &Path) -> Result<(), CliError> {
             let p = Params::default();
             let curves = analysis::fig3_curves(&p, &opts)?;
             let title = analysis::figures::diagram_title(None);
-            analysis::figures::draw_diagram(path, &title, &p, &curves, &[], &super::map::LABELS)?;
+            analysis::figures::draw_diagram(
+                path,
+                &title,
+                &p,
+                &curves,
+                &[],
+                &analysis::FIG3_LABELS,
+            )?;
         }
         4 => {
             let p = scene("point-i")?;

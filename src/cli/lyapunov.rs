@@ -3,7 +3,7 @@
 
 use clap::Args;
 
-use crate::analysis::{self, AnalysisError, AnalysisOptions, LyapunovSettings};
+use crate::analysis::{self, AnalysisOptions, LyapunovSettings};
 
 use super::{CliError, ImpactArgs, ParamArgs};
 
@@ -39,13 +39,13 @@ pub fn run(args: &LyapunovArgs) -> Result<(), CliError> {
         impacts: args.impacts,
         ..LyapunovSettings::default()
     };
-    settings.validate().map_err(flag_error)?;
+    settings.validate().map_err(CliError::from)?;
     let opts = AnalysisOptions {
         impact: law,
         ..AnalysisOptions::default()
     };
     let s = analysis::lyapunov_spectrum(&p, &settings, &opts)
-        .map_err(|e| flag_error(e.over_budget(&p, "the Lyapunov run")))?;
+        .map_err(|e| CliError::from(e.over_budget(&p, "the Lyapunov run")))?;
     let text = if args.json {
         serde_json::to_string_pretty(&s).map_err(|e| CliError::Failed(e.to_string()))?
     } else {
@@ -68,12 +68,4 @@ pub fn run(args: &LyapunovArgs) -> Result<(), CliError> {
         t
     };
     super::output::print(&format!("{text}\n"))
-}
-
-/// A bad setting named by its flag.
-fn flag_error(e: AnalysisError) -> CliError {
-    match e {
-        AnalysisError::Setting { name, why } => CliError::Usage(format!("--{name}: {why}")),
-        other => other.into(),
-    }
 }

@@ -2,18 +2,18 @@
 //! tiles of mu rows, and `map merge` of the tiles' CSV files.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::Ordering;
 
 use clap::{Args, Subcommand};
 
 use crate::analysis::{
-    self, AnalysisError, AnalysisOptions, MapCell, MapExtent, MapStrategy, Progress, Regime,
+    self, AnalysisError, AnalysisOptions, JobContext, MapCell, MapExtent, MapStrategy,
 };
 
 pub(super) mod merge;
 pub(super) mod tile;
 
 use super::output::{check_outputs, write_file, write_whole};
+use super::progress::Meter;
 use super::{parse_range, CliError, ImpactArgs, Range, ShapeArgs};
 
 #[derive(Debug, Args)]
@@ -100,23 +100,6 @@ pub(super) fn parse_tile(s: &str) -> Result<(usize, usize), String> {
     Ok((i, n))
 }
 
-fn cli_err(e: AnalysisError) -> CliError {
-    match e {
-        AnalysisError::Model(m) => CliError::Model(m),
-        AnalysisError::Setting { .. } => CliError::Usage(e.to_string()),
-        AnalysisError::Sim(s) => CliError::Sim(s),
-        other => CliError::Failed(other.to_string()),
-    }
-}
-
-/// The points I-IV of Fig. 3 (see the analysis report) for labels.
-pub const LABELS: [(f64, f64, &str); 4] = [
-    (2.45, 0.2, "I"),
-    (2.12, 0.37, "II"),
-    (0.3, 0.5, "III"),
-    (1.2, 0.5, "IV"),
-];
-
 pub(super) fn draw_png(
     path: &Path,
     p: &crate::model::Params,
@@ -124,36 +107,12 @@ pub(super) fn draw_png(
     opts: &AnalysisOptions,
 ) -> Result<(), CliError> {
     let curves = analysis::curve_set(p, opts).unwrap_or_default();
-    let labels = labels_on(cells);
+    let labels = analysis::fig3_labels_on(cells);
     let title = analysis::figures::diagram_title(opts.impact.as_ref());
     write_whole(path, |path| {
         analysis::figures::draw_diagram(path, &title, p, &curves, cells, &labels)
             .map_err(CliError::from)
     })
-}
-
-/// The labels of [`LABELS`] whose nearest cell holds that area: other
-/// parameters (beta, gamma, the impacts) move or remove the areas, and a
-/// label must not name an area that is not there.
-fn labels_on(cells: &[MapCell]) -> Vec<(f64, f64, &'static str)> {
-    let span = |f: fn(&MapCell) -> f64| {
-        let (lo, hi) = cells
-            .iter()
-            .map(f)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
-                (a.min(x), b.max(x))
-            });
-        (hi - lo).max(1e-12)
-    };
-    let (sv, sm) = (span(|c| c.v), span(|c| c.mu));
-    LABELS
-        .into_iter()
-        .filter(|&(v, mu, text)| {
-            let d = |c: &&MapCell| ((c.v - v) / sv).powi(2) + ((c.mu - mu) / sm).powi(2);
-            let nearest = cells.iter().min_by(|a, b| d(a).total_cmp(&d(b)));
-            nearest.is_some_and(|c| Regime::parse(text) == Some(c.regime))
-        })
-        .collect()
 }
 
 /// Refuses a grid too large for one run, before anything is allocated
@@ -248,6 +207,7 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     }
     let opts = AnalysisOptions {
         impact,
+        cancel: JobContext::new(),
         ..AnalysisOptions::default()
     };
     let (i, n) = args.tile.unwrap_or((1, 1));
@@ -267,28 +227,16 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
         v: (v.start, v.end, v.count),
         mu: (mu.start, mu.end, mu.count),
     };
-    let progress = Progress::default();
-    let result = std::thread::scope(|s| {
-        let job = s.spawn(|| match method.strategy() {
-            Some(strategy) => {
-                analysis::refined_map(&p, &grid, tile_rows.clone(), &opts, strategy, &progress)
-                    .map(|m| (m.cells, Some(m.computed)))
+    let result = Meter::new("map", "cells")
+        .run(&opts.cancel, || match method.strategy() {
+            Some(strategy) => analysis::refined_map(&p, &grid, tile_rows.clone(), &opts, strategy)
+                .map(|m| (m.cells, Some(m.computed))),
+            None => {
+                analysis::regime_map_rows(&p, &grid, tile_rows.clone(), &opts).map(|c| (c, None))
             }
-            None => analysis::regime_map_rows(&p, &grid, tile_rows.clone(), &opts, &progress)
-                .map(|c| (c, None)),
-        });
-        while !job.is_finished() {
-            std::thread::sleep(std::time::Duration::from_millis(200));
-            let (d, t) = (
-                progress.done.load(Ordering::Relaxed),
-                progress.total.load(Ordering::Relaxed),
-            );
-            eprint!("\rmap: {d}/{t} cells");
-        }
-        eprintln!();
-        job.join().unwrap_or(Err(AnalysisError::Cancelled))
-    });
-    let (cells, computed) = result.map_err(cli_err)?;
+        })
+        .unwrap_or(Err(AnalysisError::Cancelled));
+    let (cells, computed) = result.map_err(CliError::from)?;
     let computed = computed.filter(|_| method == Method::Adaptive);
     if let Some(c) = &computed {
         let k = c.iter().filter(|x| **x).count();
@@ -301,7 +249,7 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     let cells = match args.starts {
         Some(k) => {
             eprintln!("map: {k} starts per cell for coexisting attractors");
-            analysis::coexisting_cells(&p, cells, k, &opts).map_err(cli_err)?
+            analysis::coexisting_cells(&p, cells, k, &opts).map_err(CliError::from)?
         }
         None => cells,
     };
@@ -321,7 +269,7 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     let mut csv = analysis::map_csv(&cells, computed.as_deref(), true);
     if args.lyapunov {
         eprintln!("map: the largest exponent of {} cells", cells.len());
-        let lambda = analysis::map_lambda1(&p, &cells, &opts).map_err(cli_err)?;
+        let lambda = analysis::map_lambda1(&p, &cells, &opts).map_err(CliError::from)?;
         csv = with_lambda1(&csv, &lambda, true);
     }
     text += &csv;
@@ -347,46 +295,4 @@ fn with_lambda1(csv: &str, lambda: &[Option<f64>], header: bool) -> String {
         out += "\n";
     }
     out
-}
-
-#[cfg(test)]
-mod label_tests {
-    use super::*;
-
-    fn cell(v: f64, mu: f64, regime: Regime) -> MapCell {
-        MapCell {
-            v,
-            mu,
-            regime,
-            detail: String::new(),
-            period: None,
-            min_y: 0.0,
-            stick_fraction: 0.0,
-        }
-    }
-
-    /// A label stays only over its own area: on a map that is area I
-    /// everywhere but III around (0.3, 0.5), "I" (at 2.45, 0.2) and "III"
-    /// remain, "II" and "IV" go; on an impacting map none remains.
-    #[test]
-    fn labels_name_only_areas_that_are_there() {
-        let grid = |f: &dyn Fn(f64, f64) -> Regime| -> Vec<MapCell> {
-            (0..30)
-                .flat_map(|i| (0..20).map(move |j| (0.1 * i as f64, 0.05 * j as f64)))
-                .map(|(v, mu)| cell(v, mu, f(v, mu)))
-                .collect()
-        };
-        let some = grid(&|v, mu| {
-            if v < 0.6 && mu > 0.3 {
-                Regime::III
-            } else {
-                Regime::I
-            }
-        });
-        let names: Vec<&str> = labels_on(&some).iter().map(|l| l.2).collect();
-        assert_eq!(names, ["I", "III"]);
-        let impacting = grid(&|_, _| Regime::Impact1);
-        assert!(labels_on(&impacting).is_empty());
-        assert!(labels_on(&[]).is_empty());
-    }
 }

@@ -18,6 +18,7 @@ mod optimize;
 mod orbit_branch;
 pub(crate) mod output;
 mod params;
+mod progress;
 mod simulate;
 mod study;
 

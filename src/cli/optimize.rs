@@ -129,10 +129,8 @@ pub fn run(args: &OptimizeArgs) -> Result<(), CliError> {
     }
     let found =
         optimize_power(&machine, &vary, &search, args.starts, &opts).map_err(|e| match e {
-            AnalysisError::Setting { name, why } => CliError::Usage(format!("--{name}: {why}")),
-            AnalysisError::NotFound(why) => CliError::Usage(format!(
-                "--within: no stable attractor that delivers blows in the box ({why})"
-            )),
+            AnalysisError::NotFound(_) => CliError::from(e)
+                .context("--within: no stable attractor that delivers blows in the box"),
             other => other.into(),
         })?;
     if args.json {

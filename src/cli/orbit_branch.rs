@@ -8,9 +8,9 @@ use std::path::PathBuf;
 use clap::Args;
 use serde::Serialize;
 
-use crate::analysis::figures::{draw_branch, BranchMeasure};
+use crate::analysis::figures::draw_branch;
 use crate::analysis::{
-    self, AnalysisError, AnalysisOptions, BranchEnd, ImpactBranch, ImpactRegime, SwitchedBranch,
+    self, AnalysisOptions, Branch, BranchMeasure, SwitchedBranch, MAX_BRANCH_STEPS,
 };
 use crate::model::{Machine, MachineParam, ParamName};
 use crate::table::{csv_text, num, Shown};
@@ -18,9 +18,6 @@ use crate::table::{csv_text, num, Shown};
 use super::output::{distinct_outputs, output_file, print, say, write_file, write_whole};
 use super::params::check_point;
 use super::CliError;
-
-/// The most points each way (a budget, not a default).
-const MAX_STEPS: usize = 5000;
 
 /// What `orbit` continues, and where the branch goes.
 #[derive(Debug, Args)]
@@ -98,7 +95,7 @@ fn joined<T>(xs: &[T], f: impl Fn(&T) -> String) -> String {
     xs.iter().map(f).collect::<Vec<_>>().join(";")
 }
 
-fn rows<'a>(name: &'a str, b: &ImpactBranch) -> Vec<Row<'a>> {
+fn rows<'a>(name: &'a str, b: &Branch) -> Vec<Row<'a>> {
     b.points
         .iter()
         .enumerate()
@@ -125,17 +122,6 @@ fn rows<'a>(name: &'a str, b: &ImpactBranch) -> Vec<Row<'a>> {
         .collect()
 }
 
-fn end_text(param: &str, e: &BranchEnd) -> String {
-    match e {
-        BranchEnd::LeftRange { value } => format!("left the range at {param} = {value}"),
-        BranchEnd::Vanished { value, why } => format!("ended at {param} = {value}: {why}"),
-        BranchEnd::Budget { value } => format!("spent its --steps at {param} = {value}"),
-        BranchEnd::Grazed { value } => format!(
-            "grazed at {param} = {value}: a near miss reaches the gap, a new impact is born"
-        ),
-    }
-}
-
 /// `orbit --continue --json`: the first branch's own fields, the doubled
 /// branches and the notes.
 #[derive(Serialize)]
@@ -143,7 +129,7 @@ struct BranchJson<'a> {
     /// "impacting" or "without impacts".
     orbit: &'static str,
     #[serde(flatten)]
-    branch: &'a ImpactBranch,
+    branch: &'a Branch,
     switched: &'a [SwitchedBranch],
     notes: &'a [String],
 }
@@ -178,70 +164,30 @@ fn check_range(
     Ok(())
 }
 
-/// The branch of the orbit the machine settles to: impacting with an
-/// impact law, else the cycle without impacts; a start with no stable
-/// orbit is refused, saying what the attractor is.
+/// The branch of the orbit the machine settles to (the analysis's
+/// [`analysis::branch_start`], as the app's branch view) and that orbit in
+/// words; a start with no stable orbit is refused, saying what the
+/// attractor is.
 fn first_branch(
     machine: &Machine,
     args: &ContinueArgs,
     param: MachineParam,
     range: (f64, f64),
     opts: &AnalysisOptions,
-) -> Result<(ImpactBranch, String), CliError> {
-    let usage = |e: AnalysisError| match e {
-        AnalysisError::Setting { name, why } => CliError::Usage(format!("--{name}: {why}")),
-        other => other.into(),
-    };
-    if let Some(law) = machine.impact {
-        let orbit = match analysis::impact_regime(&machine.params, &law, opts) {
-            Ok(ImpactRegime::Periodic { orbit }) => orbit,
-            Ok(other) => {
-                return Err(CliError::Usage(format!(
-                    "--continue: the machine settles to no stable impacting orbit here ({}), \
-                     so there is none to continue",
-                    other.label()
-                )))
-            }
-            Err(e) => return Err(e.into()),
-        };
-        let b = analysis::continue_impact_orbit(machine, &orbit, param, range, args.steps, opts)
-            .map_err(usage)?;
-        let what = format!(
-            "{} impacts per period, period {:.6} s",
-            orbit.impacts, orbit.period
-        );
-        return Ok((b, what));
-    }
-    let orbit = match analysis::attractor_orbit_for(&machine.params, opts) {
-        Ok(o) if o.stable => o,
-        Ok(o) => {
-            return Err(CliError::Usage(format!(
-                "--continue: the cycle found here is unstable (largest multiplier modulus {:.4}), \
-                 so there is no stable cycle to continue",
-                o.map_multipliers.first().map_or(f64::NAN, |m| m.norm())
-            )))
-        }
-        Err(AnalysisError::NotFound(why)) => {
-            return Err(CliError::Usage(format!(
-                "--continue: no stable cycle to continue here: {why}"
-            )))
-        }
-        Err(e) => return Err(e.into()),
-    };
-    let b = analysis::continue_slip_cycle(machine, &orbit, param, range, args.steps, opts)
-        .map_err(usage)?;
-    let (_, kind) = analysis::cycle_regime(&orbit);
-    let what = format!("a {kind} without impacts, period {:.6} s", orbit.period);
-    Ok((b, what))
+) -> Result<(Branch, String), CliError> {
+    let start = analysis::branch_start(machine, opts)
+        .map_err(|e| CliError::from(e).context("--continue"))?;
+    let b = start.follow(machine, param, range, args.steps, opts)?;
+    Ok((b, start.describe()))
 }
 
 /// The comment lines of the CSV: each branch, its ends and the notes.
-fn comments(all: &[(&str, &ImpactBranch, String)], notes: &[String]) -> String {
+fn comments(all: &[(&str, &Branch, String)], notes: &[String]) -> String {
     let mut out = String::new();
     for (name, b, what) in all {
         out += &format!("# branch {name}: {what}\n");
         for e in &b.ends {
-            out += &format!("# branch {name} {}\n", end_text(b.param, e));
+            out += &format!("# branch {name} {}\n", e.describe(b.param, None));
         }
     }
     for n in notes {
@@ -255,9 +201,9 @@ pub fn run(machine: &Machine, args: &ContinueArgs, json: bool) -> Result<(), Cli
     let (Some(param), Some(range)) = (args.param, args.range) else {
         return Err(CliError::Usage("--continue needs --range A:B".into()));
     };
-    if !(2..=MAX_STEPS).contains(&args.steps) {
+    if !(2..=MAX_BRANCH_STEPS).contains(&args.steps) {
         return Err(CliError::Usage(format!(
-            "--steps {}: between 2 and {MAX_STEPS}",
+            "--steps {}: between 2 and {MAX_BRANCH_STEPS}",
             args.steps
         )));
     }
@@ -267,9 +213,7 @@ pub fn run(machine: &Machine, args: &ContinueArgs, json: bool) -> Result<(), Cli
             param.name()
         )));
     }
-    if let (None, Some(m @ (BranchMeasure::W | BranchMeasure::Power))) =
-        (machine.impact, args.measure)
-    {
+    if let (None, Some(m)) = (machine.impact, args.measure.filter(|m| m.needs_impacts())) {
         return Err(CliError::Usage(format!(
             "--measure {}: the cycle without impacts delivers no blows (give --impact-gap)",
             if m == BranchMeasure::W { "w" } else { "power" }
@@ -303,7 +247,7 @@ pub fn run(machine: &Machine, args: &ContinueArgs, json: bool) -> Result<(), Cli
     }
     for (l, b, _) in &all {
         for e in &b.ends {
-            eprintln!("the branch {l} {}", end_text(name, e));
+            eprintln!("the branch {l} {}", e.describe(name, None));
         }
     }
     for n in &notes {
@@ -320,7 +264,7 @@ pub fn run(machine: &Machine, args: &ContinueArgs, json: bool) -> Result<(), Cli
         } else {
             BranchMeasure::X1
         });
-        let drawn: Vec<(&str, &ImpactBranch)> = all.iter().map(|(l, b, _)| (*l, *b)).collect();
+        let drawn: Vec<(&str, &Branch)> = all.iter().map(|(l, b, _)| (*l, *b)).collect();
         let title = format!("orbit branch in {name}");
         write_whole(path, |p| {
             Ok(draw_branch(p, &title, &param.label(), &drawn, measure)?)

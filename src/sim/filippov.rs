@@ -59,6 +59,19 @@ struct Crossing<const N: usize> {
     y: [f64; N],
 }
 
+/// Where an observer stopped the last run (see [`Observer::control`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Stop<const N: usize> {
+    /// The run reached its end time.
+    No,
+    /// At an event that changed nothing (a section crossing, a queued
+    /// event): the state there.
+    AtEvent,
+    /// After a switch (a mode change, an impact): the simulator stands
+    /// after it; this is the time, mode and full state just before it.
+    AfterSwitch { t: f64, mode: Mode, y: [f64; N] },
+}
+
 /// Simulates a [`Flow`] through its mode switches.
 #[derive(Clone)]
 pub struct Simulator<F: Flow<N>, const N: usize> {
@@ -89,6 +102,8 @@ pub struct Simulator<F: Flow<N>, const N: usize> {
     /// An effect's change of state decided outside a run (at a reset or a
     /// parameter change), reported when the run goes on.
     queued: Option<Event>,
+    /// Whether (and where) an observer stopped the last run.
+    stop: Stop<N>,
 }
 
 impl<F: Flow<N>, const N: usize> Simulator<F, N> {
@@ -117,6 +132,7 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
             pending_section: None,
             effect_guard_evals: 0,
             queued: None,
+            stop: Stop::No,
         };
         sim.reset(0.0, x0)?;
         Ok(sim)
@@ -314,7 +330,9 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
         Ok(())
     }
 
-    /// Simulates until `t_end`, reporting samples and events in time order.
+    /// Simulates until `t_end`, reporting samples and events in time order,
+    /// or until the observer stops the run at an event ([`Simulator::stop`]
+    /// says where).
     pub fn advance_to(&mut self, t_end: f64, obs: &mut impl Observer) -> Result<(), SimError> {
         if !t_end.is_finite() {
             return Err(SimError::Setting {
@@ -322,18 +340,29 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 why: "must be finite".into(),
             });
         }
-        let t_end = t_end.max(self.t_now);
+        let mut t_end = t_end.max(self.t_now);
+        self.stop = Stop::No;
         if let Some(e) = self.queued.take() {
             obs.event(&e);
+            if obs.control().is_break() {
+                self.stop = Stop::AtEvent;
+                return Ok(());
+            }
         }
         loop {
             let seg_end = self.pending.as_ref().map_or(self.stepper.t(), |(c, _)| c.t);
-            let reach = t_end.min(seg_end);
+            let mut reach = t_end.min(seg_end);
             if let Some(e) = self.pending_section {
                 if e.t <= reach {
                     self.sections += 1;
                     obs.event(&e);
                     self.pending_section = None;
+                    if obs.control().is_break() {
+                        // End on the section, as a run to e.t would.
+                        self.stop = Stop::AtEvent;
+                        t_end = e.t;
+                        reach = e.t;
+                    }
                 }
             }
             self.emit_samples(reach, obs);
@@ -351,10 +380,20 @@ impl<F: Flow<N>, const N: usize> Simulator<F, N> {
                 return Ok(());
             }
             if let Some((crossing, guard)) = self.pending.take() {
+                let (t, mode, y) = (crossing.t, self.mode, crossing.y);
                 self.switch(crossing, guard, obs)?;
+                if obs.control().is_break() {
+                    self.stop = Stop::AfterSwitch { t, mode, y };
+                    return Ok(());
+                }
             }
             self.take_step()?;
         }
+    }
+
+    /// Whether the observer stopped the last run, and where.
+    pub fn stop(&self) -> Stop<N> {
+        self.stop
     }
 
     /// Simulates a further `duration` seconds (the real-time thread's call).

@@ -70,7 +70,7 @@ mod stepper;
 pub use crate::model::Mode;
 pub use config::{Section, SimConfig};
 pub use error::SimError;
-pub use filippov::Simulator;
+pub use filippov::{Simulator, Stop};
 pub use flow::{Deferred, Flow, Jump, Switch};
 pub use output::{Event, EventKind, EventLog, Observer, Recorder, Sample, Stats};
 pub use rk::{Method, Tolerance};

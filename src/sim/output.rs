@@ -1,5 +1,7 @@
 //! What a run produces: samples, events and counters.
 
+use std::ops::ControlFlow;
+
 use serde::Serialize;
 
 use crate::model::State;
@@ -83,10 +85,20 @@ pub struct Stats {
 }
 
 /// Receives a run's output as it is produced, so that callers choose what
-/// to keep (a CSV writer, a ring buffer for the UI, nothing).
+/// to keep (a CSV writer, a ring buffer for the UI, nothing), and may stop
+/// the run once it has seen what it waits for.
 pub trait Observer {
     fn sample(&mut self, _s: &Sample) {}
     fn event(&mut self, _e: &Event) {}
+    /// Asked after each event (after a whole switch, with the events it
+    /// reports): `Break` ends the run there. The simulator then stands at
+    /// the event: at a section crossing, the state on the section; after
+    /// a switch, the state after it, the one before kept in
+    /// [`Simulator::stop`](super::Simulator::stop). The default never stops.
+    #[inline]
+    fn control(&self) -> ControlFlow<()> {
+        ControlFlow::Continue(())
+    }
 }
 
 /// Ignores everything.
@@ -99,6 +111,10 @@ impl<O: Observer + ?Sized> Observer for &mut O {
     }
     fn event(&mut self, e: &Event) {
         (**self).event(e);
+    }
+    #[inline]
+    fn control(&self) -> ControlFlow<()> {
+        (**self).control()
     }
 }
 

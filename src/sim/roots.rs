@@ -1,4 +1,30 @@
-//! Root finding and minimisation of a scalar function of time on one step.
+//! Root finding and minimisation of a scalar function of time on one step,
+//! and the one bisection on a predicate that every scalar bracket uses.
+
+/// Bisection of [lo, hi] on a predicate: `low(x)` says x lies on lo's side
+/// of the root. Halves the bracket at most `iters` times, stopping once
+/// hi - lo <= rel * |hi| (rel 0: only the iterations end it); returns the
+/// final (lo, hi).
+pub fn bisect(
+    mut low: impl FnMut(f64) -> bool,
+    mut lo: f64,
+    mut hi: f64,
+    iters: usize,
+    rel: f64,
+) -> (f64, f64) {
+    for _ in 0..iters {
+        let mid = 0.5 * (lo + hi);
+        if low(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo <= rel * hi.abs() {
+            break;
+        }
+    }
+    (lo, hi)
+}
 
 /// Finds the first crossing of g from >= 0 to < 0 in [ta, tb] given
 /// g(ta) >= 0 > g(tb). Returns (left, right) bracketing the root with

@@ -18,7 +18,6 @@
 //! `transient` entry, so the fractions always sum to 1.
 
 use std::ops::Range;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -159,16 +158,17 @@ pub fn validate_basins(m: &Machine, spec: &BasinSpec) -> Result<StartBox, Analys
 }
 
 /// Runs the states `states` (index offset `first`) to their attractors in
-/// parallel; `None` entries (not admissible) stay `None`.
+/// parallel; `None` entries (not admissible) stay `None`. Progress
+/// (one unit per state) and cancel go through `opts.cancel`.
 pub fn run_states(
     m: &Machine,
     spec: &BasinSpec,
     states: &[Option<State>],
     first: usize,
     opts: &AnalysisOptions,
-    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<Option<StartOutcome>>, AnalysisError> {
-    let done = AtomicUsize::new(0);
+    let job = &opts.cancel;
+    job.start(states.len());
     states
         .par_iter()
         .enumerate()
@@ -176,7 +176,7 @@ pub fn run_states(
             let r = x
                 .map(|x| settle(m, first + i, x, spec.section, &spec.budget, opts))
                 .transpose();
-            progress(done.fetch_add(1, Ordering::Relaxed) + 1, states.len());
+            job.advance();
             r
         })
         .collect()
@@ -189,7 +189,6 @@ pub fn run_starts(
     b: &StartBox,
     range: Range<usize>,
     opts: &AnalysisOptions,
-    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<StartOutcome>, AnalysisError> {
     let first = range.start;
     let states: Vec<Option<State>> = range.map(|i| b.start(m, spec.seed, i)).collect();
@@ -199,7 +198,7 @@ pub fn run_starts(
             why: "too little of the box has the striker within the gap to sample it".into(),
         });
     }
-    Ok(run_states(m, spec, &states, first, opts, progress)?
+    Ok(run_states(m, spec, &states, first, opts)?
         .into_iter()
         .flatten()
         .collect())
@@ -481,10 +480,9 @@ pub fn basins(
     m: &Machine,
     spec: &BasinSpec,
     opts: &AnalysisOptions,
-    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<(BasinReport, Vec<StartOutcome>), AnalysisError> {
     let b = validate_basins(m, spec)?;
-    let outcomes = run_starts(m, spec, &b, 0..spec.starts, opts, progress)?;
+    let outcomes = run_starts(m, spec, &b, 0..spec.starts, opts)?;
     let report = group_outcomes(m, spec, b, &outcomes, spec.starts, opts)?;
     Ok((report, outcomes))
 }

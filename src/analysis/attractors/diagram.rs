@@ -317,39 +317,41 @@ pub fn period_of(points: &[SectionPoint]) -> Option<usize> {
     })
 }
 
-/// The whole diagram: columns in sweep order (up, then down when both ways).
+/// The whole diagram: columns in sweep order (up, then down when both
+/// ways). Progress (one unit per column) and cancel go through
+/// `opts.cancel`.
 pub fn diagram(
     m: &Machine,
     spec: &DiagramSpec,
     opts: &AnalysisOptions,
-    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<DiagramColumn>, AnalysisError> {
-    diagram_each(m, spec, opts, &|done, total, _| progress(done, total))
+    diagram_each(m, spec, opts, &|_| {})
 }
 
-/// As [`diagram`], handing each column to `each` (with how many are done
-/// of how many) as soon as it is made, so a diagram can be shown as it
+/// As [`diagram`], handing each column to `each` as soon as it is made
+/// (after it is counted in the progress), so a diagram can be shown as it
 /// fills in (the app's Diagram tab); without following, the columns come
 /// in the order they finish.
 pub fn diagram_each(
     m: &Machine,
     spec: &DiagramSpec,
     opts: &AnalysisOptions,
-    each: &(dyn Fn(usize, usize, &DiagramColumn) + Sync),
+    each: &(dyn Fn(&DiagramColumn) + Sync),
 ) -> Result<Vec<DiagramColumn>, AnalysisError> {
     validate(m, spec)?;
     let start = default_initial_state(m.params.v);
     let total = spec.values.len() * if spec.both_ways { 2 } else { 1 };
+    let job = &opts.cancel;
+    job.start(total);
     if !spec.follow {
-        let done = std::sync::atomic::AtomicUsize::new(0);
         return spec
             .values
             .par_iter()
             .map(|&x| {
                 let c = column(m, x, Direction::Up, start, spec, opts).map(|(c, _)| c);
-                let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                job.advance();
                 if let Ok(c) = &c {
-                    each(k, total, c);
+                    each(c);
                 }
                 c
             })
@@ -367,7 +369,8 @@ pub fn diagram_each(
         for &v in values {
             let (c, end) = column(m, v, dir, x, spec, opts)?;
             x = end;
-            each(out.len() + 1, total, &c);
+            job.advance();
+            each(&c);
             out.push(c);
         }
     }

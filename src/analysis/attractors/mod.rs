@@ -5,6 +5,7 @@ mod basin_tile;
 mod basins;
 mod diagram;
 mod lyapunov;
+mod section_coord;
 mod settle;
 mod start_box;
 
@@ -21,5 +22,6 @@ pub(crate) use lyapunov::spectrum_from;
 pub use lyapunov::{
     lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
 };
+pub use section_coord::SectionCoord;
 pub use settle::{recurrence, settle, SettleBudget, Settled, StartOutcome, MAX_PERIOD, RECUR_TOL};
 pub use start_box::{coord_index, StartBox, COORDS};

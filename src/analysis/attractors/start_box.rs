@@ -96,20 +96,27 @@ impl StartBox {
     /// The n x n grid over coordinates (a, b) of the box, the others at
     /// the centre, row-major with b slowest (None: not admissible).
     pub fn slice(&self, m: &Machine, (a, b): (usize, usize), n: usize) -> Vec<Option<State>> {
-        let at = |k: usize| {
-            if n <= 1 {
-                0.0
-            } else {
-                2.0 * k as f64 / (n - 1) as f64 - 1.0
-            }
-        };
-        (0..n * n)
-            .map(|k| {
+        self.slice_points((a, b), n)
+            .into_iter()
+            .map(|[u, w]| {
                 let mut x = self.center;
-                x[a] += self.half[a] * at(k % n);
-                x[b] += self.half[b] * at(k / n);
+                (x[a], x[b]) = (u, w);
                 self.admissible(m, &x).then_some(x)
             })
             .collect()
+    }
+
+    /// The (a, b) values of the grid of [`slice`](Self::slice), admissible
+    /// or not, in its order: where a slice's figure puts each start.
+    pub fn slice_points(&self, (a, b): (usize, usize), n: usize) -> Vec<[f64; 2]> {
+        let at = |c: usize, k: usize| {
+            let t = if n <= 1 {
+                0.0
+            } else {
+                2.0 * k as f64 / (n - 1) as f64 - 1.0
+            };
+            self.center[c] + self.half[c] * t
+        };
+        (0..n * n).map(|k| [at(a, k % n), at(b, k / n)]).collect()
     }
 }

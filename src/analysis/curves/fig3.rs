@@ -18,10 +18,10 @@ use nalgebra::DVector;
 use crate::model::{Params, State};
 
 use super::grazing_impact::{max_gap, on_equilibrium, GiProblem};
+use crate::analysis::continuation::curves::{clipped as clip, curve_steps, trace_both};
+use crate::analysis::continuation::{trace, Problem};
 use crate::analysis::equilibria::hopf::hopf_cycle_guess;
-use crate::analysis::orbits::continuation::{
-    trace, ChordTol, GsProblem, Problem, SsProblem, Steps,
-};
+use crate::analysis::orbits::problems::{GsProblem, SsProblem};
 use crate::analysis::regimes::areas::attractor_orbit;
 use crate::analysis::{hopf_mu, AnalysisError, AnalysisOptions, Curve, CurveKind};
 
@@ -42,16 +42,8 @@ pub fn fig3_curves(p: &Params, opts: &AnalysisOptions) -> Result<Vec<Curve>, Ana
     // H rises steeply to vcr: end it where it leaves the window (mu_H = MU_MAX).
     if let Some(&[v0, _]) = h.last() {
         let above = |v: f64| hopf_mu(p, v).is_none_or(|mu| mu > MU_MAX);
-        let (mut lo, mut hi) = (v0, v_hi);
-        if above(hi) {
-            for _ in 0..60 {
-                let m = 0.5 * (lo + hi);
-                if above(m) {
-                    hi = m;
-                } else {
-                    lo = m;
-                }
-            }
+        if above(v_hi) {
+            let (lo, _) = crate::sim::roots::bisect(|v| !above(v), v0, v_hi, 60, 0.0);
             if let Some(mu) = hopf_mu(p, lo) {
                 h.push([lo, mu]);
             }
@@ -118,21 +110,17 @@ pub fn gs_curve(p: &Params, opts: &AnalysisOptions) -> Result<Vec<[f64; 2]>, Ana
 /// crossing of mu = MU_MAX where the curve leaves through the top (so the
 /// polyline reaches the edge of the diagram).
 fn clipped(p: &Params, zs: &[DVector<f64>]) -> Vec<[f64; 2]> {
-    let mut out = Vec::new();
-    for (k, z) in zs.iter().enumerate() {
-        if in_window(p, z) {
-            out.push([z[3], z[4]]);
-            continue;
-        }
-        let Some(prev) = k.checked_sub(1).map(|j| &zs[j]) else {
-            continue;
-        };
-        if in_window(p, prev) && z[4] > MU_MAX {
-            let t = (MU_MAX - prev[4]) / (z[4] - prev[4]);
-            out.push([prev[3] + t * (z[3] - prev[3]), MU_MAX]);
-        }
-    }
-    out
+    let top = |a: &DVector<f64>, z: &DVector<f64>| {
+        (z[4] > MU_MAX).then(|| {
+            let mut c = a + (z - a) * ((MU_MAX - a[4]) / (z[4] - a[4]));
+            c[4] = MU_MAX;
+            c
+        })
+    };
+    clip(zs, |z| in_window(p, z), top)
+        .iter()
+        .map(|z| [z[3], z[4]])
+        .collect()
 }
 
 /// The SS curve as (v, mu) points along the curve.
@@ -274,41 +262,6 @@ fn both_ways(
     let z0 = DVector::from_vec(vec![x[0], x[2], x[3], v, mu]);
     let w = curve_weights(x);
     trace_both(prob, z0, &w, 4, curve_steps(opts), &mut |z| in_window(p, z))
-}
-
-/// Traces a two-parameter curve from z0 both ways with `trace`: the start
-/// corrected with z[held] fixed, then the leg along +z[held] and the leg
-/// along -z[held], each while `inside` holds.
-pub(crate) fn trace_both(
-    prob: &dyn Problem,
-    z0: DVector<f64>,
-    w: &DVector<f64>,
-    held: usize,
-    steps: Steps,
-    inside: &mut dyn FnMut(&DVector<f64>) -> bool,
-) -> (Vec<DVector<f64>>, Vec<DVector<f64>>) {
-    let mut fix = DVector::zeros(z0.len());
-    fix[held] = 1.0;
-    let up = trace(prob, z0.clone(), fix.clone(), fix.clone(), w, steps, inside);
-    let down = trace(prob, z0, fix.clone(), -fix, w, steps, inside);
-    (up, down)
-}
-
-/// Largest distance (v in m/s, mu) of a curve's polyline from the curve.
-pub const CURVE_TOL: [f64; 2] = [0.005, 0.002];
-
-/// Step control of the GS and SS continuations: chords within
-/// [`CURVE_TOL`] (in v or in mu) of the curve, at most 10 x curve_points.
-pub(crate) fn curve_steps(opts: &AnalysisOptions) -> Steps {
-    Steps {
-        ds0: 0.5,
-        ds_max: 2.0,
-        points: 10 * opts.curve_points.max(2),
-        chord: Some(ChordTol {
-            idx: [3, 4],
-            tol: CURVE_TOL,
-        }),
-    }
 }
 
 /// Scales of the unknowns (x1, x2, x2', v, mu) of a two-parameter curve,

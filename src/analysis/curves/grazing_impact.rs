@@ -23,7 +23,7 @@ use crate::model::{Params, State};
 use crate::sim::effects::BodyStriker;
 use crate::sim::{EventKind, EventLog, Section, SimConfig, Simulator, Tolerance};
 
-use crate::analysis::orbits::continuation::{section_jacobian, Problem};
+use crate::analysis::continuation::{section_jacobian, Problem};
 use crate::analysis::orbits::shooting::{map_jacobian, return_map, Return};
 use crate::analysis::AnalysisError;
 

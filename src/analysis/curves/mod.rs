@@ -6,4 +6,4 @@
 pub(super) mod fig3;
 pub(super) mod grazing_impact;
 
-pub use fig3::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve, CURVE_TOL};
+pub use fig3::{fig3_curves, gi_curve, gs_curve, gs_mu, ss_curve};

@@ -12,7 +12,6 @@
 //! map has there, and rows run in parallel.
 
 use std::ops::Range;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -41,6 +40,16 @@ impl DesignAxis {
     /// Every value, in order.
     pub fn values(&self) -> Vec<f64> {
         (0..self.count).map(|i| self.value(i)).collect()
+    }
+
+    /// The step between neighbouring values (1 for a single value, as
+    /// the cell maps take it): a cell's width.
+    pub fn step(&self) -> f64 {
+        if self.count > 1 {
+            (self.end - self.start) / (self.count - 1) as f64
+        } else {
+            1.0
+        }
     }
 }
 
@@ -115,19 +124,19 @@ pub fn validate_design(m: &Machine, x: &DesignAxis, y: &DesignAxis) -> Result<()
 }
 
 /// Rows `rows` of the design map (all x values each), in row order; cells
-/// done are counted in `done`. A cell whose analysis fails holds the
-/// reason; a cancel stops the whole map.
+/// done are counted in `opts.cancel`'s progress (on from what it holds:
+/// the caller sets the total, so a map run in parts counts as one). A
+/// cell whose analysis fails holds the reason; a cancel stops the whole map.
 pub fn design_rows(
     m: &Machine,
     (x, y): (&DesignAxis, &DesignAxis),
     rows: Range<usize>,
     opts: &AnalysisOptions,
-    done: &AtomicUsize,
 ) -> Result<Vec<DesignCell>, AnalysisError> {
     validate_design(m, x, y)?;
     let rows: Vec<Vec<DesignCell>> = rows
         .into_par_iter()
-        .map(|j| design_row(m, (x, y), j, opts, done))
+        .map(|j| design_row(m, (x, y), j, opts))
         .collect::<Result<_, _>>()?;
     Ok(rows.into_iter().flatten().collect())
 }
@@ -138,7 +147,6 @@ fn design_row(
     (xa, ya): (&DesignAxis, &DesignAxis),
     j: usize,
     opts: &AnalysisOptions,
-    done: &AtomicUsize,
 ) -> Result<Vec<DesignCell>, AnalysisError> {
     let yv = ya.value(j);
     let mut seed: Option<State> = None;
@@ -164,7 +172,7 @@ fn design_row(
         };
         seed = cell.seed();
         row.push(cell);
-        done.fetch_add(1, Ordering::Relaxed);
+        opts.cancel.advance();
     }
     Ok(row)
 }

@@ -10,6 +10,8 @@ pub(super) mod margins;
 pub(super) mod merit;
 pub(super) mod optimize;
 pub(super) mod optimum;
+pub(super) mod plane;
+pub(super) mod summary;
 
 pub use csv::{design_csv, design_header, DESIGN_COLUMNS};
 pub use gap_sweep::{gap_sweep, grazing_gap, GapPoint, GapSweep};
@@ -18,3 +20,7 @@ pub use margins::{margins, Limit, Margin};
 pub use merit::{merit_at, Merit, MeritClass, MeritStart, WARM_TRANSIENT};
 pub use optimize::{maximize, Evaluated, Maximum, SearchOptions};
 pub use optimum::{optimize_power, PowerOptimum};
+pub use plane::{design_curve_starts, design_plane};
+pub use summary::{
+    best_cell, class_text, design_marks, BestCell, ClassKey, DesignMarks, DesignPixel,
+};

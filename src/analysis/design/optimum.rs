@@ -112,7 +112,14 @@ pub fn optimize_power(
     };
     let basins = match starts {
         0 => None,
-        k => Some(basins(&best, &cell_basin_spec(k, true), opts, &|_, _| {})?.0),
+        k => {
+            // The optimum's basins count nothing in the caller's progress.
+            let quiet = AnalysisOptions {
+                cancel: opts.cancel.quiet(),
+                ..opts.clone()
+            };
+            Some(basins(&best, &cell_basin_spec(k, true), &quiet)?.0)
+        }
     };
     Ok(PowerOptimum {
         vary: vary.iter().map(|(p, _, _)| p.name()).collect(),

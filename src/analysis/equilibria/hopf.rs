@@ -76,18 +76,8 @@ pub(crate) fn critical_damping(p: &Params) -> Option<f64> {
             return None;
         }
     }
-    let mut lo = 0.0;
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if max_re(p, mid) < 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if hi - lo <= 4.0 * f64::EPSILON * hi {
-            break;
-        }
-    }
+    let stable = |d: f64| max_re(p, d) < 0.0;
+    let (lo, hi) = crate::sim::roots::bisect(stable, 0.0, hi, 200, 4.0 * f64::EPSILON);
     Some(0.5 * (lo + hi))
 }
 

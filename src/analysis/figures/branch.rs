@@ -7,56 +7,13 @@
 use std::path::Path;
 
 use plotters::style::RGBColor;
-use serde::Serialize;
 
 use super::error::FigureError;
 use super::palette::rgb;
 use super::panels::{draw_panels, fit, Panel, Series, Style};
-use crate::analysis::{ImpactBranch, ImpactBranchPoint, SpecialKind};
+pub use crate::analysis::BranchMeasure;
+use crate::analysis::{Branch, SpecialKind};
 use crate::theme::line;
-
-/// What the branch PNG plots upwards.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
-#[serde(rename_all = "snake_case")]
-pub enum BranchMeasure {
-    /// The delivered power (W).
-    Power,
-    /// The largest closing velocity w- of the period (m/s).
-    W,
-    /// The period (s).
-    Period,
-    /// x1 on the section (m): at the first impact, or at x1' = 0.
-    X1,
-    /// The least y = x1' + v over the period (m/s).
-    MinY,
-    /// The largest multiplier's modulus.
-    Multiplier,
-}
-
-impl BranchMeasure {
-    pub fn label(self) -> &'static str {
-        match self {
-            BranchMeasure::Power => "delivered power (W)",
-            BranchMeasure::W => "largest w- (m/s)",
-            BranchMeasure::Period => "period (s)",
-            BranchMeasure::X1 => "x1 on the section (m)",
-            BranchMeasure::MinY => "least y (m/s)",
-            BranchMeasure::Multiplier => "largest |multiplier|",
-        }
-    }
-
-    /// The measure at a point of a branch.
-    pub fn of(self, p: &ImpactBranchPoint) -> f64 {
-        match self {
-            BranchMeasure::Power => p.delivered_power,
-            BranchMeasure::W => p.impact_velocities.iter().copied().fold(0.0, f64::max),
-            BranchMeasure::Period => p.period,
-            BranchMeasure::X1 => p.x0[0],
-            BranchMeasure::MinY => p.min_y,
-            BranchMeasure::Multiplier => p.multipliers.first().map_or(0.0, |m| m.norm()),
-        }
-    }
-}
 
 /// The branches' colours in turn (the first branch blue, a doubled one red).
 const BRANCH: [RGBColor; 3] = [rgb(line::BLUE), rgb(line::RED), rgb(line::PURPLE)];
@@ -83,7 +40,7 @@ fn runs(points: &[(f64, f64, bool)]) -> Vec<(bool, Vec<(f64, f64)>)> {
 
 /// The measure at a special point: linear between the points it lies
 /// between (grazings and stick onsets: at the nearer point).
-fn at_special(b: &ImpactBranch, m: BranchMeasure, value: f64, (i, j): (usize, usize)) -> f64 {
+fn at_special(b: &Branch, m: BranchMeasure, value: f64, (i, j): (usize, usize)) -> f64 {
     let (Some(a), Some(c)) = (b.points.get(i), b.points.get(j)) else {
         return f64::NAN;
     };
@@ -107,7 +64,7 @@ pub fn draw_branch(
     path: &Path,
     title: &str,
     param_label: &str,
-    branches: &[(&str, &ImpactBranch)],
+    branches: &[(&str, &Branch)],
     measure: BranchMeasure,
 ) -> Result<(), FigureError> {
     let mut series = Vec::new();
@@ -118,6 +75,7 @@ pub fn draw_branch(
             .points
             .iter()
             .map(|p| (p.value, measure.of(p), p.stable))
+            .filter(|(_, y, _)| y.is_finite())
             .collect();
         let (mut stable_named, mut unstable_named) = (false, false);
         for (stable, run) in runs(&pts) {

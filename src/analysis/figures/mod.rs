@@ -17,4 +17,4 @@ pub use branch::{draw_branch, BranchMeasure};
 pub use design::{draw_design, DesignPixel};
 pub use diagram::{diagram_title, draw_diagram};
 pub use error::FigureError;
-pub use orbit_diagram::{draw_orbit_diagram, Measure, OrbitDiagram};
+pub use orbit_diagram::{draw_orbit_diagram, OrbitDiagram};

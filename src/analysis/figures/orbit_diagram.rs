@@ -6,55 +6,18 @@
 use std::path::Path;
 
 use plotters::prelude::*;
-use serde::Serialize;
 
 use super::error::{draw_error, write_error, FigureError};
 use super::palette::{column_class, rgb};
 use super::panels::{draw_key, BLUE_, RED_};
-use crate::analysis::attractors::{ColumnClass, DiagramColumn, Direction, SectionPoint};
-
-/// Which coordinate of a section point the diagram plots upwards.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
-#[serde(rename_all = "snake_case")]
-pub enum Measure {
-    X1,
-    Dx1,
-    X2,
-    Dx2,
-    /// The closing velocity w- before an impact (impact section only).
-    W,
-}
-
-impl Measure {
-    /// The axis label.
-    pub fn label(self) -> &'static str {
-        match self {
-            Measure::X1 => "x1 (m)",
-            Measure::Dx1 => "x1' (m/s)",
-            Measure::X2 => "x2 (m)",
-            Measure::Dx2 => "x2' (m/s)",
-            Measure::W => "w- (m/s)",
-        }
-    }
-
-    /// The point's value (None: w- off the impact section).
-    pub fn of(self, p: &SectionPoint) -> Option<f64> {
-        match self {
-            Measure::X1 => Some(p.x[0]),
-            Measure::Dx1 => Some(p.x[1]),
-            Measure::X2 => Some(p.x[2]),
-            Measure::Dx2 => Some(p.x[3]),
-            Measure::W => p.w_before,
-        }
-    }
-}
+use crate::analysis::attractors::{ColumnClass, DiagramColumn, Direction, SectionCoord};
 
 /// What the PNG shows besides the columns.
 pub struct OrbitDiagram<'a> {
     pub title: &'a str,
     /// The swept parameter's axis label.
     pub param: &'a str,
-    pub measure: Measure,
+    pub measure: SectionCoord,
     pub columns: &'a [DiagramColumn],
 }
 

@@ -24,7 +24,7 @@ use serde::Serialize;
 use crate::model::{Params, State};
 use crate::sim::effects::variational::phi_of;
 use crate::sim::effects::{ImpactEvent, ImpactLaw, Impacting, Variational};
-use crate::sim::{Event, EventKind, Mode, Observer, SimConfig, Simulator, Tolerance};
+use crate::sim::{Event, EventKind, Flow, Mode, Observer, SimConfig, Simulator, Stop, Tolerance};
 
 use super::attractor::MAX_REPEAT;
 use crate::analysis::orbits::shooting::sort_by_modulus;
@@ -74,6 +74,9 @@ pub(crate) struct Impacts {
     pub near_miss: f64,
     /// The last two samples' g since the last impact.
     recent: [Option<f64>; 2],
+    /// Stop the run at the impact of this index (0: the first seen), or at
+    /// a contact; None: run on.
+    stop_at: Option<usize>,
 }
 
 impl Impacts {
@@ -88,7 +91,21 @@ impl Impacts {
             min_y: f64::INFINITY,
             near_miss: f64::INFINITY,
             recent: [None; 2],
+            stop_at: None,
         }
+    }
+
+    /// The observer that stops its run at impact `k` (see
+    /// [`Impacts::stop_at`]).
+    pub(crate) fn stopping_at(self, k: Option<usize>) -> Self {
+        Self { stop_at: k, ..self }
+    }
+
+    /// Forgets the impacts from index `k` on (the one a run stopped at:
+    /// the return ends just before it).
+    pub(crate) fn keep_impacts(&mut self, k: usize) {
+        self.times.truncate(k);
+        self.velocities.truncate(k);
     }
 }
 
@@ -121,6 +138,15 @@ impl Observer for Impacts {
                 Some(ImpactEvent::Contact) => self.contact = true,
                 _ => {}
             },
+        }
+    }
+    /// Stops at a contact, or past the impact `stop_at` asks for.
+    fn control(&self) -> std::ops::ControlFlow<()> {
+        let past = self.stop_at.is_some_and(|k| self.times.len() > k);
+        if past || (self.stop_at.is_some() && self.contact) {
+            std::ops::ControlFlow::Break(())
+        } else {
+            std::ops::ControlFlow::Continue(())
         }
     }
 }
@@ -175,38 +201,46 @@ pub(crate) fn watched_return(
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(Variational::wrap(Impacting::new(*p, *law)), x, cfg)?;
-    let mut seen = Impacts::new(p.v, law.gap);
-    let chunk = p.fast_period();
-    let t_max = 200.0 * chunk + 10.0;
-    loop {
-        let (saved, saved_seen) = (sim.clone(), seen.clone());
-        sim.advance_to(sim.t() + chunk, &mut seen)?;
-        if seen.contact {
-            return Err(AnalysisError::NotFound(
-                "chattering ends in contact on this orbit: no regular saltation, no multipliers"
-                    .into(),
-            ));
-        }
-        if seen.times.len() > k {
-            let tk = seen.times[k];
-            sim = saved;
-            seen = saved_seen;
-            sim.advance_to(tk, &mut seen)?;
-            break;
-        }
-        if sim.t() > t_max {
-            return Err(AnalysisError::NotFound(format!(
-                "fewer than {k} impacts within {t_max:.2} s"
-            )));
-        }
+    let mut seen = Impacts::new(p.v, law.gap).stopping_at(Some(k));
+    let t_max = 200.0 * p.fast_period() + 10.0;
+    sim.advance_to(t_max, &mut seen)?;
+    if seen.contact {
+        return Err(AnalysisError::NotFound(
+            "chattering ends in contact on this orbit: no regular saltation, no multipliers".into(),
+        ));
     }
+    let (t, mode, y) = before_impact(&sim, &mut seen, k).ok_or_else(|| {
+        AnalysisError::NotFound(format!("fewer than {k} impacts within {t_max:.2} s"))
+    })?;
     Ok(Return {
-        x: sim.state(),
-        t: sim.t(),
-        phi: phi_of(sim.full_state()),
-        mode: sim.mode(),
+        x: sim.flow().mechanical(&y),
+        t,
+        phi: phi_of(&y),
+        mode,
         seen,
     })
+}
+
+/// Where a run that `seen` stopped at its impact `k` (see
+/// [`Impacts::stop_at`]) stood just before it: time, mode and full state,
+/// that impact forgotten, as a run to the impact's time would have left
+/// them. None when the run did not reach it (it ended in contact first,
+/// or at its end time).
+pub(crate) fn before_impact<F, const N: usize>(
+    sim: &Simulator<F, N>,
+    seen: &mut Impacts,
+    k: usize,
+) -> Option<(f64, Mode, [f64; N])>
+where
+    F: Flow<N>,
+{
+    match sim.stop() {
+        Stop::AfterSwitch { t, mode, y } if !seen.contact && seen.times.len() > k => {
+            seen.keep_impacts(k);
+            Some((t, mode, y))
+        }
+        _ => None,
+    }
 }
 
 /// The return map's Jacobian on u = (x1, x1', x2').

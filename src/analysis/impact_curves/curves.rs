@@ -23,12 +23,12 @@ use crate::sim::effects::ImpactLaw;
 
 use super::graze_return::near_miss_section;
 use super::problems::{pair_on_circle, Condition, ImpactCurveProblem};
-use crate::analysis::curves::fig3::{curve_steps, trace_both, MU_MAX};
-use crate::analysis::orbits::continuation::{ChordTol, Steps};
-use crate::analysis::CURVE_TOL;
+use crate::analysis::continuation::curves::{clipped as clip, curve_steps, trace_both};
+use crate::analysis::continuation::{ChordTol, Steps, CURVE_TOL};
+use crate::analysis::curves::fig3::MU_MAX;
 use crate::analysis::{
-    continue_impact_orbit, find_impact_orbit, impact_regime, AnalysisError, AnalysisOptions, Curve,
-    CurveKind, ImpactBranch, ImpactRegime, SpecialKind,
+    continue_impact_orbit, find_impact_orbit, impact_regime, AnalysisError, AnalysisOptions,
+    Branch, Curve, CurveKind, ImpactRegime, SpecialKind,
 };
 
 /// The (v, mu) rectangle the curves are seeded and traced in.
@@ -383,7 +383,7 @@ fn line_branch(
     param: MachineParam,
     (lo, hi): (f64, f64),
     opts: &AnalysisOptions,
-) -> Result<Option<ImpactBranch>, AnalysisError> {
+) -> Result<Option<Branch>, AnalysisError> {
     for f in [0.5, 0.25, 0.75] {
         let Ok(machine) = param.with(on_line, lo + f * (hi - lo)) else {
             continue;
@@ -415,7 +415,7 @@ fn start_branch(
     varied: usize,
     start: &PlaneStart,
     opts: &AnalysisOptions,
-) -> Result<Option<ImpactBranch>, AnalysisError> {
+) -> Result<Option<Branch>, AnalysisError> {
     let param = plane.axes[varied];
     let Ok(machine) = param.with(on_line, start.at[varied]) else {
         return Ok(None);
@@ -524,19 +524,8 @@ fn clipped(
     zs: &[DVector<f64>],
 ) -> (Vec<[f64; 2]>, Vec<State>) {
     let inside = |z: &DVector<f64>| plane.contains(z[3], z[4]);
-    let mut kept: Vec<DVector<f64>> = Vec::new();
-    for (k, z) in zs.iter().enumerate() {
-        if inside(z) {
-            kept.push(z.clone());
-            continue;
-        }
-        // The chord from the inside neighbour out to z, cut at the edge.
-        let neighbour = [k.checked_sub(1), Some(k + 1)]
-            .into_iter()
-            .flatten()
-            .filter_map(|i| zs.get(i))
-            .find(|n| inside(n));
-        let Some(a) = neighbour else { continue };
+    // The chord from the inside neighbour out to z, cut at the edge.
+    let edge = |a: &DVector<f64>, z: &DVector<f64>| {
         let t = [(3, plane.ranges[0]), (4, plane.ranges[1])]
             .into_iter()
             .flat_map(|(i, (lo, hi))| [(i, lo), (i, hi)])
@@ -545,8 +534,9 @@ fn clipped(
                 (t.is_finite() && (0.0..=1.0).contains(&t)).then_some(t)
             })
             .fold(1.0_f64, f64::min);
-        kept.push(a + (z - a) * t);
-    }
+        Some(a + (z - a) * t)
+    };
+    let kept = clip(zs, inside, edge);
     // The section's x2 = x1 + delta at each point's own gap (it moves
     // when the gap is an axis); a clipped end keeps its inside neighbour's.
     let mut points = Vec::new();

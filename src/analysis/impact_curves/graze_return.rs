@@ -26,14 +26,16 @@
 //! (the split times are state dependent but the flow is autonomous, so
 //! only the last section's time-of-flight correction is needed).
 
+use std::ops::ControlFlow;
+
 use nalgebra::{Matrix3, Matrix4};
 
-use crate::model::{Mode, Params, State};
+use crate::model::{Params, State};
 use crate::sim::effects::variational::phi_of;
 use crate::sim::effects::{ImpactLaw, Impacting, Variational};
 use crate::sim::{Event, EventKind, Flow, Observer, Section, SimConfig, Simulator, Tolerance};
 
-use crate::analysis::impact::orbit::{map_jacobian_at, Impacts};
+use crate::analysis::impact::orbit::{before_impact, map_jacobian_at, Impacts};
 use crate::analysis::AnalysisError;
 
 /// One return of the extended map from u (pre-impact state of impact 0).
@@ -46,16 +48,24 @@ pub(crate) struct GrazeReturn {
     pub dp: Matrix3<f64>,
 }
 
-/// Section events seen in free flight.
+/// Section events seen in free flight, the run stopped at the `nth`.
 #[derive(Clone, Default)]
 struct Crossings {
     times: Vec<f64>,
+    nth: usize,
 }
 
 impl Observer for Crossings {
     fn event(&mut self, e: &Event) {
         if e.kind == EventKind::Section {
             self.times.push(e.t);
+        }
+    }
+    fn control(&self) -> ControlFlow<()> {
+        if self.times.len() >= self.nth {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
         }
     }
 }
@@ -69,35 +79,14 @@ fn relative_rest(direction: i8) -> Section {
     }
 }
 
-/// Advances `sim` in chunks of `chunk` s until `done` names a time the
-/// run has passed, then runs the last chunk again to end exactly there.
-fn advance_until<F, O, const N: usize>(
-    sim: &mut Simulator<F, N>,
-    seen: &mut O,
-    chunk: f64,
-    done: impl Fn(&O) -> Result<Option<f64>, AnalysisError>,
-) -> Result<(), AnalysisError>
-where
-    F: Flow<N> + Clone,
-    O: Observer + Clone,
-{
-    let t_max = sim.t() + 200.0 * chunk + 10.0;
-    loop {
-        let (saved, saved_seen) = (sim.clone(), seen.clone());
-        sim.advance_to(sim.t() + chunk, seen)?;
-        if let Some(t) = done(seen)? {
-            *sim = saved;
-            *seen = saved_seen;
-            sim.advance_to(t, seen)?;
-            return Ok(());
-        }
-        if sim.t() > t_max {
-            return Err(AnalysisError::NotFound(format!(
-                "no near miss or return within {:.2} s",
-                t_max
-            )));
-        }
-    }
+/// How long a leg may run (from its start, in fast periods `chunk`).
+fn leg_limit(chunk: f64) -> f64 {
+    200.0 * chunk + 10.0
+}
+
+/// A leg that found no end in [`leg_limit`].
+fn no_end(t_max: f64) -> AnalysisError {
+    AnalysisError::NotFound(format!("no near miss or return within {t_max:.2} s"))
 }
 
 fn config(rtol: f64, section: Option<Section>) -> SimConfig {
@@ -118,10 +107,16 @@ fn flight(
     rtol: f64,
 ) -> Result<(State, Matrix4<f64>), AnalysisError> {
     let mut sim = Simulator::new(Variational::new(*p), x, config(rtol, Some(section)))?;
-    let mut seen = Crossings::default();
-    advance_until(&mut sim, &mut seen, p.fast_period(), |s| {
-        Ok(s.times.get(nth.max(1) - 1).copied())
-    })?;
+    let mut seen = Crossings {
+        times: Vec::new(),
+        nth: nth.max(1),
+    };
+    let t_max = leg_limit(p.fast_period());
+    // The observer stops the run on the nth crossing.
+    sim.advance_to(t_max, &mut seen)?;
+    if seen.times.len() < seen.nth {
+        return Err(no_end(t_max));
+    }
     Ok((sim.state(), phi_of(sim.full_state())))
 }
 
@@ -172,18 +167,21 @@ pub(crate) fn graze_return(
         xf,
         config(rtol, None),
     )?;
-    let mut seen = Impacts::new(p.v, law.gap);
-    advance_until(&mut sim, &mut seen, chunk, |s| {
-        if s.contact {
-            return Err(AnalysisError::NotFound(
-                "chattering ends in contact on this orbit: no regular saltation".into(),
-            ));
-        }
-        Ok(s.times.get(k - 1).copied())
-    })?;
-    let phi = phi_of(sim.full_state()) * phi3 * phi2 * phi1;
-    let x = sim.state();
-    let mode: Mode = sim.mode();
+    let last = k.checked_sub(1);
+    let mut seen = Impacts::new(p.v, law.gap).stopping_at(last);
+    let t_max = leg_limit(chunk);
+    // The observer stops the run at that impact (or a contact).
+    sim.advance_to(t_max, &mut seen)?;
+    if seen.contact {
+        return Err(AnalysisError::NotFound(
+            "chattering ends in contact on this orbit: no regular saltation".into(),
+        ));
+    }
+    let (_, mode, y) = last
+        .and_then(|last| before_impact(&sim, &mut seen, last))
+        .ok_or_else(|| no_end(t_max))?;
+    let phi = phi_of(&y) * phi3 * phi2 * phi1;
+    let x = sim.flow().mechanical(&y);
     let dp = map_jacobian_at(p, law, mode, &x, &phi);
     if dp.iter().any(|v| !v.is_finite()) {
         return Err(AnalysisError::NotFound(

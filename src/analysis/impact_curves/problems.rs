@@ -43,8 +43,11 @@ use crate::model::{Machine, MachineParam, Params};
 use crate::sim::effects::ImpactLaw;
 
 use super::graze_return::graze_return;
+use crate::analysis::continuation::multipliers::{
+    multipliers_of, pair_on_circle as on_circle, tests,
+};
+use crate::analysis::continuation::{section_jacobian, Problem};
 use crate::analysis::impact::orbit::{map_jacobian, on_section, watched_return};
-use crate::analysis::orbits::continuation::{section_jacobian, Problem};
 use crate::analysis::AnalysisError;
 
 /// Which special point a curve follows.
@@ -56,21 +59,14 @@ pub(crate) enum Condition {
     Grazing,
 }
 
-/// The adjugate of a 3 x 3 matrix: its columns are the cross products of
-/// the rows (a adj(a) = det(a) I).
-fn adjugate(a: &Matrix3<f64>) -> Matrix3<f64> {
-    let r = |i: usize| a.row(i).transpose();
-    Matrix3::from_columns(&[r(1).cross(&r(2)), r(2).cross(&r(0)), r(0).cross(&r(1))])
-}
-
 /// The multiplier condition's value at DP (None for the grazing, which
-/// is not one).
+/// is not one): the one set of test functions.
 pub(crate) fn multiplier_test(c: Condition, dp: &Matrix3<f64>) -> Option<f64> {
-    let i = Matrix3::identity();
+    let t = tests(&multipliers_of(dp));
     match c {
-        Condition::Fold => Some((dp - i).determinant()),
-        Condition::PeriodDoubling => Some((dp + i).determinant()),
-        Condition::NeimarkSacker => Some((adjugate(dp) - i).determinant()),
+        Condition::Fold => Some(t[0]),
+        Condition::PeriodDoubling => Some(t[1]),
+        Condition::NeimarkSacker => Some(t[2]),
         Condition::Grazing => None,
     }
 }
@@ -79,9 +75,7 @@ pub(crate) fn multiplier_test(c: Condition, dp: &Matrix3<f64>) -> Option<f64> {
 /// Neimark-Sacker test's zeros that are the bifurcation, not a neutral
 /// saddle (two real multipliers of product 1).
 pub(crate) fn pair_on_circle(dp: &Matrix3<f64>) -> bool {
-    dp.complex_eigenvalues()
-        .iter()
-        .any(|m| m.im.abs() > 1e-6 * m.norm() && (m.norm() - 1.0).abs() < 1e-3)
+    on_circle(&multipliers_of(dp), 1e-6, 1e-3)
 }
 
 /// F(z) = (P(u) - u, condition) for one of the curves.
@@ -111,8 +105,9 @@ impl ImpactCurveProblem {
             )));
         }
         let m = self.axes[0].with(&self.axes[1].with(&self.base, z[4])?, z[3])?;
-        let law = m.impact.ok_or_else(|| {
-            AnalysisError::NotFound("the impacting curves need impacts on".into())
+        let law = m.impact.ok_or_else(|| AnalysisError::Setting {
+            name: "impact-gap",
+            why: "the impacting curves need impacts on".into(),
         })?;
         Ok((m.params, law))
     }

@@ -13,7 +13,6 @@
 //! ([`classify_warm`](super::classify::classify_warm)).
 
 use std::ops::Range;
-use std::sync::atomic::Ordering;
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -23,7 +22,7 @@ use crate::model::{Params, State};
 use super::classify::{classify_cold, classify_warm};
 use crate::analysis::orbits::shooting::PeriodicOrbit;
 use crate::analysis::regimes::warm::Seed;
-use crate::analysis::{AnalysisError, AnalysisOptions, MapCell, MapExtent, Progress, Regime};
+use crate::analysis::{AnalysisError, AnalysisOptions, MapCell, MapExtent, Regime};
 
 /// How [`refined_map`] covers the grid.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -117,16 +116,16 @@ fn coarse_intervals(n: usize) -> Vec<(usize, usize)> {
 type Point = Box<(MapCell, Option<PeriodicOrbit>, Option<State>)>;
 
 /// The map of `grid`'s mu rows `rows` (all rows: `0..grid.mu.2`) by
-/// `strategy`. Cancelling through `progress` returns `Err(Cancelled)`.
+/// `strategy`. Cancelling through `opts.cancel` returns `Err(Cancelled)`;
+/// its progress counts the grid's cells.
 pub fn refined_map(
     p: &Params,
     grid: &MapExtent,
     rows: Range<usize>,
     opts: &AnalysisOptions,
     strategy: MapStrategy,
-    progress: &Progress,
 ) -> Result<MapResult, AnalysisError> {
-    refined_map_levels(p, grid, rows, opts, strategy, progress, &mut |_| {})
+    refined_map_levels(p, grid, rows, opts, strategy, &mut |_| {})
 }
 
 /// A picture of a map being refined: every cell, the ones not classified
@@ -150,15 +149,14 @@ pub fn refined_map_levels(
     rows: Range<usize>,
     opts: &AnalysisOptions,
     strategy: MapStrategy,
-    progress: &Progress,
     on_level: &mut dyn FnMut(MapLevel),
 ) -> Result<MapResult, AnalysisError> {
     grid.validate_rows(&rows)?;
     p.validate()?;
     let (nv, nr) = (grid.v.2, rows.len());
     let n = nv * nr;
-    progress.total.store(n, Ordering::Relaxed);
-    progress.done.store(0, Ordering::Relaxed);
+    let job = &opts.cancel;
+    job.start(n);
     let idx = |(i, j): (usize, usize)| j * nv + i;
     let mut points: Vec<Option<Point>> = vec![None; n];
     let mut filled: Vec<Option<usize>> = vec![None; n];
@@ -166,7 +164,7 @@ pub fn refined_map_levels(
     let compute = |todo: Vec<(usize, Seed)>| -> Vec<Option<(usize, Point)>> {
         todo.into_par_iter()
             .map(|(k, seed)| {
-                if progress.cancel.load(Ordering::Relaxed) {
+                if job.is_cancelled() {
                     return None;
                 }
                 let (v, mu) = (grid.v_at(k % nv), grid.mu_at(rows.start + k / nv));
@@ -180,7 +178,7 @@ pub fn refined_map_levels(
                     Ok((c, o, x)) => Box::new((MapCell::from_result(v, mu, Ok(c)), o, x)),
                     Err(e) => Box::new((MapCell::from_result(v, mu, Err(e)), None, None)),
                 };
-                progress.done.fetch_add(1, Ordering::Relaxed);
+                job.advance();
                 Some((k, point))
             })
             .collect()
@@ -300,7 +298,7 @@ pub fn refined_map_levels(
     }
 
     let map = assemble(grid, &rows, &points, &filled)?;
-    progress.done.store(n, Ordering::Relaxed);
+    job.set_done(n);
     Ok(map)
 }
 
@@ -324,7 +322,7 @@ fn assemble(
             }
             (None, Some(s)) => {
                 let src = points[s].as_ref().map(|p| &p.0).ok_or_else(|| {
-                    AnalysisError::NotFound("adaptive map: a fill source is missing".into())
+                    AnalysisError::Internal("adaptive map: a fill source is missing".into())
                 })?;
                 cells.push(MapCell {
                     v,
@@ -334,7 +332,7 @@ fn assemble(
                 computed.push(false);
             }
             (None, None) => {
-                return Err(AnalysisError::NotFound(format!(
+                return Err(AnalysisError::Internal(format!(
                     "adaptive map: cell ({v}, {mu}) was neither computed nor filled"
                 )))
             }

@@ -57,6 +57,11 @@ pub fn coexisting_cells(
     opts: &AnalysisOptions,
 ) -> Result<Vec<MapCell>, AnalysisError> {
     let spec = cell_basin_spec(starts, opts.impact.is_some());
+    // Each cell's basins count nothing in the caller's progress.
+    let opts = &AnalysisOptions {
+        cancel: opts.cancel.quiet(),
+        ..opts.clone()
+    };
     cells
         .into_par_iter()
         .map(|c| {
@@ -68,7 +73,7 @@ pub fn coexisting_cells(
                 },
                 opts.impact,
             );
-            let (report, _) = match basins(&m, &spec, opts, &|_, _| {}) {
+            let (report, _) = match basins(&m, &spec, opts) {
                 Ok(r) => r,
                 Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
                 Err(_) => return Ok(c),

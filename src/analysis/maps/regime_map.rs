@@ -3,7 +3,6 @@
 //! computes the same grid adaptively and with warm starts.
 
 use std::ops::Range;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -190,15 +189,6 @@ pub struct MapCell {
     pub stick_fraction: f64,
 }
 
-/// Progress of a long computation, shared with the thread that shows it;
-/// setting `cancel` stops it soon after.
-#[derive(Debug, Default)]
-pub struct Progress {
-    pub done: AtomicUsize,
-    pub total: AtomicUsize,
-    pub cancel: AtomicBool,
-}
-
 impl MapCell {
     /// The cell at (v, mu) from a classification, or a failed one
     /// (`Regime::Other`, NaN figures, the reason in `detail`).
@@ -365,14 +355,14 @@ impl MapClass {
 
 /// Classifies every grid point (row-major: index = i_mu * n_v + i_v).
 /// A point whose analysis fails (bad parameters there, a failed
-/// simulation) becomes `Regime::Other` with NaN figures.
+/// simulation) becomes `Regime::Other` with NaN figures. Progress and
+/// cancel go through `opts.cancel` (one unit per cell).
 pub fn regime_map(
     p: &Params,
     grid: &MapExtent,
     opts: &AnalysisOptions,
-    progress: &Progress,
 ) -> Result<Vec<MapCell>, AnalysisError> {
-    regime_map_rows(p, grid, 0..grid.mu.2, opts, progress)
+    regime_map_rows(p, grid, 0..grid.mu.2, opts)
 }
 
 /// [`regime_map`] on the mu rows `rows` of `grid` only (a tile): the cells
@@ -382,28 +372,27 @@ pub fn regime_map_rows(
     grid: &MapExtent,
     rows: Range<usize>,
     opts: &AnalysisOptions,
-    progress: &Progress,
 ) -> Result<Vec<MapCell>, AnalysisError> {
     grid.validate_rows(&rows)?;
     p.validate()?;
     let nv = grid.v.2;
     let n = nv * rows.len();
-    progress.total.store(n, Ordering::Relaxed);
-    progress.done.store(0, Ordering::Relaxed);
+    let job = &opts.cancel;
+    job.start(n);
     let cells: Vec<Option<MapCell>> = (0..n)
         .into_par_iter()
         .map(|k| {
-            if progress.cancel.load(Ordering::Relaxed) {
+            if job.is_cancelled() {
                 return None;
             }
             let (v, mu) = (grid.v_at(k % nv), grid.mu_at(rows.start + k / nv));
             let q = Params { v, mu, ..*p };
             let cell = MapCell::from_result(v, mu, classify(&q, opts));
-            progress.done.fetch_add(1, Ordering::Relaxed);
+            job.advance();
             Some(cell)
         })
         .collect();
-    if progress.cancel.load(Ordering::Relaxed) {
+    if job.is_cancelled() {
         return Err(AnalysisError::Cancelled);
     }
     cells

@@ -32,7 +32,6 @@ use crate::model::{Params, State};
 
 use crate::sim::effects::variational::phi_of;
 use crate::sim::effects::Variational;
-use crate::sim::SimError;
 use crate::sim::{
     Event, EventKind, Mode, Observer, Sample, Section, SimConfig, Simulator, Tolerance,
 };
@@ -121,6 +120,13 @@ impl Observer for Tracker {
             EventKind::Effect(_) => {}
         }
     }
+    /// The return ends on the section.
+    fn control(&self) -> std::ops::ControlFlow<()> {
+        match self.section_at {
+            Some(_) => std::ops::ControlFlow::Break(()),
+            None => std::ops::ControlFlow::Continue(()),
+        }
+    }
 }
 
 /// The fastest natural period, used to scale time budgets.
@@ -162,29 +168,13 @@ pub(crate) fn return_map(
         touchdown: None,
     };
     let t_guess = t_guess.max(0.5 * fast_period(p));
-    let chunk = t_guess / 8.0;
     let t_max = 20.0 * t_guess + 2.0;
-    loop {
-        let (saved_sim, saved_obs) = (sim.clone(), obs.clone());
-        let t_end = sim.t() + chunk;
-        sim.advance_to(t_end, &mut obs)?;
-        if let Some(ts) = obs.section_at {
-            sim = saved_sim;
-            obs = saved_obs;
-            match sim.advance_to(ts, &mut obs) {
-                // A switch a rounding error before ts leaves a step too
-                // small to take: the state is already at ts.
-                Err(SimError::StepTooSmall { t, .. })
-                    if (ts - t).abs() <= 1e-12 * ts.abs().max(1.0) => {}
-                other => other?,
-            }
-            break;
-        }
-        if sim.t() > t_max {
-            return Err(AnalysisError::NotFound(format!(
-                "no return to the section x1' = 0 within {t_max:.3} s"
-            )));
-        }
+    // The tracker stops the run on the section.
+    sim.advance_to(t_max, &mut obs)?;
+    if obs.section_at.is_none() {
+        return Err(AnalysisError::NotFound(format!(
+            "no return to the section x1' = 0 within {t_max:.3} s"
+        )));
     }
     let t = sim.t();
     let y = *sim.full_state();

@@ -92,19 +92,11 @@ pub(crate) fn smooth_return(
         let (s0, s1) = (int.y_prev()[1], int.y()[1]);
         if t1 > skip && s0 < 0.0 && s1 >= 0.0 {
             // The section: bisection on the dense output.
-            let (mut lo, mut hi) = (t0, t1);
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                int.dense(&mut rhs, mid, &mut out);
-                if out[1] < 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-                if hi - lo < 4.0 * f64::EPSILON * hi {
-                    break;
-                }
-            }
+            let below = |t: f64| {
+                int.dense(&mut rhs, t, &mut out);
+                out[1] < 0.0
+            };
+            let (_, hi) = crate::sim::roots::bisect(below, t0, t1, 200, 4.0 * f64::EPSILON);
             int.dense(&mut rhs, hi, &mut out);
             let xs = flow.mechanical(&out);
             let phi = phi_of(&out);

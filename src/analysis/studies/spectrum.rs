@@ -2,17 +2,16 @@
 //! steady body velocity x1' (Hann window, stated resolution), its peaks,
 //! the period of the motion from the Poincare section x1' = 0 rising (in
 //! section returns, seconds and stick-slip cycles), and a continuation of
-//! the period-1 cycle in mu, v or gamma that reports where a Floquet
-//! multiplier of the return map passes through -1.
+//! the period-1 cycle in mu, v or gamma (the one driver) that reports
+//! where a Floquet multiplier of the return map passes through -1.
 
 use serde::Serialize;
 
 use crate::model::{Mode, ParamName, Params, State};
 
-use super::super::orbits::continue_branch;
-use super::super::{
-    attractor_orbit_for, AnalysisError, AnalysisOptions, BranchPoint, SpecialPoint,
-};
+use super::super::continuation::{BranchEnd, BranchPoint, SpecialKind, SpecialPoint};
+use super::super::orbits::continue_cycle;
+use super::super::{attractor_orbit_for, AnalysisError, AnalysisOptions};
 use super::poincare::{periodicity, Periodicity};
 use super::signal::{spectrum as amplitude_spectrum, Peak, Spectrum};
 use super::steady::{record_from_start, RunSpec, Trace};
@@ -241,16 +240,21 @@ pub fn spectrum(p: &Params, o: &SpectrumOptions) -> Result<SpectrumResult, Analy
     })
 }
 
-/// A continuation of the attracting period-1 cycle.
+/// A continuation of the attracting period-1 cycle: a view of the one
+/// branch the driver gives, its special points bisected.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DoublingScan {
     pub param: ParamName,
     pub branch: Vec<BranchSummary>,
-    /// Parameter intervals [a, b] in which a multiplier passed through -1.
+    /// Parameter intervals [a, b] of the branch points between which a
+    /// multiplier passed through -1.
     pub period_doublings: Vec<[f64; 2]>,
     /// The same for +1 (folds) and segment changes (sliding bifurcations).
     pub folds: Vec<[f64; 2]>,
     pub sliding: Vec<[f64; 2]>,
+    /// The special points located on the branch (bisected, as on every
+    /// branch).
+    pub specials: Vec<SpecialPoint>,
     /// Where and why the branch ended before the steps asked for (None:
     /// it took them all).
     pub stopped: Option<ScanStop>,
@@ -261,7 +265,7 @@ pub struct DoublingScan {
 pub struct ScanStop {
     /// The parameter at the branch's last point.
     pub last: f64,
-    /// The parameter value that failed, where known.
+    /// The parameter value beyond it where the branch ended, where known.
     pub at: Option<f64>,
     pub why: String,
 }
@@ -276,33 +280,47 @@ pub struct BranchSummary {
     pub largest_modulus: f64,
     pub segments: Vec<Mode>,
     /// What was crossed between the previous point and this one:
-    /// "period-doubling", "fold" or "sliding" (None: nothing).
+    /// "period-doubling", "fold", "neimark-sacker" or "sliding" (None:
+    /// nothing).
     pub crossed: Option<&'static str>,
 }
 
 fn summary(b: &BranchPoint) -> BranchSummary {
     BranchSummary {
-        lambda: b.lambda,
+        lambda: b.value,
         period: b.period,
         most_negative_multiplier: b
-            .map_multipliers
+            .multipliers
             .iter()
             .filter(|m| m.im.abs() < 1e-9 && m.re < 0.0)
             .map(|m| m.re)
             .fold(None, |a: Option<f64>, v| Some(a.map_or(v, |a| a.min(v)))),
-        largest_modulus: b
-            .map_multipliers
-            .iter()
-            .map(|m| m.norm())
-            .fold(0.0, f64::max),
+        largest_modulus: b.multipliers.iter().map(|m| m.norm()).fold(0.0, f64::max),
         segments: b.segments.clone(),
         crossed: None,
     }
 }
 
+/// Why the scan's one leg ended, None where it took all its steps.
+fn stop_of(end: &BranchEnd, last: f64, param: &str) -> Option<ScanStop> {
+    match end {
+        BranchEnd::Budget { .. } => None,
+        BranchEnd::Vanished { why, .. } => Some(ScanStop {
+            last,
+            at: None,
+            why: why.clone(),
+        }),
+        e => Some(ScanStop {
+            last,
+            at: Some(e.value()),
+            why: e.describe(param, None),
+        }),
+    }
+}
+
 /// Continues the attracting cycle at `p` in `param` for `steps` steps in
-/// direction `dir` and reports its bifurcations (the existing detector of
-/// [`continue_branch`]), and where and why the branch ended early.
+/// direction `dir` with the one driver and reports its bifurcations, and
+/// where and why the branch ended early.
 pub fn doubling_scan(
     p: &Params,
     param: ParamName,
@@ -317,38 +335,46 @@ pub fn doubling_scan(
         });
     }
     let orbit = attractor_orbit_for(p, opts)?;
-    let found = continue_branch(p, param, orbit.x0, orbit.period, dir, steps, opts)?;
-    let branch = &found.points;
-    let interval = |k: usize| [branch[k - 1].lambda, branch[k].lambda];
+    let found = continue_cycle(p, param, (orbit.x0, orbit.period), dir, steps, opts)?;
+    let points = &found.points;
+    let interval = |(a, b): (usize, usize)| [points[a].value, points[b].value];
     let mut scan = DoublingScan {
         param,
-        branch: branch.iter().map(summary).collect(),
+        branch: points.iter().map(summary).collect(),
         period_doublings: vec![],
         folds: vec![],
         sliding: vec![],
-        stopped: found.stop.map(|s| ScanStop {
-            last: s.last,
-            at: s.at,
-            why: s.why,
-        }),
+        specials: found.specials.clone(),
+        stopped: match (found.ends.first(), points.last()) {
+            (Some(e), Some(last)) => stop_of(e, last.value, param.name()),
+            _ => None,
+        },
     };
-    for s in found.special {
-        let (index, name) = match s {
-            SpecialPoint::PeriodDoubling { index } => {
-                scan.period_doublings.push(interval(index));
-                (index, "period-doubling")
+    let mut crossed: Vec<(usize, &'static str)> = Vec::new();
+    for s in &found.specials {
+        let name = match s.kind {
+            SpecialKind::PeriodDoubling => {
+                scan.period_doublings.push(interval(s.between));
+                "period-doubling"
             }
-            SpecialPoint::Fold { index } => {
-                scan.folds.push(interval(index));
-                (index, "fold")
+            SpecialKind::Fold => {
+                scan.folds.push(interval(s.between));
+                "fold"
             }
-            SpecialPoint::Sliding { index, .. } => {
-                scan.sliding.push(interval(index));
-                (index, "sliding")
-            }
+            SpecialKind::NeimarkSacker => "neimark-sacker",
+            SpecialKind::StickOnset | SpecialKind::Grazing => continue,
         };
-        // A doubling and a sliding change at the same step: the doubling shows.
-        let row = &mut scan.branch[index];
+        crossed.push((s.between.1, name));
+    }
+    for k in 1..points.len() {
+        if points[k - 1].segments != points[k].segments {
+            scan.sliding.push(interval((k - 1, k)));
+            crossed.push((k, "sliding"));
+        }
+    }
+    // A doubling and another change at the same step: the doubling shows.
+    for (k, name) in crossed {
+        let row = &mut scan.branch[k];
         if row.crossed.is_none() || name == "period-doubling" {
             row.crossed = Some(name);
         }

@@ -7,12 +7,12 @@
 //! in the basin figures' colours. Changing the parameters cancels a run
 //! that is going and marks a finished one as stale.
 
-use std::sync::atomic::Ordering;
 use std::time::Duration;
 
 use egui::{Color32, RichText};
 
 use super::diagram::machine_of;
+use super::job::{stale_note, Meter, PanelJob};
 use super::map::colour;
 use crate::analysis::figures::palette;
 use crate::analysis::{
@@ -20,7 +20,7 @@ use crate::analysis::{
     BasinReport, BasinSpec, Exponent,
 };
 use crate::app::session::Session;
-use crate::app::worker::{Job, Worker};
+use crate::app::worker::Job;
 use crate::model::Machine;
 use crate::units::{plain, quantity};
 
@@ -40,15 +40,10 @@ type Request = (Machine, BasinSpec);
 /// The worker's job: the study, its starts counted into the progress.
 pub fn run_basins((machine, spec): Request, job: &Job) -> Option<BasinsResult> {
     let opts = AnalysisOptions {
-        cancel: job.cancel.clone(),
         impact: machine.impact,
-        ..AnalysisOptions::default()
+        ..job.options()
     };
-    let progress = |done: usize, total: usize| {
-        job.progress.total.store(total, Ordering::Relaxed);
-        job.progress.done.store(done, Ordering::Relaxed);
-    };
-    match analysis::basins(&machine, &spec, &opts, &progress) {
+    match analysis::basins(&machine, &spec, &opts) {
         Err(AnalysisError::Cancelled) => None,
         _ if job.cancelled() => None,
         r => Some(BasinsResult {
@@ -69,7 +64,7 @@ pub struct BasinsSection {
     asked: Option<Machine>,
     /// A run was stopped (by Cancel or by a parameter change): why.
     pub stopped: Option<String>,
-    worker: Worker<Request, BasinsResult>,
+    worker: PanelJob<Request, BasinsResult>,
 }
 
 impl Default for BasinsSection {
@@ -79,7 +74,7 @@ impl Default for BasinsSection {
             seed: 1,
             asked: None,
             stopped: None,
-            worker: Worker::spawn("stickslip-basins", run_basins),
+            worker: PanelJob::spawn("stickslip-basins", run_basins),
         }
     }
 }
@@ -150,9 +145,7 @@ impl BasinsSection {
     pub fn ui(&mut self, ui: &mut egui::Ui, session: &Session) {
         self.update(session);
         // Folded or not, a running study is looked at until it is done.
-        if self.worker.busy() {
-            ui.ctx().request_repaint_after(Duration::from_millis(100));
-        }
+        super::job::keep_painting(ui.ctx(), self.worker.busy());
         egui::CollapsingHeader::new("Basins: coexisting attractors")
             .id_salt("readout_basins")
             .default_open(false)
@@ -171,22 +164,12 @@ impl BasinsSection {
             if ui.button("Find attractors").clicked() {
                 self.run(session);
             }
-            if self.worker.busy() {
-                if ui.button("Cancel").clicked() {
-                    self.cancel("cancelled");
-                }
-                let (done, total) = self.worker.progress();
-                let text = if total > 0 && done == total {
-                    "measuring the attractors".to_string()
-                } else {
-                    format!("{done}/{total} starts")
-                };
-                let frac = if total > 0 {
-                    done as f32 / total as f32
-                } else {
-                    0.0
-                };
-                ui.add(egui::ProgressBar::new(frac).desired_width(110.0).text(text));
+            let meter = Meter {
+                finishing: Some("measuring the attractors"),
+                ..Meter::counting("starts", 110.0)
+            };
+            if self.worker.controls(ui, meter) {
+                self.stopped = Some("cancelled".into());
             }
         });
         ui.small(
@@ -200,8 +183,8 @@ impl BasinsSection {
             return;
         };
         if self.stale(session) {
-            ui.colored_label(
-                colour(crate::theme::WARNING),
+            stale_note(
+                ui,
                 format!(
                     "stale: for v = {}, mu = {}; the parameters changed since",
                     quantity(Some(r.machine.params.v), "m/s"),

@@ -1,7 +1,7 @@
 //! The branch view of the Diagram tab: the current point's impacting
 //! orbit (the one the machine settles to from its stuck start) continued
 //! in a chosen parameter over a chosen range
-//! ([`analysis::continue_impact_orbit`]) on a background [`Worker`], with
+//! ([`analysis::continue_impact_orbit`]) on a background [`PanelJob`], with
 //! progress and cancel. A chosen measure (period, largest |multiplier|,
 //! delivered power, the closing velocities, min y, the near miss) is
 //! plotted against the parameter, stable solid and unstable dashed, with
@@ -17,83 +17,21 @@ use egui_plot::{
 };
 
 use super::diagram::{around, line_picker, machine_of, new_scene, set_value};
+use super::job::{Meter, PanelJob};
 use super::map::{colour, still_plot};
 use super::Panel;
 use crate::analysis::figures::palette;
 use crate::analysis::{
-    self, AnalysisError, AnalysisOptions, BranchEnd, CurveKind, ImpactBranch, ImpactBranchPoint,
-    ImpactRegime,
+    self, AnalysisError, AnalysisOptions, Branch, BranchPoint, CurveKind, MAX_BRANCH_STEPS,
 };
 use crate::app::session::Session;
-use crate::app::worker::{Job, Worker};
+use crate::app::worker::Job;
 use crate::model::{Machine, MachineParam, ParamName};
 use crate::sim::Mode;
 
-/// Most continuation steps each way the panel asks for.
-pub const MAX_STEPS: usize = 2000;
-
-/// What the vertical axis shows of each branch point.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Measure {
-    Period,
-    /// The largest modulus of the multipliers (1: a bifurcation).
-    MaxMultiplier,
-    DeliveredPower,
-    /// The closing velocities w- of the period's impacts, one line each.
-    WBefore,
-    MinY,
-    /// The least gap of a near miss between impacts.
-    NearMiss,
-}
-
-impl Measure {
-    pub const ALL: [Measure; 6] = [
-        Measure::Period,
-        Measure::MaxMultiplier,
-        Measure::DeliveredPower,
-        Measure::WBefore,
-        Measure::MinY,
-        Measure::NearMiss,
-    ];
-
-    /// The picker's name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Measure::Period => "period",
-            Measure::MaxMultiplier => "max |rho|",
-            Measure::DeliveredPower => "power",
-            Measure::WBefore => "w-",
-            Measure::MinY => "min y",
-            Measure::NearMiss => "near miss",
-        }
-    }
-
-    /// The axis label, with the unit.
-    pub fn label(self) -> &'static str {
-        match self {
-            Measure::Period => "period T (s)",
-            Measure::MaxMultiplier => "largest |multiplier|",
-            Measure::DeliveredPower => "delivered power (W)",
-            Measure::WBefore => "w- of each impact (m/s)",
-            Measure::MinY => "min y = x1' + v (m/s)",
-            Measure::NearMiss => "least near miss (mm)",
-        }
-    }
-
-    /// The point's values on this axis (one per impact for w-; none for a
-    /// near miss that does not happen).
-    pub fn of(self, p: &ImpactBranchPoint) -> Vec<f64> {
-        let one = |x: f64| if x.is_finite() { vec![x] } else { vec![] };
-        match self {
-            Measure::Period => one(p.period),
-            Measure::MaxMultiplier => one(p.multipliers.first().map_or(f64::NAN, |m| m.norm())),
-            Measure::DeliveredPower => one(p.delivered_power),
-            Measure::WBefore => p.impact_velocities.clone(),
-            Measure::MinY => one(p.min_y),
-            Measure::NearMiss => one(1e3 * p.near_miss),
-        }
-    }
-}
+/// What the vertical axis shows of each branch point (the CLI's
+/// `--measure` list).
+pub use crate::analysis::BranchMeasure as Measure;
 
 /// What the worker is asked.
 #[derive(Debug, Clone, PartialEq)]
@@ -108,7 +46,7 @@ pub struct BranchRequest {
 #[derive(Debug, Clone)]
 pub struct BranchResult {
     pub request: BranchRequest,
-    pub result: Result<ImpactBranch, String>,
+    pub result: Result<Branch, String>,
 }
 
 /// The worker's job: the orbit the machine settles to, then its branch.
@@ -124,7 +62,7 @@ pub fn run_branch(req: BranchRequest, job: &Job) -> Option<BranchResult> {
     })
 }
 
-fn branch_of(req: &BranchRequest, job: &Job) -> Result<ImpactBranch, AnalysisError> {
+fn branch_of(req: &BranchRequest, job: &Job) -> Result<Branch, AnalysisError> {
     let m = &req.machine;
     let Some(law) = m.impact else {
         return Err(AnalysisError::NotFound(
@@ -132,21 +70,13 @@ fn branch_of(req: &BranchRequest, job: &Job) -> Result<ImpactBranch, AnalysisErr
         ));
     };
     let opts = AnalysisOptions {
-        cancel: job.cancel.clone(),
+        cancel: job.context.clone(),
         impact: Some(law),
         ..AnalysisOptions::default()
     };
-    let orbit = match analysis::impact_regime(&m.params, &law, &opts)? {
-        ImpactRegime::Periodic { orbit } => orbit,
-        other => {
-            return Err(AnalysisError::NotFound(format!(
-                "the machine settles to no stable impacting orbit here ({}), so there is \
-                 none to continue",
-                other.label()
-            )))
-        }
-    };
-    analysis::continue_impact_orbit(m, &orbit, req.param, req.range, req.steps, &opts)
+    // The orbit the CLI's `orbit --continue` starts from too.
+    let start = analysis::branch_start(m, &opts)?;
+    start.follow(m, req.param, req.range, req.steps, &opts)
 }
 
 /// The panel's own state.
@@ -164,7 +94,7 @@ pub struct BranchPanel {
     /// A refused input.
     pub error: Option<String>,
     cancelled: bool,
-    worker: Worker<BranchRequest, BranchResult>,
+    worker: PanelJob<BranchRequest, BranchResult>,
     scene_serial: Option<u64>,
 }
 
@@ -180,7 +110,7 @@ impl Default for BranchPanel {
             hover: None,
             error: None,
             cancelled: false,
-            worker: Worker::spawn("stickslip-branch", run_branch),
+            worker: PanelJob::spawn("stickslip-branch", run_branch),
             scene_serial: None,
         }
     }
@@ -217,7 +147,7 @@ impl BranchPanel {
     }
 
     /// The branch shown (None before one finished, or when it failed).
-    pub fn branch(&self) -> Option<&ImpactBranch> {
+    pub fn branch(&self) -> Option<&Branch> {
         self.result().and_then(|r| r.result.as_ref().ok())
     }
 
@@ -263,7 +193,7 @@ impl BranchPanel {
             machine,
             param: self.param,
             range: (self.from, self.to),
-            steps: self.steps.clamp(2, MAX_STEPS),
+            steps: self.steps.clamp(2, MAX_BRANCH_STEPS),
         };
         self.cancelled = false;
         if let Err(e) = self.worker.request(req) {
@@ -308,19 +238,14 @@ impl BranchPanel {
                 .labelled_by(name);
             ui.add(
                 egui::DragValue::new(&mut self.steps)
-                    .range(2..=MAX_STEPS)
+                    .range(2..=MAX_BRANCH_STEPS)
                     .suffix(" steps"),
             );
             if ui.button("Run branch").clicked() {
                 self.run(session);
             }
-            if self.worker.busy() && !self.cancelled {
-                if ui.button("Cancel").clicked() {
-                    self.worker.cancel();
-                    self.cancelled = true;
-                }
-                ui.spinner();
-                ui.ctx().request_repaint_after(Duration::from_millis(100));
+            if !self.cancelled && self.worker.controls(ui, Meter::timed()) {
+                self.cancelled = true;
             }
         });
     }
@@ -343,7 +268,7 @@ impl BranchPanel {
                     .iter()
                     .map(|p| format!("{} at {:.4}", p.kind.tag(), p.value))
                     .collect();
-                let ends: Vec<String> = b.ends.iter().map(|e| end_text(name, e)).collect();
+                let ends: Vec<String> = b.ends.iter().map(|e| e.describe(name, Some(4))).collect();
                 format!(
                     "{} points in {name}; {}; ends: {}",
                     b.points.len(),
@@ -386,7 +311,7 @@ impl BranchPanel {
         let pad = 0.06 * (b - a);
         let ys = branch
             .iter()
-            .flat_map(|b| b.points.iter().flat_map(|p| measure.of(p)));
+            .flat_map(|b| b.points.iter().flat_map(|p| measure.values(p)));
         let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), y| {
             (l.min(y), h.max(y))
         });
@@ -467,13 +392,18 @@ impl BranchPanel {
 /// Runs of equal stability as polylines of (value, measure), each joined
 /// to the next at the point where stability changes; one run per impact
 /// for w-.
-pub fn segments(b: &ImpactBranch, m: Measure) -> Vec<(bool, Vec<[f64; 2]>)> {
-    let lines = b.points.iter().map(|p| m.of(p).len()).max().unwrap_or(0);
+pub fn segments(b: &Branch, m: Measure) -> Vec<(bool, Vec<[f64; 2]>)> {
+    let lines = b
+        .points
+        .iter()
+        .map(|p| m.values(p).len())
+        .max()
+        .unwrap_or(0);
     let mut out: Vec<(bool, Vec<[f64; 2]>)> = Vec::new();
     for k in 0..lines {
         let mut run: Option<(bool, Vec<[f64; 2]>)> = None;
         for p in &b.points {
-            let Some(&y) = m.of(p).get(k) else {
+            let Some(&y) = m.values(p).get(k) else {
                 out.extend(run.take());
                 continue;
             };
@@ -495,13 +425,13 @@ pub fn segments(b: &ImpactBranch, m: Measure) -> Vec<(bool, Vec<[f64; 2]>)> {
 
 /// Each special point's label and place: its value, the measure there
 /// interpolated between the branch points it lies between.
-pub fn specials(b: &ImpactBranch, m: Measure) -> Vec<(&'static str, [f64; 2])> {
+pub fn specials(b: &Branch, m: Measure) -> Vec<(&'static str, [f64; 2])> {
     b.specials
         .iter()
         .filter_map(|s| {
             let (p, q) = (b.points.get(s.between.0)?, b.points.get(s.between.1)?);
-            let yp = *m.of(p).first()?;
-            let yq = m.of(q).first().copied().unwrap_or(yp);
+            let yp = *m.values(p).first()?;
+            let yq = m.values(q).first().copied().unwrap_or(yp);
             let f = if q.value != p.value {
                 ((s.value - p.value) / (q.value - p.value)).clamp(0.0, 1.0)
             } else {
@@ -514,14 +444,14 @@ pub fn specials(b: &ImpactBranch, m: Measure) -> Vec<(&'static str, [f64; 2])> {
 
 /// The branch point nearest `pos` on screen, within 12 points.
 fn nearest<'a>(
-    b: &'a ImpactBranch,
+    b: &'a Branch,
     m: Measure,
     t: &PlotTransform,
     pos: egui::Pos2,
-) -> Option<&'a ImpactBranchPoint> {
+) -> Option<&'a BranchPoint> {
     b.points
         .iter()
-        .flat_map(|p| m.of(p).into_iter().map(move |y| (p, y)))
+        .flat_map(|p| m.values(p).into_iter().map(move |y| (p, y)))
         .map(|(p, y)| {
             (
                 t.position_from_point(&PlotPoint::new(p.value, y))
@@ -535,7 +465,7 @@ fn nearest<'a>(
 }
 
 /// A branch point in words.
-fn describe(q: MachineParam, p: &ImpactBranchPoint) -> String {
+fn describe(q: MachineParam, p: &BranchPoint) -> String {
     let rho = p.multipliers.first().map_or(0.0, |m| m.norm());
     format!(
         "{} = {:.5}: {} impact{} in T = {:.4} s, max |rho| {rho:.3} ({}), {:.2} W",
@@ -547,14 +477,4 @@ fn describe(q: MachineParam, p: &ImpactBranchPoint) -> String {
         if p.stable { "stable" } else { "unstable" },
         p.delivered_power
     )
-}
-
-/// Why a leg of the branch ended, in words.
-fn end_text(name: &str, e: &BranchEnd) -> String {
-    match e {
-        BranchEnd::LeftRange { value } => format!("left the range at {value:.4}"),
-        BranchEnd::Vanished { value, why } => format!("ended at {name} = {value:.4}: {why}"),
-        BranchEnd::Budget { value } => format!("steps spent at {value:.4}"),
-        BranchEnd::Grazed { value } => format!("grazed at {value:.4} (a new impact is born)"),
-    }
 }

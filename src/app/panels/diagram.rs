@@ -8,21 +8,21 @@
 //! number of columns (full resolution), with back, forward and reset as
 //! on the map. The parameter's current value is marked.
 
-use std::sync::atomic::Ordering;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use egui_plot::{PlotBounds, PlotPoint, PlotPoints, PlotTransform, Points, VLine};
 
+use super::job::{Meter, PanelJob};
 use super::map::{box_polygon, colour, still_plot, BoxDrag, Gesture, ViewBox, ZoomHistory};
 use super::Panel;
 use crate::analysis::figures::palette;
 use crate::analysis::{
-    diagram_each, validate_diagram, AnalysisError, AnalysisOptions, CurveKind, DiagramColumn,
-    DiagramSpec, Direction, SectionKind, SectionPoint,
+    diagram_each, grid_values, validate_diagram, AnalysisError, CurveKind, DiagramColumn,
+    DiagramSpec, Direction, SectionCoord, SectionKind, SectionPoint,
 };
 use crate::app::session::Session;
-use crate::app::worker::{Job, Worker};
+use crate::app::worker::Job;
 use crate::model::{Machine, MachineParam, ParamName};
 use crate::sim::effects::Effects;
 use crate::sim::Mode;
@@ -34,61 +34,23 @@ const MIN_VALUES: usize = 8;
 /// Finished diagrams kept, so back and forward find them at once.
 const KEPT: usize = 8;
 
-/// What the vertical axis shows of each section point.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Coord {
-    X1,
-    Dx1,
-    X2,
-    Dx2,
-    /// The closing velocity before an impact (the impact section's).
-    WBefore,
+/// A section point's value as the tab plots it: the analysis' coordinate
+/// ([`SectionCoord`]), displacements in mm.
+fn shown(c: SectionCoord, p: &SectionPoint) -> Option<f64> {
+    let v = c.of(p)?;
+    Some(match c {
+        SectionCoord::X1 | SectionCoord::X2 => 1e3 * v,
+        _ => v,
+    })
 }
 
-impl Coord {
-    pub const ALL: [Coord; 5] = [Coord::X1, Coord::Dx1, Coord::X2, Coord::Dx2, Coord::WBefore];
-
-    /// The short name the picker shows.
-    pub fn name(self) -> &'static str {
-        match self {
-            Coord::X1 => "x1",
-            Coord::Dx1 => "x1'",
-            Coord::X2 => "x2",
-            Coord::Dx2 => "x2'",
-            Coord::WBefore => "w-",
-        }
-    }
-
-    /// The axis label, with the unit.
-    pub fn label(self) -> &'static str {
-        match self {
-            Coord::X1 => "x1 (mm)",
-            Coord::Dx1 => "x1' (m/s)",
-            Coord::X2 => "x2 (mm)",
-            Coord::Dx2 => "x2' (m/s)",
-            Coord::WBefore => "w- = x2' - x1' before impact (m/s)",
-        }
-    }
-
-    /// The point's value on this axis (None: w- off the impact section).
-    pub fn of(self, p: &SectionPoint) -> Option<f64> {
-        match self {
-            Coord::X1 => Some(1e3 * p.x[0]),
-            Coord::Dx1 => Some(p.x[1]),
-            Coord::X2 => Some(1e3 * p.x[2]),
-            Coord::Dx2 => Some(p.x[3]),
-            Coord::WBefore => p.w_before,
-        }
-    }
-
-    /// The telling one for a section: w- at impacts, x1 at the turning
-    /// points (where x1' = 0), x2 at stick onsets (where x1' = v).
-    pub fn for_section(s: SectionKind) -> Self {
-        match s {
-            SectionKind::Impact => Coord::WBefore,
-            SectionKind::Poincare => Coord::X1,
-            SectionKind::Stick => Coord::X2,
-        }
+/// The vertical axis' label, in the units of [`shown`].
+fn coord_label(c: SectionCoord) -> &'static str {
+    match c {
+        SectionCoord::X1 => "x1 (mm)",
+        SectionCoord::X2 => "x2 (mm)",
+        SectionCoord::W => "w- = x2' - x1' before impact (m/s)",
+        other => other.label(),
     }
 }
 
@@ -118,14 +80,13 @@ pub struct DiagramLine {
 }
 
 impl DiagramLine {
-    /// The spec over `(a, b)`: `columns` values `a + (b - a) i / (N - 1)`.
+    /// The spec over `(a, b)`: `columns` values of the CLI's noise-free
+    /// grid ([`grid_values`]).
     pub fn spec(&self, (a, b): (f64, f64)) -> DiagramSpec {
         let n = self.columns.max(2);
         DiagramSpec {
             param: self.param,
-            values: (0..n)
-                .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
-                .collect(),
+            values: grid_values(a, b, n),
             section: self.section,
             transient: self.transient,
             points: self.points,
@@ -150,13 +111,8 @@ type Filling = Arc<Mutex<Vec<DiagramColumn>>>;
 
 /// The worker's job: the diagram, each column handed over as it finishes.
 pub fn run_diagram(req: DiagramRequest, job: &Job) -> Option<DiagramReply> {
-    let opts = AnalysisOptions {
-        cancel: job.cancel.clone(),
-        ..AnalysisOptions::default()
-    };
-    let each = |done: usize, total: usize, c: &DiagramColumn| {
-        job.progress.total.store(total, Ordering::Relaxed);
-        job.progress.done.store(done, Ordering::Relaxed);
+    let opts = job.options();
+    let each = |c: &DiagramColumn| {
         if let Ok(mut cols) = req.partial.lock() {
             cols.push(c.clone());
         }
@@ -255,7 +211,7 @@ pub struct DiagramPanel {
     pub points: usize,
     pub follow: bool,
     pub both_ways: bool,
-    pub coord: Coord,
+    pub coord: SectionCoord,
     /// Zooms visited (None: the range Run was given).
     pub zoom: ZoomHistory<PlotBox>,
     /// The plot's last transform (tests click through it).
@@ -272,7 +228,7 @@ pub struct DiagramPanel {
     cancelled: bool,
     /// Finished diagrams (line, range, columns), oldest first.
     kept: Vec<(DiagramLine, (f64, f64), Columns)>,
-    worker: Worker<DiagramRequest, DiagramReply>,
+    worker: PanelJob<DiagramRequest, DiagramReply>,
     /// The scene load the settings were made for.
     scene_serial: Option<u64>,
 }
@@ -288,7 +244,7 @@ impl Default for DiagramPanel {
             points: 64,
             follow: false,
             both_ways: false,
-            coord: Coord::X1,
+            coord: SectionCoord::X1,
             zoom: ZoomHistory::default(),
             transform: None,
             hover: None,
@@ -298,7 +254,7 @@ impl Default for DiagramPanel {
             asked: None,
             cancelled: false,
             kept: Vec::new(),
-            worker: Worker::spawn("stickslip-diagram", run_diagram),
+            worker: PanelJob::spawn("stickslip-diagram", run_diagram),
             scene_serial: None,
         }
     }
@@ -323,7 +279,7 @@ impl DiagramPanel {
         } else {
             SectionKind::Poincare
         };
-        self.coord = Coord::for_section(self.section);
+        self.coord = SectionCoord::for_section(self.section);
         (self.from, self.to) = around(self.param, &m);
     }
 
@@ -482,14 +438,14 @@ impl DiagramPanel {
                 .response
                 .labelled_by(name);
             if self.section != before {
-                self.coord = Coord::for_section(self.section);
+                self.coord = SectionCoord::for_section(self.section);
             }
             let name = ui.label("shows").id;
             egui::ComboBox::from_id_salt("diagram_coord")
                 .width(70.0)
                 .selected_text(self.coord.name())
                 .show_ui(ui, |ui| {
-                    for c in Coord::ALL {
+                    for c in SectionCoord::ALL {
                         ui.selectable_value(&mut self.coord, c, c.name());
                     }
                 })
@@ -530,23 +486,8 @@ impl DiagramPanel {
                 self.run(session, (width * ppp).round() as usize);
             }
             self.zoom.buttons(ui);
-            if self.worker.busy() && !self.cancelled {
-                if ui.button("Cancel").clicked() {
-                    self.worker.cancel();
-                    self.cancelled = true;
-                }
-                let (done, total) = self.worker.progress();
-                let frac = if total > 0 {
-                    done as f32 / total as f32
-                } else {
-                    0.0
-                };
-                ui.add(
-                    egui::ProgressBar::new(frac)
-                        .desired_width(120.0)
-                        .text(format!("{done}/{total} values")),
-                );
-                ui.ctx().request_repaint_after(Duration::from_millis(100));
+            if !self.cancelled && self.worker.controls(ui, Meter::counting("values", 120.0)) {
+                self.cancelled = true;
             }
         });
         ui.small(self.status(session));
@@ -594,7 +535,7 @@ impl DiagramPanel {
         let ys = cols
             .iter()
             .flat_map(|c| c.points.iter())
-            .filter_map(|p| self.coord.of(p));
+            .filter_map(|p| shown(self.coord, p));
         let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), y| {
             (l.min(y), h.max(y))
         });
@@ -626,7 +567,7 @@ impl DiagramPanel {
                 .flat_map(|c| {
                     c.points
                         .iter()
-                        .filter_map(move |p| coord.of(p).map(|y| [c.value, y]))
+                        .filter_map(move |p| shown(coord, p).map(|y| [c.value, y]))
                 })
                 .collect()
         };
@@ -634,7 +575,7 @@ impl DiagramPanel {
         let height = (ui.available_width() * 0.8).clamp(160.0, 420.0);
         let response = still_plot("bifurcation_diagram", height)
             .x_axis_label(param.label())
-            .y_axis_label(coord.label())
+            .y_axis_label(coord_label(coord))
             .show(ui, |plot| {
                 if let Some(b) = bounds {
                     plot.set_plot_bounds(PlotBounds::from_min_max([b.x.0, b.y.0], [b.x.1, b.y.1]));

@@ -7,6 +7,7 @@ pub mod controls;
 pub mod design;
 pub mod diagram;
 pub mod error_bar;
+pub mod job;
 pub mod map;
 pub mod mechanism;
 pub mod phase;

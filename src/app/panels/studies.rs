@@ -1,28 +1,30 @@
 //! The Studies panel: one of the Section 6 studies (settle, modes,
 //! spectrum, lobes, modulation) at the current parameters, or swept in one
-//! of v, mu, beta, gamma, on a background [`Worker`] (newest request only,
+//! of v, mu, beta, gamma, on a background [`PanelJob`] (newest request only,
 //! progress, cancel). A single run shows the study's own plot; a sweep
 //! plots the study's figure against the swept parameter, and clicking a
 //! point of it sets that parameter in the session. The studies run with
 //! the session's effects (the impacts, when switched on), and the panel
 //! says which. Bad input (no points, gamma <= 0) and studies without an
-//! answer (no steady state within the time limit) show as an error line.
+//! answer (no steady state within the time limit) show as an error line;
+//! a study of the steady oscillation at a stable equilibrium is refused
+//! by the analysis ([`Study::run`]) as on the command line.
 
 use egui::Color32;
 use egui_plot::{Line, Plot, PlotPoints, Points};
 
+use super::job::{Meter, PanelJob};
 use super::map::colour;
 use super::Panel;
 use crate::analysis::figures::palette;
-use crate::analysis::studies::lobes::{lobes, LobeOptions};
-use crate::analysis::studies::modes::modes;
-use crate::analysis::studies::modulation::{modulation, ModulationOptions};
-use crate::analysis::studies::settle::{settle, SettleOptions};
-use crate::analysis::studies::spectrum::{spectrum, SpectrumOptions};
-use crate::analysis::studies::RunSpec;
-use crate::analysis::AnalysisError;
+use crate::analysis::studies::lobes::LobeOptions;
+use crate::analysis::studies::modulation::ModulationOptions;
+use crate::analysis::studies::settle::SettleOptions;
+use crate::analysis::studies::spectrum::SpectrumOptions;
+use crate::analysis::studies::{Lobes, Modes, Modulation, RunSpec, Settle, Spectrum, Study};
+use crate::analysis::{grid_value, AnalysisError};
 use crate::app::session::Session;
-use crate::app::worker::{Job, Worker};
+use crate::app::worker::Job;
 use crate::model::{ImpactLaw, ParamName, Params};
 use crate::sim::effects::Effects;
 
@@ -48,24 +50,25 @@ impl StudyKind {
         StudyKind::Modulation,
     ];
 
+    /// The analysis' name of the study ([`Study::NAME`]).
     pub fn name(self) -> &'static str {
         match self {
-            StudyKind::Settle => "settle",
-            StudyKind::Modes => "modes",
-            StudyKind::Spectrum => "spectrum",
-            StudyKind::Lobes => "lobes",
-            StudyKind::Modulation => "modulation",
+            StudyKind::Settle => Settle::NAME,
+            StudyKind::Modes => Modes::NAME,
+            StudyKind::Spectrum => Spectrum::NAME,
+            StudyKind::Lobes => Lobes::NAME,
+            StudyKind::Modulation => Modulation::NAME,
         }
     }
 
-    /// What a sweep plots against the swept parameter.
+    /// What a sweep plots against the swept parameter ([`Study::FIGURE`]).
     pub fn figure(self) -> &'static str {
         match self {
-            StudyKind::Settle => "settling time (s)",
-            StudyKind::Modes => "lag of x2 behind x1 (deg)",
-            StudyKind::Spectrum => "strongest line of x1' (Hz)",
-            StudyKind::Lobes => "lobes per cycle",
-            StudyKind::Modulation => "modulation depth",
+            StudyKind::Settle => Settle::FIGURE,
+            StudyKind::Modes => Modes::FIGURE,
+            StudyKind::Spectrum => Spectrum::FIGURE,
+            StudyKind::Lobes => Lobes::FIGURE,
+            StudyKind::Modulation => Modulation::FIGURE,
         }
     }
 }
@@ -99,12 +102,7 @@ impl SweepSpec {
         let name = self.param.name();
         (0..n)
             .map(|i| {
-                let f = if n == 1 {
-                    0.0
-                } else {
-                    i as f64 / (n - 1) as f64
-                };
-                let x = self.from + (self.to - self.from) * f;
+                let x = grid_value(self.from, self.to, n, i);
                 if x <= 0.0 && self.param != ParamName::Mu {
                     return Err(bad(format!("{name} must be positive, got {x}")));
                 }
@@ -190,7 +188,6 @@ fn run_one(
     p: &Params,
     impact: Option<ImpactLaw>,
 ) -> Result<PointResult, AnalysisError> {
-    let fmt = |x: Option<f64>, unit: &str| x.map_or("none".into(), |v| format!("{v:.3} {unit}"));
     let run = |spec: RunSpec| spec.with_impact(impact);
     Ok(match kind {
         StudyKind::Settle => {
@@ -198,15 +195,10 @@ fn run_one(
                 impact,
                 ..SettleOptions::default()
             };
-            let r = settle(p, &o)?;
+            let r = Settle::run(p, &o)?;
             PointResult {
-                figure: r.settling_time,
-                text: format!(
-                    "settling time {}, linear prediction {}, growth rate {}",
-                    fmt(r.settling_time, "s"),
-                    fmt(r.predicted_time, "s"),
-                    fmt(r.growth_rate, "1/s")
-                ),
+                figure: Settle::figure(&r),
+                text: Settle::summary(&r),
                 note: r.note,
                 plot: (
                     "t (s)".into(),
@@ -216,16 +208,11 @@ fn run_one(
             }
         }
         StudyKind::Modes => {
-            let r = modes(p, &run(RunSpec::default()))?;
+            let r = Modes::run(p, &run(RunSpec::default()))?;
             let tr = &r.trace;
             PointResult {
-                figure: r.phase_lag_deg,
-                text: format!(
-                    "lag of x2 behind x1 {}, amplitude ratio {}, mode {}",
-                    fmt(r.phase_lag_deg, "deg"),
-                    fmt(r.amplitude_ratio, ""),
-                    r.mode.map_or("none", |m| m.as_str())
-                ),
+                figure: Modes::figure(&r),
+                text: Modes::summary(&r),
                 note: r.note.clone(),
                 plot: (
                     "t (s)".into(),
@@ -239,7 +226,7 @@ fn run_one(
         }
         StudyKind::Spectrum => {
             let d = SpectrumOptions::default();
-            let r = spectrum(
+            let r = Spectrum::run(
                 p,
                 &SpectrumOptions {
                     run: run(d.run),
@@ -247,26 +234,9 @@ fn run_one(
                 },
             )?;
             let fmax = r.peaks.iter().map(|q| q.freq_hz).fold(10.0, f64::max) * 1.5;
-            let peaks: Vec<String> = r
-                .peaks
-                .iter()
-                .take(3)
-                .map(|q| format!("{:.2} Hz", q.freq_hz))
-                .collect();
             PointResult {
-                figure: r.peaks.first().map(|q| q.freq_hz),
-                text: format!(
-                    "{}, {}{}; lines {} (resolution {:.3} Hz)",
-                    r.period,
-                    r.period_s
-                        .map_or("no period".into(), |t| format!("{t:.4} s")),
-                    r.impacts_per_period.map_or(String::new(), |k| format!(
-                        ", {k} impact{} per period",
-                        if k == 1 { "" } else { "s" }
-                    )),
-                    peaks.join(", "),
-                    r.resolution_hz
-                ),
+                figure: Spectrum::figure(&r),
+                text: Spectrum::summary(&r),
                 note: r.note.clone(),
                 plot: (
                     "frequency (Hz)".into(),
@@ -284,7 +254,7 @@ fn run_one(
         }
         StudyKind::Lobes => {
             let d = LobeOptions::default();
-            let r = lobes(
+            let r = Lobes::run(
                 p,
                 &LobeOptions {
                     run: run(d.run),
@@ -292,18 +262,8 @@ fn run_one(
                 },
             )?;
             PointResult {
-                figure: r.lobes.map(|k| k as f64),
-                text: format!(
-                    "{} lobes (floor(gamma) = {}), {}, {}",
-                    r.lobes.map_or("no".into(), |k| k.to_string()),
-                    r.floor_gamma,
-                    match r.symmetric {
-                        Some(true) => "symmetric",
-                        Some(false) => "not symmetric",
-                        None => "symmetry unknown",
-                    },
-                    r.period
-                ),
+                figure: Lobes::figure(&r),
+                text: Lobes::summary(&r),
                 note: r.note.clone(),
                 plot: (
                     "x2 (mm)".into(),
@@ -317,7 +277,7 @@ fn run_one(
         }
         StudyKind::Modulation => {
             let d = ModulationOptions::default();
-            let r = modulation(
+            let r = Modulation::run(
                 p,
                 &ModulationOptions {
                     run: run(d.run),
@@ -326,14 +286,8 @@ fn run_one(
             )?;
             let tr = &r.trace;
             PointResult {
-                figure: r.depth,
-                text: format!(
-                    "depth {}, modulation {}, carrier {}",
-                    r.depth
-                        .map_or("none".into(), |d| format!("{:.2} %", 100.0 * d)),
-                    fmt(r.mod_freq_hz, "Hz"),
-                    fmt(r.carrier_hz, "Hz")
-                ),
+                figure: Modulation::figure(&r),
+                text: Modulation::summary(&r),
                 note: r.note.clone(),
                 plot: (
                     "t (s)".into(),
@@ -354,17 +308,14 @@ fn run_one(
 /// The worker's job: every point of the request, counting progress and
 /// stopping when a newer request cancels it.
 pub fn run_study(req: StudyRequest, job: &Job) -> Option<Result<StudyOutcome, AnalysisError>> {
-    use std::sync::atomic::Ordering;
-    job.progress
-        .total
-        .store(req.params.len(), Ordering::Relaxed);
+    job.context.start(req.params.len());
     let mut rows = Vec::with_capacity(req.params.len());
     for p in &req.params {
         if job.cancelled() {
             return None;
         }
         rows.push(run_one(req.kind, p, req.impact));
-        job.progress.done.fetch_add(1, Ordering::Relaxed);
+        job.context.advance();
     }
     Some(outcome(&req, rows))
 }
@@ -379,7 +330,7 @@ fn outcome(
         let r = rows
             .into_iter()
             .next()
-            .ok_or_else(|| AnalysisError::NotFound("no parameter set".into()))??;
+            .ok_or_else(|| AnalysisError::Internal("no parameter set".into()))??;
         let (x_label, y_label, curves) = r.plot;
         let problem = r.figure.is_none().then(|| {
             if r.note.is_empty() {
@@ -446,7 +397,7 @@ pub struct StudiesPanel {
     pub error: Option<String>,
     /// The plot's last transform (tests click through it).
     pub transform: Option<egui_plot::PlotTransform>,
-    pub worker: Worker<StudyRequest, StudyReply>,
+    pub worker: PanelJob<StudyRequest, StudyReply>,
 }
 
 impl Default for StudiesPanel {
@@ -462,7 +413,7 @@ impl Default for StudiesPanel {
             },
             error: None,
             transform: None,
-            worker: Worker::spawn("stickslip-studies", run_study),
+            worker: PanelJob::spawn("stickslip-studies", run_study),
         }
     }
 }
@@ -512,6 +463,9 @@ impl StudiesPanel {
             return Some(e.clone());
         }
         match self.worker.latest().map(|r| &r.value) {
+            // No steady oscillation to study: a refusal, in the
+            // analysis' words (as the command line says it).
+            Some(Err(e @ AnalysisError::NotFound(_))) => Some(e.to_string()),
             Some(Err(e)) => Some(format!("the study failed: {e}")),
             Some(Ok(o)) => o.problem.clone(),
             None => None,
@@ -561,19 +515,7 @@ impl StudiesPanel {
             if ui.button("Run study").clicked() {
                 self.start(&session.params(), &session.requested().effects);
             }
-            if self.worker.busy() {
-                if ui.button("Cancel").clicked() {
-                    self.worker.cancel();
-                }
-                let (done, total) = self.worker.progress();
-                let frac = if total > 0 {
-                    done as f32 / total as f32
-                } else {
-                    0.0
-                };
-                ui.add(egui::ProgressBar::new(frac).text(format!("{done}/{total}")));
-                ui.ctx().request_repaint();
-            }
+            self.worker.controls(ui, Meter::bare());
         });
         let effects = session.requested().effects;
         ui.small(format!(

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::analysis::figures::DesignPixel;
+use crate::analysis::DesignPixel;
 use crate::analysis::{design_header, grid_value, DesignAxis, MeritClass};
 use crate::model::{Machine, MachineParam, Params};
 use crate::sim::effects::ImpactLaw;

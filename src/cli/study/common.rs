@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use crate::analysis::studies::steady::transient_for;
 use crate::analysis::studies::RunSpec;
-use crate::analysis::{classify, AnalysisError, AnalysisOptions, Regime};
+use crate::analysis::AnalysisError;
 use crate::model::{ParamName, Params};
 use crate::table::csv_text;
 
@@ -174,27 +174,6 @@ pub fn emit<'a, R: Serialize, C: Serialize + Default>(
         String::new()
     };
     print(&stdout)
-}
-
-/// Refuses a point whose attractor from the machine's start is the stable
-/// equilibrium (regime I; with the impacts of `run`): a study of the
-/// steady oscillation would measure a decaying transient there. The
-/// refusal says what the attractor is (exit code 2 for a single point, a
-/// note in a sweep); a point the classification cannot name is studied.
-pub fn oscillating(p: &Params, run: &RunSpec) -> Result<(), AnalysisError> {
-    let opts = AnalysisOptions {
-        impact: run.impact,
-        ..AnalysisOptions::default()
-    };
-    match classify(p, &opts) {
-        Ok(c) if c.regime == Regime::I => Err(AnalysisError::NotFound(format!(
-            "no oscillation at steady state: the attractor from the machine's start is the \
-             stable equilibrium (regime I, {}; x1' decays to 0)",
-            c.detail
-        ))),
-        Err(AnalysisError::Cancelled) => Err(AnalysisError::Cancelled),
-        _ => Ok(()),
-    }
 }
 
 /// Runs `f` on every point in parallel, in order, with progress on stderr.

@@ -3,7 +3,8 @@
 use clap::Args;
 
 use crate::analysis::figures::studies::lobes::{draw, draw_sweep};
-use crate::analysis::studies::lobes::{lobes, LobeOptions, LobesResult};
+use crate::analysis::studies::lobes::{LobeOptions, LobesResult};
+use crate::analysis::studies::{Lobes, Study};
 
 use super::super::output::write_whole;
 use super::super::CliError;
@@ -12,7 +13,7 @@ use serde::Serialize;
 use crate::table::{note, num, opt, Shown};
 
 use super::common::{
-    collect, emit, oscillating, positive, single_failure, sweep, OutputArgs, RunArgs, StudyParams,
+    collect, emit, positive, single_failure, sweep, OutputArgs, RunArgs, StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -84,9 +85,7 @@ pub fn run(a: &LobesArgs) -> Result<(), CliError> {
     };
     let results = collect(
         &pts.params,
-        sweep("lobes", &pts.params, |p| {
-            oscillating(p, &o.run).and_then(|()| lobes(p, &o))
-        }),
+        sweep("lobes", &pts.params, |p| Lobes::run(p, &o)),
         pts.is_sweep(),
         |p, why| LobesResult::unanswered(p, o.threshold, why),
     )?;

@@ -3,7 +3,8 @@
 use clap::Args;
 
 use crate::analysis::figures::studies::modes::{draw_map, draw_motion, draw_sweep};
-use crate::analysis::studies::modes::{modes, ModesResult};
+use crate::analysis::studies::modes::ModesResult;
+use crate::analysis::studies::{Modes, Study};
 
 use super::super::output::write_whole;
 use super::super::CliError;
@@ -13,7 +14,7 @@ use crate::model::ParamName;
 use crate::table::{note, num, opt, Shown};
 
 use super::common::{
-    collect, emit, oscillating, positive, single_failure, sweep, OutputArgs, RunArgs, StudyParams,
+    collect, emit, positive, single_failure, sweep, OutputArgs, RunArgs, StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -76,9 +77,7 @@ pub fn run(a: &ModesArgs) -> Result<(), CliError> {
     positive("--span", a.span)?;
     let results = collect(
         &pts.params,
-        sweep("modes", &pts.params, |p| {
-            oscillating(p, &spec).and_then(|()| modes(p, &spec))
-        }),
+        sweep("modes", &pts.params, |p| Modes::run(p, &spec)),
         pts.is_sweep(),
         ModesResult::unanswered,
     )?;

@@ -3,7 +3,8 @@
 use clap::Args;
 
 use crate::analysis::figures::studies::modulation::draw;
-use crate::analysis::studies::modulation::{modulation, ModulationOptions, ModulationResult};
+use crate::analysis::studies::modulation::{ModulationOptions, ModulationResult};
+use crate::analysis::studies::{Modulation, Study};
 
 use super::super::output::write_whole;
 use super::super::CliError;
@@ -12,8 +13,8 @@ use serde::Serialize;
 use crate::table::{note, num, opt, Shown};
 
 use super::common::{
-    collect, emit, oscillating, positive, single_failure, single_point_png, sweep, OutputArgs,
-    RunArgs, StudyParams,
+    collect, emit, positive, single_failure, single_point_png, sweep, OutputArgs, RunArgs,
+    StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -78,9 +79,7 @@ pub fn run(a: &ModulationArgs) -> Result<(), CliError> {
     };
     let results = collect(
         &pts.params,
-        sweep("modulation", &pts.params, |p| {
-            oscillating(p, &o.run).and_then(|()| modulation(p, &o))
-        }),
+        sweep("modulation", &pts.params, |p| Modulation::run(p, &o)),
         pts.is_sweep(),
         ModulationResult::unanswered,
     )?;

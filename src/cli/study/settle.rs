@@ -3,7 +3,8 @@
 use clap::Args;
 
 use crate::analysis::figures::studies::settle::{draw_sweeps, draw_traces};
-use crate::analysis::studies::settle::{settle, SettleOptions, SettleResult};
+use crate::analysis::studies::settle::{SettleOptions, SettleResult};
+use crate::analysis::studies::{Settle, Study};
 
 use super::super::output::write_whole;
 use super::super::{CliError, ImpactArgs};
@@ -87,7 +88,7 @@ pub fn run(a: &SettleArgs) -> Result<(), CliError> {
     opts.validate()?;
     let results = collect(
         &pts.params,
-        sweep("settle", &pts.params, |p| settle(p, &opts)),
+        sweep("settle", &pts.params, |p| Settle::run(p, &opts)),
         pts.is_sweep(),
         SettleResult::unanswered,
     )?;

@@ -4,9 +4,10 @@ use clap::Args;
 
 use crate::analysis::figures::studies::spectrum::{draw, draw_scan};
 use crate::analysis::studies::spectrum::{
-    doubling_scan, spectrum, BranchSummary, ScanStop, SpectrumOptions, SpectrumResult,
+    doubling_scan, BranchSummary, ScanStop, SpectrumOptions, SpectrumResult,
 };
-use crate::analysis::{AnalysisError, AnalysisOptions};
+use crate::analysis::studies::{Spectrum, Study};
+use crate::analysis::{AnalysisError, AnalysisOptions, SpecialKind};
 use crate::model::{ParamName, Segments};
 
 use super::super::output::{print, write_whole};
@@ -16,8 +17,8 @@ use serde::Serialize;
 use crate::table::{note, num, opt, Shown};
 
 use super::common::{
-    collect, emit, oscillating, positive, single_failure, single_point_png, sweep, OutputArgs,
-    Points, RunArgs, StudyParams,
+    collect, emit, positive, single_failure, single_point_png, sweep, OutputArgs, Points, RunArgs,
+    StudyParams,
 };
 
 #[derive(Debug, Clone, Args)]
@@ -151,21 +152,20 @@ fn continuation(a: &SpectrumArgs, pts: &Points, c: ParamName) -> Result<(), CliE
     let name = c.name();
     eprintln!("spectrum: continuing the cycle in {name} (--continue {name}, {steps} steps)");
     let p = &pts.params[0];
-    let at = |e: &AnalysisError| {
-        format!(
-            "--continue {name} at v = {}, mu = {}, beta = {}, gamma = {}: {e}",
-            p.v,
-            p.mu,
-            p.beta(),
-            p.gamma()
-        )
-    };
+    let at = format!(
+        "--continue {name} at v = {}, mu = {}, beta = {}, gamma = {}",
+        p.v,
+        p.mu,
+        p.beta(),
+        p.gamma()
+    );
     // No cycle to continue (the attractor is the equilibrium) refuses the
     // point (exit code 2); a corrector that failed is a failed run.
     let scan =
         doubling_scan(p, c, dir, steps, &AnalysisOptions::default()).map_err(|e| match e {
-            AnalysisError::NotFound(_) => CliError::Usage(at(&e)),
-            AnalysisError::NoConvergence { .. } => CliError::Failed(at(&e)),
+            AnalysisError::NotFound(_) | AnalysisError::NoConvergence { .. } => {
+                CliError::from(e).context(&at)
+            }
             e => CliError::from(e),
         })?;
     if let Some(png) = &a.output.png {
@@ -186,8 +186,15 @@ fn continuation(a: &SpectrumArgs, pts: &Points, c: ParamName) -> Result<(), CliE
     } else {
         emit(&scan.branch, BranchRow::from, true, &a.output)?;
     }
-    for [x, y] in &scan.period_doublings {
-        eprintln!("spectrum: a multiplier passes through -1 between {name} = {x} and {name} = {y}");
+    let doublings = scan
+        .specials
+        .iter()
+        .filter(|s| s.kind == SpecialKind::PeriodDoubling);
+    for (s, [x, y]) in doublings.zip(&scan.period_doublings) {
+        eprintln!(
+            "spectrum: a multiplier passes through -1 at {name} = {} (between {name} = {x} and {name} = {y})",
+            s.value
+        );
     }
     if let Some(s) = &scan.stopped {
         eprintln!("spectrum: {}", stop_line(name, scan.branch.len(), steps, s));
@@ -243,9 +250,7 @@ fn spectra(a: &SpectrumArgs, pts: &Points) -> Result<(), CliError> {
     };
     let results = collect(
         &pts.params,
-        sweep("spectrum", &pts.params, |p| {
-            oscillating(p, &o.run).and_then(|()| spectrum(p, &o))
-        }),
+        sweep("spectrum", &pts.params, |p| Spectrum::run(p, &o)),
         pts.is_sweep(),
         SpectrumResult::unanswered,
     )?;

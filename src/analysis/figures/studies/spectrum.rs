@@ -10,6 +10,7 @@ use super::super::panels::{
     draw_grid, draw_panels, Curve3, Panel, Plot, Series, Style, BLUE_, GREY_, RED_,
 };
 use crate::analysis::studies::spectrum::{DoublingScan, SpectrumResult};
+use crate::analysis::SpecialKind;
 
 /// The continuation's figure: the most negative real multiplier of the
 /// return map against the parameter (a doubling where it passes -1,
@@ -27,20 +28,22 @@ pub fn draw_scan(path: &Path, p: &Params, scan: &DoublingScan) -> Result<(), Fig
         .iter()
         .filter_map(|b| b.most_negative_multiplier.map(|m| (b.lambda, m)))
         .collect();
-    let marks: Vec<(f64, f64)> = scan
-        .period_doublings
+    let doublings: Vec<f64> = scan
+        .specials
         .iter()
-        .map(|[a, b]| (0.5 * (a + b), -1.0))
+        .filter(|s| s.kind == SpecialKind::PeriodDoubling)
+        .map(|s| s.value)
         .collect();
+    let marks: Vec<(f64, f64)> = doublings.iter().map(|&v| (v, -1.0)).collect();
     let multipliers = Panel {
         title: format!(
             "most negative real multiplier; period doublings: {}",
             if marks.is_empty() {
                 "none".to_string()
             } else {
-                scan.period_doublings
+                doublings
                     .iter()
-                    .map(|[a, b]| format!("{a:.3}..{b:.3}"))
+                    .map(|v| format!("{v:.4}"))
                     .collect::<Vec<_>>()
                     .join(", ")
             }

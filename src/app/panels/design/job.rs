@@ -2,14 +2,12 @@
 //! over the box first, so a coarse picture comes early) and the optimum
 //! over its box, each on a worker of its own.
 
-use std::sync::atomic::Ordering;
 use std::sync::{Arc, Mutex};
 
 use rayon::prelude::*;
 
 use crate::analysis::{
-    design_rows, optimize_power, AnalysisError, AnalysisOptions, DesignAxis, DesignCell,
-    PowerOptimum, SearchOptions,
+    design_rows, optimize_power, AnalysisError, DesignAxis, DesignCell, PowerOptimum, SearchOptions,
 };
 use crate::app::worker::Job;
 use crate::model::Machine;
@@ -27,7 +25,7 @@ impl DesignGrid {
     /// value on each axis.
     pub fn bounds(&self) -> ((f64, f64), (f64, f64)) {
         let edges = |a: &DesignAxis| {
-            let h = 0.5 * step(a);
+            let h = 0.5 * a.step();
             (a.start - h, a.end + h)
         };
         (edges(&self.x), edges(&self.y))
@@ -36,7 +34,7 @@ impl DesignGrid {
     /// The cell (i, j) whose area holds (x, y), if any.
     pub fn cell_at(&self, x: f64, y: f64) -> Option<(usize, usize)> {
         let index = |a: &DesignAxis, v: f64| {
-            let k = ((v - a.start) / step(a)).round();
+            let k = ((v - a.start) / a.step()).round();
             (k >= 0.0 && k < a.count as f64).then_some(k as usize)
         };
         Some((index(&self.x, x)?, index(&self.y, y)?))
@@ -80,15 +78,6 @@ fn same(a: &Machine, b: &Machine) -> bool {
     laws && p.friction == q.friction && figures.iter().all(|&(x, y)| close(x, y))
 }
 
-/// The step between an axis' values (1 for a single value).
-pub fn step(a: &DesignAxis) -> f64 {
-    if a.count > 1 {
-        (a.end - a.start) / (a.count - 1) as f64
-    } else {
-        1.0
-    }
-}
-
 /// The rows of `n` in the order they are computed: every 8th, then the
 /// rows halfway between, and so on, so each pass refines a picture that
 /// already spans the box.
@@ -123,24 +112,13 @@ pub struct MapRequest {
 /// there are threads, each handed over as it finishes.
 pub fn run_map(req: MapRequest, job: &Job) -> Option<Result<(), String>> {
     let g = &req.grid;
-    let opts = AnalysisOptions {
-        cancel: job.cancel.clone(),
-        ..AnalysisOptions::default()
-    };
-    job.progress
-        .total
-        .store(g.x.count * g.y.count, Ordering::Relaxed);
+    let opts = job.options();
+    job.context.start(g.x.count * g.y.count);
     let order = row_order(g.y.count);
     let batch = rayon::current_num_threads().max(1);
     for rows in order.chunks(batch) {
         let done = rows.par_iter().try_for_each(|&j| {
-            let cells = design_rows(
-                &g.machine,
-                (&g.x, &g.y),
-                j..j + 1,
-                &opts,
-                &job.progress.done,
-            )?;
+            let cells = design_rows(&g.machine, (&g.x, &g.y), j..j + 1, &opts)?;
             if let Ok(mut all) = req.rows.lock() {
                 if let Some(slot) = all.get_mut(j) {
                     *slot = Some(cells);
@@ -184,10 +162,7 @@ pub struct OptimumResult {
 /// The optimum worker's job: [`optimize_power`] over the grid's box.
 pub fn run_optimum(req: OptimumRequest, job: &Job) -> Option<OptimumResult> {
     let g = &req.grid;
-    let opts = AnalysisOptions {
-        cancel: job.cancel.clone(),
-        ..AnalysisOptions::default()
-    };
+    let opts = job.options();
     let vary = [
         (g.x.param, g.x.start, g.x.end),
         (g.y.param, g.y.start, g.y.end),

@@ -22,14 +22,15 @@ use egui::{Color32, Pos2, Stroke};
 use egui_plot::{PlotBounds, PlotImage, PlotPoint, PlotTransform};
 
 use super::diagram::{around, line_picker, machine_of, new_scene, set_machine};
+use super::job::{keep_painting, Meter, PanelJob};
 use super::map::picture::{cells_image, Picture};
 use super::map::{chip, colour, still_plot};
 use super::Panel;
-use crate::analysis::figures::design::class_text;
 use crate::analysis::figures::palette::heat;
-use crate::analysis::{validate_design, DesignAxis, DesignCell, PowerOptimum};
+use crate::analysis::{
+    best_cell, design_marks, validate_design, DesignAxis, DesignCell, DesignPixel, PowerOptimum,
+};
 use crate::app::session::Session;
-use crate::app::worker::Worker;
 use crate::model::{Machine, MachineParam, ParamName};
 use crate::theme::{fill, line, Rgb};
 
@@ -49,7 +50,7 @@ pub struct Marks {
     pub boundaries: Vec<[[f64; 2]; 2]>,
     /// Cells where two attractors were found.
     pub coexisting: Vec<[f64; 2]>,
-    /// The computed cell of the largest power on a stable attractor.
+    /// The cell of the analysis' best attractor ([`best_cell`]).
     pub best: Option<[f64; 2]>,
     /// Each class's name, at its cell nearest the middle of its cells.
     pub labels: Vec<([f64; 2], String)>,
@@ -80,8 +81,8 @@ pub struct DesignPanel {
     grid: Option<DesignGrid>,
     rows: Rows,
     cancelled: bool,
-    map: Worker<MapRequest, Result<(), String>>,
-    optimum: Worker<OptimumRequest, OptimumResult>,
+    map: PanelJob<MapRequest, Result<(), String>>,
+    optimum: PanelJob<OptimumRequest, OptimumResult>,
     optimum_cancelled: bool,
     /// The picture, keyed by the request and the rows it has.
     picture: Picture<(u64, usize)>,
@@ -106,8 +107,8 @@ impl Default for DesignPanel {
             grid: None,
             rows: Rows::default(),
             cancelled: false,
-            map: Worker::spawn("stickslip-design", run_map),
-            optimum: Worker::spawn("stickslip-optimum", run_optimum),
+            map: PanelJob::spawn("stickslip-design", run_map),
+            optimum: PanelJob::spawn("stickslip-optimum", run_optimum),
             optimum_cancelled: false,
             picture: Picture::default(),
             scene_serial: None,
@@ -300,32 +301,20 @@ impl DesignPanel {
             if ui.button("Run design map").clicked() {
                 self.run(session);
             }
-            if self.map.busy() && !self.cancelled {
-                if ui.button("Cancel").clicked() {
-                    self.map.cancel();
-                    self.cancelled = true;
-                }
-                let (done, total) = self.map.progress();
-                let frac = done as f32 / total.max(1) as f32;
-                ui.add(
-                    egui::ProgressBar::new(frac)
-                        .desired_width(110.0)
-                        .text(format!("{done}/{total} cells")),
-                );
+            if !self.cancelled && self.map.controls(ui, Meter::counting("cells", 110.0)) {
+                self.cancelled = true;
             }
             if ui.button("Refine optimum").clicked() {
                 self.refine(session);
             }
-            if self.optimum.busy() && !self.optimum_cancelled {
-                if ui.button("Cancel search").clicked() {
-                    self.optimum.cancel();
-                    self.optimum_cancelled = true;
-                }
-                ui.spinner();
+            let search = Meter {
+                cancel: "Cancel search",
+                ..Meter::timed()
+            };
+            if !self.optimum_cancelled && self.optimum.controls(ui, search) {
+                self.optimum_cancelled = true;
             }
-            if self.busy() {
-                ui.ctx().request_repaint_after(Duration::from_millis(100));
-            }
+            keep_painting(ui.ctx(), self.busy());
         });
     }
 
@@ -343,12 +332,12 @@ impl DesignPanel {
             g.y.param.name(),
             g.y.count
         );
-        match best(rows) {
-            Some(c) => {
-                let p = c.shown().map_or(0.0, |m| m.delivered_power);
-                s += &format!("; best stable cell {:.4} W at ({:.4}, {:.4})", p, c.x, c.y);
+        match best_cell(rows.iter().flatten().flatten()) {
+            Some(b) => {
+                let p = b.merit.delivered_power;
+                s += &format!("; best stable cell {:.4} W at ({:.4}, {:.4})", p, b.x, b.y);
             }
-            None if done > 0 => s += "; no stable cell delivers blows",
+            None if done > 0 => s += "; no stable attractor",
             None => {}
         }
         if self.cancelled {
@@ -448,21 +437,27 @@ impl DesignPanel {
                 ..Marks::default()
             };
         };
+        let drawn = design_marks(&g.x, &g.y, &pixels(g, rows));
         Marks {
-            boundaries: boundaries(g, rows),
-            coexisting: rows
-                .iter()
-                .flatten()
-                .flatten()
-                .filter(|c| c.coexisting())
-                .map(|c| [c.x, c.y])
-                .collect(),
-            best: best(rows).map(|c| [c.x, c.y]),
-            labels: labels(rows),
+            boundaries: drawn.boundaries,
+            coexisting: drawn.coexisting,
+            best: best_cell(rows.iter().flatten().flatten()).map(|b| [b.x, b.y]),
+            labels: drawn.labels,
             optimum,
             here,
         }
     }
+}
+
+/// The cells of `g` in row order as the analysis marks them (None: a row
+/// not computed yet).
+fn pixels(g: &DesignGrid, rows: &[Option<Vec<DesignCell>>]) -> Vec<Option<DesignPixel>> {
+    (0..g.y.count)
+        .flat_map(|j| {
+            let row = rows.get(j).and_then(Option::as_ref);
+            (0..g.x.count).map(move |i| row.and_then(|r| r.get(i)).map(DesignPixel::from))
+        })
+        .collect()
 }
 
 /// Sets both parameters of `g` to a cell's values at once.
@@ -503,42 +498,6 @@ fn cell_fill(c: &DesignCell, top: f64) -> Rgb {
         Some(m) if m.delivered_power > 0.0 && top > 0.0 => heat(m.delivered_power / top),
         Some(_) => fill::EQUILIBRIUM,
     }
-}
-
-/// The computed cell of the largest power on a stable attractor.
-fn best(rows: &[Option<Vec<DesignCell>>]) -> Option<&DesignCell> {
-    rows.iter()
-        .flatten()
-        .flatten()
-        .filter_map(|c| {
-            let m = c.shown()?;
-            (m.stable && m.delivered_power > 0.0).then_some((m.delivered_power, c))
-        })
-        .max_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, c)| c)
-}
-
-/// The edges between computed neighbouring cells whose classes differ.
-fn boundaries(g: &DesignGrid, rows: &[Option<Vec<DesignCell>>]) -> Vec<[[f64; 2]; 2]> {
-    let (hx, hy) = (0.5 * job::step(&g.x), 0.5 * job::step(&g.y));
-    let cell = |i: usize, j: usize| rows.get(j)?.as_ref()?.get(i);
-    let differ = |a: Option<&DesignCell>, b: Option<&DesignCell>| match (a, b) {
-        (Some(a), Some(b)) => a.class_key() != b.class_key(),
-        _ => false,
-    };
-    let mut out = Vec::new();
-    for j in 0..g.y.count {
-        for i in 0..g.x.count {
-            let Some(c) = cell(i, j) else { continue };
-            if differ(Some(c), cell(i + 1, j)) {
-                out.push([[c.x + hx, c.y - hy], [c.x + hx, c.y + hy]]);
-            }
-            if differ(Some(c), cell(i, j + 1)) {
-                out.push([[c.x - hx, c.y + hy], [c.x + hx, c.y + hy]]);
-            }
-        }
-    }
-    out
 }
 
 /// The kinds of mark drawn over the picture (and in the legend).
@@ -584,48 +543,6 @@ fn paint(painter: &egui::Painter, mark: Mark, c: Pos2) {
             ));
         }
     }
-}
-
-/// Each class of the computed cells named once, at the cell nearest the
-/// mean of its cells (inside the class, whatever its shape).
-fn labels(rows: &[Option<Vec<DesignCell>>]) -> Vec<([f64; 2], String)> {
-    let cells: Vec<&DesignCell> = rows.iter().flatten().flatten().collect();
-    let mut keys = Vec::new();
-    for c in &cells {
-        if !keys.contains(&c.class_key()) {
-            keys.push(c.class_key());
-        }
-    }
-    let (sx, sy) = spans(&cells);
-    keys.into_iter()
-        .filter_map(|key| {
-            let own: Vec<&&DesignCell> = cells.iter().filter(|c| c.class_key() == key).collect();
-            let n = own.len() as f64;
-            let mx = own.iter().map(|c| c.x).sum::<f64>() / n;
-            let my = own.iter().map(|c| c.y).sum::<f64>() / n;
-            let far = |c: &&&DesignCell| ((c.x - mx) / sx).hypot((c.y - my) / sy);
-            let at = own.into_iter().min_by(|a, b| far(a).total_cmp(&far(b)))?;
-            Some(([at.x, at.y], class_text(key)))
-        })
-        .collect()
-}
-
-/// The spans of the cells' x and y (1 where they have none), so a
-/// distance weighs both axes alike.
-fn spans(cells: &[&DesignCell]) -> (f64, f64) {
-    let span = |v: &dyn Fn(&DesignCell) -> f64| {
-        let (lo, hi) = cells
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), c| {
-                (l.min(v(c)), h.max(v(c)))
-            });
-        if hi > lo {
-            hi - lo
-        } else {
-            1.0
-        }
-    };
-    (span(&|c| c.x), span(&|c| c.y))
 }
 
 /// A class boundary: black on a pale halo, readable on any fill.

@@ -1,8 +1,7 @@
 //! The Design view's words: a cell under the pointer and the optimum
 //! with its margins.
 
-use crate::analysis::figures::design::class_text;
-use crate::analysis::{DesignCell, Limit, Margin, Merit, PowerOptimum};
+use crate::analysis::{class_text, DesignCell, Limit, Margin, Merit, PowerOptimum};
 
 use super::job::DesignGrid;
 

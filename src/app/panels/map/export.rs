@@ -27,10 +27,12 @@ pub fn write_csv(map: &MapResult, path: &Path) -> Result<String, String> {
     ))
 }
 
-/// Draws the map with its curves to the PNG `path`.
+/// Draws the map with its curves and the Fig. 3 labels of the areas it
+/// shows (as `stickslip map --png` does) to the PNG `path`.
 pub fn write_png(map: &MapResult, p: &Params, path: &Path) -> Result<String, String> {
     let title = figures::diagram_title(map.key.impact().as_ref());
-    figures::draw_diagram(path, &title, p, &map.curves, &map.cells, &[])
+    let labels = analysis::fig3_labels_on(&map.cells);
+    figures::draw_diagram(path, &title, p, &map.curves, &map.cells, &labels)
         .map_err(|e| e.to_string())?;
     Ok(format!("wrote {}", path.display()))
 }

@@ -1,65 +1,26 @@
-//! The special points of a branch: the multiplier crossings located by
-//! bisection along the arc, the stick onset and where a family grazes.
+//! The special points of a branch: the multiplier crossings (the test
+//! functions of [`super::multipliers`]) located by bisection along the
+//! arc, the stick onset and where a family grazes.
 
 use nalgebra::DVector;
-use num_complex::Complex64;
 
-use super::branch::{CycleMap, ImpactBranchPoint, ImpactSpecialPoint, SpecialKind};
-use crate::analysis::orbits::continuation::{trace, Steps};
+use super::branch::{BranchPoint, SpecialKind, SpecialPoint};
+use super::driver::BranchProblem;
+use super::engine::{trace, Steps};
+use super::multipliers::{pair_on_circle, tests, KINDS};
 use crate::analysis::{AnalysisError, AnalysisOptions};
-
-/// The test functions of the multiplier crossings: their signs change at
-/// a fold, a period doubling and a Neimark-Sacker point. The last is the
-/// product of m_i m_j - 1 over all pairs (real for a real matrix, and
-/// continuous where a complex pair meets on the real axis, which a
-/// product over the complex pairs alone is not); it also vanishes at a
-/// neutral saddle (real m_i m_j = 1), which [`is_neimark_sacker`] drops.
-pub(super) fn tests(ms: &[Complex64]) -> [f64; 3] {
-    let real = |m: &Complex64| m.im.abs() < 1e-9 * m.norm().max(1.0);
-    let fold = ms
-        .iter()
-        .filter(|m| real(m))
-        .map(|m| m.re - 1.0)
-        .product::<f64>();
-    let pd = ms
-        .iter()
-        .filter(|m| real(m))
-        .map(|m| m.re + 1.0)
-        .product::<f64>();
-    let mut ns = Complex64::new(1.0, 0.0);
-    for (i, a) in ms.iter().enumerate() {
-        for b in &ms[i + 1..] {
-            ns *= a * b - 1.0;
-        }
-    }
-    [fold, pd, ns.re]
-}
-
-/// Whether the multipliers at a zero of the last test function are a
-/// Neimark-Sacker point: a complex pair on the unit circle (to 1e-4),
-/// not a neutral saddle.
-fn is_neimark_sacker(ms: &[Complex64]) -> bool {
-    ms.iter()
-        .any(|m| m.im.abs() > 1e-9 * m.norm().max(1.0) && (m.norm() - 1.0).abs() < 1e-4)
-}
 
 /// The least y (m/s) at or below which the orbit sticks.
 const STUCK: f64 = 1e-12;
 
-pub(super) const KINDS: [SpecialKind; 3] = [
-    SpecialKind::Fold,
-    SpecialKind::PeriodDoubling,
-    SpecialKind::NeimarkSacker,
-];
-
 /// Every special point between consecutive branch points.
-pub(super) fn locate_specials<P: CycleMap>(
+pub(crate) fn locate_specials<P: BranchProblem>(
     prob: &P,
     arc: &[DVector<f64>],
-    points: &[ImpactBranchPoint],
+    points: &[BranchPoint],
     w: &DVector<f64>,
     opts: &AnalysisOptions,
-) -> Result<Vec<ImpactSpecialPoint>, AnalysisError> {
+) -> Result<Vec<SpecialPoint>, AnalysisError> {
     let mut out = Vec::new();
     for i in 1..points.len() {
         let (a, b) = (&points[i - 1], &points[i]);
@@ -67,14 +28,14 @@ pub(super) fn locate_specials<P: CycleMap>(
         for (n, kind) in KINDS.into_iter().enumerate() {
             if ta[n].signum() != tb[n].signum() && ta[n] != 0.0 {
                 opts.cancel.check()?;
-                let f = |p: &ImpactBranchPoint| tests(&p.multipliers)[n];
+                let f = |p: &BranchPoint| tests(&p.multipliers)[n];
                 let (value, multipliers) = bisect(prob, &arc[i - 1], &arc[i], &f, w)
                     .map(|(_, p)| (p.value, p.multipliers))
                     .unwrap_or_else(|| (0.5 * (a.value + b.value), b.multipliers.clone()));
-                if kind == SpecialKind::NeimarkSacker && !is_neimark_sacker(&multipliers) {
+                if kind == SpecialKind::NeimarkSacker && !pair_on_circle(&multipliers, 1e-9, 1e-4) {
                     continue;
                 }
-                out.push(ImpactSpecialPoint {
+                out.push(SpecialPoint {
                     kind,
                     value,
                     between: (i - 1, i),
@@ -85,13 +46,13 @@ pub(super) fn locate_specials<P: CycleMap>(
         // The body starts (or, along the arc, stops) to stick: the least y
         // reaches 0 (a stick event sets it to 0 exactly). Bisection on
         // whether the orbit sticks.
-        let sticks = |p: &ImpactBranchPoint| if p.min_y > STUCK { 1.0 } else { -1.0 };
+        let sticks = |p: &BranchPoint| if p.min_y > STUCK { 1.0 } else { -1.0 };
         if sticks(a) != sticks(b) {
             opts.cancel.check()?;
             let (value, multipliers) = bisect(prob, &arc[i - 1], &arc[i], &sticks, w)
                 .map(|(_, p)| (p.value, p.multipliers))
                 .unwrap_or_else(|| (0.5 * (a.value + b.value), a.multipliers.clone()));
-            out.push(ImpactSpecialPoint {
+            out.push(SpecialPoint {
                 kind: SpecialKind::StickOnset,
                 value,
                 between: (i - 1, i),
@@ -105,7 +66,7 @@ pub(super) fn locate_specials<P: CycleMap>(
 /// Where the near miss of the leg's last two points, falling, reaches 0
 /// if that lies within one more such step: the corrector gave up at a
 /// graze (the map is not smooth there) rather than stepping over it.
-pub(super) fn graze_ahead(leg: &[(DVector<f64>, ImpactBranchPoint)]) -> Option<f64> {
+pub(crate) fn graze_ahead(leg: &[(DVector<f64>, BranchPoint)]) -> Option<f64> {
     let [.., (_, a), (_, b)] = leg else {
         return None;
     };
@@ -119,7 +80,7 @@ pub(super) fn graze_ahead(leg: &[(DVector<f64>, ImpactBranchPoint)]) -> Option<f
 
 /// Whether `b` continues `a`'s orbit: the period moves by less than a
 /// fifth and a near miss does not vanish (it became an impact).
-pub(super) fn same_family(a: &ImpactBranchPoint, b: &ImpactBranchPoint) -> bool {
+pub(crate) fn same_family(a: &BranchPoint, b: &BranchPoint) -> bool {
     (b.period - a.period).abs() < 0.2 * a.period
         && (a.near_miss.is_infinite() || b.near_miss.is_finite())
 }
@@ -130,9 +91,9 @@ pub(super) fn same_family(a: &ImpactBranchPoint, b: &ImpactBranchPoint) -> bool 
 /// may land on the other orbit even before it, so a miss only shortens
 /// the step), down to 1e-9 of the scaled arc; then the near miss of the
 /// last two points of the family, extrapolated linearly to 0.
-pub(super) fn graze<P: CycleMap>(
+pub(crate) fn graze<P: BranchProblem>(
     prob: &P,
-    leg: &[(DVector<f64>, ImpactBranchPoint)],
+    leg: &[(DVector<f64>, BranchPoint)],
     zb: &DVector<f64>,
     w: &DVector<f64>,
 ) -> f64 {
@@ -184,13 +145,13 @@ pub(super) fn graze<P: CycleMap>(
 /// each trial point corrected onto the branch by one continuation step:
 /// the last trial point reached and its record (None only when the first
 /// trial fails).
-pub(super) fn bisect<P: CycleMap>(
+pub(crate) fn bisect<P: BranchProblem>(
     prob: &P,
     za: &DVector<f64>,
     zb: &DVector<f64>,
-    f: &dyn Fn(&ImpactBranchPoint) -> f64,
+    f: &dyn Fn(&BranchPoint) -> f64,
     w: &DVector<f64>,
-) -> Option<(DVector<f64>, ImpactBranchPoint)> {
+) -> Option<(DVector<f64>, BranchPoint)> {
     let (mut a, mut b) = (za.clone(), zb.clone());
     let mut ta = f(&prob.point(&a).ok()?);
     let mut last = None;

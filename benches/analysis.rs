@@ -118,7 +118,7 @@ fn first_picture(p: &Params) -> (f64, f64) {
 #[cfg(feature = "app")]
 fn worker_first_picture(p: &Params, q: &Params) -> (f64, f64) {
     use std::time::Duration;
-    use stickslip::app::analysis::Analysis;
+    use stickslip::app::background::Analysis;
     let g = panel_grid();
     let mut a = Analysis::new();
     a.request(p, &g, true, false).unwrap();
@@ -159,7 +159,7 @@ struct MapTiming {
 #[cfg(feature = "app")]
 fn impact_map(p: &Params, law: stickslip::sim::effects::ImpactLaw) -> MapTiming {
     use std::time::Duration;
-    use stickslip::app::analysis::{map_extent, Analysis};
+    use stickslip::app::background::{map_extent, Analysis};
     let g = map_extent(panel_grid(), true);
     let mut a = Analysis::new();
     let t = Instant::now();

@@ -15,7 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-LAYERS="units table model sim plot theme analysis scene render app cli"
+LAYERS="units table model sim plot theme analysis figures scene render app cli"
 
 # The top-level modules and the parts of src/analysis, from the tree.
 tops=$(find src -mindepth 1 -maxdepth 1 \( -type d -o -name '*.rs' \) -printf '%f\n' |

@@ -16,7 +16,10 @@
 //!   gamma = omega2/omega1), friction laws, the right-hand sides;
 //! * [`sim`]: the event-driven Filippov simulator with DOPRI5 and DOP853;
 //! * [`analysis`]: equilibria, Hopf curve, periodic orbits, continuation,
-//!   regime maps;
+//!   regime maps, the Section 6 studies: it decides, never draws;
+//! * [`figures`]: every PNG (plotters), above the analysis; [`theme`]
+//!   holds the colours, `figures::palette` which colour each kind gets;
+//! * [`scene`]: the scene files the app and `render` load;
 //! * `app` and `render` (feature `app`): the interactive visualiser and its
 //!   headless render path.
 //!
@@ -24,6 +27,7 @@
 
 pub mod analysis;
 pub mod cli;
+pub mod figures;
 pub mod model;
 pub mod plot;
 pub mod scene;

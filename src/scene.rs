@@ -106,7 +106,7 @@ pub struct Ratios {
 /// Which panels are on screen. A hidden panel computes nothing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
-pub struct Panels {
+pub struct ShownPanels {
     pub controls: bool,
     pub phase: bool,
     pub traces: bool,
@@ -114,7 +114,7 @@ pub struct Panels {
     pub readout: bool,
 }
 
-impl Default for Panels {
+impl Default for ShownPanels {
     fn default() -> Self {
         Self {
             controls: true,
@@ -126,9 +126,9 @@ impl Default for Panels {
     }
 }
 
-/// The (v, mu) window of the regime map (the analysis' own type, so that
-/// scene files, the CLI and the app share one).
-pub use crate::analysis::MapExtent;
+/// The (v, mu) window of the regime map (the model's one type, so that
+/// scene files, the CLI, the app and the analysis share one).
+pub use crate::model::MapExtent;
 
 /// A scene as written in its file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -148,7 +148,7 @@ pub struct Scene {
     pub magnification: f64,
     pub effects: Effects,
     pub sim: SimConfig,
-    pub panels: Panels,
+    pub panels: ShownPanels,
     pub map: MapExtent,
     /// Seconds of history shown by the time traces.
     pub trace_window: f64,
@@ -166,7 +166,7 @@ impl Default for Scene {
             magnification: 20.0,
             effects: Effects::default(),
             sim: SimConfig::default(),
-            panels: Panels::default(),
+            panels: ShownPanels::default(),
             map: MapExtent::default(),
             trace_window: 5.0,
         }

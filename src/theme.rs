@@ -1,6 +1,6 @@
 //! The one palette: named sRGB colours shared by the window's panels, the
 //! headless renders and the PNG figures. It knows no analysis type (it sits
-//! below the analysis): `analysis::figures::palette` says which entry a
+//! below the analysis): `crate::figures::palette` says which entry a
 //! regime, a map class, a curve or a response mode takes.
 
 use crate::sim::Mode;

@@ -6,8 +6,8 @@
 mod cli_common;
 
 use cli_common::run;
-use stickslip::analysis::figures::palette::column_class;
 use stickslip::analysis::ColumnClass;
+use stickslip::figures::palette::column_class;
 use stickslip::theme::{line, Rgb};
 
 /// The PNG's pixels as RGB triples, row by row, and its width.

@@ -15,7 +15,7 @@ use egui_kittest::Harness;
 use stickslip::analysis::{
     coexisting_cells, AnalysisOptions, AttractorClass, MapCell, MapClass, MapExtent, Regime,
 };
-use stickslip::app::analysis::{MapKey, MapResult};
+use stickslip::app::background::{MapKey, MapPicture};
 use stickslip::app::panels::map::hover_text;
 use stickslip::app::{App, Drive};
 use stickslip::model::{ImpactLaw, Params};
@@ -156,7 +156,7 @@ fn hover_on_a_coexisting_cell_names_both_attractors() {
         v: (1.5, 1.5, 1),
         mu: (0.55, 0.55, 1),
     };
-    let map = |cells: Vec<MapCell>| MapResult {
+    let map = |cells: Vec<MapCell>| MapPicture {
         key: MapKey::new(&p, Some(LAW), &extent),
         extent,
         computed: vec![true; cells.len()],

@@ -12,12 +12,15 @@ use std::time::{Duration, Instant};
 
 #[path = "app_common/mod.rs"]
 mod app_common;
+#[path = "cli_common/mod.rs"]
+mod cli_common;
 
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use egui_plot::PlotPoint;
-use stickslip::analysis::SpecialKind;
-use stickslip::app::panels::branch::{specials, Measure};
+use stickslip::analysis::BranchMeasure;
+use stickslip::analysis::{Branch, SpecialKind};
+use stickslip::app::panels::branch::specials;
 use stickslip::app::panels::tabs::{AnalysisTab, DiagramView};
 use stickslip::app::{App, Drive};
 use stickslip::model::{MachineParam, ParamName};
@@ -79,7 +82,7 @@ fn branch_finds_ns_and_grazing_and_sets_mu() {
     assert!(b.points.iter().any(|p| !p.stable && p.value < ns));
     assert!(b.points.iter().any(|p| p.stable && p.value > ns));
     // Both marked and labelled where the plot puts them.
-    let marks = specials(b, Measure::Period);
+    let marks = specials(b, BranchMeasure::Period);
     let labels: Vec<&str> = marks.iter().map(|(l, _)| *l).collect();
     assert!(
         labels.contains(&"NS") && labels.contains(&"G"),
@@ -109,23 +112,102 @@ fn branch_finds_ns_and_grazing_and_sets_mu() {
     );
 }
 
-/// Without impacts the view refuses before any work, and says why.
-#[test]
-fn without_impacts_the_branch_is_refused() {
-    let mut s = scene();
-    s.effects.impact = None;
-    let app = App::with_paused(s, "impact-regime", Drive::Live, true);
+/// Runs the branch view of the default scene (no impacts) at (v, mu) over
+/// mu in `range` and returns what it gave: the branch or the refusal.
+fn app_branch(v: f64, mu: f64, range: (f64, f64)) -> Result<Branch, String> {
+    let app = App::with_paused(
+        Scene::load("default").unwrap(),
+        "default",
+        Drive::Live,
+        true,
+    );
     let mut h = app_common::harness_of(app, 2);
+    let mut p = h.state().session.params();
+    (p.v, p.mu) = (v, mu);
+    h.state_mut().session.apply_params(p);
+    h.run_steps(2);
     h.get_by_label("Diagram").click();
     h.run_steps(2);
     h.get_by_label("branch").click();
     h.run_steps(2);
+    let b = &mut h.state_mut().panels.branch;
+    b.param = MachineParam::Physical(ParamName::Mu);
+    (b.from, b.to) = range;
+    h.run_steps(1);
     h.get_by_label("Run branch").click();
-    h.run_steps(2);
-    let b = &h.state().panels.branch;
-    let e = b.error.clone().expect("refused");
-    assert!(e.contains("switch the impacts on"), "{e}");
-    assert!(!b.busy() && b.result().is_none());
+    finish(&mut h);
+    let panel = &h.state().panels.branch;
+    assert_eq!(panel.error, None, "refused before any work");
+    panel.result().expect("a result").result.clone()
+}
+
+/// `stickslip --scene default orbit --v V --mu MU --continue mu --range
+/// A:B --json`: the exit code, the branch's JSON and stderr.
+fn cli_branch(v: f64, mu: f64, (a, b): (f64, f64)) -> (i32, serde_json::Value, String) {
+    let (v, mu, range) = (v.to_string(), mu.to_string(), format!("{a}:{b}"));
+    let (code, out, err) = cli_common::run(&[
+        "--scene",
+        "default",
+        "orbit",
+        "--v",
+        &v,
+        "--mu",
+        &mu,
+        "--continue",
+        "mu",
+        "--range",
+        &range,
+        "--json",
+    ]);
+    let json = serde_json::from_str(&out).unwrap_or(serde_json::Value::Null);
+    (code, json, err)
+}
+
+/// The branch view and `orbit --continue` start from the same orbit, the
+/// one `analysis::branch_start` picks (issue 23: the app used to refuse
+/// every branch without impacts, which the CLI continues). Without
+/// impacts at v 1, mu 0.17 both continue the cycle without impacts in mu
+/// over 0.153 to 0.2 and give the same branch point for point (the same
+/// computation: equal to 1e-12) with the same special points; at the
+/// stable equilibrium (v 2.5, mu 0.2) both refuse, the CLI with exit 2,
+/// in the same words.
+#[test]
+fn branch_view_and_cli_start_from_the_same_orbit() {
+    let range = (0.153, 0.2);
+    let app = app_branch(1.0, 0.17, range).expect("the cycle without impacts");
+    let (code, json, err) = cli_branch(1.0, 0.17, range);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(json["orbit"], "without impacts");
+    let points = json["branch"]["points"].as_array().expect("points");
+    assert_eq!(points.len(), app.points.len());
+    assert!(points.len() > 5);
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(1.0);
+    for (c, a) in points.iter().zip(&app.points) {
+        assert_eq!(c["impacts"], 0);
+        let (value, period) = (c["value"].as_f64().unwrap(), c["period"].as_f64().unwrap());
+        assert!(
+            close(value, a.value) && close(period, a.period),
+            "{c} vs {a:?}"
+        );
+    }
+    let specials = json["branch"]["specials"].as_array().expect("specials");
+    assert_eq!(specials.len(), app.specials.len());
+    assert!(app
+        .specials
+        .iter()
+        .any(|s| s.kind == SpecialKind::StickOnset));
+    for (c, a) in specials.iter().zip(&app.specials) {
+        assert!(close(c["value"].as_f64().unwrap(), a.value), "{c} vs {a:?}");
+    }
+
+    let refused = app_branch(2.5, 0.2, (0.15, 0.25)).expect_err("no cycle to continue");
+    assert!(refused.contains("stable equilibrium"), "{refused}");
+    let (code, _, err) = cli_branch(2.5, 0.2, (0.15, 0.25));
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains(&refused),
+        "the CLI says `{err}`, the app `{refused}`"
+    );
 }
 
 /// The branch view as drawn (wgpu, software adapter), the period against

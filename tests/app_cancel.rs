@@ -5,7 +5,7 @@
 use std::time::{Duration, Instant};
 
 use stickslip::analysis::{AnalysisOptions, JobContext};
-use stickslip::app::analysis::Analysis;
+use stickslip::app::background::Analysis;
 use stickslip::model::Params;
 use stickslip::scene::MapExtent;
 

@@ -13,7 +13,7 @@ use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use egui_plot::PlotPoint;
 use stickslip::analysis::{map_header, MapExtent};
-use stickslip::app::analysis::Analysis;
+use stickslip::app::background::Analysis;
 use stickslip::app::{App, Drive};
 use stickslip::model::Params;
 

@@ -14,7 +14,7 @@ use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT, Queryable};
 use stickslip::app::{App, Drive};
 use stickslip::model::Params;
-use stickslip::scene::{Panels, Scene};
+use stickslip::scene::{Scene, ShownPanels};
 use stickslip::sim::effects::{Effects, ImpactLaw};
 use stickslip::sim::{SimConfig, Tolerance};
 
@@ -33,10 +33,10 @@ fn scene(p: Params, law: ImpactLaw, rtol: f64, trace_window: f64, magnification:
         },
         trace_window,
         magnification,
-        panels: Panels {
+        panels: ShownPanels {
             map: false,
             readout: false,
-            ..Panels::default()
+            ..ShownPanels::default()
         },
         ..Scene::default()
     }

@@ -86,7 +86,7 @@ fn readout_classifies_with_impacts() {
 fn map_follows_the_impact_effect() {
     let _serial = one_at_a_time();
     use stickslip::analysis::{classify, AnalysisOptions};
-    use stickslip::app::analysis::IMPACT_MAP_SIDE;
+    use stickslip::app::background::IMPACT_MAP_SIDE;
     use stickslip::app::panels::map::MAX_SIDE;
     let mut h = harness("impact-regime", Drive::Headless);
     h.run_steps(2);

@@ -48,3 +48,9 @@ impl Default for AnalysisOptions {
         }
     }
 }
+
+/// The steps one classification's run may take: the paper's point takes
+/// about 10^4, a set at the rate limit 10^5 /s about 3 x 10^5 per simulated
+/// second; past this (a few seconds of work) the run stops with
+/// `SimError::StepBudget` (a map cell reports it) instead of crawling.
+pub const CLASSIFY_STEPS: u64 = 2_000_000;

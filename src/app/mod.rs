@@ -12,7 +12,7 @@
 //!   holds the [`App`] and places them;
 //! * [`window`]: the winit + wgpu window; [`frame_stats`]: its frame timing.
 
-pub mod analysis;
+pub mod background;
 pub mod cost;
 pub mod error;
 pub mod frame_stats;

@@ -26,11 +26,11 @@
 use std::time::{Duration, Instant};
 
 use crate::model::{Params, State};
-use crate::scene::{MapExtent, Panels, Scene};
+use crate::scene::{MapExtent, Scene, ShownPanels};
 use crate::sim::effects::Effects;
 use crate::sim::{Mode, SceneSimulator, SimConfig, Stats};
 
-use super::analysis::Analysis;
+use super::background::Analysis;
 use super::cost::CostMeter;
 use super::error::AppError;
 use super::history::History;
@@ -112,7 +112,7 @@ pub struct ViewSettings {
     /// Seconds of history in the time traces.
     pub trace_window: f64,
     /// Which panels the window shows.
-    pub panels: Panels,
+    pub panels: ShownPanels,
 }
 
 impl ViewSettings {

@@ -5,12 +5,12 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use serde::Serialize;
 
-use crate::analysis::figures::palette;
-use crate::analysis::figures::panels::draw_cells;
 use crate::analysis::{
     self, AnalysisError, AnalysisOptions, AttractorClass, BasinReport, BasinSpec, JobContext,
     SectionKind, SettleBudget, StartBox, StartOutcome, COORDS,
 };
+use crate::figures::palette;
+use crate::figures::panels::draw_cells;
 use crate::model::{Machine, State};
 use crate::table::{csv_text, num, Shown};
 

@@ -9,12 +9,12 @@ use std::path::{Path, PathBuf};
 use clap::{Args, Subcommand};
 use serde::Serialize;
 
-use crate::analysis::figures::draw_design;
 use crate::analysis::{
     self, best_cell, design_csv, design_curve_starts, design_machine, design_marks, design_plane,
     AnalysisError, AnalysisOptions, BestCell, Curve, DesignAxis, DesignCell, DesignPixel,
     JobContext, PlaneStart,
 };
+use crate::figures::draw_design;
 use crate::model::{Machine, MachineParam};
 use crate::sim::effects::ImpactLaw;
 

@@ -5,11 +5,11 @@ use std::path::PathBuf;
 use clap::Args;
 use serde::Serialize;
 
-use crate::analysis::figures::{draw_orbit_diagram, OrbitDiagram};
 use crate::analysis::SectionCoord;
 use crate::analysis::{
     self, AnalysisError, AnalysisOptions, DiagramColumn, DiagramSpec, JobContext, SectionKind,
 };
+use crate::figures::{draw_orbit_diagram, OrbitDiagram};
 use crate::model::{Machine, MachineParam};
 use crate::table::{num, opt, Shown};
 

@@ -1,7 +1,7 @@
 use thiserror::Error;
 
-use crate::analysis::figures::FigureError;
 use crate::analysis::{step_budget_text, AnalysisError};
+use crate::figures::FigureError;
 use crate::model::{ModelError, StiffCause};
 use crate::sim::SimError;
 

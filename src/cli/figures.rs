@@ -6,9 +6,9 @@ use std::time::Instant;
 
 use clap::Args;
 
-use crate::analysis::figures::studies as fig;
 use crate::analysis::studies::{lobes, modes, modulation, section5, settle, spectrum};
 use crate::analysis::{self, AnalysisOptions};
+use crate::figures::studies as fig;
 use crate::model::Params;
 use crate::scene::Scene;
 
@@ -54,8 +54,8 @@ fn draw_figure(n: u32, path: &Path) -> Result<(), CliError> {
         3 => {
             let p = Params::default();
             let curves = analysis::fig3_curves(&p, &opts)?;
-            let title = analysis::figures::diagram_title(None);
-            analysis::figures::draw_diagram(
+            let title = crate::figures::regime_map_title(None);
+            crate::figures::draw_regime_map(
                 path,
                 &title,
                 &p,

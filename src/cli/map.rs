@@ -108,9 +108,9 @@ pub(super) fn draw_png(
 ) -> Result<(), CliError> {
     let curves = analysis::curve_set(p, opts).unwrap_or_default();
     let labels = analysis::fig3_labels_on(cells);
-    let title = analysis::figures::diagram_title(opts.impact.as_ref());
+    let title = crate::figures::regime_map_title(opts.impact.as_ref());
     write_whole(path, |path| {
-        analysis::figures::draw_diagram(path, &title, p, &curves, cells, &labels)
+        crate::figures::draw_regime_map(path, &title, p, &curves, cells, &labels)
             .map_err(CliError::from)
     })
 }

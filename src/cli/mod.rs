@@ -4,10 +4,10 @@
 //! so `--v`, `--mu`, `--beta`, `--gamma`, `--m1`, ... mean the same
 //! everywhere. Bad flags or values exit with code 2 and a message.
 
-mod analysis;
 #[cfg(feature = "app")]
 mod app;
 mod basins;
+mod bifurcation;
 mod design;
 mod diagram;
 mod error;
@@ -22,10 +22,10 @@ mod progress;
 mod simulate;
 mod study;
 
-pub use analysis::AnalysisCommand;
 #[cfg(feature = "app")]
 pub use app::AppCommand;
 pub use basins::BasinsArgs;
+pub use bifurcation::AnalysisCommand;
 pub use design::DesignArgs;
 pub use diagram::DiagramArgs;
 pub use error::CliError;
@@ -95,7 +95,7 @@ pub enum Command {
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Some(Command::Simulate(args)) => simulate::run(&args),
-        Some(Command::Analysis(cmd)) => analysis::run(*cmd),
+        Some(Command::Analysis(cmd)) => bifurcation::run(*cmd),
         Some(Command::Study(cmd)) => study::run(cmd),
         Some(Command::Figures(args)) => figures::run(&args),
         Some(Command::Lyapunov(args)) => lyapunov::run(&args),

@@ -8,10 +8,10 @@ use std::path::PathBuf;
 use clap::Args;
 use serde::Serialize;
 
-use crate::analysis::figures::draw_branch;
 use crate::analysis::{
     self, AnalysisOptions, Branch, BranchMeasure, SwitchedBranch, MAX_BRANCH_STEPS,
 };
+use crate::figures::draw_branch;
 use crate::model::{Machine, MachineParam, ParamName};
 use crate::table::{csv_text, num, Shown};
 

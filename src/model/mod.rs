@@ -5,8 +5,10 @@
 //! striker subsystem (mass `m2`, spring `k2`, dashpot `c2`).
 
 mod error;
+mod extent;
 mod field;
 mod friction;
+mod grid;
 mod impact_law;
 mod machine;
 mod mechanics;
@@ -18,8 +20,10 @@ mod segments;
 mod stiffness;
 
 pub use error::ModelError;
+pub use extent::MapExtent;
 pub use field::Field;
 pub use friction::{Friction, FrictionKind, FrictionLaw};
+pub use grid::{grid_value, grid_values};
 pub use impact_law::ImpactLaw;
 pub use machine::{Machine, MachineParam};
 pub use mechanics::{energy, serialize_rows, spring_force, State, DIM};

@@ -27,7 +27,7 @@ use crate::sim::effects::{BodyStriker, Impacting};
 
 use super::diagram::SectionKind;
 use super::lyapunov::{spectrum_from, Exponent, LyapunovSettings, LyapunovSpectrum};
-use super::settle::{distance, scale, settle, SettleBudget, Settled, StartOutcome};
+use super::settle::{distance, scale, settle_start, SettleBudget, Settled, StartOutcome};
 use super::start_box::StartBox;
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
@@ -174,7 +174,7 @@ pub fn run_states(
         .enumerate()
         .map(|(i, x)| {
             let r = x
-                .map(|x| settle(m, first + i, x, spec.section, &spec.budget, opts))
+                .map(|x| settle_start(m, first + i, x, spec.section, &spec.budget, opts))
                 .transpose();
             job.advance();
             r

@@ -23,5 +23,7 @@ pub use lyapunov::{
     lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
 };
 pub use section_coord::SectionCoord;
-pub use settle::{recurrence, settle, SettleBudget, Settled, StartOutcome, MAX_PERIOD, RECUR_TOL};
+pub use settle::{
+    recurrence, settle_start, SettleBudget, Settled, StartOutcome, MAX_PERIOD, RECUR_TOL,
+};
 pub use start_box::{coord_index, StartBox, COORDS};

@@ -171,7 +171,7 @@ pub(super) fn scale(x: &State) -> f64 {
 }
 
 /// Runs `x0` to its attractor within `budget` (see the module docs).
-pub fn settle(
+pub fn settle_start(
     m: &Machine,
     index: usize,
     x0: State,

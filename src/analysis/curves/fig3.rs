@@ -18,11 +18,11 @@ use nalgebra::DVector;
 use crate::model::{Params, State};
 
 use super::grazing_impact::{max_gap, on_equilibrium, GiProblem};
+use crate::analysis::classify::areas::attractor_orbit;
 use crate::analysis::continuation::curves::{clipped as clip, curve_steps, trace_both};
 use crate::analysis::continuation::{trace, Problem};
 use crate::analysis::equilibria::hopf::hopf_cycle_guess;
 use crate::analysis::orbits::problems::{GsProblem, SsProblem};
-use crate::analysis::regimes::areas::attractor_orbit;
 use crate::analysis::{hopf_mu, AnalysisError, AnalysisOptions, Curve, CurveKind};
 
 /// Largest mu the curves are followed to.

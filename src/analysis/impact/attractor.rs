@@ -29,8 +29,8 @@ use crate::sim::{
 
 use super::orbit::{find_impact_orbit, ImpactOrbit};
 use crate::analysis::attractors::{spectrum_from, LyapunovSettings, LyapunovSpectrum};
-use crate::analysis::regimes::areas::CLASSIFY_STEPS;
-use crate::analysis::regimes::stick_watch::StickWatch;
+use crate::analysis::options::CLASSIFY_STEPS;
+use crate::analysis::stick_watch::StickWatch;
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// Most windows watched before the last one decides, settled or not.

@@ -197,7 +197,7 @@ pub(crate) fn watched_return(
     let cfg = SimConfig {
         tol: Tolerance::new(rtol),
         output_dt: watch,
-        max_steps: Some(crate::analysis::regimes::areas::CLASSIFY_STEPS / 4),
+        max_steps: Some(crate::analysis::options::CLASSIFY_STEPS / 4),
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(Variational::wrap(Impacting::new(*p, *law)), x, cfg)?;

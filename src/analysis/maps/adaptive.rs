@@ -10,7 +10,7 @@
 //! its parent block instead of a transient from rest; where all four parent
 //! corners are at the equilibrium and it is stable here too, the cell is at
 //! the equilibrium without a transient
-//! ([`classify_warm`](super::classify::classify_warm)).
+//! ([`classify_warm`](crate::analysis::classify::point::classify_warm)).
 
 use std::ops::Range;
 
@@ -19,9 +19,9 @@ use serde::Serialize;
 
 use crate::model::{Params, State};
 
-use super::classify::{classify_cold, classify_warm};
+use crate::analysis::classify::point::{classify_cold, classify_warm};
+use crate::analysis::classify::warm::Seed;
 use crate::analysis::orbits::shooting::PeriodicOrbit;
-use crate::analysis::regimes::warm::Seed;
 use crate::analysis::{AnalysisError, AnalysisOptions, MapCell, MapExtent, Regime};
 
 /// How [`refined_map`] covers the grid.
@@ -151,7 +151,7 @@ pub fn refined_map_levels(
     strategy: MapStrategy,
     on_level: &mut dyn FnMut(MapLevel),
 ) -> Result<MapResult, AnalysisError> {
-    grid.validate_rows(&rows)?;
+    super::regime_map::validate_rows(grid, &rows)?;
     p.validate()?;
     let (nv, nr) = (grid.v.2, rows.len());
     let n = nv * nr;

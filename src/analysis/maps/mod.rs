@@ -4,19 +4,16 @@
 //! (adaptive), with the cells' classes and CSV rows.
 
 pub(super) mod adaptive;
-pub(super) mod classify;
 mod coexisting;
-pub(super) mod grid;
 mod labels;
 mod map_lyapunov;
 pub(super) mod regime_map;
 
+pub use crate::model::{grid_value, grid_values, MapExtent};
 pub use adaptive::{refined_map, refined_map_levels, MapLevel, MapResult, MapStrategy};
-pub use classify::classify;
 pub use coexisting::{cell_basin_spec, coexisting_cells};
-pub use grid::{grid_value, grid_values};
 pub use labels::{fig3_labels_on, FIG3_LABELS};
 pub use map_lyapunov::{map_lambda1, map_lyapunov_settings};
 pub use regime_map::{
-    map_csv, map_header, regime_map, regime_map_rows, MapCell, MapClass, MapExtent, MAX_MAP_CELLS,
+    map_csv, map_header, regime_map, regime_map_rows, MapCell, MapClass, MAX_MAP_CELLS,
 };

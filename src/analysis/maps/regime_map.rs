@@ -5,135 +5,52 @@
 use std::ops::Range;
 
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-use crate::model::Params;
+use crate::model::{MapExtent, Params};
 use crate::table::{csv_text, header_line, num, opt, Shown};
 
-use super::classify::classify;
+use crate::analysis::classify::classify;
 use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
 
 /// Most cells one map run holds in memory (1024 x 1024, about 200 MB with
 /// the CSV); larger maps are computed as tiles of mu rows and merged.
 pub const MAX_MAP_CELLS: usize = 1024 * 1024;
 
-/// The (v, mu) window of a regime map and its resolution: (start, end,
-/// count) per axis, both ends included (cell centres). The one type of the
-/// scene files (`[map]`), the CLI's `--v/--mu` and the app's map panel.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct MapExtent {
-    /// (start, end, count) of the belt speed axis.
-    pub v: (f64, f64, usize),
-    /// (start, end, count) of the friction coefficient axis.
-    pub mu: (f64, f64, usize),
+/// Checks the axes of `grid` and a row range `rows` (of mu indices) within them.
+pub(crate) fn validate_rows(grid: &MapExtent, rows: &Range<usize>) -> Result<(), AnalysisError> {
+    validate(grid)?;
+    let cells = grid.v.2.saturating_mul(rows.len());
+    if cells > MAX_MAP_CELLS {
+        return Err(AnalysisError::Setting {
+            name: "grid",
+            why: format!(
+                "{cells} cells in one run is more than {MAX_MAP_CELLS}; split the map with tiles"
+            ),
+        });
+    }
+    if rows.start >= rows.end || rows.end > grid.mu.2 {
+        return Err(AnalysisError::Setting {
+            name: "rows",
+            why: format!(
+                "row range {}..{} is empty or outside the {} mu rows",
+                rows.start, rows.end, grid.mu.2
+            ),
+        });
+    }
+    Ok(())
 }
 
-impl Default for MapExtent {
-    /// The scenes' default: the paper's range, coarse.
-    fn default() -> Self {
-        Self {
-            v: (0.2, 2.8, 14),
-            mu: (0.05, 0.95, 10),
-        }
-    }
-}
-
-impl MapExtent {
-    fn axis((a, b, n): (f64, f64, usize), i: usize) -> f64 {
-        super::grid::grid_value(a, b, n, i)
-    }
-    pub fn v_at(&self, i: usize) -> f64 {
-        Self::axis(self.v, i)
-    }
-    pub fn mu_at(&self, i: usize) -> f64 {
-        Self::axis(self.mu, i)
-    }
-    /// Spacing of the cell centres per axis (v, mu); 0 for one point.
-    pub fn steps(&self) -> (f64, f64) {
-        let step = |(a, b, n): (f64, f64, usize)| {
-            if n <= 1 {
-                0.0
-            } else {
-                (b - a) / (n - 1) as f64
-            }
-        };
-        (step(self.v), step(self.mu))
-    }
-    /// The same box of cells (the cells' outer edges kept) with at most
-    /// `max_side` cells per axis: the resolution cap of a map whose cells
-    /// cost more (the impacting classification).
-    pub fn coarsened(&self, max_side: usize) -> Self {
-        let axis = |(a, b, n): (f64, f64, usize)| {
-            if n <= max_side.max(1) {
-                return (a, b, n);
-            }
-            let h = (b - a) / (n - 1) as f64;
-            let (lo, hi) = (a - 0.5 * h, b + 0.5 * h);
-            let m = max_side.max(1);
-            let k = (hi - lo) / m as f64;
-            (lo + 0.5 * k, hi - 0.5 * k, m)
-        };
-        Self {
-            v: axis(self.v),
-            mu: axis(self.mu),
-        }
-    }
-    /// The extent with the same count per axis over new ends.
-    pub fn with_ends(&self, v: (f64, f64), mu: (f64, f64)) -> Self {
-        Self {
-            v: (v.0, v.1, self.v.2),
-            mu: (mu.0, mu.1, self.mu.2),
-        }
-    }
-    /// The row-major index (i_mu * n_v + i_v) of the cell holding (v, mu),
-    /// if it lies within half a step of the grid.
-    pub fn cell_index(&self, v: f64, mu: f64) -> Option<usize> {
-        let (dv, dm) = self.steps();
-        let index = |x: f64, (a, _, n): (f64, f64, usize), d: f64| -> Option<usize> {
-            let k = if n <= 1 || d == 0.0 {
-                0.0
-            } else {
-                ((x - a) / d).round()
-            };
-            (k.is_finite() && k >= 0.0 && (k as usize) < n).then_some(k as usize)
-        };
-        Some(index(mu, self.mu, dm)? * self.v.2 + index(v, self.v, dv)?)
-    }
-    /// Checks the axes and a row range `rows` (of mu indices) within them.
-    pub(crate) fn validate_rows(&self, rows: &Range<usize>) -> Result<(), AnalysisError> {
-        self.validate()?;
-        let cells = self.v.2.saturating_mul(rows.len());
-        if cells > MAX_MAP_CELLS {
+fn validate(grid: &MapExtent) -> Result<(), AnalysisError> {
+    for (name, (a, b, n)) in [("v", grid.v), ("mu", grid.mu)] {
+        if !a.is_finite() || !b.is_finite() || n == 0 || n > 100_000 {
             return Err(AnalysisError::Setting {
-                name: "grid",
-                why: format!(
-                    "{cells} cells in one run is more than {MAX_MAP_CELLS}; split the map with tiles"
-                ),
+                name,
+                why: format!("axis needs finite ends and 1..=100000 points, got {a}:{b}:{n}"),
             });
         }
-        if rows.start >= rows.end || rows.end > self.mu.2 {
-            return Err(AnalysisError::Setting {
-                name: "rows",
-                why: format!(
-                    "row range {}..{} is empty or outside the {} mu rows",
-                    rows.start, rows.end, self.mu.2
-                ),
-            });
-        }
-        Ok(())
     }
-    fn validate(&self) -> Result<(), AnalysisError> {
-        for (name, (a, b, n)) in [("v", self.v), ("mu", self.mu)] {
-            if !a.is_finite() || !b.is_finite() || n == 0 || n > 100_000 {
-                return Err(AnalysisError::Setting {
-                    name,
-                    why: format!("axis needs finite ends and 1..=100000 points, got {a}:{b}:{n}"),
-                });
-            }
-        }
-        Ok(())
-    }
+    Ok(())
 }
 
 /// One line of a map's CSV; adaptive maps add `computed`.
@@ -373,7 +290,7 @@ pub fn regime_map_rows(
     rows: Range<usize>,
     opts: &AnalysisOptions,
 ) -> Result<Vec<MapCell>, AnalysisError> {
-    grid.validate_rows(&rows)?;
+    validate_rows(grid, &rows)?;
     p.validate()?;
     let nv = grid.v.2;
     let n = nv * rows.len();

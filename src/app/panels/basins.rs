@@ -14,13 +14,13 @@ use egui::{Color32, RichText};
 use super::diagram::machine_of;
 use super::job::{stale_note, Meter, PanelJob};
 use super::map::colour;
-use crate::analysis::figures::palette;
 use crate::analysis::{
     self, cell_basin_spec, AnalysisError, AnalysisOptions, AttractorClass, BasinAttractor,
     BasinReport, BasinSpec, Exponent,
 };
 use crate::app::session::Session;
 use crate::app::worker::Job;
+use crate::figures::palette;
 use crate::model::Machine;
 use crate::units::{plain, quantity};
 

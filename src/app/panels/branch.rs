@@ -1,7 +1,8 @@
-//! The branch view of the Diagram tab: the current point's impacting
-//! orbit (the one the machine settles to from its stuck start) continued
-//! in a chosen parameter over a chosen range
-//! ([`analysis::continue_impact_orbit`]) on a background [`PanelJob`], with
+//! The branch view of the Diagram tab: the orbit the machine settles to
+//! from its stuck start ([`analysis::branch_start`], the CLI's `orbit
+//! --continue` start: impacting with the impacts on, else the cycle
+//! without impacts) continued in a chosen parameter over a chosen range
+//! on a background [`PanelJob`], with
 //! progress and cancel. A chosen measure (period, largest |multiplier|,
 //! delivered power, the closing velocities, min y, the near miss) is
 //! plotted against the parameter, stable solid and unstable dashed, with
@@ -20,18 +21,18 @@ use super::diagram::{around, line_picker, machine_of, new_scene, set_value};
 use super::job::{Meter, PanelJob};
 use super::map::{colour, still_plot};
 use super::Panel;
-use crate::analysis::figures::palette;
 use crate::analysis::{
     self, AnalysisError, AnalysisOptions, Branch, BranchPoint, CurveKind, MAX_BRANCH_STEPS,
 };
 use crate::app::session::Session;
 use crate::app::worker::Job;
+use crate::figures::palette;
 use crate::model::{Machine, MachineParam, ParamName};
 use crate::sim::Mode;
 
 /// What the vertical axis shows of each branch point (the CLI's
 /// `--measure` list).
-pub use crate::analysis::BranchMeasure as Measure;
+use crate::analysis::BranchMeasure;
 
 /// What the worker is asked.
 #[derive(Debug, Clone, PartialEq)]
@@ -64,17 +65,13 @@ pub fn run_branch(req: BranchRequest, job: &Job) -> Option<BranchResult> {
 
 fn branch_of(req: &BranchRequest, job: &Job) -> Result<Branch, AnalysisError> {
     let m = &req.machine;
-    let Some(law) = m.impact else {
-        return Err(AnalysisError::NotFound(
-            "the branch continues impacting orbits: switch the impacts on".into(),
-        ));
-    };
     let opts = AnalysisOptions {
         cancel: job.context.clone(),
-        impact: Some(law),
+        impact: m.impact,
         ..AnalysisOptions::default()
     };
-    // The orbit the CLI's `orbit --continue` starts from too.
+    // The orbit the CLI's `orbit --continue` starts from too: impacting
+    // with the impacts on, else the cycle without impacts.
     let start = analysis::branch_start(m, &opts)?;
     start.follow(m, req.param, req.range, req.steps, &opts)
 }
@@ -86,7 +83,7 @@ pub struct BranchPanel {
     pub to: f64,
     /// Continuation steps each way at most.
     pub steps: usize,
-    pub measure: Measure,
+    pub measure: BranchMeasure,
     /// The plot's last transform (tests click through it).
     pub transform: Option<PlotTransform>,
     /// The branch point under the pointer.
@@ -105,7 +102,7 @@ impl Default for BranchPanel {
             from: 0.15,
             to: 0.45,
             steps: 200,
-            measure: Measure::Period,
+            measure: BranchMeasure::Period,
             transform: None,
             hover: None,
             error: None,
@@ -161,14 +158,6 @@ impl BranchPanel {
             self.error = Some(format!("{name} is the impact law's, but impacts are off"));
             return;
         };
-        if machine.impact.is_none() {
-            self.error = Some(
-                "the branch continues impacting orbits: switch the impacts on \
-                 (the cycles without impacts: the Studies tab's spectrum)"
-                    .into(),
-            );
-            return;
-        }
         if !(self.from.is_finite() && self.to.is_finite() && self.from < self.to) {
             self.error = Some(format!(
                 "range: {name} from {} to {} is no range (from < to, both finite)",
@@ -230,7 +219,7 @@ impl BranchPanel {
                 .width(80.0)
                 .selected_text(self.measure.name())
                 .show_ui(ui, |ui| {
-                    for q in Measure::ALL {
+                    for q in BranchMeasure::ALL {
                         ui.selectable_value(&mut self.measure, q, q.name());
                     }
                 })
@@ -392,7 +381,7 @@ impl BranchPanel {
 /// Runs of equal stability as polylines of (value, measure), each joined
 /// to the next at the point where stability changes; one run per impact
 /// for w-.
-pub fn segments(b: &Branch, m: Measure) -> Vec<(bool, Vec<[f64; 2]>)> {
+pub fn segments(b: &Branch, m: BranchMeasure) -> Vec<(bool, Vec<[f64; 2]>)> {
     let lines = b
         .points
         .iter()
@@ -425,7 +414,7 @@ pub fn segments(b: &Branch, m: Measure) -> Vec<(bool, Vec<[f64; 2]>)> {
 
 /// Each special point's label and place: its value, the measure there
 /// interpolated between the branch points it lies between.
-pub fn specials(b: &Branch, m: Measure) -> Vec<(&'static str, [f64; 2])> {
+pub fn specials(b: &Branch, m: BranchMeasure) -> Vec<(&'static str, [f64; 2])> {
     b.specials
         .iter()
         .filter_map(|s| {
@@ -445,7 +434,7 @@ pub fn specials(b: &Branch, m: Measure) -> Vec<(&'static str, [f64; 2])> {
 /// The branch point nearest `pos` on screen, within 12 points.
 fn nearest<'a>(
     b: &'a Branch,
-    m: Measure,
+    m: BranchMeasure,
     t: &PlotTransform,
     pos: egui::Pos2,
 ) -> Option<&'a BranchPoint> {

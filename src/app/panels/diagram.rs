@@ -16,13 +16,13 @@ use egui_plot::{PlotBounds, PlotPoint, PlotPoints, PlotTransform, Points, VLine}
 use super::job::{Meter, PanelJob};
 use super::map::{box_polygon, colour, still_plot, BoxDrag, Gesture, ViewBox, ZoomHistory};
 use super::Panel;
-use crate::analysis::figures::palette;
 use crate::analysis::{
     diagram_each, grid_values, validate_diagram, AnalysisError, CurveKind, DiagramColumn,
     DiagramSpec, Direction, SectionCoord, SectionKind, SectionPoint,
 };
 use crate::app::session::Session;
 use crate::app::worker::Job;
+use crate::figures::palette;
 use crate::model::{Machine, MachineParam, ParamName};
 use crate::sim::effects::Effects;
 use crate::sim::Mode;

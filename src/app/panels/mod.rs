@@ -22,7 +22,8 @@ pub mod traces;
 
 use super::session::Session;
 
-/// A panel: its own state plus the shared session it reads and edits.
+/// What every panel is: its own state, drawn with `ui` against the shared
+/// session it reads and edits (as egui's demo: one `ui` per panel).
 pub trait Panel {
     fn ui(&mut self, ui: &mut egui::Ui, session: &mut Session);
 }

@@ -8,10 +8,10 @@ use egui_plot::{Line, Plot, PlotPoint, PlotPoints, Points, Text};
 
 use super::map::colour;
 use super::Panel;
-use crate::analysis::figures::palette;
 use crate::analysis::studies::modes::ModeKind;
 use crate::analysis::studies::signal::{lag_and_ratio, spectrum, Peak};
 use crate::app::session::Session;
+use crate::figures::palette;
 use crate::sim::Sample;
 
 /// Samples of the uniform grid (a power of two for the FFT).

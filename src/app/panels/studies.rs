@@ -16,7 +16,6 @@ use egui_plot::{Line, Plot, PlotPoints, Points};
 use super::job::{Meter, PanelJob};
 use super::map::colour;
 use super::Panel;
-use crate::analysis::figures::palette;
 use crate::analysis::studies::lobes::LobeOptions;
 use crate::analysis::studies::modulation::ModulationOptions;
 use crate::analysis::studies::settle::SettleOptions;
@@ -25,6 +24,7 @@ use crate::analysis::studies::{Lobes, Modes, Modulation, RunSpec, Settle, Spectr
 use crate::analysis::{grid_value, AnalysisError};
 use crate::app::session::Session;
 use crate::app::worker::Job;
+use crate::figures::palette;
 use crate::model::{ImpactLaw, ParamName, Params};
 use crate::sim::effects::Effects;
 

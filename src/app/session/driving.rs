@@ -4,7 +4,7 @@
 use std::time::{Duration, Instant};
 
 use super::{Drive, Live, Session};
-use crate::app::analysis::map_extent;
+use crate::app::background::map_extent;
 use crate::app::cost::CostMeter;
 use crate::app::error::AppError;
 use crate::app::sim_thread::{SimCommand, SimUpdate};

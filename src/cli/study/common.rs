@@ -1,7 +1,6 @@
 //! What every study arm shares: parameter axes, output flags, sweeps.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
 use rayon::prelude::*;
@@ -9,11 +8,12 @@ use serde::Serialize;
 
 use crate::analysis::studies::steady::transient_for;
 use crate::analysis::studies::RunSpec;
-use crate::analysis::AnalysisError;
+use crate::analysis::{AnalysisError, JobContext};
 use crate::model::{ParamName, Params};
 use crate::table::csv_text;
 
 use super::super::output::{print, write_file};
+use super::super::progress::Meter;
 use super::super::{parse_range, BodyArgs, CliError, ImpactArgs, Range};
 
 /// A flag value: one number or a sweep `A:B:N`.
@@ -176,25 +176,29 @@ pub fn emit<'a, R: Serialize, C: Serialize + Default>(
     print(&stdout)
 }
 
-/// Runs `f` on every point in parallel, in order, with progress on stderr.
-pub fn sweep<R: Send>(name: &str, params: &[Params], f: impl Fn(&Params) -> R + Sync) -> Vec<R> {
-    let done = AtomicUsize::new(0);
-    let n = params.len();
-    let out = params
-        .par_iter()
-        .map(|p| {
-            let r = f(p);
-            let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-            if n > 1 {
-                eprint!("\r{name}: {d}/{n} points");
-            }
-            r
-        })
-        .collect();
-    if n > 1 {
-        eprintln!();
+/// Runs `f` on every point in parallel, in order, with the one progress
+/// line of every command on stderr (a sweep of two or more points).
+pub fn sweep<R: Send>(
+    name: &'static str,
+    params: &[Params],
+    f: impl Fn(&Params) -> R + Sync,
+) -> Vec<R> {
+    let job = JobContext::new();
+    job.start(params.len());
+    let work = || {
+        params
+            .par_iter()
+            .map(|p| {
+                let r = f(p);
+                job.advance();
+                r
+            })
+            .collect()
+    };
+    match Meter::new(name, "points").at_least(2).run(&job, work) {
+        Ok(out) => out,
+        Err(panic) => std::panic::resume_unwind(panic),
     }
-    out
 }
 
 /// How long the studies on a steady signal simulate, and with what.

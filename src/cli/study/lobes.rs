@@ -2,9 +2,9 @@
 
 use clap::Args;
 
-use crate::analysis::figures::studies::lobes::{draw, draw_sweep};
 use crate::analysis::studies::lobes::{LobeOptions, LobesResult};
 use crate::analysis::studies::{Lobes, Study};
+use crate::figures::studies::lobes::{draw, draw_sweep};
 
 use super::super::output::write_whole;
 use super::super::CliError;

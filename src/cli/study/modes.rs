@@ -2,9 +2,9 @@
 
 use clap::Args;
 
-use crate::analysis::figures::studies::modes::{draw_map, draw_motion, draw_sweep};
 use crate::analysis::studies::modes::ModesResult;
 use crate::analysis::studies::{Modes, Study};
+use crate::figures::studies::modes::{draw_map, draw_motion, draw_sweep};
 
 use super::super::output::write_whole;
 use super::super::CliError;

@@ -2,9 +2,9 @@
 
 use clap::Args;
 
-use crate::analysis::figures::studies::modulation::draw;
 use crate::analysis::studies::modulation::{ModulationOptions, ModulationResult};
 use crate::analysis::studies::{Modulation, Study};
+use crate::figures::studies::modulation::draw;
 
 use super::super::output::write_whole;
 use super::super::CliError;

@@ -2,9 +2,9 @@
 
 use clap::Args;
 
-use crate::analysis::figures::studies::settle::{draw_sweeps, draw_traces};
 use crate::analysis::studies::settle::{SettleOptions, SettleResult};
 use crate::analysis::studies::{Settle, Study};
+use crate::figures::studies::settle::{draw_sweeps, draw_traces};
 
 use super::super::output::write_whole;
 use super::super::{CliError, ImpactArgs};

@@ -2,12 +2,12 @@
 
 use clap::Args;
 
-use crate::analysis::figures::studies::spectrum::{draw, draw_scan};
 use crate::analysis::studies::spectrum::{
     doubling_scan, BranchSummary, ScanStop, SpectrumOptions, SpectrumResult,
 };
 use crate::analysis::studies::{Spectrum, Study};
 use crate::analysis::{AnalysisError, AnalysisOptions, SpecialKind};
+use crate::figures::studies::spectrum::{draw, draw_scan};
 use crate::model::{ParamName, Segments};
 
 use super::super::output::{print, write_whole};

@@ -26,11 +26,11 @@ use super::job::{keep_painting, Meter, PanelJob};
 use super::map::picture::{cells_image, Picture};
 use super::map::{chip, colour, still_plot};
 use super::Panel;
-use crate::analysis::figures::palette::heat;
 use crate::analysis::{
     best_cell, design_marks, validate_design, DesignAxis, DesignCell, DesignPixel, PowerOptimum,
 };
 use crate::app::session::Session;
+use crate::figures::palette::heat;
 use crate::model::{Machine, MachineParam, ParamName};
 use crate::theme::{fill, line, Rgb};
 

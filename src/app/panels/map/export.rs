@@ -3,8 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::analysis::{self, figures};
-use crate::app::analysis::MapResult;
+use crate::analysis;
+use crate::app::background::MapPicture;
+use crate::figures;
 use crate::model::Params;
 
 /// `typed` with the extension `ext`; an error for an empty name.
@@ -17,7 +18,7 @@ pub fn target(typed: &str, ext: &str) -> Result<PathBuf, String> {
 }
 
 /// Writes the map's CSV to `path`; what was written, or why not.
-pub fn write_csv(map: &MapResult, path: &Path) -> Result<String, String> {
+pub fn write_csv(map: &MapPicture, path: &Path) -> Result<String, String> {
     let csv = analysis::map_csv(&map.cells, Some(&map.computed), true);
     std::fs::write(path, csv).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     Ok(format!(
@@ -29,10 +30,10 @@ pub fn write_csv(map: &MapResult, path: &Path) -> Result<String, String> {
 
 /// Draws the map with its curves and the Fig. 3 labels of the areas it
 /// shows (as `stickslip map --png` does) to the PNG `path`.
-pub fn write_png(map: &MapResult, p: &Params, path: &Path) -> Result<String, String> {
-    let title = figures::diagram_title(map.key.impact().as_ref());
+pub fn write_png(map: &MapPicture, p: &Params, path: &Path) -> Result<String, String> {
+    let title = figures::regime_map_title(map.key.impact().as_ref());
     let labels = analysis::fig3_labels_on(&map.cells);
-    figures::draw_diagram(path, &title, p, &map.curves, &map.cells, &labels)
+    figures::draw_regime_map(path, &title, p, &map.curves, &map.cells, &labels)
         .map_err(|e| e.to_string())?;
     Ok(format!("wrote {}", path.display()))
 }

@@ -14,10 +14,10 @@ use egui::Color32;
 use egui_plot::{Line, Plot, PlotBounds, PlotPoint, PlotPoints, Points};
 
 use super::Panel;
-use crate::analysis::figures::palette;
 use crate::analysis::{CurveKind, MapClass, MapExtent, Regime};
-use crate::app::analysis::{MapResult, IMPACT_MAP_SIDE};
+use crate::app::background::{MapPicture, IMPACT_MAP_SIDE};
 use crate::app::session::Session;
+use crate::figures::palette;
 
 pub use zoom::{box_polygon, BoxDrag, Gesture, ViewBox, ZoomHistory};
 
@@ -72,7 +72,7 @@ pub struct MapPanel {
     pub zoom: ZoomHistory,
     /// The box being dragged.
     drag: BoxDrag,
-    picture: picture::Picture<picture::Same<MapResult>>,
+    picture: picture::Picture<picture::Same<MapPicture>>,
     /// The path the export buttons write to (extension replaced).
     pub export_path: String,
     /// What the last export did, or why it failed.
@@ -142,7 +142,7 @@ impl MapPanel {
 
     fn show(&mut self, app: &mut Session, ui: &mut egui::Ui) {
         ui.heading("Regime map (v, mu)");
-        let shown: Option<Arc<MapResult>> = match app.analysis().map() {
+        let shown: Option<Arc<MapPicture>> = match app.analysis().map() {
             Some(Ok(m)) => Some(m.clone()),
             _ => None,
         };
@@ -243,7 +243,7 @@ impl MapPanel {
     }
 
     /// Back / forward / reset and the progress of the refinement.
-    fn toolbar(&mut self, ui: &mut egui::Ui, shown: Option<&MapResult>, current: bool) {
+    fn toolbar(&mut self, ui: &mut egui::Ui, shown: Option<&MapPicture>, current: bool) {
         ui.horizontal(|ui| {
             self.zoom.buttons(ui);
             let status = match shown {
@@ -331,7 +331,7 @@ impl MapPanel {
         }
     }
 
-    fn export_row(&mut self, ui: &mut egui::Ui, app: &Session, shown: Option<&MapResult>) {
+    fn export_row(&mut self, ui: &mut egui::Ui, app: &Session, shown: Option<&MapPicture>) {
         if self.export_path.is_empty() {
             self.export_path = "stickslip-map".into();
         }
@@ -374,7 +374,7 @@ impl MapPanel {
 /// What the cell under (x, y) holds. A coexisting cell names every
 /// attractor (its detail lists them) and says whose figures follow: the
 /// classified orbit's, one of them.
-pub fn hover_text(map: Option<&MapResult>, x: f64, y: f64) -> String {
+pub fn hover_text(map: Option<&MapPicture>, x: f64, y: f64) -> String {
     let at = format!("v = {x:.3}, mu = {y:.3}");
     let Some(m) = map else {
         return at;
@@ -421,7 +421,7 @@ pub fn chip(ui: &mut egui::Ui, label: &str, fill: Color32) {
 }
 
 /// Every class the classifier has and every curve of the set shown.
-fn legend(ui: &mut egui::Ui, shown: Option<&MapResult>) {
+fn legend(ui: &mut egui::Ui, shown: Option<&MapPicture>) {
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 6.0;
         for c in MapClass::all() {

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use egui::{Color32, ColorImage, TextureHandle, TextureOptions};
 
 use super::class_colour;
-use crate::app::analysis::MapResult;
+use crate::app::background::MapPicture;
 
 /// The texture of the last picture drawn and the key it was made for.
 pub struct Picture<K> {
@@ -64,7 +64,7 @@ pub fn cells_image(nx: usize, ny: usize, fill: impl Fn(usize, usize) -> Color32)
 }
 
 /// The regime map's picture: each cell's class shade.
-pub fn map_image(m: &MapResult) -> ColorImage {
+pub fn map_image(m: &MapPicture) -> ColorImage {
     let nv = m.extent.v.2;
     cells_image(nv, m.extent.mu.2, |col, row| {
         m.cells

@@ -11,11 +11,11 @@
 use crate::model::{Machine, Params, State};
 use crate::sim::effects::ImpactLaw;
 
-use super::attractor::ImpactRegime;
-use super::classify::classify_impacting_with;
+use super::impacting::classify_impacting_with;
+use crate::analysis::impact::attractor::ImpactRegime;
 use crate::analysis::{
-    settle, AnalysisError, AnalysisOptions, Classification, Regime, SectionKind, SettleBudget,
-    Settled,
+    settle_start, AnalysisError, AnalysisOptions, Classification, Regime, SectionKind,
+    SettleBudget, Settled,
 };
 
 /// How long the neighbour's start may run: it starts on (or near) an
@@ -112,7 +112,7 @@ pub(crate) fn classify_impacting_seeded(
     // A seed past the striker (the neighbour's motion reaches further)
     // cannot start here.
     for &x in seeds.iter().filter(|x| x[2] - x[0] <= law.gap) {
-        let k = match settle(&m, 0, x, SectionKind::Impact, &SEED_BUDGET, opts) {
+        let k = match settle_start(&m, 0, x, SectionKind::Impact, &SEED_BUDGET, opts) {
             Ok(o) => settled(&o.settled),
             Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
             Err(_) => None,

@@ -16,7 +16,7 @@ fn curve_color(kind: CurveKind) -> RGBColor {
 
 /// The diagram's caption: the paper's Fig. 3, or with the impacts it was
 /// computed with (the areas are then the impacting regimes).
-pub fn diagram_title(impact: Option<&crate::sim::effects::ImpactLaw>) -> String {
+pub fn regime_map_title(impact: Option<&crate::sim::effects::ImpactLaw>) -> String {
     match impact {
         None => "Two-parameter bifurcation diagram (Fig. 3)".into(),
         Some(l) => format!(
@@ -29,8 +29,8 @@ pub fn diagram_title(impact: Option<&crate::sim::effects::ImpactLaw>) -> String 
 
 /// Draws the curves (and optionally map cells under them) in (v, mu), with
 /// the areas I-IV labelled at `labels` (v, mu, text), under `title`
-/// ([`diagram_title`]).
-pub fn draw_diagram(
+/// ([`regime_map_title`]).
+pub fn draw_regime_map(
     path: &Path,
     title: &str,
     p: &Params,

@@ -49,7 +49,7 @@ impl Series {
 
 /// One chart: axes, their names and the curves on them.
 #[derive(Debug, Clone, Default)]
-pub struct Panel {
+pub struct Subplot {
     pub title: String,
     pub x: String,
     pub y: String,
@@ -83,7 +83,7 @@ pub(super) fn fit(values: impl Iterator<Item = f64>) -> (f64, f64) {
 fn draw_panel(
     path: &Path,
     area: &DrawingArea<BitMapBackend, Shift>,
-    p: &Panel,
+    p: &Subplot,
 ) -> Result<(), FigureError> {
     let fig_err = draw_error(path);
     let xr = p
@@ -161,7 +161,7 @@ fn draw_panel(
 pub fn draw_panels(
     path: &Path,
     title: &str,
-    panels: &[Panel],
+    panels: &[Subplot],
     cols: usize,
     size: (u32, u32),
 ) -> Result<(), FigureError> {
@@ -232,7 +232,7 @@ fn draw_curve3(
 
 /// A chart of a grid: 2-D panel or 3-D curve.
 pub enum Plot {
-    D2(Panel),
+    D2(Subplot),
     D3(Curve3),
 }
 

@@ -11,8 +11,8 @@
 use crate::model::{Params, State};
 use crate::sim::effects::ImpactLaw;
 
-use super::attractor::{impact_attractor, ImpactRegime, WindowStats, MAX_REPEAT};
-use crate::analysis::regimes::areas::classify_from_rest;
+use super::areas::classify_from_rest;
+use crate::analysis::impact::attractor::{impact_attractor, ImpactRegime, WindowStats, MAX_REPEAT};
 use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
 
 /// The regime with impacts for `k` impacts per period of a stable orbit.

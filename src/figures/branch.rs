@@ -10,8 +10,8 @@ use plotters::style::RGBColor;
 
 use super::error::FigureError;
 use super::palette::rgb;
-use super::panels::{draw_panels, fit, Panel, Series, Style};
-pub use crate::analysis::BranchMeasure;
+use super::panels::{draw_panels, fit, Series, Style, Subplot};
+use crate::analysis::BranchMeasure;
 use crate::analysis::{Branch, SpecialKind};
 use crate::theme::line;
 
@@ -112,13 +112,13 @@ pub fn draw_branch(
         let label = format!("{} {}", kind.tag(), kind.label());
         series.push(Series::line(&label, at, MARK, 2).styled(Style::Tagged(kind.tag())));
     }
-    let panel = Panel {
+    let panel = Subplot {
         title: String::new(),
         x: param_label.into(),
         y: measure.label().into(),
         y_range: Some(headroom(&series)),
         series,
-        ..Panel::default()
+        ..Subplot::default()
     };
     draw_panels(path, title, &[panel], 1, (1000, 700))
 }

@@ -25,7 +25,7 @@ use super::worker::{Job, Worker};
 /// A picture of the map: cells (row-major, mu rows of v columns), whether
 /// each was classified or filled, and the curves once they are there.
 #[derive(Debug, Clone)]
-pub struct MapResult {
+pub struct MapPicture {
     /// What it was computed for.
     pub key: MapKey,
     pub extent: MapExtent,
@@ -104,10 +104,10 @@ pub fn map_extent(view: MapExtent, impacts: bool) -> MapExtent {
 const CACHE_SIZE: usize = 8;
 
 /// The map as shown: a picture, or why the map failed.
-pub type MapReply = Result<Arc<MapResult>, AnalysisError>;
+pub type MapReply = Result<Arc<MapPicture>, AnalysisError>;
 
 /// The finished maps kept, oldest first.
-type MapCache = Mutex<Vec<(MapKey, Arc<MapResult>)>>;
+type MapCache = Mutex<Vec<(MapKey, Arc<MapPicture>)>>;
 
 fn map_cache() -> &'static MapCache {
     static CACHE: OnceLock<MapCache> = OnceLock::new();
@@ -118,7 +118,7 @@ fn map_cache() -> &'static MapCache {
 pub struct Analysis {
     map: Worker<(Params, Option<ImpactLaw>, MapExtent), MapReply>,
     /// Pictures of the map being refined, tagged with their request.
-    pictures: Receiver<(u64, Arc<MapResult>)>,
+    pictures: Receiver<(u64, Arc<MapPicture>)>,
     shown: Option<MapReply>,
     classify: Worker<(Params, Option<ImpactLaw>), ClassifyResult>,
     map_key: Option<MapKey>,
@@ -275,7 +275,7 @@ impl Analysis {
 /// sent to `tx` as it is done; the curves are computed after the coarse
 /// picture, so that picture comes first.
 fn map_job(
-    tx: &Sender<(u64, Arc<MapResult>)>,
+    tx: &Sender<(u64, Arc<MapPicture>)>,
     (p, impact, extent): (Params, Option<ImpactLaw>, MapExtent),
     job: &Job,
 ) -> Option<MapReply> {
@@ -300,7 +300,7 @@ fn map_job(
     let mut levels = 1;
     let picture = |lv: MapLevel, curves: &Option<(Vec<Curve>, Option<AnalysisError>)>| {
         let (c, e) = curves.clone().unwrap_or_default();
-        MapResult {
+        MapPicture {
             key,
             extent,
             cells: lv.map.cells,
@@ -334,7 +334,7 @@ fn map_job(
         level: levels,
         levels,
     };
-    let m = Arc::new(MapResult {
+    let m = Arc::new(MapPicture {
         complete: true,
         ..picture(last, &curves)
     });

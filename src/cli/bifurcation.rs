@@ -1,4 +1,4 @@
-//! The analysis subcommands (equilibrium, hopf, orbit, classify, curves, map).
+//! The bifurcation subcommands (equilibrium, hopf, orbit, classify, curves, map).
 
 use std::path::PathBuf;
 
@@ -314,9 +314,9 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
             );
             if let Some(png) = &png {
                 write_whole(png, |path| {
-                    analysis::figures::draw_diagram(
+                    crate::figures::draw_regime_map(
                         path,
-                        &analysis::figures::diagram_title(law.as_ref()),
+                        &crate::figures::regime_map_title(law.as_ref()),
                         &p,
                         &curves,
                         &[],

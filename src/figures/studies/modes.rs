@@ -7,7 +7,7 @@ use plotters::style::RGBColor;
 
 use super::super::error::FigureError;
 use super::super::palette::{self, rgb};
-use super::super::panels::{draw_cells, draw_panels, Panel, Series, Style, BLUE_, RED_};
+use super::super::panels::{draw_cells, draw_panels, Series, Style, Subplot, BLUE_, RED_};
 use crate::analysis::studies::modes::{ModeKind, ModesResult};
 
 /// Figs. 12, 13: x1 (thick) and x2 (thin) against time over `span` seconds.
@@ -24,7 +24,7 @@ pub fn draw_motion(path: &Path, r: &ModesResult, span: f64) -> Result<(), Figure
         (Some(m), Some(l), Some(a)) => format!("{}: lag {l:.0} deg, ratio {a:.2}", m.as_str()),
         _ => r.note.clone(),
     };
-    let panel = Panel {
+    let panel = Subplot {
         title: verdict,
         x: "t (s)".into(),
         y: "displacement (mm)".into(),
@@ -32,7 +32,7 @@ pub fn draw_motion(path: &Path, r: &ModesResult, span: f64) -> Result<(), Figure
             Series::line("x1 body", pts(0), BLUE_, 3),
             Series::line("x2 striker", pts(2), RED_, 1),
         ],
-        ..Panel::default()
+        ..Subplot::default()
     };
     let title = format!(
         "Body and striker: beta = {:.2}, gamma = {:.2}, v = {} m/s, mu = {}",
@@ -90,7 +90,7 @@ pub fn draw_sweep(
     let lag = pts(&|r| r.phase_lag_deg);
     let ratio = pts(&|r| r.amplitude_ratio);
     let panels = [
-        Panel {
+        Subplot {
             title: "phase lag of x2 behind x1 (0: in phase, +-180: anti-phase)".into(),
             x: axis.into(),
             y: "lag (deg)".into(),
@@ -99,9 +99,9 @@ pub fn draw_sweep(
                 Series::line("", lag, BLUE_, 1).styled(Style::Markers),
             ],
             y_range: Some((-190.0, 190.0)),
-            ..Panel::default()
+            ..Subplot::default()
         },
-        Panel {
+        Subplot {
             title: "amplitude ratio |X2| / |X1| at the fundamental".into(),
             x: axis.into(),
             y: "ratio".into(),
@@ -109,7 +109,7 @@ pub fn draw_sweep(
                 Series::line("", ratio.clone(), RED_, 1),
                 Series::line("", ratio, RED_, 1).styled(Style::Markers),
             ],
-            ..Panel::default()
+            ..Subplot::default()
         },
     ];
     let r0 = results.first();

@@ -7,7 +7,7 @@ use std::path::Path;
 use crate::model::Params;
 
 use super::super::error::FigureError;
-use super::super::panels::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
+use super::super::panels::{draw_panels, Series, Style, Subplot, BLUE_, GREY_, RED_};
 use crate::analysis::studies::section5::PointTrace;
 use crate::analysis::studies::Trace;
 
@@ -42,7 +42,7 @@ fn params_text(p: &Params) -> String {
 /// Fig. 4: the body's position from the start at point I (transient back
 /// to the equilibrium), from [`start_trace`](crate::analysis::studies::section5::start_trace).
 pub fn fig4(path: &Path, p: &Params, tr: &Trace) -> Result<(), FigureError> {
-    let panel = Panel {
+    let panel = Subplot {
         title: "x1 from the start (stuck to the belt)".into(),
         x: "t (s)".into(),
         y: "x1 (mm)".into(),
@@ -55,7 +55,7 @@ pub fn fig4(path: &Path, p: &Params, tr: &Trace) -> Result<(), FigureError> {
             BLUE_,
             2,
         )],
-        ..Panel::default()
+        ..Subplot::default()
     };
     draw_panels(
         path,
@@ -73,17 +73,17 @@ pub fn fig4(path: &Path, p: &Params, tr: &Trace) -> Result<(), FigureError> {
 /// discontinuity surface dotted in the body's (Figs. 5, 7, 9(a)).
 pub fn portraits(path: &Path, title: &str, points: &[PointTrace]) -> Result<(), FigureError> {
     let colors = [BLUE_, RED_];
-    let mut body = Panel {
+    let mut body = Subplot {
         title: "(a) body: x1' against x1 (dashed: y = 0)".into(),
         x: "x1 (mm)".into(),
         y: "x1' (m/s)".into(),
-        ..Panel::default()
+        ..Subplot::default()
     };
-    let mut striker = Panel {
+    let mut striker = Subplot {
         title: "(b) striker: x2' against x2".into(),
         x: "x2 (mm)".into(),
         y: "x2' (m/s)".into(),
-        ..Panel::default()
+        ..Subplot::default()
     };
     for (k, pt) in points.iter().enumerate() {
         let c = colors[k % 2];
@@ -135,7 +135,7 @@ pub fn histories(path: &Path, title: &str, pt: &PointTrace) -> Result<(), Figure
         idx.iter().map(|&i| (t[i] - t0, x[i][c] * scale)).collect()
     };
     let tr = (0.0, idx.last().map_or(1.0, |&i| t[i] - t0));
-    let pos = Panel {
+    let pos = Subplot {
         title: "(a) positions".into(),
         x: "t (s)".into(),
         y: "mm".into(),
@@ -143,9 +143,9 @@ pub fn histories(path: &Path, title: &str, pt: &PointTrace) -> Result<(), Figure
             Series::line("x1", s(0, 1e3), BLUE_, 2),
             Series::line("x2", s(2, 1e3), RED_, 2),
         ],
-        ..Panel::default()
+        ..Subplot::default()
     };
-    let vel = Panel {
+    let vel = Subplot {
         title: "(b) velocities (dashed: y = 0)".into(),
         x: "t (s)".into(),
         y: "m/s".into(),
@@ -154,7 +154,7 @@ pub fn histories(path: &Path, title: &str, pt: &PointTrace) -> Result<(), Figure
             Series::line("x2'", s(3, 1.0), RED_, 2),
             surface(pt.p.v, tr, ""),
         ],
-        ..Panel::default()
+        ..Subplot::default()
     };
     draw_panels(
         path,
@@ -173,12 +173,12 @@ pub fn fig9(path: &Path, pt: &PointTrace) -> Result<(), FigureError> {
     let v = pt.p.v;
     let all: Vec<(f64, f64)> = idx.iter().map(|&i| (x[i][0] * 1e3, x[i][1])).collect();
     let xr = span(all.iter().map(|q| q.0));
-    let a = Panel {
+    let a = Subplot {
         title: "(a) x1' against x1 (dashed: y = 0)".into(),
         x: "x1 (mm)".into(),
         y: "x1' (m/s)".into(),
         series: vec![Series::line("", all.clone(), BLUE_, 2), surface(v, xr, "")],
-        ..Panel::default()
+        ..Subplot::default()
     };
     // The excursion below the surface, and a margin around it.
     let depth = all.iter().map(|q| -v - q.1).fold(0.0, f64::max);
@@ -195,7 +195,7 @@ pub fn fig9(path: &Path, pt: &PointTrace) -> Result<(), FigureError> {
     } else {
         xr
     };
-    let b = Panel {
+    let b = Subplot {
         title: format!(
             "(b) close look: y goes down to {:.2e} m/s before sticking",
             -depth

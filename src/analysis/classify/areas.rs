@@ -15,9 +15,10 @@ use crate::sim::{
     Tolerance,
 };
 
-use super::stick_watch::StickWatch;
 use crate::analysis::equilibria::equilibrium::{equilibrium, Equilibrium};
+use crate::analysis::options::CLASSIFY_STEPS;
 use crate::analysis::orbits::shooting::{fast_period, find_orbit, PeriodicOrbit};
+use crate::analysis::stick_watch::StickWatch;
 use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
 
 /// What the simulation saw after the transient.
@@ -51,12 +52,6 @@ pub(super) fn distance(p: &Params, eq: &Equilibrium, x: &State) -> f64 {
         .max((x[2] - eq.x[2]).abs())
         .max(x[3].abs() / w)
 }
-
-/// The steps one classification's run may take: the paper's point takes
-/// about 10^4, a set at the rate limit 10^5 /s about 3 x 10^5 per simulated
-/// second; past this (a few seconds of work) the run stops with
-/// `SimError::StepBudget` (a map cell reports it) instead of crawling.
-pub const CLASSIFY_STEPS: u64 = 2_000_000;
 
 /// The transient from the stuck start; with `settle`, it stops as soon as
 /// the state is within 1e-3 of the stable equilibrium's offset (the test

@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use super::super::error::FigureError;
-use super::super::panels::{draw_grid, Curve3, Panel, Plot, Series, BLUE_, RED_};
+use super::super::panels::{draw_grid, Curve3, Plot, Series, Subplot, BLUE_, RED_};
 use crate::analysis::studies::modulation::ModulationResult;
 
 /// Fig. 17: the time-contained diagram (x1, x1', t) and x1 with its envelope.
@@ -36,7 +36,7 @@ pub fn draw(path: &Path, r: &ModulationResult, span: f64) -> Result<(), FigureEr
             yaw: 0.6,
             pitch: 0.35,
         }),
-        Plot::D2(Panel {
+        Plot::D2(Subplot {
             title: format!("x1 and its envelope: {verdict}"),
             x: "t (s)".into(),
             y: "x1 (mm)".into(),
@@ -60,7 +60,7 @@ pub fn draw(path: &Path, r: &ModulationResult, span: f64) -> Result<(), FigureEr
                     2,
                 ),
             ],
-            ..Panel::default()
+            ..Subplot::default()
         }),
     ];
     let title = format!(

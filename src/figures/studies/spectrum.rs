@@ -7,7 +7,7 @@ use crate::model::Params;
 
 use super::super::error::FigureError;
 use super::super::panels::{
-    draw_grid, draw_panels, Curve3, Panel, Plot, Series, Style, BLUE_, GREY_, RED_,
+    draw_grid, draw_panels, Curve3, Plot, Series, Style, Subplot, BLUE_, GREY_, RED_,
 };
 use crate::analysis::studies::spectrum::{DoublingScan, SpectrumResult};
 use crate::analysis::SpecialKind;
@@ -35,7 +35,7 @@ pub fn draw_scan(path: &Path, p: &Params, scan: &DoublingScan) -> Result<(), Fig
         .map(|s| s.value)
         .collect();
     let marks: Vec<(f64, f64)> = doublings.iter().map(|&v| (v, -1.0)).collect();
-    let multipliers = Panel {
+    let multipliers = Subplot {
         title: format!(
             "most negative real multiplier; period doublings: {}",
             if marks.is_empty() {
@@ -55,9 +55,9 @@ pub fn draw_scan(path: &Path, p: &Params, scan: &DoublingScan) -> Result<(), Fig
             Series::line("multiplier", neg, BLUE_, 2),
             Series::line("period doubling", marks, RED_, 1).styled(Style::Markers),
         ],
-        ..Panel::default()
+        ..Subplot::default()
     };
-    let period = Panel {
+    let period = Subplot {
         title: "period of the continued cycle".into(),
         x: name.clone(),
         y: "period (s)".into(),
@@ -67,7 +67,7 @@ pub fn draw_scan(path: &Path, p: &Params, scan: &DoublingScan) -> Result<(), Fig
             BLUE_,
             2,
         )],
-        ..Panel::default()
+        ..Subplot::default()
     };
     let title = format!(
         "Continuation in {name}: beta = {:.2}, gamma = {:.2}, v = {} m/s, mu = {}",
@@ -96,7 +96,7 @@ pub fn draw(path: &Path, r: &SpectrumResult, span: f64) -> Result<(), FigureErro
         yaw,
         pitch: 0.35,
     };
-    let striker = Panel {
+    let striker = Subplot {
         title: format!("(c) striker: {}", r.period),
         x: "x2 (mm)".into(),
         y: "x2' (m/s)".into(),
@@ -108,7 +108,7 @@ pub fn draw(path: &Path, r: &SpectrumResult, span: f64) -> Result<(), FigureErro
             BLUE_,
             1,
         )],
-        ..Panel::default()
+        ..Subplot::default()
     };
     let fmax = r.peaks.iter().map(|p| p.freq_hz).fold(10.0, f64::max) * 1.5;
     let peaks_text: Vec<String> = r
@@ -117,7 +117,7 @@ pub fn draw(path: &Path, r: &SpectrumResult, span: f64) -> Result<(), FigureErro
         .take(3)
         .map(|p| format!("{:.2} Hz", p.freq_hz))
         .collect();
-    let spec = Panel {
+    let spec = Subplot {
         title: format!(
             "(d) spectrum of x1' (resolution {:.3} Hz): {}",
             r.resolution_hz,
@@ -141,9 +141,9 @@ pub fn draw(path: &Path, r: &SpectrumResult, span: f64) -> Result<(), FigureErro
             .styled(Style::Markers),
         ],
         x_range: Some((0.0, fmax)),
-        ..Panel::default()
+        ..Subplot::default()
     };
-    let vel = Panel {
+    let vel = Subplot {
         title: "(d) body velocity".into(),
         x: "t (s)".into(),
         y: "x1' (m/s)".into(),
@@ -153,7 +153,7 @@ pub fn draw(path: &Path, r: &SpectrumResult, span: f64) -> Result<(), FigureErro
             BLUE_,
             1,
         )],
-        ..Panel::default()
+        ..Subplot::default()
     };
     let title = format!(
         "Period and spectrum (Fig. 14): beta = {:.2}, gamma = {:.2}, v = {} m/s, mu = {}",

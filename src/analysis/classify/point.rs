@@ -5,11 +5,11 @@
 
 use crate::model::{Params, State};
 
-use crate::analysis::impact::classify::classify_impacting;
-use crate::analysis::impact::warm::classify_impacting_seeded;
+use super::areas::classify_from_rest;
+use super::impacting::classify_impacting;
+use super::impacting_warm::classify_impacting_seeded;
+use super::warm::{classify_from_seed, Seed};
 use crate::analysis::orbits::shooting::PeriodicOrbit;
-use crate::analysis::regimes::areas::classify_from_rest;
-use crate::analysis::regimes::warm::{classify_from_seed, Seed};
 use crate::analysis::{AnalysisError, AnalysisOptions, Classification};
 
 /// Classifies the long-time behaviour at `p` (see the module docs).

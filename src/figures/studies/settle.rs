@@ -4,14 +4,14 @@
 use std::path::Path;
 
 use super::super::error::FigureError;
-use super::super::panels::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
+use super::super::panels::{draw_panels, Series, Style, Subplot, BLUE_, GREY_, RED_};
 use crate::analysis::studies::settle::SettleResult;
 
 /// Fig. 10: the body's velocity x1' from launch, one panel per result.
 pub fn draw_traces(path: &Path, results: &[SettleResult]) -> Result<(), FigureError> {
-    let panels: Vec<Panel> = results
+    let panels: Vec<Subplot> = results
         .iter()
-        .map(|r| Panel {
+        .map(|r| Subplot {
             title: format!(
                 "v = {} m/s, mu = {}, beta = {:.3}, gamma = {:.3}: {}",
                 r.v,
@@ -31,7 +31,7 @@ pub fn draw_traces(path: &Path, results: &[SettleResult]) -> Result<(), FigureEr
                 BLUE_,
                 1,
             )],
-            ..Panel::default()
+            ..Subplot::default()
         })
         .collect();
     let h = 320 * panels.len().max(1) as u32 + 40;
@@ -46,7 +46,7 @@ pub fn draw_traces(path: &Path, results: &[SettleResult]) -> Result<(), FigureEr
 
 /// Fig. 11's chart: settling time (simulated and linear prediction)
 /// against the swept parameter `axis`, whose values are `xs`.
-pub fn sweep_panel(axis: &str, xs: &[f64], results: &[SettleResult]) -> Panel {
+pub fn sweep_panel(axis: &str, xs: &[f64], results: &[SettleResult]) -> Subplot {
     let pts = |f: &dyn Fn(&SettleResult) -> Option<f64>| -> Vec<(f64, f64)> {
         xs.iter()
             .zip(results)
@@ -88,7 +88,7 @@ pub fn sweep_panel(axis: &str, xs: &[f64], results: &[SettleResult]) -> Panel {
         }
         parts.join(", ")
     });
-    Panel {
+    Subplot {
         title: format!("against {axis} ({fixed})"),
         x: axis.into(),
         y: "settling time (s)".into(),
@@ -103,7 +103,7 @@ pub fn sweep_panel(axis: &str, xs: &[f64], results: &[SettleResult]) -> Panel {
             )
             .styled(Style::Markers),
         ],
-        ..Panel::default()
+        ..Subplot::default()
     }
 }
 

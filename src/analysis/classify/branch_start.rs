@@ -3,12 +3,12 @@
 //! impacts), refused, saying what the attractor is, when it is no stable
 //! orbit. One decision for `orbit --continue` and the app's branch view.
 
-use super::attractor::{impact_regime, ImpactRegime};
-use super::branch::continue_impact_orbit;
-use super::orbit::ImpactOrbit;
+use super::areas::{attractor_orbit_for, cycle_regime};
 use crate::analysis::continuation::Branch;
+use crate::analysis::impact::attractor::{impact_regime, ImpactRegime};
+use crate::analysis::impact::branch::continue_impact_orbit;
+use crate::analysis::impact::orbit::ImpactOrbit;
 use crate::analysis::orbits::{continue_slip_cycle, PeriodicOrbit};
-use crate::analysis::regimes::areas::{attractor_orbit_for, cycle_regime};
 use crate::analysis::{AnalysisError, AnalysisOptions};
 use crate::model::{Machine, MachineParam};
 
@@ -17,7 +17,7 @@ use crate::model::{Machine, MachineParam};
 pub enum BranchStart {
     Impacting(Box<ImpactOrbit>),
     /// The stable cycle without impacts.
-    Cycle(PeriodicOrbit),
+    Cycle(Box<PeriodicOrbit>),
 }
 
 /// The orbit `machine` settles to, to start a branch from (`opts` with
@@ -37,7 +37,7 @@ pub fn branch_start(
         };
     }
     match attractor_orbit_for(&machine.params, opts) {
-        Ok(o) if o.stable => Ok(BranchStart::Cycle(o)),
+        Ok(o) if o.stable => Ok(BranchStart::Cycle(Box::new(o))),
         Ok(o) => Err(AnalysisError::NotFound(format!(
             "the cycle found here is unstable (largest multiplier modulus {:.4}), so there is \
              no stable cycle to continue",

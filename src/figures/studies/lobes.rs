@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use super::super::error::FigureError;
-use super::super::panels::{draw_panels, Panel, Series, Style, BLUE_, GREY_, RED_};
+use super::super::panels::{draw_panels, Series, Style, Subplot, BLUE_, GREY_, RED_};
 use crate::analysis::studies::lobes::LobesResult;
 
 /// Figs. 15, 16: the body's and the striker's portraits over the counted period.
@@ -18,19 +18,19 @@ pub fn draw(path: &Path, r: &LobesResult) -> Result<(), FigureError> {
         _ => r.note.clone(),
     };
     let panels = [
-        Panel {
+        Subplot {
             title: "(a) body".into(),
             x: "x1 (mm)".into(),
             y: "x1' (m/s)".into(),
             series: vec![Series::line("", mm(&r.body), BLUE_, 1)],
-            ..Panel::default()
+            ..Subplot::default()
         },
-        Panel {
+        Subplot {
             title: format!("(b) striker: {verdict}"),
             x: "x2 (mm)".into(),
             y: "x2' (m/s)".into(),
             series: vec![Series::line("", mm(&r.portrait), RED_, 1)],
-            ..Panel::default()
+            ..Subplot::default()
         },
     ];
     let title = format!(
@@ -68,7 +68,7 @@ pub fn draw_sweep(
         .zip(results)
         .map(|(x, r)| (*x, r.floor_gamma as f64))
         .collect();
-    let panel = Panel {
+    let panel = Subplot {
         title: format!(
             "lobes per period (threshold {})",
             results.first().map_or(0.2, |r| r.threshold)
@@ -80,7 +80,7 @@ pub fn draw_sweep(
             Series::line("symmetric", sym, BLUE_, 2).styled(Style::Markers),
             Series::line("not symmetric", asym, RED_, 2).styled(Style::Markers),
         ],
-        ..Panel::default()
+        ..Subplot::default()
     };
     let r0 = results.first();
     let title = format!(

@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use super::error::{draw_error, write_error, FigureError};
 use super::palette::{column_class, rgb};
 use super::panels::{draw_key, BLUE_, RED_};
-use crate::analysis::attractors::{ColumnClass, DiagramColumn, Direction, SectionCoord};
+use crate::analysis::{ColumnClass, DiagramColumn, Direction, SectionCoord};
 
 /// What the PNG shows besides the columns.
 pub struct OrbitDiagram<'a> {

@@ -19,7 +19,7 @@
 //! (needs `Xvfb` on the PATH); `STICKSLIP_BENCH_BINARY=path` measures
 //! another build (e.g. an older commit's, for a before/after).
 
-#[path = "../tests/xvfb_common/mod.rs"]
+#[path = "../tests/common/xvfb.rs"]
 mod xvfb_common;
 
 use std::path::PathBuf;

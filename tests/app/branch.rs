@@ -139,13 +139,11 @@ fn app_branch(v: f64, mu: f64, range: (f64, f64)) -> Result<Branch, String> {
     panel.result().expect("a result").result.clone()
 }
 
-/// `stickslip --scene default orbit --v V --mu MU --continue mu --range
-/// A:B --json`: the exit code, the branch's JSON and stderr.
+/// `stickslip orbit --v V --mu MU --continue mu --range A:B --json` (the
+/// default scene's machine): the exit code, the branch's JSON and stderr.
 fn cli_branch(v: f64, mu: f64, (a, b): (f64, f64)) -> (i32, serde_json::Value, String) {
     let (v, mu, range) = (v.to_string(), mu.to_string(), format!("{a}:{b}"));
     let (code, out, err) = cli_common::run(&[
-        "--scene",
-        "default",
         "orbit",
         "--v",
         &v,
@@ -176,7 +174,7 @@ fn branch_view_and_cli_start_from_the_same_orbit() {
     let (code, json, err) = cli_branch(1.0, 0.17, range);
     assert_eq!(code, 0, "{err}");
     assert_eq!(json["orbit"], "without impacts");
-    let points = json["branch"]["points"].as_array().expect("points");
+    let points = json["points"].as_array().expect("points");
     assert_eq!(points.len(), app.points.len());
     assert!(points.len() > 5);
     let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(1.0);
@@ -188,7 +186,7 @@ fn branch_view_and_cli_start_from_the_same_orbit() {
             "{c} vs {a:?}"
         );
     }
-    let specials = json["branch"]["specials"].as_array().expect("specials");
+    let specials = json["specials"].as_array().expect("specials");
     assert_eq!(specials.len(), app.specials.len());
     assert!(app
         .specials

@@ -107,9 +107,11 @@ fn studies_run_with_the_sessions_impacts() {
     h.get_by_label_contains(&shown);
 }
 
-/// A gamma sweep of the modes study (0.9 to 1.3, 3 points, beta 0.3): the
-/// lag is plotted per point, and a click on the point at gamma 1.3 sets
-/// gamma = 1.3 in the session (and the simulation takes it).
+/// A gamma sweep of the modes study (0.6 to 0.9, 3 points, beta 0.3; past
+/// gamma 1.0 the attractor here is the stable equilibrium, which the tab
+/// refuses as the CLI does): the lag is plotted per point, and a click on
+/// the point at gamma 0.9 sets gamma = 0.9 in the session (and the
+/// simulation takes it).
 #[test]
 fn click_on_a_sweep_point_sets_the_parameter() {
     let mut h = harness(app("beta0.3-gamma1.0"));
@@ -119,8 +121,8 @@ fn click_on_a_sweep_point_sets_the_parameter() {
         s.sweeping = true;
         s.sweep = SweepSpec {
             param: ParamName::Gamma,
-            from: 0.9,
-            to: 1.3,
+            from: 0.6,
+            to: 0.9,
             points: 3,
         };
     }
@@ -128,7 +130,7 @@ fn click_on_a_sweep_point_sets_the_parameter() {
     let o = h.state().panels.studies.outcome().unwrap().clone();
     assert_eq!(o.points.len(), 3, "{:?}", o.problem);
     let target = o.points[2];
-    assert!((target[0] - 1.3).abs() < 1e-9);
+    assert!((target[0] - 0.9).abs() < 1e-9);
     let t = h
         .state()
         .panels
@@ -138,10 +140,10 @@ fn click_on_a_sweep_point_sets_the_parameter() {
     let pos = t.position_from_point(&egui_plot::PlotPoint::new(target[0], target[1]));
     app_common::click(&mut h, pos);
     let p = h.state().session.params();
-    assert!((p.gamma() - 1.3).abs() < 1e-9, "gamma = {}", p.gamma());
+    assert!((p.gamma() - 0.9).abs() < 1e-9, "gamma = {}", p.gamma());
     assert!((p.beta() - 0.3).abs() < 1e-9, "beta = {}", p.beta());
     let session = &mut h.state_mut().session;
-    assert!(session.wait_for(WAIT, |l| (l.params.gamma() - 1.3).abs() < 1e-9));
+    assert!(session.wait_for(WAIT, |l| (l.params.gamma() - 0.9).abs() < 1e-9));
 }
 
 /// A sweep of zero points and a sweep to gamma <= 0 are refused with an

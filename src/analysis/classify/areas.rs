@@ -5,7 +5,7 @@
 //! section point then pins the cycle down and gives its multipliers. The
 //! equilibrium's eigenvalues decide area I; a stable cycle's segment
 //! sequence decides II (slip only), III (slip+, stick) and IV (a slip-
-//! excursion, y < 0, before it sticks). The impacts are `maps::classify`'s
+//! excursion, y < 0, before it sticks). The impacts are `classify::point`'s
 //! business (it hands them to the impacting classification).
 
 use crate::model::{Params, State};
@@ -56,7 +56,7 @@ pub(super) fn distance(p: &Params, eq: &Equilibrium, x: &State) -> f64 {
 /// The transient from the stuck start; with `settle`, it stops as soon as
 /// the state is within 1e-3 of the stable equilibrium's offset (the test
 /// the whole transient applies), checked every second. Impacts are not
-/// looked at (`opts.impact` is the caller's: see `maps::classify`).
+/// looked at (`opts.impact` is the caller's: see `classify::point`).
 pub(crate) fn classify_from_rest(
     p: &Params,
     opts: &AnalysisOptions,

@@ -1,6 +1,6 @@
 //! The warm start of the adaptive maps: a cell classified from its
 //! neighbour's stable cycle instead of the long transient from the stuck
-//! start (without impacts; with impacts `impact::warm` runs the
+//! start (without impacts; with impacts `impacting_warm` runs the
 //! neighbour's attractor state beside the run from rest).
 
 use crate::model::{Params, State};
@@ -32,7 +32,7 @@ pub(crate) enum Seed<'a> {
     /// The neighbours all settled on their (stable) equilibria.
     AtRest,
     /// With impacts: the states the neighbours' runs from rest ended in,
-    /// on their attractors, one per class (see `impact::warm`).
+    /// on their attractors, one per class (see `impacting_warm`).
     Attractors(&'a [State]),
     /// Nothing usable: the transient from the stuck start decides.
     None,

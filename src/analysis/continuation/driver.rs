@@ -111,7 +111,7 @@ fn leg<P: BranchProblem>(
     let mut jumped: Option<DVector<f64>> = None;
     let mut failed: Option<String> = None;
     let (z0, w) = (&start.z0, &start.w);
-    trace(
+    let zs = trace(
         prob,
         z0.clone(),
         fix.clone(),
@@ -138,6 +138,16 @@ fn leg<P: BranchProblem>(
             }
         },
     );
+    // The watch sees the points after the start; the corrected start (the
+    // first point `trace` returns) heads the leg, so that the legs meet
+    // there and a leg's count is the trace's. Why the corrector last
+    // failed is read first: recording a point forgets it.
+    let failure = prob.why_failed();
+    if let Some(z) = zs.first() {
+        if let Ok(p) = prob.point(z) {
+            leg.insert(0, (z.clone(), p));
+        }
+    }
     let last = leg.last().map(|(z, _)| z[3]);
     let end = match (last, jumped, failed) {
         (None, _, why) => BranchEnd::Vanished {
@@ -154,7 +164,7 @@ fn leg<P: BranchProblem>(
             Some(value) => BranchEnd::Grazed { value },
             None => BranchEnd::Vanished {
                 value: v,
-                why: prob.why_failed().map_or_else(
+                why: failure.map_or_else(
                     || "the corrector failed with ever shorter steps".into(),
                     |(_, why)| format!("the corrector failed: {why}"),
                 ),

@@ -27,8 +27,14 @@ use stickslip::scene::Scene;
 /// The impacting scene at v 1.5, mu 0.4, on the branch view, mu from
 /// 0.25 to 0.6; `app` makes the harness.
 fn setup(h: &mut Harness<'static, App>) {
+    open_branch_view(h, (1.5, 0.4), (0.25, 0.6));
+}
+
+/// Sets (v, mu), opens the Diagram tab's branch view and sets the range
+/// of mu (the view's default parameter) it continues over.
+fn open_branch_view(h: &mut Harness<'static, App>, (v, mu): (f64, f64), range: (f64, f64)) {
     let mut p = h.state().session.params();
-    (p.v, p.mu) = (1.5, 0.4);
+    (p.v, p.mu) = (v, mu);
     h.state_mut().session.apply_params(p);
     h.run_steps(2);
     h.get_by_label("Diagram").click();
@@ -40,7 +46,7 @@ fn setup(h: &mut Harness<'static, App>) {
     assert_eq!(app.panels.diagram_view, DiagramView::Branch);
     let b = &mut app.panels.branch;
     assert_eq!(b.param, MachineParam::Physical(ParamName::Mu));
-    (b.from, b.to) = (0.25, 0.6);
+    (b.from, b.to) = range;
     h.run_steps(1);
 }
 
@@ -120,18 +126,7 @@ fn app_branch(v: f64, mu: f64, range: (f64, f64)) -> Result<Branch, String> {
         true,
     );
     let mut h = app_common::harness_of(app, 2);
-    let mut p = h.state().session.params();
-    (p.v, p.mu) = (v, mu);
-    h.state_mut().session.apply_params(p);
-    h.run_steps(2);
-    h.get_by_label("Diagram").click();
-    h.run_steps(2);
-    h.get_by_label("branch").click();
-    h.run_steps(2);
-    let b = &mut h.state_mut().panels.branch;
-    b.param = MachineParam::Physical(ParamName::Mu);
-    (b.from, b.to) = range;
-    h.run_steps(1);
+    open_branch_view(&mut h, (v, mu), range);
     h.get_by_label("Run branch").click();
     finish(&mut h);
     let panel = &h.state().panels.branch;

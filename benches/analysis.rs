@@ -18,7 +18,10 @@
 //! map's side (default 64). ANALYSIS_BENCH_ONLY=branch runs only the
 //! continuation of a branch (`orbit --continue`'s); ANALYSIS_BENCH_ONLY=design
 //! only the design map (`stickslip design` over gap and gamma at v 1.5 m/s,
-//! mu 0.3, r 0.5, warm-started rows), ANALYSIS_BENCH_DESIGN its side (default 64).
+//! mu 0.3, r 0.5, warm-started rows), ANALYSIS_BENCH_DESIGN its side (default 64);
+//! ANALYSIS_BENCH_ONLY=named only the fully named impacting map against the
+//! plain one (CPU seconds, ratio in this run), ANALYSIS_BENCH_NAMED_MAP its
+//! side (default 64).
 
 use std::time::Instant;
 
@@ -287,7 +290,7 @@ fn branch() {
         impact: Some(law),
         ..AnalysisOptions::default()
     };
-    let Ok(ImpactRegime::Periodic { orbit }) = impact_regime(&p, &law, &opts) else {
+    let Ok(ImpactRegime::Periodic { orbit, .. }) = impact_regime(&p, &law, &opts) else {
         panic!("no periodic impacting orbit at the start");
     };
     let m = Machine::new(p, Some(law));
@@ -348,6 +351,69 @@ fn design_map() {
     );
 }
 
+/// The fully named impacting map against the plain one, in this run: the
+/// issue-24 map (`map --v 0.2:2.8:N --mu 0.05:0.95:N --impact-gap 0.03
+/// --restitution 0.5 --adaptive`) alone, and with `--starts 8
+/// --lyapunov` (every cell's coexisting attractors and lambda1), as the
+/// CLI runs them. Goal: the named map at most 2x the plain one.
+fn named_map() {
+    use stickslip::analysis::{coexisting_cells, map_lambda1};
+    use stickslip::sim::effects::ImpactLaw;
+    let n = env("ANALYSIS_BENCH_NAMED_MAP", 64);
+    let opts = AnalysisOptions {
+        impact: Some(ImpactLaw {
+            gap: 0.03,
+            restitution: 0.5,
+        }),
+        ..AnalysisOptions::default()
+    };
+    let g = MapExtent {
+        v: (0.2, 2.8, n),
+        mu: (0.05, 0.95, n),
+    };
+    let p = Params::default();
+    let strategy = MapStrategy {
+        adaptive: true,
+        warm: true,
+    };
+    println!(
+        "\nFully named impacting map {n}x{n} (adaptive, gap 30 mm, r 0.5) against the plain one"
+    );
+    let (plain, cpu_plain) = cpu_timed(|| refined_map(&p, &g, 0..n, &opts, strategy).unwrap());
+    let ((cells, lambda), cpu_named) = cpu_timed(|| {
+        let m = refined_map(&p, &g, 0..n, &opts, strategy).unwrap();
+        let cells = coexisting_cells(&p, m.cells, Some(&m.source), 8, &opts).unwrap();
+        let l = map_lambda1(&p, &cells, &opts).unwrap();
+        (cells, l)
+    });
+    let coexisting = cells
+        .iter()
+        .filter(|c| c.detail.starts_with("coexisting"))
+        .count();
+    println!(
+        "{:>44} {cpu_plain:>8.2} s CPU plain, {cpu_named:.2} s CPU named ({:.2}x; {coexisting} coexisting, lambda1 in {} of {} cells; {} classified)",
+        "named map, --starts 8 --lyapunov",
+        cpu_named / cpu_plain.max(1e-9),
+        lambda.iter().filter(|x| x.is_some()).count(),
+        cells.len(),
+        plain.computed.iter().filter(|c| **c).count()
+    );
+}
+
+/// `f`'s result and the CPU seconds it took (wall where /proc is missing):
+/// on a loaded machine a ratio of CPU times is what two idle cores show.
+fn cpu_timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
+    let t = Instant::now();
+    let c = cpu_seconds();
+    let r = f();
+    let used = match (c, cpu_seconds()) {
+        (Some(a), Some(b)) => b - a,
+        _ => t.elapsed().as_secs_f64(),
+    };
+    println!("    (wall {:.2} s)", t.elapsed().as_secs_f64());
+    (r, used)
+}
+
 fn main() {
     let p = Params::default();
     let opts = AnalysisOptions::default();
@@ -360,12 +426,17 @@ fn main() {
         design_map();
         return;
     }
+    if std::env::var("ANALYSIS_BENCH_ONLY").is_ok_and(|s| s == "named") {
+        named_map();
+        return;
+    }
     attractors();
     if std::env::var("ANALYSIS_BENCH_ONLY").is_ok_and(|s| s == "attractors") {
         return;
     }
     branch();
     design_map();
+    named_map();
     #[cfg(feature = "app")]
     {
         use stickslip::sim::effects::ImpactLaw;

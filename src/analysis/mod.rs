@@ -64,7 +64,8 @@ pub use attractors::{
 };
 pub use classify::{
     attractor_orbit_for, branch_start, classify, classify_impacting, cycle_regime, impact_class,
-    BranchStart,
+    Aperiodic, AperiodicVerdict, BranchStart, Evidence, LongRun, SectionFill, TwoWindows,
+    WindowEstimate,
 };
 pub use continuation::{
     Branch, BranchEnd, BranchPoint, Measure as BranchMeasure, SpecialKind, SpecialPoint, CURVE_TOL,
@@ -82,7 +83,8 @@ pub use design::{
     SearchOptions, DESIGN_COLUMNS, WARM_TRANSIENT,
 };
 pub use equilibria::{
-    equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium, HopfCurve, HopfPoint,
+    contact_held_eigenvalues, equilibrium, hopf_mu, hopf_point, Criticality, Equilibrium,
+    HopfCurve, HopfPoint,
 };
 pub use error::{step_budget_text, AnalysisError, STIFF_BUDGET_RATE};
 pub use impact::{
@@ -98,7 +100,7 @@ pub use maps::{
     cell_basin_spec, coexisting_cells, fig3_labels_on, grid_value, grid_values, map_csv,
     map_header, map_lambda1, map_lyapunov_settings, refined_map, refined_map_levels, regime_map,
     regime_map_rows, MapCell, MapClass, MapExtent, MapLevel, MapResult, MapStrategy, FIG3_LABELS,
-    MAX_MAP_CELLS,
+    MAP_EVIDENCE_COLUMNS, MAX_MAP_CELLS,
 };
 pub use options::AnalysisOptions;
 pub use orbits::{continue_slip_cycle, find_orbit, slip_cycle, PeriodicOrbit, SlipCycle};

@@ -105,6 +105,9 @@ pub struct Classification {
     pub multipliers: Vec<Complex<f64>>,
     /// Segment sequence over one cycle from the section x1' = 0 rising.
     pub segments: Vec<Mode>,
+    /// What the name rests on, as numbers (None where the classifier has
+    /// no more to show than the fields above).
+    pub evidence: Option<super::Evidence>,
 }
 
 /// Which bifurcation a curve of Fig. 3 is.

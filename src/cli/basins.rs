@@ -350,13 +350,19 @@ fn summary(spec: &BasinSpec, r: &BasinReport) -> String {
             t += &format!(", w- = [{}] m/s", join(&a.w_before));
         }
         match a.lambda1 {
-            Some(l) if l.value().is_finite() => {
-                t += &format!(
-                    ", lambda1 = {:+.4} /s (spread {:.1e})",
-                    l.value(),
-                    a.lambda1_spread.unwrap_or(0.0)
-                )
-            }
+            Some(l) if l.value().is_finite() => match a.window {
+                Some(w) => {
+                    t += &format!(
+                        ", lambda1 = {:+.4} /s (spread {:.1e} over {w:.0} s)",
+                        l.value(),
+                        a.lambda1_spread.unwrap_or(0.0)
+                    )
+                }
+                None => match a.max_multiplier {
+                    Some(r) => t += &format!(", lambda1 = 0 (along the flow; |rho| = {r:.4})"),
+                    None => t += &format!(", lambda1 = {:+.4} /s (an eigenvalue)", l.value()),
+                },
+            },
             Some(_) => t += ", lambda1 = -inf",
             None => {}
         }
@@ -364,6 +370,9 @@ fn summary(spec: &BasinSpec, r: &BasinReport) -> String {
             ", basin {:.4} ({} of {} starts)",
             a.fraction, a.starts, spec.starts
         );
+        if !a.consistent {
+            t += "; INCONSISTENT: the exponent does not fit the class";
+        }
         if let Some(n) = &a.note {
             t += &format!("; {n}");
         }

@@ -285,6 +285,9 @@ pub fn run(cmd: AnalysisCommand) -> Result<(), CliError> {
                         Segments(&c.segments).to_string()
                     }
                 );
+                if let Some(e) = &c.evidence {
+                    say!("evidence: {}", e.summary());
+                }
                 Ok(())
             }
         }

@@ -230,14 +230,17 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     let result = Meter::new("map", "cells")
         .run(&opts.cancel, || match method.strategy() {
             Some(strategy) => analysis::refined_map(&p, &grid, tile_rows.clone(), &opts, strategy)
-                .map(|m| (m.cells, Some(m.computed))),
+                .map(|m| (m.cells, Some((m.computed, m.source)))),
             None => {
                 analysis::regime_map_rows(&p, &grid, tile_rows.clone(), &opts).map(|c| (c, None))
             }
         })
         .unwrap_or(Err(AnalysisError::Cancelled));
-    let (cells, computed) = result.map_err(CliError::from)?;
-    let computed = computed.filter(|_| method == Method::Adaptive);
+    let (cells, shown) = result.map_err(CliError::from)?;
+    let (computed, source) = match shown.filter(|_| method == Method::Adaptive) {
+        Some((c, s)) => (Some(c), Some(s)),
+        None => (None, None),
+    };
     if let Some(c) = &computed {
         let k = c.iter().filter(|x| **x).count();
         eprintln!(
@@ -249,7 +252,8 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     let cells = match args.starts {
         Some(k) => {
             eprintln!("map: {k} starts per cell for coexisting attractors");
-            analysis::coexisting_cells(&p, cells, k, &opts).map_err(CliError::from)?
+            analysis::coexisting_cells(&p, cells, source.as_deref(), k, &opts)
+                .map_err(CliError::from)?
         }
         None => cells,
     };

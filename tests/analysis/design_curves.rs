@@ -47,7 +47,8 @@ fn curves() -> &'static [ImpactCurve] {
     CURVES.get_or_init(|| {
         let m = base();
         let law = m.impact.unwrap();
-        let Ok(ImpactRegime::Periodic { orbit }) = impact_regime(&m.params, &law, &opts()) else {
+        let Ok(ImpactRegime::Periodic { orbit, .. }) = impact_regime(&m.params, &law, &opts())
+        else {
             panic!("no periodic attractor at gap 50 mm, gamma 0.65");
         };
         assert_eq!(orbit.impacts, 1);

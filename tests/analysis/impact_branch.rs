@@ -36,7 +36,7 @@ fn impact_branch(
         impact: Some(law),
         ..AnalysisOptions::default()
     };
-    let ImpactRegime::Periodic { orbit } = impact_regime(&p, &law, &opts).unwrap() else {
+    let ImpactRegime::Periodic { orbit, .. } = impact_regime(&p, &law, &opts).unwrap() else {
         panic!("the start is not a periodic impacting orbit");
     };
     assert_eq!(orbit.impacts, k);

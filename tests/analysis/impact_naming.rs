@@ -94,6 +94,7 @@ fn long_period_orbit_is_named(mu: f64, k: usize) {
         period: c.period,
         min_y: c.min_y,
         stick_fraction: c.stick_fraction,
+        evidence: None,
     };
     assert_eq!(cell.kind(), format!("{k} impacts per period"));
 }
@@ -115,6 +116,7 @@ fn chaos_is_named_only_where_a_long_run_never_repeats() {
         period: c.period,
         min_y: c.min_y,
         stick_fraction: c.stick_fraction,
+        evidence: None,
     };
     assert_eq!(cell.class(), MapClass::Chaotic);
     assert_eq!(cell.kind(), "chaotic");

@@ -6,6 +6,7 @@
 #[path = "../common/cli.rs"]
 mod cli_common;
 
+mod claims_checked;
 mod design_curves;
 mod design_merit;
 mod impact_branch;

@@ -18,7 +18,7 @@ fn impact_scene() -> (Params, ImpactLaw) {
 /// `classify --impact-gap` reports).
 fn shot_orbit(p: &Params, law: &ImpactLaw) -> ImpactOrbit {
     match impact_regime(p, law, &AnalysisOptions::default()).unwrap() {
-        ImpactRegime::Periodic { orbit } => *orbit,
+        ImpactRegime::Periodic { orbit, .. } => *orbit,
         other => panic!("not a periodic impacting orbit: {}", other.label()),
     }
 }

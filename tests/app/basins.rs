@@ -148,8 +148,9 @@ fn hover_on_a_coexisting_cell_names_both_attractors() {
         period: None,
         min_y: 0.1,
         stick_fraction: 0.0,
+        evidence: None,
     };
-    let cells = coexisting_cells(&p, vec![cell], 4, &opts).expect("the basins ran");
+    let cells = coexisting_cells(&p, vec![cell], None, 4, &opts).expect("the basins ran");
     let extent = MapExtent {
         v: (1.5, 1.5, 1),
         mu: (0.55, 0.55, 1),
@@ -196,5 +197,6 @@ fn cell_at(v: f64, mu: f64) -> MapCell {
         period: None,
         min_y: 0.0,
         stick_fraction: 0.0,
+        evidence: None,
     }
 }

@@ -97,7 +97,7 @@ fn studies_run_with_the_sessions_impacts() {
     )
     .unwrap()
     {
-        stickslip::analysis::ImpactRegime::Periodic { orbit } => orbit.period,
+        stickslip::analysis::ImpactRegime::Periodic { orbit, .. } => orbit.period,
         other => panic!("{}", other.label()),
     };
     let text = o.summary.join(" ");

@@ -70,7 +70,7 @@ fn lyapunov_map_tiles_merge_byte_for_byte() {
     let text = std::fs::read_to_string(&whole).unwrap();
     let mut lines = text.lines();
     let header = lines.next().unwrap();
-    assert!(header.ends_with(",detail,lambda1"), "{header}");
+    assert!(header.ends_with(",consistent,lambda1"), "{header}");
     let first: Vec<&str> = lines.next().unwrap().split(',').collect();
     let l1: f64 = first[first.len() - 1].parse().unwrap();
     assert!(l1.abs() < 0.05, "lambda1 at mu 0.5: {l1}");

@@ -89,7 +89,7 @@ fn csv_columns_and_tiles() {
     let tiles: Vec<&str> = tiles.iter().map(String::as_str).collect();
     assert_eq!(run(&tiles).0, 0);
     let whole = std::fs::read_to_string(&full).unwrap();
-    assert!(whole.starts_with("v,mu,regime,period,min_y,stick_fraction,detail\n"));
+    assert!(whole.starts_with("v,mu,regime,period,min_y,stick_fraction,detail,impacts_per_period,max_multiplier,residual,settle_time,evidence_lambda1,evidence_lambda1_spread,evidence_lambda2,evidence_window,consistent\n"));
     assert_eq!(std::fs::read_to_string(&merged).unwrap(), whole);
     let _ = std::fs::remove_dir_all(&dir);
 }

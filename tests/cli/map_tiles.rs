@@ -109,7 +109,7 @@ fn adaptive_csv_and_png() {
         .starts_with("# stickslip map --tile 1/40 {"));
     assert_eq!(
         lines.next(),
-        Some("v,mu,regime,period,min_y,stick_fraction,detail,computed")
+        Some("v,mu,regime,period,min_y,stick_fraction,detail,impacts_per_period,max_multiplier,residual,settle_time,evidence_lambda1,evidence_lambda1_spread,evidence_lambda2,evidence_window,consistent,computed")
     );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 33 * 25);

@@ -189,7 +189,7 @@ fn a_long_transient_is_followed_to_its_attractor() {
     assert!((tc - t).abs() < 1e-6, "classified {tc} against {t}");
     let r = impact_regime(&p, &law, &AnalysisOptions::default()).unwrap();
     assert!(
-        matches!(&r, ImpactRegime::Periodic { orbit } if orbit.stable),
+        matches!(&r, ImpactRegime::Periodic { orbit, .. } if orbit.stable),
         "{r:?}"
     );
 }

@@ -115,7 +115,7 @@ fn grazing_gap_and_regimes() {
     assert_eq!(above, ImpactRegime::NoImpacts);
     let below = impact_regime(&p, &law(dg * 0.96), &opts).unwrap();
     assert!(
-        matches!(&below, ImpactRegime::Periodic { orbit } if orbit.impacts >= 1 && orbit.sticks),
+        matches!(&below, ImpactRegime::Periodic { orbit, .. } if orbit.impacts >= 1 && orbit.sticks),
         "{}",
         below.label()
     );

@@ -29,6 +29,9 @@ use super::diagram::SectionKind;
 use super::lyapunov::{spectrum_from, Exponent, LyapunovSettings, LyapunovSpectrum};
 use super::settle::{distance, scale, settle_start, SettleBudget, Settled, StartOutcome};
 use super::start_box::StartBox;
+use crate::analysis::classify::evidence::{aperiodic_verdict, Aperiodic};
+use crate::analysis::impact::find_impact_orbit;
+use crate::analysis::orbits::shooting::find_orbit;
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// Relative distance within which two section points are one.
@@ -99,6 +102,14 @@ pub struct BasinAttractor {
     pub lambda1: Option<Exponent>,
     /// Its spread over the last quarter of the count.
     pub lambda1_spread: Option<f64>,
+    /// Seconds the exponent was counted over (None: from the multipliers
+    /// or the eigenvalues).
+    pub window: Option<f64>,
+    /// |rho| of a cycle's largest nontrivial Floquet multiplier.
+    pub max_multiplier: Option<f64>,
+    /// Whether the exponent fits the class (a cycle's at 0, an
+    /// equilibrium's negative, chaos's positive).
+    pub consistent: bool,
     /// Why there is no exponent, or what the entry means.
     pub note: Option<String>,
     /// Starts of the sample that reached it, and their share.
@@ -290,9 +301,16 @@ pub fn group_outcomes(
     let mut reps: Vec<usize> = Vec::new();
     let mut group = Vec::with_capacity(outcomes.len());
     for (i, o) in outcomes.iter().enumerate() {
-        let g = reps
-            .iter()
-            .position(|&r| same_attractor(&outcomes[r].settled, &o.settled));
+        let g = reps.iter().position(|&r| {
+            let a = &outcomes[r].settled;
+            // A belt at rest holds every start where it stops: one set.
+            let stuck = m.params.v <= 0.0
+                && matches!(
+                    (a, &o.settled),
+                    (Settled::Rest { .. }, Settled::Rest { .. })
+                );
+            stuck || same_attractor(a, &o.settled)
+        });
         group.push(g.unwrap_or_else(|| {
             reps.push(i);
             reps.len() - 1
@@ -394,6 +412,9 @@ fn name_group(
         w_before: vec![],
         lambda1: None,
         lambda1_spread: None,
+        window: None,
+        max_multiplier: None,
+        consistent: true,
         note: None,
         starts: 0,
         fraction: 0.0,
@@ -429,49 +450,170 @@ fn name_group(
             a.impacts_per_period = Some(*impacts);
             a.w_before = w.clone();
             a.state = points[0];
-            measured(&mut a)?;
+            match floquet(m, *section, points, *period, *impacts, opts)? {
+                // The multipliers of the shot orbit decide: a stable cycle's
+                // largest exponent is 0 (along the flow), the others are
+                // ln|rho| / T < 0.
+                Some((true, rho)) => {
+                    a.lambda1 = Some(Exponent::Finite(0.0));
+                    a.lambda1_spread = Some(0.0);
+                    a.max_multiplier = Some(rho);
+                }
+                Some((false, rho)) => {
+                    a.class = AttractorClass::Transient;
+                    a.max_multiplier = Some(rho);
+                    a.note = Some(format!(
+                        "the section repeated with period {period:.4} s, but the orbit there is unstable (|rho| = {rho:.4})"
+                    ));
+                }
+                None => {
+                    if let Some(s) = measured(&mut a)? {
+                        a.window = Some(s.time);
+                        // A cycle has one exponent at 0 (along the flow): a
+                        // clearly negative or positive largest one says the
+                        // recurrence was a passing return, not the attractor.
+                        let (l1, spread) = (s.exponents[0].value(), s.spread[0]);
+                        if l1.abs() > (3.0 * spread).max(0.01) {
+                            a.class = AttractorClass::Transient;
+                            a.note = Some(format!(
+                                "the section repeated with period {period:.4} s, but lambda1 = {l1:+.4} /s is not 0: not a cycle"
+                            ));
+                        }
+                    }
+                }
+            }
         }
         Settled::Rest { x } => {
             a.state = *x;
-            let eq = crate::analysis::equilibrium(&m.params).ok();
-            match eq.filter(|e| distance(&e.x, x) < MATCH_TOL * scale(x)) {
-                Some(e) => {
-                    a.class = AttractorClass::Equilibrium;
-                    a.lambda1 = e.eigenvalues.first().map(|l| Exponent::Finite(l.re));
-                    a.lambda1_spread = Some(0.0);
-                }
-                None => {
-                    a.class = AttractorClass::Rest;
-                    a.note = Some(
-                        "at rest off the equilibrium (the striker resting on the body)".into(),
-                    );
-                }
-            }
+            let (class, lambda1, note) = rest_class(m, x);
+            a.class = class;
+            a.lambda1 = lambda1.map(Exponent::Finite);
+            a.lambda1_spread = lambda1.map(|_| 0.0);
+            a.note = note;
         }
-        Settled::Cloud { section, .. } => {
+        Settled::Cloud { section, points } => {
             a.section = Some(*section);
             if let Some(s) = measured(&mut a)? {
-                a.class = aperiodic_class(&s);
+                let v = aperiodic_verdict(&s, points);
+                a.class = match v.class {
+                    Aperiodic::Chaotic => AttractorClass::Chaotic,
+                    Aperiodic::QuasiPeriodic => AttractorClass::QuasiPeriodic,
+                    Aperiodic::Transient => AttractorClass::Transient,
+                };
+                a.window = Some(v.windows.long.time);
+                if a.note.is_none() {
+                    a.note = v.unconfirmed;
+                }
             }
         }
     }
+    a.consistent = fits(&a);
     Ok(Named {
         class: a.class,
         attractor: a,
     })
 }
 
-/// Chaos (lambda1 > 0 beyond 3 spreads and 0.01 /s), a torus (lambda1 and
-/// lambda2 both 0 within 2 spreads, or 5e-3 /s), else still settling.
-fn aperiodic_class(s: &LyapunovSpectrum) -> AttractorClass {
-    let [l1, l2, ..] = s.exponents.map(|e| e.value());
-    let zero = |l: f64, spread: f64| l.abs() <= (2.0 * spread).max(5e-3);
-    if l1 > (3.0 * s.spread[0]).max(0.01) {
-        AttractorClass::Chaotic
-    } else if zero(l1, s.spread[0]) && zero(l2, s.spread[1]) {
-        AttractorClass::QuasiPeriodic
-    } else {
-        AttractorClass::Transient
+/// What a rest is: the stable slipping equilibrium (its eigenvalues),
+/// the rest held in contact (striker on the anvil, the eigenvalues of the
+/// two masses moving as one), or the body stuck to a belt at rest (v = 0:
+/// every position the static friction holds, one set of rests).
+fn rest_class(m: &Machine, x: &State) -> (AttractorClass, Option<f64>, Option<String>) {
+    if m.params.v <= 0.0 {
+        return (
+            AttractorClass::Rest,
+            None,
+            Some(
+                "stuck to the belt at rest (v = 0): a continuum of rest states, one attractor"
+                    .into(),
+            ),
+        );
+    }
+    let touching = m
+        .impact
+        .is_some_and(|law| x[2] - x[0] >= law.gap - MATCH_TOL * scale(x));
+    if touching {
+        let held = crate::analysis::classify::impacting::contact_held_eigenvalue(&m.params);
+        return match held {
+            Some(l) if l < 0.0 => (
+                AttractorClass::Equilibrium,
+                Some(l),
+                Some("held in contact: striker and body at rest together (the eigenvalue is the contact-held state's)".into()),
+            ),
+            _ => (
+                AttractorClass::Rest,
+                held,
+                Some("at rest held in contact, though the contact-held state is not stable".into()),
+            ),
+        };
+    }
+    let eq = crate::analysis::equilibrium(&m.params).ok();
+    match eq.filter(|e| distance(&e.x, x) < MATCH_TOL * scale(x)) {
+        Some(e) => (
+            AttractorClass::Equilibrium,
+            e.eigenvalues.first().map(|l| l.re),
+            None,
+        ),
+        None => (
+            AttractorClass::Rest,
+            None,
+            Some("at rest off the slipping equilibrium".into()),
+        ),
+    }
+}
+
+/// The cycle a group repeated on, shot from its first section point:
+/// (stable, |rho| of its largest nontrivial multiplier), or None where
+/// the shooting does not close on an orbit of that period (the spectrum
+/// then decides).
+fn floquet(
+    m: &Machine,
+    section: SectionKind,
+    points: &[State],
+    period: f64,
+    impacts: usize,
+    opts: &AnalysisOptions,
+) -> Result<Option<(bool, f64)>, AnalysisError> {
+    let same = |t: f64| (t - period).abs() <= 1e-3 * period;
+    let shot = match m.impact {
+        Some(law) if impacts > 0 && section == SectionKind::Impact => {
+            find_impact_orbit(&m.params, &law, points[0], impacts, opts).map(|o| {
+                let rho = o.multipliers.first().map_or(0.0, |z| z.norm());
+                (same(o.period), o.stable, rho)
+            })
+        }
+        _ if impacts == 0 && section == SectionKind::Poincare => {
+            find_orbit(&m.params, points[0], period, opts).map(|o| {
+                let rho = o
+                    .map_multipliers
+                    .iter()
+                    .map(|z| z.norm())
+                    .fold(0.0, f64::max);
+                (same(o.period), o.stable, rho)
+            })
+        }
+        _ => return Ok(None),
+    };
+    match shot {
+        Ok((true, stable, rho)) => Ok(Some((stable, rho))),
+        Err(AnalysisError::Cancelled) => Err(AnalysisError::Cancelled),
+        _ => Ok(None),
+    }
+}
+
+/// Whether an attractor's exponent fits its class: an equilibrium's
+/// largest eigenvalue negative, a cycle's lambda1 at 0, chaos's positive,
+/// a torus's at 0.
+fn fits(a: &BasinAttractor) -> bool {
+    let l = a.lambda1.map(|e| e.value());
+    let spread = a.lambda1_spread.unwrap_or(0.0);
+    let zero = |l: f64| l.abs() <= (3.0 * spread).max(0.01);
+    match a.class {
+        AttractorClass::Equilibrium => l.is_none_or(|l| l < 0.0),
+        AttractorClass::Periodic => a.max_multiplier.is_none_or(|r| r < 1.0) && l.is_none_or(zero),
+        AttractorClass::QuasiPeriodic => l.is_none_or(zero),
+        AttractorClass::Chaotic => l.is_some_and(|l| l > 3.0 * spread),
+        AttractorClass::Transient | AttractorClass::Rest => true,
     }
 }
 

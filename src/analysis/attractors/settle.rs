@@ -225,6 +225,11 @@ pub fn settle_start(
             _ => (SectionKind::Poincare, &w.turns),
         };
         if let Some(k) = recurrence(pts) {
+            // A spiral decaying into the stable equilibrium repeats to the
+            // tolerance once small enough: it is the equilibrium.
+            if let Some(x) = decaying_into(m, &pts[pts.len() - (2 * k).max(8)..]) {
+                return Ok(outcome(Settled::Rest { x }));
+            }
             return Ok(outcome(cycle(kind, pts, k, &w.impacts)));
         }
         let out_of_budget = sim.t() >= budget.time || recorded >= budget.points;
@@ -238,6 +243,25 @@ pub fn settle_start(
         }
         w.trim();
     }
+}
+
+/// Relative size within which section points near a stable equilibrium
+/// are a spiral into it, not a cycle round it.
+const NEAR_EQUILIBRIUM: f64 = 1e-2;
+
+/// The stable slipping equilibrium, where `pts` lie within
+/// [`NEAR_EQUILIBRIUM`] of it and their distance to it shrinks from the
+/// first to the last: the decaying spiral into it (its slowest
+/// eigenvalue's period passes the recurrence test once the spiral is
+/// small), not a cycle.
+fn decaying_into(m: &Machine, pts: &[SectionPoint]) -> Option<State> {
+    let eq = crate::analysis::equilibrium(&m.params)
+        .ok()
+        .filter(|e| e.stable)?;
+    let d: Vec<f64> = pts.iter().map(|p| distance(&p.x, &eq.x)).collect();
+    let near = d.iter().all(|&x| x < NEAR_EQUILIBRIUM * scale(&eq.x));
+    let shrinking = d.first().zip(d.last()).is_some_and(|(a, b)| b < a);
+    (near && shrinking).then_some(eq.x)
 }
 
 /// The cycle of the last k points, with the impacts of its last period.

@@ -15,11 +15,13 @@ use crate::sim::{
     Tolerance,
 };
 
+use crate::analysis::attractors::{spectrum_from, LyapunovSettings};
+use crate::analysis::classify::evidence::{aperiodic_verdict, Aperiodic};
 use crate::analysis::equilibria::equilibrium::{equilibrium, Equilibrium};
 use crate::analysis::options::CLASSIFY_STEPS;
 use crate::analysis::orbits::shooting::{fast_period, find_orbit, PeriodicOrbit};
 use crate::analysis::stick_watch::StickWatch;
-use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
+use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Evidence, LongRun, Regime};
 
 /// What the simulation saw after the transient.
 #[derive(Default)]
@@ -73,6 +75,7 @@ pub(crate) fn classify_from_rest(
                 stick_fraction: 1.0,
                 multipliers: vec![],
                 segments: vec![Mode::Stick],
+                evidence: Some(Evidence::of(LongRun::Stuck)),
             },
             None,
         ));
@@ -144,8 +147,72 @@ fn classify_after(
             Ok((c, Some(o)))
         }
         _ if eq.stable => Ok((equilibrium_result(), None)),
-        _ => Ok((other(&att, &period_k(&att, p, &eq)), None)),
+        _ => {
+            let k = period_k(&att, p, &eq);
+            if k.starts_with("period-") {
+                return Ok((other(&att, &k), None));
+            }
+            // No cycle closed: the evidence over two more windows names it.
+            let (detail, evidence) = name_aperiodic(p, x_last, opts)?;
+            Ok((
+                Classification {
+                    evidence: Some(evidence),
+                    ..other(&att, &detail)
+                },
+                None,
+            ))
+        }
     }
+}
+
+/// Motion without impacts that no cycle closes on, from `x`: its section
+/// points over two windows and its exponents over two more (the
+/// [`aperiodic_verdict`] rules), named chaotic, quasi-periodic or transient.
+fn name_aperiodic(
+    p: &Params,
+    x: State,
+    opts: &AnalysisOptions,
+) -> Result<(String, Evidence), AnalysisError> {
+    let window = 40.0 * fast_period(p) * opts.returns as f64;
+    let cfg = SimConfig {
+        tol: Tolerance::new(opts.sim_rtol.min(1e-8)),
+        section: Some(Section::body_velocity_rising()),
+        max_steps: Some(CLASSIFY_STEPS),
+        ..SimConfig::default()
+    };
+    let mut sim = Simulator::new(BodyStriker::new(*p), x, cfg)?;
+    let mut att = Attractor::default();
+    sim.advance_to(2.0 * window, &mut att)?;
+    let settings = LyapunovSettings {
+        transient: 0.1 * window,
+        time: 2.0 * window,
+        rtol: opts.sim_rtol.min(1e-8),
+        ..LyapunovSettings::default()
+    };
+    let s = spectrum_from(BodyStriker::new(*p), sim.state(), &settings, opts)?;
+    let points: Vec<State> = att.sections.iter().map(|s| s.1).collect();
+    let v = aperiodic_verdict(&s, &points);
+    let w = v.windows.long;
+    let shown = |i: usize| w.exponents[i].map_or("-inf".into(), |x| format!("{x:+.2e}"));
+    let detail = match v.class {
+        Aperiodic::Chaotic => format!(
+            "chaotic: lambda1 = {} /s (spread {:.1e}) over {:.0} s, no cycle closes",
+            shown(0),
+            w.spread[0],
+            w.time
+        ),
+        Aperiodic::QuasiPeriodic => format!(
+            "quasi-periodic: lambda1 = {}, lambda2 = {} /s over {:.0} s, section on a closed curve",
+            shown(0),
+            shown(1),
+            w.time
+        ),
+        Aperiodic::Transient => format!(
+            "transient: no cycle closed; {}",
+            v.unconfirmed.clone().unwrap_or_default()
+        ),
+    };
+    Ok((detail, v.evidence()))
 }
 
 /// Area I: the stable equilibrium, slipping at y = v.
@@ -158,6 +225,15 @@ pub(super) fn equilibrium_classification(p: &Params) -> Classification {
         stick_fraction: 0.0,
         multipliers: vec![],
         segments: vec![Mode::SlipPos],
+        evidence: Some(
+            Evidence {
+                max_real_eigenvalue: equilibrium(p)
+                    .ok()
+                    .and_then(|e| e.eigenvalues.iter().map(|l| l.re).reduce(f64::max)),
+                ..Evidence::of(LongRun::Equilibrium)
+            }
+            .checked(),
+        ),
     }
 }
 
@@ -203,7 +279,24 @@ pub(crate) fn from_orbit(o: &PeriodicOrbit, regime: Regime, detail: String) -> C
         stick_fraction: o.stick_fraction,
         multipliers: o.multipliers.clone(),
         segments: o.segments.clone(),
+        evidence: Some(orbit_evidence(o)),
     }
+}
+
+/// A cycle's evidence: its largest nontrivial multiplier (the trivial one,
+/// nearest 1, left out) and the shooting's residual.
+fn orbit_evidence(o: &PeriodicOrbit) -> Evidence {
+    let mut m: Vec<_> = o.multipliers.clone();
+    if let Some(i) =
+        (0..m.len()).min_by(|&a, &b| (m[a] - 1.0).norm().total_cmp(&(m[b] - 1.0).norm()))
+    {
+        m.remove(i);
+    }
+    Evidence {
+        max_multiplier: m.iter().map(|z| z.norm()).reduce(f64::max),
+        ..Evidence::of(LongRun::Periodic)
+    }
+    .checked()
 }
 
 fn other(att: &Attractor, detail: &str) -> Classification {
@@ -222,6 +315,7 @@ fn other(att: &Attractor, detail: &str) -> Classification {
         },
         multipliers: vec![],
         segments: vec![],
+        evidence: None,
     }
 }
 

@@ -28,7 +28,7 @@ pub fn branch_start(
 ) -> Result<BranchStart, AnalysisError> {
     if let Some(law) = machine.impact {
         return match impact_regime(&machine.params, &law, opts)? {
-            ImpactRegime::Periodic { orbit } => Ok(BranchStart::Impacting(orbit)),
+            ImpactRegime::Periodic { orbit, .. } => Ok(BranchStart::Impacting(orbit)),
             other => Err(AnalysisError::NotFound(format!(
                 "the machine settles to no stable impacting orbit here ({}), so there is \
                  none to continue",

@@ -12,8 +12,11 @@ use crate::model::{Params, State};
 use crate::sim::effects::ImpactLaw;
 
 use super::areas::classify_from_rest;
-use crate::analysis::impact::attractor::{impact_attractor, ImpactRegime, WindowStats, MAX_REPEAT};
-use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
+use crate::analysis::impact::attractor::{
+    impact_attractor, ImpactRates, ImpactRegime, WindowStats,
+};
+use crate::analysis::impact::MAX_ORBIT_IMPACTS;
+use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Evidence, LongRun, Regime};
 
 /// The regime with impacts for `k` impacts per period of a stable orbit.
 pub fn impact_class(k: usize) -> Regime {
@@ -45,14 +48,14 @@ pub(crate) fn classify_impacting_with(
     Ok((c, regime, stats.state))
 }
 
-/// The classification of what [`impact_attractor`] saw.
+/// The classification of what [`impact_attractor`] saw, with its evidence.
 fn name_regime(
     p: &Params,
     regime: &ImpactRegime,
     stats: &WindowStats,
     opts: &AnalysisOptions,
 ) -> Result<Classification, AnalysisError> {
-    let base = |regime: Regime, detail: String| Classification {
+    let base = |regime: Regime, detail: String, evidence: Evidence| Classification {
         regime,
         detail,
         period: None,
@@ -60,6 +63,13 @@ fn name_regime(
         stick_fraction: stats.stick_fraction,
         multipliers: vec![],
         segments: vec![],
+        evidence: Some(evidence.checked()),
+    };
+    let rate = |r: &ImpactRates| {
+        format!(
+            "{:.2} impacts/s up to t = {:.1} s",
+            r.impacts_per_second, stats.end
+        )
     };
     Ok(match regime {
         ImpactRegime::NoImpacts => {
@@ -72,21 +82,57 @@ fn name_regime(
             c.detail = format!("{}; no impacts (gap wider than the motion)", c.detail);
             c
         }
-        ImpactRegime::ContactHeld => base(
-            Regime::Other,
-            "contact held (striker resting on the body)".into(),
-        ),
-        ImpactRegime::Periodic { orbit } if orbit.stable => Classification {
-            period: Some(orbit.period),
-            multipliers: orbit.multipliers.clone(),
-            ..base(impact_class(orbit.impacts), regime.label())
-        },
-        ImpactRegime::Periodic { orbit } => base(
+        ImpactRegime::ContactHeld => {
+            let held = contact_held_eigenvalue(p);
+            base(
+                Regime::Other,
+                "contact held (striker resting on the body)".into(),
+                Evidence {
+                    max_real_eigenvalue: held,
+                    ..Evidence::of(LongRun::Equilibrium)
+                },
+            )
+        }
+        ImpactRegime::Periodic { orbit, approach } if orbit.stable => {
+            let settling = if approach.settle_time > 0.0 {
+                format!(
+                    "; still approaching: |rho| = {:.4}, within {:.0e} in about {:.0} s more",
+                    approach.max_multiplier,
+                    super::super::impact::orbit_search::SETTLED,
+                    approach.settle_time
+                )
+            } else {
+                String::new()
+            };
+            Classification {
+                period: Some(orbit.period),
+                multipliers: orbit.multipliers.clone(),
+                ..base(
+                    impact_class(orbit.impacts),
+                    format!("{}{settling}", regime.label()),
+                    Evidence {
+                        impacts_per_period: Some(orbit.impacts),
+                        max_multiplier: Some(approach.max_multiplier),
+                        residual: Some(orbit.residual),
+                        approach: Some(*approach),
+                        ..Evidence::of(LongRun::Periodic)
+                    },
+                )
+            }
+        }
+        ImpactRegime::Periodic { orbit, .. } => base(
             Regime::Other,
             format!(
-                "impacting, the orbit found ({} impacts per period) is unstable",
+                "transient impacting: the orbit found ({} impacts per period) is unstable",
                 orbit.impacts
             ),
+            Evidence {
+                impacts_per_period: Some(orbit.impacts),
+                max_multiplier: orbit.multipliers.first().map(|m| m.norm()),
+                residual: Some(orbit.residual),
+                note: Some("the orbit the impacts passed near is unstable".into()),
+                ..Evidence::of(LongRun::Transient)
+            },
         ),
         ImpactRegime::ChatterContact {
             period,
@@ -101,43 +147,82 @@ fn name_regime(
                     "chattering and contact, {contacts_per_period} per period: {} contacts, {} releases in the {:.2} s up to t = {:.1} s, {:.1} impacts/s",
                     stats.contacts, stats.releases, stats.window, stats.end, impacts_per_second
                 ),
+                Evidence::of(LongRun::ChatterContact),
             )
         },
-        ImpactRegime::Chaotic { rates, exponents } => base(
-            Regime::Other,
-            format!(
-                "chaotic impacting: lambda1 = {:.3} /s (spread {:.1e}), no orbit of up to {MAX_REPEAT} impacts per period; {:.1} impacts/s up to t = {:.1} s",
-                exponents.largest(),
-                exponents.spread[0],
-                rates.impacts_per_second,
-                stats.end
-            ),
-        ),
-        ImpactRegime::QuasiPeriodic { rates, exponents } => base(
-            Regime::Other,
-            format!(
-                "quasi-periodic impacting: lambda1 = {:.1e}, lambda2 = {:.1e} /s, both 0 within their spread; {:.1} impacts/s up to t = {:.1} s",
-                exponents.exponents[0].value(),
-                exponents.exponents[1].value(),
-                rates.impacts_per_second,
-                stats.end
-            ),
-        ),
-        ImpactRegime::Transient { rates, exponents, until } => base(
-            Regime::Other,
-            format!(
-                "transient impacting: still settling at t = {until:.1} s (no orbit of up to {MAX_REPEAT} impacts closes; lambda1 = {:.1e}, lambda2 = {:.2} /s: not chaotic); {:.1} impacts/s",
-                exponents.exponents[0].value(),
-                exponents.exponents[1].value(),
-                rates.impacts_per_second
-            ),
-        ),
+        ImpactRegime::Chaotic { rates, verdict, .. } => {
+            let w = verdict.windows;
+            base(
+                Regime::Other,
+                format!(
+                    "chaotic impacting: lambda1 = {:+.3} /s (spread {:.1e}) over {:.0} s, {:+.3} over {:.0} s; no orbit of up to {MAX_ORBIT_IMPACTS} impacts per period; {}",
+                    w.long.exponents[0].unwrap_or(f64::NAN),
+                    w.long.spread[0],
+                    w.long.time,
+                    w.short.exponents[0].unwrap_or(f64::NAN),
+                    w.short.time,
+                    rate(rates)
+                ),
+                verdict.evidence(),
+            )
+        }
+        ImpactRegime::QuasiPeriodic { rates, verdict, .. } => {
+            let w = verdict.windows.long;
+            base(
+                Regime::Other,
+                format!(
+                    "quasi-periodic impacting: lambda1 = {:+.1e}, lambda2 = {:+.1e} /s over {:.0} s, both 0 and their spread shrinking; section on a closed curve (gap ratio {:.2}); {}",
+                    w.exponents[0].unwrap_or(f64::NAN),
+                    w.exponents[1].unwrap_or(f64::NAN),
+                    w.time,
+                    verdict.section.map_or(f64::NAN, |f| f.ratio),
+                    rate(rates)
+                ),
+                verdict.evidence(),
+            )
+        }
+        ImpactRegime::Transient {
+            rates,
+            verdict,
+            until,
+            searched,
+        } => {
+            let seen = verdict
+                .as_ref()
+                .and_then(|v| v.unconfirmed.clone())
+                .unwrap_or_else(|| "the motion changed its kind in the last window".into());
+            let evidence = match verdict {
+                Some(v) => v.evidence(),
+                None => Evidence::of(LongRun::Transient),
+            };
+            base(
+                Regime::Other,
+                format!(
+                    "transient impacting: no orbit closed within {searched} impacts by t = {until:.0} s; {seen}; {}",
+                    rate(rates)
+                ),
+                Evidence {
+                    note: Some(seen),
+                    ..evidence
+                },
+            )
+        }
         ImpactRegime::Irregular { .. } => base(
             Regime::Other,
             format!(
                 "irregular impacting: chattering with contacts that do not repeat ({} contacts in the {:.2} s up to t = {:.1} s; no exponents through summed chattering)",
                 stats.contacts, stats.window, stats.end
             ),
+            Evidence::of(LongRun::Irregular),
         ),
     })
+}
+
+/// The largest real part of the eigenvalues of the state where striker
+/// and body move as one, held in contact, slipping on the belt: the rest
+/// a contact-held run ends in (not the free equilibrium's).
+pub(crate) fn contact_held_eigenvalue(p: &Params) -> Option<f64> {
+    crate::analysis::equilibria::contact_held_eigenvalues(p)
+        .ok()
+        .and_then(|e| e.iter().map(|l| l.re).reduce(f64::max))
 }

@@ -67,7 +67,7 @@ impl Kind {
 /// The run from rest's attractor, where it is one [`Kind`] names.
 fn from_rest(regime: &ImpactRegime, c: &Classification) -> Option<Kind> {
     match regime {
-        ImpactRegime::Periodic { orbit } if orbit.stable => Some(Kind::Orbit {
+        ImpactRegime::Periodic { orbit, .. } if orbit.stable => Some(Kind::Orbit {
             period: orbit.period,
             impacts: orbit.impacts,
         }),

@@ -132,7 +132,7 @@ impl Merit {
         let (class, rates) = match regime {
             ImpactRegime::NoImpacts => (MeritClass::NoImpacts, None),
             ImpactRegime::ContactHeld => (MeritClass::ContactHeld, None),
-            ImpactRegime::Periodic { orbit } => {
+            ImpactRegime::Periodic { orbit, .. } => {
                 let n = orbit.impact_velocities.len().max(1) as f64;
                 m.period = Some(orbit.period);
                 m.impacts_per_period = Some(orbit.impacts);

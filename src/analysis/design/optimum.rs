@@ -101,7 +101,7 @@ pub fn optimize_power(
         why: "the delivered power needs impacts on".into(),
     })?;
     let (margins, margin_note) = match impact_regime(&best.params, &law, opts)? {
-        ImpactRegime::Periodic { orbit } => (margins(&best, &orbit, vary, opts)?, None),
+        ImpactRegime::Periodic { orbit, .. } => (margins(&best, &orbit, vary, opts)?, None),
         other => (
             Vec::new(),
             Some(format!(

@@ -45,6 +45,28 @@ pub fn equilibrium(p: &Params) -> Result<Equilibrium, AnalysisError> {
     })
 }
 
+/// The eigenvalues (largest real part first) of the rest where striker
+/// and body are held in contact and move as one mass m1 + m2, slipping at
+/// y = v: summing the two equations of motion, the k2 forces cancel, and
+/// (m1 + m2) x1'' = -k1 x1 - c2 x1' - Fr(x1' + v), linearised at x1' = 0.
+/// This, not the free equilibrium's, is the stability of a contact-held rest.
+pub fn contact_held_eigenvalues(p: &Params) -> Result<Vec<Complex64>, AnalysisError> {
+    p.validate()?;
+    if p.v <= 0.0 {
+        return Err(AnalysisError::NotFound(
+            "a belt at rest (v = 0) holds the body stuck: no slipping rest".into(),
+        ));
+    }
+    let m = p.m1 + p.m2;
+    let slope = p.slip_friction_slope(&p.friction_law(), Mode::SlipPos, p.v);
+    let (a, b) = (-(slope + p.c2) / m, -p.k1 / m);
+    // lambda^2 - a lambda - b = 0.
+    let disc = Complex64::new(a * a + 4.0 * b, 0.0).sqrt();
+    let mut ev = vec![0.5 * (a + disc), 0.5 * (a - disc)];
+    ev.sort_by(|x, y| y.re.total_cmp(&x.re).then(y.im.total_cmp(&x.im)));
+    Ok(ev)
+}
+
 /// Eigenvalues of a 4x4 real matrix, largest real part first.
 /// (NaN entries, e.g. from a grazing saltation, give NaN eigenvalues:
 /// nalgebra's Schur iteration would not terminate on them.)

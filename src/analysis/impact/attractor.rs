@@ -24,11 +24,14 @@ use serde::Serialize;
 use crate::model::{Params, State};
 use crate::sim::effects::{ImpactEvent, ImpactLaw, Impacting};
 use crate::sim::{
-    default_initial_state, Event, Mode, Observer, SimConfig, SimError, Simulator, Tolerance,
+    default_initial_state, Event, EventKind, Mode, Observer, Section, SimConfig, Simulator,
+    Tolerance,
 };
 
 use super::orbit::{find_impact_orbit, ImpactOrbit};
+use super::orbit_search::{converging_orbit, Approach, MAX_ORBIT_IMPACTS};
 use crate::analysis::attractors::{spectrum_from, LyapunovSettings, LyapunovSpectrum};
+use crate::analysis::classify::evidence::{aperiodic_verdict, Aperiodic, AperiodicVerdict};
 use crate::analysis::options::CLASSIFY_STEPS;
 use crate::analysis::stick_watch::StickWatch;
 use crate::analysis::{AnalysisError, AnalysisOptions};
@@ -36,9 +39,9 @@ use crate::analysis::{AnalysisError, AnalysisOptions};
 /// Most windows watched before the last one decides, settled or not.
 pub const MAX_WINDOWS: usize = 5;
 
-/// Most returns (impacts, releases) over which a repeat is looked for: an
-/// orbit of up to 64 impacts per period is named as such (the paper's
-/// machine has 9- and 17-impact orbits at v 1.5 m/s, gap 30 mm).
+/// Most releases over which a repeat of chattering-and-contact motion is
+/// looked for (orbits without contacts are searched up to
+/// [`MAX_ORBIT_IMPACTS`] impacts per period).
 pub const MAX_REPEAT: usize = 64;
 
 /// What the machine with impacts settles to.
@@ -49,8 +52,12 @@ pub enum ImpactRegime {
     NoImpacts,
     /// No impact after the transient, striker and body held in contact.
     ContactHeld,
-    /// A periodic orbit with `impacts` impacts per period.
-    Periodic { orbit: Box<ImpactOrbit> },
+    /// A stable periodic orbit with `orbit.impacts` impacts per period
+    /// that the trajectory approaches (how fast: `approach`).
+    Periodic {
+        orbit: Box<ImpactOrbit>,
+        approach: Approach,
+    },
     /// Chattering summed to contact phases on a periodic attractor: the
     /// releases repeat every `contacts_per_period` contacts, `period` s.
     ChatterContact {
@@ -60,27 +67,30 @@ pub enum ImpactRegime {
         impact_velocity: f64,
         delivered_power: f64,
     },
-    /// Impacts that no orbit of up to [`MAX_REPEAT`] impacts per period
-    /// closes on, with a positive largest Lyapunov exponent beyond its
-    /// spread: chaos.
+    /// No orbit closes and lambda1 > 0 beyond its spread over two window
+    /// lengths that agree: chaos.
     Chaotic {
         rates: ImpactRates,
         exponents: Box<LyapunovSpectrum>,
+        verdict: Box<AperiodicVerdict>,
     },
-    /// No orbit closes, and the two largest exponents are both 0 within
-    /// their spread: motion on a torus.
+    /// No orbit closes, two exponents stay at 0 as the window grows and the
+    /// section lies on closed curves: motion on a torus.
     QuasiPeriodic {
         rates: ImpactRates,
         exponents: Box<LyapunovSpectrum>,
+        verdict: Box<AperiodicVerdict>,
     },
-    /// No orbit closes, but the exponents say the motion is not chaotic
-    /// either (one 0, the rest negative): still settling when the window
-    /// ended (a longer transient, or an orbit of more impacts per period).
+    /// No orbit of up to `searched` impacts per period closed and neither
+    /// chaos nor a torus was confirmed (`verdict` says what was seen, None
+    /// where the motion changed kind before the exponents were counted):
+    /// still settling when the last window ended.
     Transient {
         rates: ImpactRates,
-        exponents: Box<LyapunovSpectrum>,
+        verdict: Option<Box<AperiodicVerdict>>,
         /// When the deciding window ended (s).
         until: f64,
+        searched: usize,
     },
     /// Chattering with contacts whose releases do not repeat: through the
     /// summed chattering the saltation matrices, and so the exponents,
@@ -104,8 +114,8 @@ impl ImpactRegime {
         match self {
             Self::NoImpacts => "no impacts".into(),
             Self::ContactHeld => "contact held".into(),
-            Self::Periodic { orbit } => format!(
-                "period-1 impacting, {} impact{} per period{}",
+            Self::Periodic { orbit, .. } => format!(
+                "periodic impacting, {} impact{} per period{}",
                 orbit.impacts,
                 if orbit.impacts == 1 { "" } else { "s" },
                 if orbit.sticks { ", with stick" } else { "" }
@@ -149,6 +159,9 @@ struct Attractor {
     half_len: f64,
     halves: [Half; 2],
     pre: Vec<(f64, State)>,
+    /// Upward crossings of x1' = 0 (a second section, for motion with few
+    /// impacts per turn).
+    turns: Vec<(f64, State)>,
     released: Vec<(f64, State)>,
     stick: StickWatch,
 }
@@ -187,6 +200,9 @@ impl Observer for Attractor {
     }
     fn event(&mut self, e: &Event) {
         self.stick.event(e);
+        if e.kind == EventKind::Section {
+            self.turns.push((e.t, e.x));
+        }
         match e.kind.impact_event() {
             Some(ImpactEvent::Impact { before: [u1, u2] }) => {
                 self.half(e.t).impacts += 1;
@@ -292,6 +308,7 @@ fn watch_attractor(
     }
     sim.set_config(SimConfig {
         output_dt: Some(p.fast_period() / 40.0),
+        section: Some(Section::body_velocity_rising()),
         ..cfg
     })?;
     let window = 40.0 * p.fast_period() * opts.returns as f64;
@@ -358,18 +375,15 @@ fn watch_attractor(
         return Ok((r, stats));
     }
     let mut pre = seen.pre;
+    let mut turns = seen.turns;
     let mut stats = stats;
+    if let Some((orbit, approach)) = converging_orbit(p, law, &pre, opts)? {
+        return Ok((ImpactRegime::Periodic { orbit, approach }, stats));
+    }
+    let mut verdict: Option<Box<AperiodicVerdict>> = None;
     loop {
-        if let Some(orbit) = stable_orbit(p, law, &pre, opts)? {
-            return Ok((ImpactRegime::Periodic { orbit }, stats));
-        }
-        let r = name_aperiodic(p, law, sim.state(), rates, stats, opts)?;
-        // Still converging (one exponent 0, the rest negative): an orbit
-        // the window has not reached to the repeat's 1e-4 yet; watch
-        // another window while there are windows left.
-        if !matches!(r, ImpactRegime::Transient { .. }) || attempt >= MAX_WINDOWS {
-            return Ok((r, stats));
-        }
+        // One more window: the orbit search and the exponents look at the
+        // last two, so a slow approach or a long orbit shows.
         attempt += 1;
         opts.cancel.check()?;
         let mut more = Attractor {
@@ -378,41 +392,70 @@ fn watch_attractor(
             ..Attractor::default()
         };
         sim.advance_to(sim.t() + window, &mut more)?;
-        if more.contacts() > 0 || more.pre.is_empty() {
-            return Ok((r, stats));
-        }
-        pre = more.pre;
         stats.end = sim.t();
         stats.state = sim.state();
+        let transient = |verdict| ImpactRegime::Transient {
+            rates,
+            verdict,
+            until: stats.end,
+            searched: MAX_ORBIT_IMPACTS,
+        };
+        if more.contacts() > 0 || more.pre.is_empty() {
+            // The motion changed its kind: still a transient.
+            return Ok((transient(verdict), stats));
+        }
+        pre.extend(more.pre);
+        turns.extend(more.turns);
+        keep_recent(&mut pre, stats.end - 2.0 * window);
+        keep_recent(&mut turns, stats.end - 2.0 * window);
+        if let Some((orbit, approach)) = converging_orbit(p, law, &pre, opts)? {
+            return Ok((ImpactRegime::Periodic { orbit, approach }, stats));
+        }
+        // The exponents after the second window, and again after the last
+        // (a transient may have ended): windows between only search orbits.
+        if verdict.is_some() && attempt < MAX_WINDOWS {
+            continue;
+        }
+        let section = if turns.len() > pre.len() {
+            &turns
+        } else {
+            &pre
+        };
+        let points: Vec<State> = section.iter().map(|s| s.1).collect();
+        let Named {
+            spectrum,
+            verdict: v,
+        } = name_aperiodic(p, law, sim.state(), &points, window, opts)?;
+        let (exponents, v) = (Box::new(spectrum), Box::new(v));
+        match v.class {
+            Aperiodic::Chaotic => {
+                let r = ImpactRegime::Chaotic {
+                    rates,
+                    exponents,
+                    verdict: v,
+                };
+                return Ok((r, stats));
+            }
+            Aperiodic::QuasiPeriodic => {
+                let r = ImpactRegime::QuasiPeriodic {
+                    rates,
+                    exponents,
+                    verdict: v,
+                };
+                return Ok((r, stats));
+            }
+            Aperiodic::Transient => verdict = Some(v),
+        }
+        if attempt >= MAX_WINDOWS {
+            return Ok((transient(verdict), stats));
+        }
     }
 }
 
-/// The stable orbit the last pre-impact states repeat on, if any: the
-/// smallest k whose orbit is stable is the attractor; an unstable orbit the
-/// window passed near is not.
-fn stable_orbit(
-    p: &Params,
-    law: &ImpactLaw,
-    pre: &[(f64, State)],
-    opts: &AnalysisOptions,
-) -> Result<Option<Box<ImpactOrbit>>, AnalysisError> {
-    let Some(&(_, last)) = pre.last() else {
-        return Ok(None);
-    };
-    for k in repeats(pre) {
-        match find_impact_orbit(p, law, last, k, opts) {
-            Ok(orbit) if orbit.stable => {
-                return Ok(Some(Box::new(least_period(p, law, orbit, opts))))
-            }
-            // Cancelled, or a return too costly to shoot on: the next k
-            // would cost as much.
-            Err(
-                e @ (AnalysisError::Cancelled | AnalysisError::Sim(SimError::StepBudget { .. })),
-            ) => return Err(e),
-            _ => {}
-        }
-    }
-    Ok(None)
+/// Drops the states before `t0`.
+fn keep_recent(v: &mut Vec<(f64, State)>, t0: f64) {
+    let from = v.iter().position(|s| s.0 >= t0).unwrap_or(v.len());
+    v.drain(..from);
 }
 
 /// `orbit` on its least number of impacts. Shooting on k impacts also
@@ -423,7 +466,7 @@ fn stable_orbit(
 /// closing velocities repeat every d impacts and shooting on d closes on
 /// the same orbit (k/d of its periods make the first's), that is the
 /// orbit.
-fn least_period(
+pub(super) fn least_period(
     p: &Params,
     law: &ImpactLaw,
     orbit: ImpactOrbit,
@@ -446,37 +489,31 @@ fn least_period(
     orbit
 }
 
-/// No orbit closes on the window's impacts and there are no contacts: the
-/// Lyapunov spectrum over one more window, from where it ended, tells chaos
-/// (lambda1 > 0 beyond 3 spreads and 0.01 /s) from a torus (lambda1 and
-/// lambda2 both 0 within 2 spreads, or 5e-3 /s) from motion still settling.
+/// A spectrum run and the verdict on it.
+struct Named {
+    spectrum: LyapunovSpectrum,
+    verdict: AperiodicVerdict,
+}
+
+/// No orbit closes on the last two windows' impacts and there are no
+/// contacts: the Lyapunov spectrum over two windows from where they ended,
+/// and the section points, tell chaos from a torus from motion still
+/// settling ([`aperiodic_verdict`]).
 fn name_aperiodic(
     p: &Params,
     law: &ImpactLaw,
     x: State,
-    rates: ImpactRates,
-    stats: WindowStats,
+    section: &[State],
+    window: f64,
     opts: &AnalysisOptions,
-) -> Result<ImpactRegime, AnalysisError> {
+) -> Result<Named, AnalysisError> {
     let settings = LyapunovSettings {
-        transient: 0.1 * stats.window,
-        time: stats.window,
+        transient: 0.1 * window,
+        time: 2.0 * window,
         rtol: opts.sim_rtol.min(1e-8),
         ..LyapunovSettings::default()
     };
-    let s = spectrum_from(Impacting::new(*p, *law), x, &settings, opts)?;
-    let [l1, l2, ..] = s.exponents.map(|e| e.value());
-    let zero = |l: f64, spread: f64| l.abs() <= (2.0 * spread).max(5e-3);
-    let exponents = Box::new(s);
-    Ok(if l1 > (3.0 * exponents.spread[0]).max(0.01) {
-        ImpactRegime::Chaotic { rates, exponents }
-    } else if zero(l1, exponents.spread[0]) && zero(l2, exponents.spread[1]) {
-        ImpactRegime::QuasiPeriodic { rates, exponents }
-    } else {
-        ImpactRegime::Transient {
-            rates,
-            exponents,
-            until: stats.end,
-        }
-    })
+    let spectrum = spectrum_from(Impacting::new(*p, *law), x, &settings, opts)?;
+    let verdict = aperiodic_verdict(&spectrum, section);
+    Ok(Named { spectrum, verdict })
 }

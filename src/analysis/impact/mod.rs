@@ -8,8 +8,10 @@ pub(super) mod attractor;
 pub(super) mod branch;
 mod branch_switch;
 pub(super) mod orbit;
+pub(super) mod orbit_search;
 
 pub use attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
 pub use branch::continue_impact_orbit;
 pub use branch_switch::{switch_at_doublings, SwitchedBranch};
 pub use orbit::{find_impact_orbit, ImpactOrbit};
+pub use orbit_search::{Approach, MAX_ORBIT_IMPACTS};

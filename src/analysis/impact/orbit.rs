@@ -26,7 +26,7 @@ use crate::sim::effects::variational::phi_of;
 use crate::sim::effects::{ImpactEvent, ImpactLaw, Impacting, Variational};
 use crate::sim::{Event, EventKind, Flow, Mode, Observer, SimConfig, Simulator, Stop, Tolerance};
 
-use super::attractor::MAX_REPEAT;
+use super::orbit_search::MAX_ORBIT_IMPACTS;
 use crate::analysis::orbits::shooting::sort_by_modulus;
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
@@ -54,6 +54,8 @@ pub struct ImpactOrbit {
     /// Whether the body sticks to the belt during the period.
     pub sticks: bool,
     pub iterations: usize,
+    /// The shooting's last residual |P(u) - u|, relative to the state's size.
+    pub residual: f64,
 }
 
 /// Watches one return: impact times and velocities, sticks, contacts, and
@@ -202,7 +204,8 @@ pub(crate) fn watched_return(
     };
     let mut sim = Simulator::new(Variational::wrap(Impacting::new(*p, *law)), x, cfg)?;
     let mut seen = Impacts::new(p.v, law.gap).stopping_at(Some(k));
-    let t_max = 200.0 * p.fast_period() + 10.0;
+    // Long orbits (a hundred impacts, 30 s) get room in proportion.
+    let t_max = (200.0 + 8.0 * k as f64) * p.fast_period() + 10.0;
     sim.advance_to(t_max, &mut seen)?;
     if seen.contact {
         return Err(AnalysisError::NotFound(
@@ -284,10 +287,10 @@ pub fn find_impact_orbit(
 ) -> Result<ImpactOrbit, AnalysisError> {
     p.validate()?;
     law.validate()?;
-    if !(1..=MAX_REPEAT).contains(&k) {
+    if !(1..=MAX_ORBIT_IMPACTS).contains(&k) {
         return Err(AnalysisError::Setting {
             name: "impacts",
-            why: format!("impacts per period must lie in 1..={MAX_REPEAT}"),
+            why: format!("impacts per period must lie in 1..={MAX_ORBIT_IMPACTS}"),
         });
     }
     if start.iter().any(|s| !s.is_finite()) {
@@ -317,7 +320,8 @@ pub fn find_impact_orbit(
                 why: "singular Newton matrix (a multiplier at 1)".into(),
             })?;
         if res.amax() < opts.newton_tol * scale.max(1.0) || delta.amax() < 1e-12 * scale {
-            return Ok(orbit_from(p, law, x, r, dp, k, it + 1));
+            let residual = res.amax() / scale.max(1.0);
+            return Ok(orbit_from(p, x, r, dp, (k, it + 1), residual));
         }
         let damp = (0.5 * scale / delta.amax()).min(1.0);
         for (ui, d) in u.iter_mut().zip(delta.iter()) {
@@ -338,12 +342,11 @@ pub fn find_impact_orbit(
 
 fn orbit_from(
     p: &Params,
-    _law: &ImpactLaw,
     x: State,
     r: Return,
     dp: Matrix3<f64>,
-    k: usize,
-    iterations: usize,
+    (k, iterations): (usize, usize),
+    residual: f64,
 ) -> ImpactOrbit {
     let mut multipliers: Vec<Complex64> = dp.complex_eigenvalues().iter().copied().collect();
     sort_by_modulus(&mut multipliers);
@@ -367,5 +370,6 @@ fn orbit_from(
         delivered_power: delivered,
         sticks: r.seen.sticks > 0,
         iterations,
+        residual,
     }
 }

@@ -392,7 +392,7 @@ fn line_branch(
             return Ok(None);
         };
         let orbit = match impact_regime(&machine.params, &law, opts) {
-            Ok(ImpactRegime::Periodic { orbit }) if orbit.stable => orbit,
+            Ok(ImpactRegime::Periodic { orbit, .. }) if orbit.stable => orbit,
             Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
             _ => continue,
         };

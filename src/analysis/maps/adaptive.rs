@@ -39,6 +39,9 @@ pub struct MapStrategy {
 pub struct MapResult {
     pub cells: Vec<MapCell>,
     pub computed: Vec<bool>,
+    /// The computed cell each cell shows (itself where computed): what a
+    /// later pass over the map (`--starts`) shares with the filled cells.
+    pub source: Vec<usize>,
 }
 
 impl MapResult {
@@ -313,12 +316,14 @@ fn assemble(
     let n = points.len();
     let mut cells = Vec::with_capacity(n);
     let mut computed = Vec::with_capacity(n);
+    let mut source = Vec::with_capacity(n);
     for k in 0..n {
         let (v, mu) = (grid.v_at(k % nv), grid.mu_at(rows.start + k / nv));
         match (&points[k], filled[k]) {
             (Some(pt), _) => {
                 cells.push(pt.0.clone());
                 computed.push(true);
+                source.push(k);
             }
             (None, Some(s)) => {
                 let src = points[s].as_ref().map(|p| &p.0).ok_or_else(|| {
@@ -330,6 +335,7 @@ fn assemble(
                     ..src.clone()
                 });
                 computed.push(false);
+                source.push(s);
             }
             (None, None) => {
                 return Err(AnalysisError::Internal(format!(
@@ -338,7 +344,11 @@ fn assemble(
             }
         }
     }
-    Ok(MapResult { cells, computed })
+    Ok(MapResult {
+        cells,
+        computed,
+        source,
+    })
 }
 
 /// Points of an unrefined block not computed get its nearest corner.

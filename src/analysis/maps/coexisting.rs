@@ -15,7 +15,10 @@ use crate::analysis::{
 };
 
 /// The per-cell study: K starts of seed 1 in the default box, the basins
-/// command's budget.
+/// command's budget, but the first recurrence check after 20 s instead of
+/// 100 s: a start that has settled stops there (the check is as strict
+/// as later ones), most starts of a map settle early, and the starts are
+/// most of a fully named map's cost.
 pub fn cell_basin_spec(starts: usize, impacts: bool) -> BasinSpec {
     BasinSpec {
         starts,
@@ -27,7 +30,7 @@ pub fn cell_basin_spec(starts: usize, impacts: bool) -> BasinSpec {
             SectionKind::Poincare
         },
         budget: SettleBudget {
-            transient: 100.0,
+            transient: 20.0,
             time: 600.0,
             points: 20_000,
         },
@@ -49,10 +52,15 @@ fn short(a: &BasinAttractor) -> String {
 }
 
 /// The cells, those with two or more settled attractors among K starts
-/// turned `coexisting` (the others unchanged).
+/// turned `coexisting` (the others unchanged). With `source` (an adaptive
+/// map's [`MapResult::source`](crate::analysis::MapResult)), only the
+/// computed cells run starts and each filled cell shares its source's
+/// answer, as it shares its class: the blocks left unrefined are those
+/// whose corners agree.
 pub fn coexisting_cells(
     p: &Params,
     cells: Vec<MapCell>,
+    source: Option<&[usize]>,
     starts: usize,
     opts: &AnalysisOptions,
 ) -> Result<Vec<MapCell>, AnalysisError> {
@@ -62,36 +70,64 @@ pub fn coexisting_cells(
         cancel: opts.cancel.quiet(),
         ..opts.clone()
     };
-    cells
-        .into_par_iter()
-        .map(|c| {
-            let m = Machine::new(
-                Params {
-                    v: c.v,
-                    mu: c.mu,
-                    ..*p
-                },
-                opts.impact,
-            );
-            let (report, _) = match basins(&m, &spec, opts) {
-                Ok(r) => r,
-                Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
-                Err(_) => return Ok(c),
-            };
-            let settled: Vec<&BasinAttractor> = report
-                .attractors
-                .iter()
-                .filter(|a| a.class != AttractorClass::Transient)
-                .collect();
-            if settled.len() < 2 {
-                return Ok(c);
+    let own = |k: usize| source.map_or(k, |s| s.get(k).copied().unwrap_or(k));
+    let done: Vec<Option<MapCell>> = cells
+        .par_iter()
+        .enumerate()
+        .map(|(k, c)| {
+            if own(k) != k {
+                return Ok(None);
             }
-            let names: Vec<String> = settled.iter().map(|a| short(a)).collect();
-            Ok(MapCell {
-                regime: Regime::Other,
-                detail: format!("coexisting: {}", names.join(" | ")),
-                ..c
-            })
+            named_cell(p, c, &spec, opts).map(Some)
         })
-        .collect()
+        .collect::<Result<_, _>>()?;
+    Ok(cells
+        .iter()
+        .enumerate()
+        .map(|(k, c)| match &done[own(k)] {
+            Some(d) if own(k) != k => MapCell {
+                v: c.v,
+                mu: c.mu,
+                ..d.clone()
+            },
+            Some(d) => d.clone(),
+            None => c.clone(),
+        })
+        .collect())
+}
+
+/// One cell with its K starts run (see [`coexisting_cells`]).
+fn named_cell(
+    p: &Params,
+    c: &MapCell,
+    spec: &BasinSpec,
+    opts: &AnalysisOptions,
+) -> Result<MapCell, AnalysisError> {
+    let m = Machine::new(
+        Params {
+            v: c.v,
+            mu: c.mu,
+            ..*p
+        },
+        opts.impact,
+    );
+    let (report, _) = match basins(&m, spec, opts) {
+        Ok(r) => r,
+        Err(AnalysisError::Cancelled) => return Err(AnalysisError::Cancelled),
+        Err(_) => return Ok(c.clone()),
+    };
+    let settled: Vec<&BasinAttractor> = report
+        .attractors
+        .iter()
+        .filter(|a| a.class != AttractorClass::Transient)
+        .collect();
+    if settled.len() < 2 {
+        return Ok(c.clone());
+    }
+    let names: Vec<String> = settled.iter().map(|a| short(a)).collect();
+    Ok(MapCell {
+        regime: Regime::Other,
+        detail: format!("coexisting: {}", names.join(" | ")),
+        ..c.clone()
+    })
 }

@@ -49,6 +49,7 @@ mod tests {
             period: None,
             min_y: 0.0,
             stick_fraction: 0.0,
+            evidence: None,
         }
     }
 

@@ -1,14 +1,19 @@
 //! The largest Lyapunov exponent of every cell of a regime map (`map
-//! --lyapunov`): one spectrum per cell from the cell's own start (the body
-//! stuck to the belt at rest), in parallel, so a tile's cells are bit for
-//! bit those of the whole map.
+//! --lyapunov`). Where the classification already knows it, it is taken
+//! from the cell's evidence: 0 for a stable orbit (the direction along the
+//! flow; its multipliers say the rest are negative), the largest real
+//! eigenvalue of an equilibrium, the longer window's value where chaos, a
+//! torus or a transient was measured. Only the other cells (no orbit, no
+//! exponent measured) get a spectrum of their own, from the cell's start
+//! (the body stuck to the belt at rest), in parallel, so a tile's cells
+//! are bit for bit those of the whole map.
 
 use rayon::prelude::*;
 
 use crate::model::Params;
 
 use crate::analysis::{
-    lyapunov_spectrum, AnalysisError, AnalysisOptions, LyapunovSettings, MapCell,
+    lyapunov_spectrum, AnalysisError, AnalysisOptions, LongRun, LyapunovSettings, MapCell,
 };
 
 /// What one cell's exponent is counted with: the map's transient again
@@ -34,6 +39,9 @@ pub fn map_lambda1(
     cells
         .par_iter()
         .map(|c| {
+            if let Some(known) = known_lambda1(c) {
+                return Ok(known);
+            }
             let q = Params {
                 v: c.v,
                 mu: c.mu,
@@ -46,4 +54,17 @@ pub fn map_lambda1(
             }
         })
         .collect()
+}
+
+/// lambda1 from the cell's evidence, where it has one (see the module
+/// docs); `Some(None)`: the exponent has no meaning there (chattering
+/// summed to contact, stuck throughout).
+fn known_lambda1(c: &MapCell) -> Option<Option<f64>> {
+    let e = c.evidence.as_ref()?;
+    match e.class {
+        LongRun::Periodic if e.consistent => Some(Some(0.0)),
+        LongRun::Equilibrium => e.max_real_eigenvalue.map(Some),
+        LongRun::ChatterContact | LongRun::Irregular => Some(None),
+        _ => e.exponents.and_then(|w| w.long.exponents[0]).map(Some),
+    }
 }

@@ -15,5 +15,6 @@ pub use coexisting::{cell_basin_spec, coexisting_cells};
 pub use labels::{fig3_labels_on, FIG3_LABELS};
 pub use map_lyapunov::{map_lambda1, map_lyapunov_settings};
 pub use regime_map::{
-    map_csv, map_header, regime_map, regime_map_rows, MapCell, MapClass, MAX_MAP_CELLS,
+    map_csv, map_header, regime_map, regime_map_rows, MapCell, MapClass, MAP_EVIDENCE_COLUMNS,
+    MAX_MAP_CELLS,
 };

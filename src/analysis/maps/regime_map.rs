@@ -11,7 +11,9 @@ use crate::model::{MapExtent, Params};
 use crate::table::{csv_text, header_line, num, opt, Shown};
 
 use crate::analysis::classify::classify;
-use crate::analysis::{AnalysisError, AnalysisOptions, Classification, Regime};
+use crate::analysis::{
+    AnalysisError, AnalysisOptions, Classification, Evidence, Regime, WindowEstimate,
+};
 
 /// Most cells one map run holds in memory (1024 x 1024, about 200 MB with
 /// the CSV); larger maps are computed as tiles of mu rows and merged.
@@ -66,9 +68,23 @@ struct MapRow {
     /// coexisting, ...), or an impacting orbit's impacts per period; empty
     /// where the regime says it all.
     detail: String,
+    /// The evidence the class rests on ([`Evidence`]), as numbers: empty
+    /// where the classifier measured none.
+    impacts_per_period: Option<usize>,
+    max_multiplier: Option<Shown<f64>>,
+    residual: Option<Shown<f64>>,
+    settle_time: Option<Shown<f64>>,
+    evidence_lambda1: Option<Shown<f64>>,
+    evidence_lambda1_spread: Option<Shown<f64>>,
+    evidence_lambda2: Option<Shown<f64>>,
+    evidence_window: Option<Shown<f64>>,
+    consistent: Option<bool>,
     #[serde(skip_serializing_if = "Option::is_none")]
     computed: Option<bool>,
 }
+
+/// Columns of a map's CSV from `impacts_per_period` to `consistent`.
+pub const MAP_EVIDENCE_COLUMNS: usize = 9;
 
 /// The header line of a brute-force map's CSV (without its newline).
 pub fn map_header() -> String {
@@ -87,9 +103,27 @@ pub fn map_csv(cells: &[MapCell], computed: Option<&[bool]>, header: bool) -> St
         min_y: num(c.min_y),
         stick_fraction: num(c.stick_fraction),
         detail: c.kind(),
+        impacts_per_period: c.evidence.as_ref().and_then(|e| e.impacts_per_period),
+        max_multiplier: c.evidence.as_ref().and_then(|e| opt(e.max_multiplier)),
+        residual: c.evidence.as_ref().and_then(|e| opt(e.residual)),
+        settle_time: c
+            .evidence
+            .as_ref()
+            .and_then(|e| opt(e.approach.map(|a| a.settle_time))),
+        evidence_lambda1: long(c, |w| w.exponents[0]),
+        evidence_lambda1_spread: long(c, |w| Some(w.spread[0])),
+        evidence_lambda2: long(c, |w| w.exponents[1]),
+        evidence_window: long(c, |w| Some(w.time)),
+        consistent: c.evidence.as_ref().map(|e| e.consistent),
         computed: computed.map(|comp| comp.get(k).copied().unwrap_or(true)),
     });
     csv_text(rows, header)
+}
+
+/// A figure of the longer exponent window of a cell's evidence.
+fn long(c: &MapCell, f: impl Fn(&WindowEstimate) -> Option<f64>) -> Option<Shown<f64>> {
+    let w = c.evidence.as_ref()?.exponents?.long;
+    opt(f(&w))
 }
 
 /// One cell of a map.
@@ -104,6 +138,8 @@ pub struct MapCell {
     pub period: Option<f64>,
     pub min_y: f64,
     pub stick_fraction: f64,
+    /// What the class rests on (None for a failed cell).
+    pub evidence: Option<Evidence>,
 }
 
 impl MapCell {
@@ -119,6 +155,7 @@ impl MapCell {
                 period: c.period,
                 min_y: c.min_y,
                 stick_fraction: c.stick_fraction,
+                evidence: c.evidence,
             },
             Err(e) => MapCell {
                 v,
@@ -128,6 +165,7 @@ impl MapCell {
                 period: None,
                 min_y: f64::NAN,
                 stick_fraction: f64::NAN,
+                evidence: None,
             },
         }
     }
@@ -142,12 +180,17 @@ impl MapCell {
                 self.detail.clone()
             }
             Regime::Other => self.class().label(),
-            Regime::Impact1 | Regime::Impact2 | Regime::ImpactMany => self
-                .detail
-                .split(", ")
-                .find(|s| s.ends_with("per period"))
-                .unwrap_or_default()
-                .to_string(),
+            Regime::Impact1 | Regime::Impact2 | Regime::ImpactMany => {
+                match self.evidence.as_ref().and_then(|e| e.impacts_per_period) {
+                    Some(k) => format!("{k} impact{} per period", if k == 1 { "" } else { "s" }),
+                    None => self
+                        .detail
+                        .split(", ")
+                        .find(|s| s.ends_with("per period"))
+                        .unwrap_or_default()
+                        .to_string(),
+                }
+            }
             _ => String::new(),
         }
     }

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::analysis::{self, MapCell, MapClass, Regime};
+use crate::analysis::{self, MapCell, MapClass, Regime, MAP_EVIDENCE_COLUMNS};
 
 use super::tile::{tile_rows, TileInfo, Tiled};
 use super::CliError;
@@ -105,8 +105,22 @@ pub(super) fn check_row(
             _ => return Err(format!("{name} `{s}` is not a finite number")),
         }
     }
-    if adaptive && !matches!(f[7], "true" | "false") {
-        return Err(format!("computed `{}` is not true or false", f[7]));
+    // The evidence: empty or a finite number, `consistent` a boolean.
+    let evidence = &f[7..7 + MAP_EVIDENCE_COLUMNS];
+    for s in &evidence[..MAP_EVIDENCE_COLUMNS - 1] {
+        if !(s.is_empty() || num(s).is_some_and(f64::is_finite)) {
+            return Err(format!("the evidence `{s}` is not a finite number"));
+        }
+    }
+    if !matches!(evidence[MAP_EVIDENCE_COLUMNS - 1], "" | "true" | "false") {
+        return Err(format!(
+            "consistent `{}` is not true or false",
+            evidence[MAP_EVIDENCE_COLUMNS - 1]
+        ));
+    }
+    let c = 7 + MAP_EVIDENCE_COLUMNS;
+    if adaptive && !matches!(f[c], "true" | "false") {
+        return Err(format!("computed `{}` is not true or false", f[c]));
     }
     // lambda1: empty (no exponent there), a number, or -inf (a direction
     // collapsed by sticking).
@@ -143,6 +157,7 @@ fn cell_of(line: &str) -> Option<MapCell> {
         period: f.get(3).and_then(|s| num(s)),
         min_y: num(f.get(4)?)?,
         stick_fraction: num(f.get(5)?)?,
+        evidence: None,
     })
 }
 

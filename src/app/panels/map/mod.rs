@@ -399,8 +399,12 @@ pub fn hover_text(map: Option<&MapPicture>, x: f64, y: f64) -> String {
     } else {
         format!("{} ({}),", class.label(), c.detail)
     };
+    let evidence = c
+        .evidence
+        .as_ref()
+        .map_or(String::new(), |e| format!("\nevidence: {}", e.summary()));
     format!(
-        "{at}: {what} {period}, stick {:.0}%, min y {:.3} m/s; {how}",
+        "{at}: {what} {period}, stick {:.0}%, min y {:.3} m/s; {how}{evidence}",
         100.0 * c.stick_fraction,
         c.min_y
     )

@@ -22,7 +22,8 @@
 //!   orbits' fold, PD, NS and grazing curves in any plane of two
 //!   parameters;
 //! * `maps`: regime maps (plain, adaptive, coexisting), the Fig. 3 labels,
-//!   the map's Lyapunov exponents;
+//!   the map's Lyapunov exponents; `cell_rules`: what a written cell can
+//!   hold (for `map merge`);
 //! * [`studies`]: the Section 5 traces and the Section 6 studies behind
 //!   one `Study` trait (with the stable-equilibrium guard);
 //! * `design`: the design map, its best cell, boundaries and labels, the
@@ -35,6 +36,7 @@
 //! own paths only for `studies`.
 
 mod attractors;
+mod cell_rules;
 mod classify;
 mod continuation;
 mod curves;
@@ -62,6 +64,11 @@ pub use attractors::{
     DiagramColumn, DiagramSpec, Direction, Exponent, LyapunovSettings, LyapunovSpectrum,
     RunningEstimate, SectionCoord, SectionKind, SectionPoint,
 };
+pub use attractors::{
+    section_lyapunov, LyapunovMethod, SectionEstimate, SectionLyapunov, SectionName, MIN_QR_STEPS,
+    MIN_RETURNS, MIN_WINDOW_PERIODS, SECTION_OFFSET,
+};
+pub use cell_rules::{check_cell, CellFault};
 pub use classify::{
     attractor_orbit_for, branch_start, classify, classify_impacting, cycle_regime, impact_class,
     BranchStart,

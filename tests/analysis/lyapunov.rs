@@ -297,3 +297,57 @@ fn exponents_sum_through_impacts() {
         "sum {sum} vs mean tr J {mean} + jumps {jumps}"
     );
 }
+
+/// Stuck throughout (v 0, mu 0.3: the belt at rest, the body held by
+/// static friction): a nudge of the body's velocity is stuck again at
+/// once, so that direction collapses (-inf); a nudge of its position stays
+/// (0); the striker is a damped oscillator on k2 against the held body,
+/// both of its exponents at -c2 / (2 m2) = -1.25 /s in closed form. The
+/// error falls like 1/T, as at the equilibrium: 200 s bound it by 5e-3.
+#[test]
+fn stuck_throughout_collapses_the_body_velocity() {
+    let p = Params::paper(0.0, 0.3);
+    let s = lyapunov_spectrum(
+        &p,
+        &LyapunovSettings::default(),
+        &AnalysisOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(s.exponents[3], Exponent::MinusInfinity, "{:?}", s.exponents);
+    let got = finite(&s.exponents);
+    assert_eq!(got.len(), 3, "{:?}", s.exponents);
+    let striker = -p.c2 / (2.0 * p.m2);
+    assert!(got[0].abs() < 5e-3, "the held position: {got:?}");
+    for g in &got[1..] {
+        assert!((g - striker).abs() < 5e-3, "{got:?} vs {striker}");
+    }
+}
+
+/// A count shorter than 10 periods of the fastest mode is refused naming
+/// the time (0.01 s read +177.6 /s with a "spread" of 0 from its one
+/// estimate); at the bound itself the count runs and its spread is taken
+/// over at least two estimates (nonzero where the estimate moves).
+#[test]
+fn too_short_a_count_is_refused() {
+    let p = Params::paper(1.0, 0.3);
+    let opts = AnalysisOptions::default();
+    let short = LyapunovSettings {
+        transient: 0.0,
+        time: 0.01,
+        ..LyapunovSettings::default()
+    };
+    let e = lyapunov_spectrum(&p, &short, &opts)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("time") && e.contains("fastest mode"), "{e}");
+    let least = LyapunovSettings::min_time(&p);
+    assert!((least - 10.0 * p.fast_period()).abs() < 1e-12);
+    let just = LyapunovSettings {
+        transient: 0.0,
+        time: least,
+        ..LyapunovSettings::default()
+    };
+    let s = lyapunov_spectrum(&p, &just, &opts).unwrap();
+    assert!(s.running.len() >= 8, "{}", s.running.len());
+    assert!(s.spread[0] > 0.0, "{:?}", s.spread);
+}

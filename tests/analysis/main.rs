@@ -19,6 +19,7 @@ mod map_warm_coexisting;
 mod optimize;
 mod orbits;
 mod regimes;
+mod section_lyapunov;
 mod settle_envelope;
 mod studies_effects;
 mod studies_model;

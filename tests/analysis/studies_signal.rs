@@ -257,6 +257,31 @@ fn modulation_of_a_known_am_signal() {
     assert!(e.iter().all(|v| (v - 1.0).abs() < 1e-9));
 }
 
+/// Two tones, 6 Hz and 14 Hz at 0.3 of its amplitude: the envelope beats
+/// at their difference, 8 Hz (|1 + 0.3 e^{i 2 pi 8 t}|), above the 6 Hz
+/// carrier. The one-period average leaves 0.3 |sinc(pi 8/6)| = 6 % of it,
+/// a depth above the 2 % floor, but a line above the carrier is no
+/// modulation (a modulation's sidebands sit at f_c +- f_m < 2 f_c): no
+/// modulation frequency, the ripple's 8 Hz reported as such.
+#[test]
+fn an_envelope_line_above_the_carrier_is_no_modulation() {
+    let dt = 1e-3;
+    let x = sampled(20_000, dt, |t| {
+        (TAU * 6.0 * t).cos() + 0.3 * (TAU * 14.0 * t).cos()
+    });
+    let r = modulation(&x, dt, 0.02);
+    assert!(r.depth > 0.02, "{}", r.depth);
+    assert!(
+        (r.carrier_hz.unwrap() - 6.0).abs() < 0.05,
+        "{:?}",
+        r.carrier_hz
+    );
+    assert_eq!(r.mod_freq_hz, None);
+    let res = 1.0 / (0.8 * 20.0);
+    let ripple = r.ripple_hz.unwrap();
+    assert!((ripple - 8.0).abs() < 0.5 * res, "{ripple}");
+}
+
 /// The linear modes solve (K - w^2 M) u = 0, are M-orthogonal, and at the
 /// paper's parameters the first is in phase, the second anti-phase.
 #[test]

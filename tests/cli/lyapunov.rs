@@ -57,3 +57,81 @@ fn too_few_impacts_says_so() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("impacts"), "{err}");
 }
+
+/// Stuck throughout (v 0, mu 0.3): the body's velocity direction collapses
+/// ("-inf", last), its position is neutral (0), and the striker's pair sits
+/// at -c2 / (2 m2) = -1.25 /s; the JSON keeps them as numbers and "-inf".
+#[test]
+fn stuck_throughout_has_a_collapsed_direction() {
+    let (code, out, err) = run(&["lyapunov", "--v", "0", "--mu", "0.3", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let e = v["exponents"].as_array().unwrap();
+    assert_eq!(e[3], "-inf", "{e:?}");
+    let l: Vec<f64> = e[..3].iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!(l[0].abs() < 5e-3, "{l:?}");
+    assert!(l[1..].iter().all(|x| (x + 1.25).abs() < 5e-3), "{l:?}");
+}
+
+/// A count too short to give an exponent (0.01 s, under 10 periods of the
+/// fastest mode) is refused naming --time, before any work, with either
+/// method; so is a section count with too few returns.
+#[test]
+fn too_short_a_count_is_refused_naming_time() {
+    for method in ["flow", "section"] {
+        let (code, out, err) = run(&[
+            "lyapunov",
+            "--time",
+            "0.01",
+            "--transient",
+            "0",
+            "--method",
+            method,
+        ]);
+        assert_eq!(code, 2, "{method}: {out} {err}");
+        assert!(
+            err.contains("--time") && err.contains("fastest mode"),
+            "{err}"
+        );
+        assert!(out.is_empty(), "{out}");
+    }
+}
+
+/// `--method section` at the period-1 impacting orbit of v 1.5, mu 0.4:
+/// the JSON carries the estimate, its spread and window as numbers, and the
+/// estimate is ln|rho_max| / T of the multipliers `classify` shoots, within
+/// the spread.
+#[test]
+fn section_method_json_matches_the_shot_multipliers() {
+    let at = [
+        "--v",
+        "1.5",
+        "--mu",
+        "0.4",
+        "--impact-gap",
+        "0.03",
+        "--json",
+    ];
+    let json = |cmd: &[&str]| -> serde_json::Value {
+        let (code, out, err) = run(&[cmd, &at[..]].concat());
+        assert_eq!(code, 0, "{cmd:?}: {err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let s = json(&["lyapunov", "--method", "section", "--time", "1000"]);
+    assert_eq!(s["method"], "section", "{s}");
+    assert_eq!(s["section"], "impact", "{s}");
+    let (l, spread, time) = (
+        s["largest"].as_f64().unwrap(),
+        s["spread"].as_f64().unwrap(),
+        s["time"].as_f64().unwrap(),
+    );
+    assert!(
+        s["returns"].as_u64().unwrap() > 1000 && time >= 1000.0,
+        "{s}"
+    );
+    let c = json(&["classify"]);
+    let rho = c["multipliers"][0].as_array().unwrap();
+    let (re, im) = (rho[0].as_f64().unwrap(), rho[1].as_f64().unwrap());
+    let want = re.hypot(im).ln() / c["period"].as_f64().unwrap();
+    assert!((l - want).abs() <= spread, "{l} +- {spread} vs {want}");
+}

@@ -196,3 +196,64 @@ fn bad_map_input_exits_with_2() {
         assert!(!err.is_empty());
     }
 }
+
+/// `map merge` refuses a cell that no run writes, naming the file and the
+/// line: a III cell without a period (III is a stick-slip cycle, written
+/// with its period), a stick fraction of 1.5 (a fraction of the time), an
+/// I cell with a min y above its v (y = x1' + v, and a bounded x1 has
+/// x1' <= 0 somewhere). The tile as written merges.
+#[test]
+fn merge_refuses_cells_no_run_writes() {
+    let d = tmp("cells");
+    let tile = d.join("t.csv");
+    let (code, err) = run(&[
+        "map",
+        "--v",
+        "0.2:2.8:6",
+        "--mu",
+        "0.05:0.95:4",
+        "--tile",
+        "1/1",
+        "--out",
+        s(&tile),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&tile).unwrap();
+    let merged = d.join("merged.csv");
+    let (code, err) = run(&["map", "merge", s(&tile), "--out", s(&merged)]);
+    assert_eq!(code, 0, "the tile as written: {err}");
+    let lines: Vec<&str> = text.lines().collect();
+    // Lines 3.. are cells: v,mu,regime,period,min_y,stick_fraction,detail.
+    let find = |regime: &str| {
+        (2..lines.len())
+            .find(|&i| lines[i].split(',').nth(2) == Some(regime))
+            .unwrap_or_else(|| panic!("no {regime} cell in {text}"))
+    };
+    let edit = |i: usize, col: usize, value: &str| {
+        let mut f: Vec<String> = lines[i].split(',').map(String::from).collect();
+        f[col] = value.to_string();
+        let mut out: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+        out[i] = f.join(",");
+        (out.join("\n") + "\n", i + 1)
+    };
+    let (iii, rest) = (find("III"), find("I"));
+    let v_of_rest: f64 = lines[rest].split(',').next().unwrap().parse().unwrap();
+    for (name, (bad, line), says) in [
+        ("no period", edit(iii, 3, ""), "without a period"),
+        ("stick 1.5", edit(iii, 5, "1.5"), "stick fraction 1.5"),
+        (
+            "min y above v",
+            edit(rest, 4, &format!("{}", v_of_rest + 1.0)),
+            "above the belt speed",
+        ),
+    ] {
+        let path = d.join("bad.csv");
+        std::fs::write(&path, bad).unwrap();
+        let (code, err) = run(&["map", "merge", s(&path), "--out", s(&merged)]);
+        assert_eq!(code, 2, "{name}: {err}");
+        assert!(err.contains(s(&path)), "{name}: names the file: {err}");
+        assert!(err.contains(&format!("line {line}")), "{name}: {err}");
+        assert!(err.contains(says), "{name}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -336,3 +336,84 @@ fn studies_take_the_impact_flags() {
     let l = json(&["study", "lobes"]);
     assert_eq!(l["period"], "period-1", "{l}");
 }
+
+/// Where the motion is periodic, the impact rate is impacts per period over
+/// the period (not the count over the window, which holds a whole number
+/// of impacts but not of periods): at v 1.5, mu 0.4, gap 30 mm the rate
+/// times the period is the one impact per period to rounding, and the rate
+/// is 1 / (classify's shot period) to the 1e-5 s the two periods agree to.
+#[test]
+fn impact_rate_is_impacts_per_period_over_the_period() {
+    let at = [
+        "--v",
+        "1.5",
+        "--mu",
+        "0.4",
+        "--impact-gap",
+        "0.03",
+        "--json",
+    ];
+    let json = |cmd: &[&str]| -> serde_json::Value {
+        let (code, out, err) = run(&[cmd, &at[..]].concat());
+        assert_eq!(code, 0, "{cmd:?}: {err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let s = json(&["study", "spectrum"]);
+    let (rate, period, k) = (
+        s["impacts_per_second"].as_f64().unwrap(),
+        s["period_s"].as_f64().unwrap(),
+        s["impacts_per_period"].as_f64().unwrap(),
+    );
+    assert_eq!(k, 1.0, "{s}");
+    assert!(
+        (rate * period - k).abs() < 1e-12,
+        "{rate} /s x {period} s vs {k}: {s}"
+    );
+    let c = json(&["classify"]);
+    let shot = c["period"].as_f64().unwrap();
+    assert!(
+        (rate - 1.0 / shot).abs() < 1e-5 / shot.powi(2),
+        "{rate} vs 1/{shot}"
+    );
+}
+
+/// `study modulation` at v 0.5, mu 0.5, beta 0.3, gamma 6 (a 3.47 Hz
+/// carrier): a window shorter than 10 carrier periods is refused naming
+/// --window, before the run where even the fastest mode does not fit
+/// (0.1 s) and after it otherwise (0.5 s and 1 s, which read a 6.15 Hz
+/// and a 3.25 Hz carrier, or depths of 4-5 % at a modulation frequency
+/// above the carrier); a --span beyond the window is refused naming
+/// --span; the default 20 s window reads the carrier and no modulation.
+#[test]
+fn modulation_refuses_windows_too_short_for_the_carrier() {
+    let at = [
+        "study",
+        "modulation",
+        "--v",
+        "0.5",
+        "--mu",
+        "0.5",
+        "--beta",
+        "0.3",
+        "--gamma",
+        "6",
+        "--json",
+    ];
+    for (extra, flag) in [
+        (&["--window", "0.1"][..], "--window"),
+        (&["--window", "0.5"], "--window"),
+        (&["--window", "1"], "--window"),
+        (&["--span", "1e308"], "--span"),
+        (&["--window", "5", "--span", "6"], "--span"),
+    ] {
+        let (code, out, err) = run(&[&at[..], extra].concat());
+        assert_eq!(code, 2, "{extra:?}: {out} {err}");
+        assert!(err.contains(flag), "{extra:?}: {err}");
+    }
+    let (code, out, err) = run(&at);
+    assert_eq!(code, 0, "{err}");
+    let r: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let carrier = r["carrier_hz"].as_f64().unwrap();
+    assert!((carrier - 3.47).abs() < 0.01, "{r}");
+    assert!(r["mod_freq_hz"].is_null(), "{r}");
+}

@@ -16,14 +16,24 @@
 //! Entering stick, the saltation matrix annihilates the x1' perturbation
 //! and the stick field holds it at zero: the tangent map loses rank, so one
 //! exponent is -inf. It is reported as [`Exponent::MinusInfinity`], not as a
-//! large negative number. A summed chattering sequence or a contact entered
+//! large negative number. A motion already stuck when the count starts (or
+//! stuck throughout, as at v = 0) enters stick through no saltation matrix,
+//! and the stick field's Jacobian merely holds an x1' offset still (its x1'
+//! row and column are zero), which would read as an exponent of 0. So at
+//! every QR step taken in stick the frame's x1' components are projected
+//! out (P = I - e2 e2^T, what the entry's saltation matrix does: a stuck
+//! body nudged off the belt's speed is stuck again at once), and a start in
+//! stick puts x1' last in the frame, where QR finds the collapsed direction.
+//!
+//! A count shorter than [`MIN_WINDOW_PERIODS`] periods of the fastest mode
+//! is refused: see [`LyapunovSettings::validate_at`]. A summed chattering sequence or a contact entered
 //! off a guard's zero has no regular saltation matrix; a run that passes
 //! one is refused with the reason.
 
 use nalgebra::Matrix4;
 use serde::{Serialize, Serializer};
 
-use crate::model::Params;
+use crate::model::{Mode, Params};
 use crate::sim::effects::variational::{phi_of, set_phi};
 use crate::sim::effects::{BodyStriker, Impacting, Linearised, Variational};
 use crate::sim::{default_initial_state, Event, Observer, SimConfig, Simulator, Tolerance};
@@ -34,6 +44,21 @@ use super::super::{AnalysisError, AnalysisOptions};
 /// the paper's point takes about 300 per simulated second, so this is
 /// hours of its motion, and a few seconds of work.
 pub const SPECTRUM_STEPS: u64 = 1_000_000;
+
+/// Periods of the fastest mode ([`Params::fast_period`]) a counted window
+/// must hold. Within one period a tangent vector turns through the mode's
+/// phase plane and its norm swings by the plane's aspect ratio kappa, so a
+/// count of T seconds carries an error of up to ln(kappa) / T that only
+/// whole periods average down (a count of 0.01 s reads that swing, +177 /s
+/// at the paper's point, as an exponent). Ten periods put that error at a
+/// tenth of ln(kappa) per period, and leave the last quarter of the count,
+/// over which the spread is taken, 2.5 periods: enough for the spread to
+/// show the swing rather than one phase of it.
+pub const MIN_WINDOW_PERIODS: f64 = 10.0;
+
+/// QR steps the counted window must hold, so that its last quarter (the
+/// spread's) holds at least two estimates: one estimate has no spread.
+pub const MIN_QR_STEPS: f64 = 8.0;
 
 /// One Lyapunov exponent (1/s).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -122,6 +147,59 @@ impl LyapunovSettings {
         }
         Ok(())
     }
+
+    /// The shortest count that gives an exponent at `p` (s):
+    /// [`MIN_WINDOW_PERIODS`] periods of its fastest mode.
+    pub fn min_time(p: &Params) -> f64 {
+        MIN_WINDOW_PERIODS * p.fast_period()
+    }
+
+    /// [`LyapunovSettings::validate`], and a window long enough at `p` to
+    /// give an exponent and a spread (see [`MIN_WINDOW_PERIODS`],
+    /// [`MIN_QR_STEPS`]).
+    pub fn validate_at(&self, p: &Params) -> Result<(), AnalysisError> {
+        self.validate()?;
+        let least = Self::min_time(p);
+        if self.time < least {
+            return Err(AnalysisError::Setting {
+                name: "time",
+                why: format!(
+                    "{} s is shorter than {MIN_WINDOW_PERIODS} periods of the fastest mode \
+                     ({MIN_WINDOW_PERIODS} x {:.4} s = {least:.3} s): a shorter count reads the \
+                     swing of the tangent vectors within a period as an exponent, and has no spread",
+                    self.time,
+                    p.fast_period()
+                ),
+            });
+        }
+        if self.time / self.renormalise < MIN_QR_STEPS {
+            return Err(AnalysisError::Setting {
+                name: "renormalise",
+                why: format!(
+                    "the count must hold at least {MIN_QR_STEPS} QR steps, so that its last \
+                     quarter has a spread"
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// Refuses a run that `impacts` stopped before the shortest count at
+    /// `p` ([`LyapunovSettings::min_time`]): `counted` seconds counted.
+    pub(crate) fn check_counted(&self, p: &Params, counted: f64) -> Result<(), AnalysisError> {
+        let least = Self::min_time(p);
+        match self.impacts {
+            Some(n) if counted < least => Err(AnalysisError::Setting {
+                name: "impacts",
+                why: format!(
+                    "{n} impacts came within {counted} s, shorter than the {least:.3} s \
+                     ({MIN_WINDOW_PERIODS} periods of the fastest mode) an exponent needs: \
+                     ask for more impacts"
+                ),
+            }),
+            _ => Ok(()),
+        }
+    }
 }
 
 /// The running estimate of the spectrum at one time.
@@ -182,12 +260,14 @@ pub fn lyapunov_spectrum(
     opts: &AnalysisOptions,
 ) -> Result<LyapunovSpectrum, AnalysisError> {
     p.validate()?;
-    settings.validate()?;
+    settings.validate_at(p)?;
     let x0 = default_initial_state(p.v);
-    match opts.impact {
+    let s = match opts.impact {
         Some(law) => spectrum_from(Impacting::new(*p, law), x0, settings, opts),
         None => spectrum_from(BodyStriker::new(*p), x0, settings, opts),
-    }
+    }?;
+    settings.check_counted(p, s.time)?;
+    Ok(s)
 }
 
 /// The spectrum of the layers `inner` from the mechanical state `x0`
@@ -206,7 +286,20 @@ pub(crate) fn spectrum_from<F: Linearised>(
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(Variational::wrap(inner), x0, cfg)?;
-    let mut q = Matrix4::<f64>::identity();
+    // A start in stick: x1' last, where QR finds it collapsed (see the docs).
+    // Columns e1, e3, e4, e2.
+    #[rustfmt::skip]
+    let stuck_frame = Matrix4::new(
+        1.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 1.0,
+        0.0, 1.0, 0.0, 0.0,
+        0.0, 0.0, 1.0, 0.0,
+    );
+    let mut q = if sim.mode() == Mode::Stick {
+        stuck_frame
+    } else {
+        Matrix4::<f64>::identity()
+    };
     // The transient: turn the frame, count nothing.
     let steps = |span: f64| (span / s.renormalise).ceil().max(1.0) as u64;
     let warm = steps(s.transient);
@@ -266,12 +359,17 @@ pub(crate) fn spectrum_from<F: Linearised>(
 
 /// One Benettin step: the tangent frame Phi Q re-orthonormalised by QR,
 /// written back into the simulator; returns the new frame and ln|R_ii|
-/// (None for a collapsed direction).
+/// (None for a collapsed direction). In stick the frame's x1' components
+/// are projected out first (see the module docs).
 fn reframe<F: Linearised>(
     sim: &mut Simulator<Variational<F>, 20>,
     q: &Matrix4<f64>,
 ) -> Result<(Matrix4<f64>, [Option<f64>; 4]), AnalysisError> {
-    let m = phi_of(sim.full_state()) * q;
+    let mut phi = phi_of(sim.full_state());
+    if sim.mode() == Mode::Stick {
+        phi.row_mut(1).fill(0.0);
+    }
+    let m = phi * q;
     if m.iter().any(|v| !v.is_finite()) {
         return Err(AnalysisError::NotFound(format!(
             "no Lyapunov exponents: the motion passes a jump without a saltation matrix \

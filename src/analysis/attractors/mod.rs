@@ -1,4 +1,5 @@
-//! What the long-run motion is: its Lyapunov spectrum, and how it changes
+//! What the long-run motion is: its Lyapunov spectrum (and lambda1 again
+//! from a section's return map), and how it changes
 //! along a parameter (bifurcation diagrams with attractor following).
 
 mod basin_tile;
@@ -6,6 +7,7 @@ mod basins;
 mod diagram;
 mod lyapunov;
 mod section_coord;
+mod section_lyapunov;
 mod settle;
 mod start_box;
 
@@ -20,9 +22,14 @@ pub use diagram::{
 };
 pub(crate) use lyapunov::spectrum_from;
 pub use lyapunov::{
-    lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate,
+    lyapunov_spectrum, Exponent, LyapunovSettings, LyapunovSpectrum, RunningEstimate, MIN_QR_STEPS,
+    MIN_WINDOW_PERIODS,
 };
 pub use section_coord::SectionCoord;
+pub use section_lyapunov::{
+    section_lyapunov, LyapunovMethod, SectionEstimate, SectionLyapunov, SectionName, MIN_RETURNS,
+    OFFSET as SECTION_OFFSET,
+};
 pub use settle::{
     recurrence, settle_start, SettleBudget, Settled, StartOutcome, MAX_PERIOD, RECUR_TOL,
 };

@@ -66,7 +66,9 @@ pub struct SpectrumResult {
     pub section_returns: Option<usize>,
     /// Impacts per period (None: not periodic, or no impacts asked for).
     pub impacts_per_period: Option<usize>,
-    /// Impacts per second over the window (None: no impacts asked for).
+    /// Impacts per second (None: no impacts asked for): impacts per period
+    /// over the period where the motion is periodic, else the count over
+    /// the window (see [`impact_rate`]).
     pub impacts_per_second: Option<f64>,
     /// Distinct section points among those recorded.
     pub distinct_section_points: usize,
@@ -179,6 +181,18 @@ pub fn motion_period(
     })
 }
 
+/// Impacts per second: k / T of a periodic motion (k impacts per period
+/// T), else `count` impacts over the `window`. Why not the count alone: a
+/// window holds a whole number of impacts but not of periods, so it is off
+/// by up to one impact per window (33 in 20 s, 1.65 /s, beside a period of
+/// 0.62415 s with one impact, 1.602 /s).
+pub fn impact_rate(motion: Option<&MotionPeriod>, count: usize, window: f64) -> f64 {
+    match motion {
+        Some(m) if m.seconds > 0.0 => m.impacts as f64 / m.seconds,
+        _ => count as f64 / window,
+    }
+}
+
 /// The spectrum study at `p`, from the machine's start, with the impacts
 /// of `o.run` if any.
 pub fn spectrum(p: &Params, o: &SpectrumOptions) -> Result<SpectrumResult, AnalysisError> {
@@ -226,7 +240,7 @@ pub fn spectrum(p: &Params, o: &SpectrumOptions) -> Result<SpectrumResult, Analy
         impacts_per_second: o
             .run
             .impact
-            .map(|_| trace.impact_times.len() as f64 / o.run.window),
+            .map(|_| impact_rate(motion.as_ref(), trace.impact_times.len(), o.run.window)),
         distinct_section_points: distinct(&pts, tol),
         section_points: pts.len(),
         note,

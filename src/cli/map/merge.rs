@@ -72,12 +72,15 @@ fn read_tile<T: Tiled>(path: &Path) -> Result<Tile<T>, CliError> {
 }
 
 /// Checks one data line: the grid point it should hold, a known regime,
-/// a positive period or none, finite figures (NaN only in a failed cell).
+/// a positive period or none, finite figures (NaN only in a failed cell),
+/// and figures a run can write ([`analysis::check_cell`]; `v_max` the
+/// map's largest belt speed, which bounds a filled cell's min y).
 pub(super) fn check_row(
     line: &str,
     (v, mu): (f64, f64),
     cols: usize,
     (adaptive, lyapunov): (bool, bool),
+    v_max: f64,
 ) -> Result<(), String> {
     let f: Vec<&str> = line.split(',').collect();
     if f.len() != cols {
@@ -91,9 +94,9 @@ pub(super) fn check_row(
             f[0], f[1]
         ));
     }
-    if Regime::parse(f[2]).is_none() {
+    let Some(regime) = Regime::parse(f[2]) else {
         return Err(format!("unknown regime `{}`", f[2]));
-    }
+    };
     if !f[3].is_empty() && !num(f[3]).is_some_and(|p| p.is_finite() && p > 0.0) {
         return Err(format!("the period `{}` is not a positive number", f[3]));
     }
@@ -108,6 +111,19 @@ pub(super) fn check_row(
     if adaptive && !matches!(f[7], "true" | "false") {
         return Err(format!("computed `{}` is not true or false", f[7]));
     }
+    let cell = MapCell {
+        v,
+        mu,
+        regime,
+        detail: f[6].to_string(),
+        period: num(f[3]),
+        min_y: num(f[4]).unwrap_or(f64::NAN),
+        stick_fraction: num(f[5]).unwrap_or(f64::NAN),
+    };
+    // A cell an adaptive map filled carries its corner's figures.
+    let filled = adaptive && f[7] == "false";
+    analysis::check_cell(&cell, if filled { v_max } else { v })
+        .map_err(|fault| format!("`{line}`: {fault}"))?;
     // lambda1: empty (no exponent there), a number, or -inf (a direction
     // collapsed by sticking).
     if lyapunov {

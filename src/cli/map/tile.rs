@@ -112,7 +112,8 @@ impl Tiled for TileInfo {
         let nv = self.v.2;
         let at = (grid.v_at(index % nv), grid.mu_at(index / nv));
         let cols = self.header().split(',').count();
-        super::merge::check_row(line, at, cols, (self.method == "adaptive", self.lyapunov))
+        let flags = (self.method == "adaptive", self.lyapunov);
+        super::merge::check_row(line, at, cols, flags, self.v.0.max(self.v.1))
     }
 
     fn difference(&self, other: &TileInfo) -> String {

@@ -26,9 +26,10 @@ pub struct ModulationArgs {
     /// Below this depth the motion counts as unmodulated.
     #[arg(long, default_value_t = 0.02, allow_hyphen_values = true)]
     pub min_depth: f64,
-    /// Seconds of motion drawn in the PNG.
-    #[arg(long, default_value_t = 6.0, allow_hyphen_values = true)]
-    pub span: f64,
+    /// Seconds of motion drawn in the PNG, at most the recorded window
+    /// [default: 6, or the window if shorter].
+    #[arg(long, allow_hyphen_values = true)]
+    pub span: Option<f64>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -71,12 +72,15 @@ pub fn run(a: &ModulationArgs) -> Result<(), CliError> {
             a.min_depth
         )));
     }
-    positive("--span", a.span)?;
     let png = single_point_png(&a.output, pts.is_sweep())?;
     let o = ModulationOptions {
         run: a.run.spec(ModulationOptions::default().run.window)?,
         min_depth: a.min_depth,
     };
+    let span = drawn_span(a.span, o.run.window)?;
+    for p in &pts.params {
+        o.validate_at(p).map_err(CliError::from)?;
+    }
     let results = collect(
         &pts.params,
         sweep("modulation", &pts.params, |p| Modulation::run(p, &o)),
@@ -84,9 +88,41 @@ pub fn run(a: &ModulationArgs) -> Result<(), CliError> {
         ModulationResult::unanswered,
     )?;
     if let Some(png) = png {
-        write_whole(png, |path| Ok(draw(path, &results[0], a.span)?))?;
+        write_whole(png, |path| Ok(draw(path, &results[0], span)?))?;
     }
     emit(&results, ModulationRow::from, pts.is_sweep(), &a.output)?;
     let r = &results[0];
     single_failure(pts.is_sweep(), r.depth.is_none(), &r.note)
 }
+
+/// The PNG's span: `--span` if given (positive, and no longer than the
+/// recorded window, which is all there is to draw), else 6 s or the window
+/// if shorter.
+fn drawn_span(span: Option<f64>, window: f64) -> Result<f64, CliError> {
+    match span {
+        None => Ok(DEFAULT_SPAN.min(window)),
+        Some(s) => {
+            positive("--span", s)?;
+            if s > window {
+                return Err(CliError::Usage(format!(
+                    "--span {} s is longer than the recorded window ({window} s, --window): \
+                     the figure draws at most the window",
+                    seconds(s)
+                )));
+            }
+            Ok(s)
+        }
+    }
+}
+
+/// A duration as the user would write it (1e308, not 309 digits).
+fn seconds(s: f64) -> String {
+    if s.abs() >= 1e6 {
+        format!("{s:e}")
+    } else {
+        format!("{s}")
+    }
+}
+
+/// Seconds drawn without `--span`.
+const DEFAULT_SPAN: f64 = 6.0;

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Regenerates every picture README.md shows from the current build, then
-# checks that each one was written by this run (a picture the README
-# gains without a line here fails the script). Run it whenever the window
-# (or a figure) changes, and look at the pictures before committing them.
+# Regenerates every picture README.md and docs/*.md show from the current
+# build, then checks that each one was written by this run (a picture the
+# README or a docs page gains without a line here fails the script). Run it
+# whenever the window (or a figure) changes, and look at the pictures
+# before committing them. (The text of the docs, the commands' output, is
+# scripts/gen-docs.sh's.)
 #
 #   bash scripts/readme-pictures.sh            # all of them
 #   SKIP_BENCH=1 bash scripts/readme-pictures.sh   # not the work-precision plot (~70 s run,
@@ -23,9 +25,18 @@ bin=target/release/stickslip
 
 # The window (the README's screenshot): the default scene, as documented.
 "$bin" render --scene default --t 6 --size 1280x800 --out "$out/screenshot.png"
+# The README's tour: after a click on the map at (0.6, 0.6), the scene of
+# that point; impacts on, the impact-regime scene (it waits for the whole
+# impacting map: minutes on 2 cores); the orbit diagram along mu.
+"$bin" render --scene point-iii --t 6 --size 1280x800 --out "$out/tour-click.png"
+"$bin" render --scene impact-regime --t 6 --size 1280x800 --out "$out/tour-impacts.png"
+"$bin" diagram --param mu --range 0.25:0.6:141 --v 1.5 --impact-gap 0.03 \
+    --restitution 0.5 --section impact --points 32 --follow \
+    --out "$stamp.csv" --png "$out/tour-diagram.png"
+rm -f "$stamp.csv"
 # The paper's figures 3 to 17 (fig3.png is also `stickslip curves --png`).
 "$bin" figures --out "$out"
-# The design map over (gap, gamma) of the gamma 0.7 claim (README).
+# The design map over (gap, gamma) of the gamma 0.7 claim (docs/design.md).
 "$bin" design --x gap 0.005:0.12:24 --y gamma 0.3:1.2:37 --v 1.5 --mu 0.3 \
     --impact-gap 0.03 --restitution 0.5 --transient 100 \
     --out "$stamp.csv" --png "$out/design-gamma-gap.png"
@@ -37,11 +48,12 @@ if [ "${SKIP_BENCH:-0}" != 1 ]; then
     cargo bench --bench work_precision --features peers
 fi
 
-# Every picture the README shows must be new.
+# Every picture the README and the docs show must be new (the docs link
+# them as ../assets/figures/...; fig4.png to fig17.png come from `figures`).
 status=0
-for f in $(grep -o 'assets/figures/[A-Za-z0-9_.-]*\.png' README.md | sort -u); do
+for f in $(grep -ho 'assets/figures/[A-Za-z0-9_.-]*\.png' README.md docs/*.md | sort -u); do
     if [ ! -f "$f" ]; then
-        echo "readme-pictures: $f is shown in README.md but does not exist" >&2
+        echo "readme-pictures: $f is shown in README.md or docs/ but does not exist" >&2
         status=1
     elif [ ! "$f" -nt "$stamp" ]; then
         if [ "$f" = "$out/work_precision.png" ] && [ "${SKIP_BENCH:-0}" = 1 ]; then

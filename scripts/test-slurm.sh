@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The cluster path, tested for real: a one-node Slurm on this machine runs
-# the array scripts as the README shows them (scripts/map_array.slurm,
+# the array scripts as docs/cluster.md shows them (scripts/map_array.slurm,
 # design_array.slurm, and attractors_array.slurm for JOB=basins, diagram
 # and map), 4 tiles each and the merge as a dependent job
 # (--dependency=afterok); each merged output must equal the single-process

@@ -17,8 +17,14 @@ use crate::scene::Scene;
 
 #[derive(Debug, Subcommand)]
 pub enum AppCommand {
-    /// Render the whole window (panels and mechanism) to a PNG, off screen;
-    /// with --frames, an animation (PNG sequence and/or GIF).
+    /// Render the window to a PNG off screen, or an animation with --frames.
+    ///
+    /// The whole window (panels and mechanism) of --scene after --t
+    /// simulated seconds, drawn by the same frame code as the window, at
+    /// --size WxH. With --frames N: N frames of the running window into the
+    /// folder --out (frame_00000.png, ...), frame k at --t + k * speed / F
+    /// seconds (F = --fps, speed the scene's playback speed); --gif also
+    /// or instead writes them as a looping GIF. More: docs/window.md.
     Render(RenderArgs),
 }
 

@@ -17,30 +17,58 @@ use super::{parse_range, CliError, ImpactArgs, ParamArgs, Range, ShapeArgs};
 #[derive(Debug, Subcommand)]
 pub enum AnalysisCommand {
     /// The slipping equilibrium, its eigenvalues and stability.
+    ///
+    /// The equilibrium the body rests at while it slips on the belt, the
+    /// eigenvalues of its Jacobian as [re, im] pairs, and whether it is
+    /// stable. More: docs/map.md.
     Equilibrium {
         #[command(flatten)]
         params: ParamArgs,
+        /// Print the equilibrium as JSON.
         #[arg(long)]
         json: bool,
     },
-    /// The Hopf curve mu_H(v): CSV columns v,mu_h,freq_hz,criticality.
+    /// The Hopf curve mu_H(v) over a range of belt speeds.
+    ///
+    /// CSV columns v,mu_h,freq_hz,criticality: at each belt speed the
+    /// friction coefficient where the equilibrium loses stability, the
+    /// Hopf frequency, and whether the Hopf bifurcation is super- or
+    /// subcritical. More: docs/map.md.
     Hopf {
         /// Belt speeds A:B:N.
         #[arg(long, value_parser = parse_range)]
         v: Range,
+        /// Also write the CSV to this file.
         #[arg(long, value_parser = super::output::output_file)]
         out: Option<PathBuf>,
+        /// Print the rows as JSON.
         #[arg(long)]
         json: bool,
         #[command(flatten)]
         shape: ShapeArgs,
     },
-    /// The attracting periodic orbit by shooting: period, multipliers, regime.
-    /// With --continue PARAM --range A:B, the attracting orbit (impacting
-    /// with --impact-gap, else the cycle without impacts) continued in
-    /// PARAM: its branch (CSV, --png), special points (fold, period
-    /// doubling, Neimark-Sacker, grazing, stick onset), why each end ended,
-    /// and with --switch the doubled branch at each period doubling.
+    /// The attracting periodic orbit by shooting, or its branch with --continue.
+    ///
+    /// Without --continue: the cycle the machine settles to at one point,
+    /// found by shooting with saltation matrices: its period, Floquet
+    /// multipliers, stability, regime, min y, stick fraction and segments.
+    ///
+    /// With --continue PARAM --range A:B: the orbit the machine settles to,
+    /// continued in PARAM (v, mu, beta, gamma, c2, vcr; gap, restitution
+    /// with impacts) by pseudo-arclength, both ways. With --impact-gap it
+    /// is the impacting orbit (on the impact map), without it the cycle
+    /// without impacts (the Filippov return map).
+    ///
+    /// Special points are located on the way: fold, period doubling,
+    /// Neimark-Sacker (bisected on the multipliers to |m| = 1 within 1e-6),
+    /// grazing (a near miss reaches the gap and the family ends) and stick
+    /// onset or grazing-sliding. The output says why each end ended (left
+    /// the range, grazed, vanished, step budget).
+    ///
+    /// --switch starts the doubled branch (2k impacts for k) at each period
+    /// doubling and appends it. --out writes the branch as CSV, --png draws
+    /// --measure against PARAM (stable solid, unstable dashed).
+    /// More: docs/orbits.md.
     Orbit {
         #[command(flatten)]
         params: ParamArgs,
@@ -48,27 +76,46 @@ pub enum AnalysisCommand {
         impact: ImpactArgs,
         #[command(flatten)]
         branch: super::orbit_branch::ContinueArgs,
+        /// Print the orbit (or the branch) as JSON.
         #[arg(long)]
         json: bool,
     },
-    /// The regime (I, II, III, IV or other) at one (v, mu).
+    /// The regime (I, II, III, IV, impacting or other) at one (v, mu).
+    ///
+    /// The paper's areas: I stable equilibrium, II pure-slip cycle, III
+    /// stick-slip cycle with y >= 0, IV stick-slip cycle crossing y < 0,
+    /// other (period-k, quasi-periodic, coexisting, ...). With --impact-gap
+    /// the impacting regimes: impact-1, impact-2, impact-3+ and
+    /// chatter-contact. Printed with the period, min y, stick fraction and
+    /// segments. More: docs/map.md.
     Classify {
         #[command(flatten)]
         params: ParamArgs,
         #[command(flatten)]
         impact: ImpactArgs,
+        /// Print the regime and its figures as JSON.
         #[arg(long)]
         json: bool,
     },
-    /// The curves of Fig. 3 (H, GS, SS): CSV columns curve,v,mu; PNG
-    /// diagram. With --impact-gap also GI and the impacting orbits' curves
-    /// GI+ (a new impact grazes), PD, fold and NS; --json gives each curve
-    /// with its kind and points.
+    /// Fig. 3's curves (H, GS, SS) and the impacting orbits' curves.
+    ///
+    /// CSV columns curve,v,mu: the Hopf curve H, grazing-sliding GS and
+    /// switching-sliding SS, continued with step control; --png draws the
+    /// diagram with the areas I-IV labelled.
+    ///
+    /// With --impact-gap also GI (impacts begin) and the impacting orbits'
+    /// curves GI+ (a near miss grazes: a new impact is born), PD, fold and
+    /// NS, continued from the special points of the branches along
+    /// v = const and mu = const lines. --json gives each curve's kind and
+    /// points. More: docs/map.md.
     Curves {
+        /// Write the CSV here instead of stdout.
         #[arg(long, value_parser = super::output::output_file)]
         out: Option<PathBuf>,
+        /// Draw the diagram as a PNG.
         #[arg(long, value_parser = super::output::output_file)]
         png: Option<PathBuf>,
+        /// Print each curve with its kind and points as JSON.
         #[arg(long)]
         json: bool,
         #[command(flatten)]
@@ -76,9 +123,21 @@ pub enum AnalysisCommand {
         #[command(flatten)]
         shape: ShapeArgs,
     },
-    /// A regime map (brute force, `--warm` or `--adaptive`): CSV columns
-    /// v,mu,regime,period,min_y,stick_fraction,detail (+ computed when adaptive);
-    /// `map merge` joins tiles.
+    /// A regime map over (v, mu); `map merge` joins its tiles.
+    ///
+    /// Each cell of the grid --v A:B:N x --mu A:B:M classified in parallel:
+    /// CSV columns v,mu,regime,period,min_y,stick_fraction,detail (detail:
+    /// the kind of other, or an impacting orbit's impacts per period).
+    ///
+    /// By default every cell by brute force (a transient from the stuck
+    /// start, then shooting), the reference; --warm starts each cell from a
+    /// computed neighbour's cycle; --adaptive refines a coarse grid only
+    /// where the class changes and adds the column computed.
+    ///
+    /// --starts K names a cell with two attractors coexisting; --lyapunov
+    /// adds the column lambda1. At most 1024 x 1024 cells a run: larger
+    /// maps go in tiles (--tile I/N, then `map merge`).
+    /// More: docs/map.md, docs/cluster.md.
     Map(Box<super::map::MapArgs>),
 }
 

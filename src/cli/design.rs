@@ -64,9 +64,11 @@ pub struct DesignArgs {
 
 #[derive(Debug, Subcommand)]
 pub enum DesignSub {
-    /// Joins tile CSV files (`design --tile I/N`) into one design map, in
-    /// row order; refuses tiles of different maps, a missing or repeated
-    /// tile, and lines that are not the grid's or not sane.
+    /// Joins the tiles of `design --tile I/N` into the map one run writes.
+    ///
+    /// The tiles, in any order, are joined in row order; the merge refuses
+    /// tiles of different maps, a missing or repeated tile, and lines that
+    /// are not the grid's or not sane. More: docs/cluster.md.
     Merge {
         /// The tiles' files, in any order.
         #[arg(required = true)]

@@ -66,10 +66,12 @@ pub struct MapArgs {
 
 #[derive(Debug, Subcommand)]
 pub enum MapSub {
-    /// Joins tile CSV files (`map --tile I/N`) into one map, in mu order.
-    /// The tiles record the map's grid, method and parameters (their first
-    /// line): the merge refuses tiles of different maps, a missing or
-    /// repeated tile, and cells that are not the grid's or not sane.
+    /// Joins the tiles of `map --tile I/N` into the map one run writes.
+    ///
+    /// The tiles, in any order, record the map's grid, method and
+    /// parameters (their first line); they are joined in mu order. The
+    /// merge refuses tiles of different maps, a missing or repeated tile,
+    /// and cells that are not the grid's or not sane. More: docs/cluster.md.
     Merge {
         /// The tiles' files, in any order.
         #[arg(required = true)]
@@ -141,7 +143,7 @@ enum Method {
 }
 
 impl Method {
-    /// The method without a flag: see the README's map section for the
+    /// The method without a flag: see docs/map.md ("Which map method") for the
     /// measurement that chose it.
     const DEFAULT: Method = Method::Brute;
 

@@ -15,6 +15,7 @@ mod deadlines;
 mod design;
 mod diagram;
 mod diagram_png;
+mod docs;
 mod exit_codes;
 mod fuzz;
 mod limits;

@@ -329,9 +329,16 @@ fn assemble(
                 let src = points[s].as_ref().map(|p| &p.0).ok_or_else(|| {
                     AnalysisError::Internal("adaptive map: a fill source is missing".into())
                 })?;
+                // A filled equilibrium cell rests at its own belt speed.
+                let min_y = if src.regime == Regime::I {
+                    v
+                } else {
+                    src.min_y
+                };
                 cells.push(MapCell {
                     v,
                     mu,
+                    min_y,
                     ..src.clone()
                 });
                 computed.push(false);

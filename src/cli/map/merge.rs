@@ -133,9 +133,10 @@ pub(super) fn check_row(
         period: num(f[3]),
         min_y: num(f[4]).unwrap_or(f64::NAN),
         stick_fraction: num(f[5]).unwrap_or(f64::NAN),
+        evidence: None,
     };
     // A cell an adaptive map filled carries its corner's figures.
-    let filled = adaptive && f[7] == "false";
+    let filled = adaptive && f[c] == "false";
     analysis::check_cell(&cell, if filled { v_max } else { v })
         .map_err(|fault| format!("`{line}`: {fault}"))?;
     // lambda1: empty (no exponent there), a number, or -inf (a direction

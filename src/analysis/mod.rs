@@ -43,6 +43,7 @@ mod curves;
 mod design;
 mod equilibria;
 mod error;
+mod evidence;
 mod impact;
 mod impact_curves;
 mod job;
@@ -71,8 +72,7 @@ pub use attractors::{
 pub use cell_rules::{check_cell, CellFault};
 pub use classify::{
     attractor_orbit_for, branch_start, classify, classify_impacting, cycle_regime, impact_class,
-    Aperiodic, AperiodicVerdict, BranchStart, Evidence, LongRun, SectionFill, TwoWindows,
-    WindowEstimate,
+    BranchStart,
 };
 pub use continuation::{
     Branch, BranchEnd, BranchPoint, Measure as BranchMeasure, SpecialKind, SpecialPoint, CURVE_TOL,
@@ -94,6 +94,10 @@ pub use equilibria::{
     HopfCurve, HopfPoint,
 };
 pub use error::{step_budget_text, AnalysisError, STIFF_BUDGET_RATE};
+pub use evidence::{
+    aperiodic_verdict, Aperiodic, AperiodicVerdict, Approach, Evidence, LongRun, SectionFill,
+    TwoWindows, WindowEstimate,
+};
 pub use impact::{
     continue_impact_orbit, find_impact_orbit, impact_regime, ImpactOrbit, ImpactRegime, MAX_WINDOWS,
 };

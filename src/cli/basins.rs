@@ -358,10 +358,7 @@ fn summary(spec: &BasinSpec, r: &BasinReport) -> String {
                         a.lambda1_spread.unwrap_or(0.0)
                     )
                 }
-                None => match a.max_multiplier {
-                    Some(r) => t += &format!(", lambda1 = 0 (along the flow; |rho| = {r:.4})"),
-                    None => t += &format!(", lambda1 = {:+.4} /s (an eigenvalue)", l.value()),
-                },
+                None => t += &format!(", lambda1 = {:+.4} /s (an eigenvalue)", l.value()),
             },
             Some(_) => t += ", lambda1 = -inf",
             None => {}

@@ -29,9 +29,8 @@ use super::diagram::SectionKind;
 use super::lyapunov::{spectrum_from, Exponent, LyapunovSettings, LyapunovSpectrum};
 use super::settle::{distance, scale, settle_start, SettleBudget, Settled, StartOutcome};
 use super::start_box::StartBox;
-use crate::analysis::classify::evidence::{aperiodic_verdict, Aperiodic};
-use crate::analysis::impact::find_impact_orbit;
-use crate::analysis::orbits::shooting::find_orbit;
+use super::windows::two_windows;
+use crate::analysis::evidence::{aperiodic_verdict, Aperiodic};
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// Relative distance within which two section points are one.
@@ -102,11 +101,8 @@ pub struct BasinAttractor {
     pub lambda1: Option<Exponent>,
     /// Its spread over the last quarter of the count.
     pub lambda1_spread: Option<f64>,
-    /// Seconds the exponent was counted over (None: from the multipliers
-    /// or the eigenvalues).
+    /// Seconds the exponent was counted over (None: an eigenvalue).
     pub window: Option<f64>,
-    /// |rho| of a cycle's largest nontrivial Floquet multiplier.
-    pub max_multiplier: Option<f64>,
     /// Whether the exponent fits the class (a cycle's at 0, an
     /// equilibrium's negative, chaos's positive).
     pub consistent: bool,
@@ -413,7 +409,6 @@ fn name_group(
         lambda1: None,
         lambda1_spread: None,
         window: None,
-        max_multiplier: None,
         consistent: true,
         note: None,
         starts: 0,
@@ -450,36 +445,17 @@ fn name_group(
             a.impacts_per_period = Some(*impacts);
             a.w_before = w.clone();
             a.state = points[0];
-            match floquet(m, *section, points, *period, *impacts, opts)? {
-                // The multipliers of the shot orbit decide: a stable cycle's
-                // largest exponent is 0 (along the flow), the others are
-                // ln|rho| / T < 0.
-                Some((true, rho)) => {
-                    a.lambda1 = Some(Exponent::Finite(0.0));
-                    a.lambda1_spread = Some(0.0);
-                    a.max_multiplier = Some(rho);
-                }
-                Some((false, rho)) => {
+            if let Some(s) = measured(&mut a)? {
+                a.window = Some(s.time);
+                // A cycle has one exponent at 0 (along the flow): a clearly
+                // negative or positive largest one says the recurrence was
+                // a passing return, not the attractor.
+                let (l1, spread) = (s.exponents[0].value(), s.spread[0]);
+                if l1.abs() > (3.0 * spread).max(0.01) {
                     a.class = AttractorClass::Transient;
-                    a.max_multiplier = Some(rho);
                     a.note = Some(format!(
-                        "the section repeated with period {period:.4} s, but the orbit there is unstable (|rho| = {rho:.4})"
+                        "the section repeated with period {period:.4} s, but lambda1 = {l1:+.4} /s is not 0: not a cycle"
                     ));
-                }
-                None => {
-                    if let Some(s) = measured(&mut a)? {
-                        a.window = Some(s.time);
-                        // A cycle has one exponent at 0 (along the flow): a
-                        // clearly negative or positive largest one says the
-                        // recurrence was a passing return, not the attractor.
-                        let (l1, spread) = (s.exponents[0].value(), s.spread[0]);
-                        if l1.abs() > (3.0 * spread).max(0.01) {
-                            a.class = AttractorClass::Transient;
-                            a.note = Some(format!(
-                                "the section repeated with period {period:.4} s, but lambda1 = {l1:+.4} /s is not 0: not a cycle"
-                            ));
-                        }
-                    }
                 }
             }
         }
@@ -494,7 +470,7 @@ fn name_group(
         Settled::Cloud { section, points } => {
             a.section = Some(*section);
             if let Some(s) = measured(&mut a)? {
-                let v = aperiodic_verdict(&s, points);
+                let v = aperiodic_verdict(two_windows(&s), points);
                 a.class = match v.class {
                     Aperiodic::Chaotic => AttractorClass::Chaotic,
                     Aperiodic::QuasiPeriodic => AttractorClass::QuasiPeriodic,
@@ -533,7 +509,7 @@ fn rest_class(m: &Machine, x: &State) -> (AttractorClass, Option<f64>, Option<St
         .impact
         .is_some_and(|law| x[2] - x[0] >= law.gap - MATCH_TOL * scale(x));
     if touching {
-        let held = crate::analysis::classify::impacting::contact_held_eigenvalue(&m.params);
+        let held = crate::analysis::equilibria::contact_held_max_real(&m.params);
         return match held {
             Some(l) if l < 0.0 => (
                 AttractorClass::Equilibrium,
@@ -562,45 +538,6 @@ fn rest_class(m: &Machine, x: &State) -> (AttractorClass, Option<f64>, Option<St
     }
 }
 
-/// The cycle a group repeated on, shot from its first section point:
-/// (stable, |rho| of its largest nontrivial multiplier), or None where
-/// the shooting does not close on an orbit of that period (the spectrum
-/// then decides).
-fn floquet(
-    m: &Machine,
-    section: SectionKind,
-    points: &[State],
-    period: f64,
-    impacts: usize,
-    opts: &AnalysisOptions,
-) -> Result<Option<(bool, f64)>, AnalysisError> {
-    let same = |t: f64| (t - period).abs() <= 1e-3 * period;
-    let shot = match m.impact {
-        Some(law) if impacts > 0 && section == SectionKind::Impact => {
-            find_impact_orbit(&m.params, &law, points[0], impacts, opts).map(|o| {
-                let rho = o.multipliers.first().map_or(0.0, |z| z.norm());
-                (same(o.period), o.stable, rho)
-            })
-        }
-        _ if impacts == 0 && section == SectionKind::Poincare => {
-            find_orbit(&m.params, points[0], period, opts).map(|o| {
-                let rho = o
-                    .map_multipliers
-                    .iter()
-                    .map(|z| z.norm())
-                    .fold(0.0, f64::max);
-                (same(o.period), o.stable, rho)
-            })
-        }
-        _ => return Ok(None),
-    };
-    match shot {
-        Ok((true, stable, rho)) => Ok(Some((stable, rho))),
-        Err(AnalysisError::Cancelled) => Err(AnalysisError::Cancelled),
-        _ => Ok(None),
-    }
-}
-
 /// Whether an attractor's exponent fits its class: an equilibrium's
 /// largest eigenvalue negative, a cycle's lambda1 at 0, chaos's positive,
 /// a torus's at 0.
@@ -610,7 +547,7 @@ fn fits(a: &BasinAttractor) -> bool {
     let zero = |l: f64| l.abs() <= (3.0 * spread).max(0.01);
     match a.class {
         AttractorClass::Equilibrium => l.is_none_or(|l| l < 0.0),
-        AttractorClass::Periodic => a.max_multiplier.is_none_or(|r| r < 1.0) && l.is_none_or(zero),
+        AttractorClass::Periodic => l.is_none_or(zero),
         AttractorClass::QuasiPeriodic => l.is_none_or(zero),
         AttractorClass::Chaotic => l.is_some_and(|l| l > 3.0 * spread),
         AttractorClass::Transient | AttractorClass::Rest => true,

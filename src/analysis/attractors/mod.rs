@@ -10,6 +10,7 @@ mod section_coord;
 mod section_lyapunov;
 mod settle;
 mod start_box;
+mod windows;
 
 pub use basin_tile::{outcome_line, parse_outcome};
 pub use basins::{
@@ -34,3 +35,4 @@ pub use settle::{
     recurrence, settle_start, SettleBudget, Settled, StartOutcome, MAX_PERIOD, RECUR_TOL,
 };
 pub use start_box::{coord_index, StartBox, COORDS};
+pub use windows::two_windows;

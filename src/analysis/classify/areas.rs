@@ -15,9 +15,9 @@ use crate::sim::{
     Tolerance,
 };
 
-use crate::analysis::attractors::{spectrum_from, LyapunovSettings};
-use crate::analysis::classify::evidence::{aperiodic_verdict, Aperiodic};
+use crate::analysis::attractors::{spectrum_from, two_windows, LyapunovSettings};
 use crate::analysis::equilibria::equilibrium::{equilibrium, Equilibrium};
+use crate::analysis::evidence::{aperiodic_verdict, Aperiodic};
 use crate::analysis::options::CLASSIFY_STEPS;
 use crate::analysis::orbits::shooting::{fast_period, find_orbit, PeriodicOrbit};
 use crate::analysis::stick_watch::StickWatch;
@@ -191,7 +191,7 @@ fn name_aperiodic(
     };
     let s = spectrum_from(BodyStriker::new(*p), sim.state(), &settings, opts)?;
     let points: Vec<State> = att.sections.iter().map(|s| s.1).collect();
-    let v = aperiodic_verdict(&s, &points);
+    let v = aperiodic_verdict(two_windows(&s), &points);
     let w = v.windows.long;
     let shown = |i: usize| w.exponents[i].map_or("-inf".into(), |x| format!("{x:+.2e}"));
     let detail = match v.class {

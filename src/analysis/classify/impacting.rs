@@ -83,7 +83,7 @@ fn name_regime(
             c
         }
         ImpactRegime::ContactHeld => {
-            let held = contact_held_eigenvalue(p);
+            let held = crate::analysis::equilibria::contact_held_max_real(p);
             base(
                 Regime::Other,
                 "contact held (striker resting on the body)".into(),
@@ -216,13 +216,4 @@ fn name_regime(
             Evidence::of(LongRun::Irregular),
         ),
     })
-}
-
-/// The largest real part of the eigenvalues of the state where striker
-/// and body move as one, held in contact, slipping on the belt: the rest
-/// a contact-held run ends in (not the free equilibrium's).
-pub(crate) fn contact_held_eigenvalue(p: &Params) -> Option<f64> {
-    crate::analysis::equilibria::contact_held_eigenvalues(p)
-        .ok()
-        .and_then(|e| e.iter().map(|l| l.re).reduce(f64::max))
 }

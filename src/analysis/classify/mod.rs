@@ -9,7 +9,6 @@
 
 pub(super) mod areas;
 mod branch_start;
-pub(crate) mod evidence;
 pub(super) mod impacting;
 pub(super) mod impacting_warm;
 pub(super) mod point;
@@ -17,8 +16,5 @@ pub(super) mod warm;
 
 pub use areas::{attractor_orbit_for, cycle_regime};
 pub use branch_start::{branch_start, BranchStart};
-pub use evidence::{
-    Aperiodic, AperiodicVerdict, Evidence, LongRun, SectionFill, TwoWindows, WindowEstimate,
-};
 pub use impacting::{classify_impacting, impact_class};
 pub use point::classify;

@@ -67,6 +67,14 @@ pub fn contact_held_eigenvalues(p: &Params) -> Result<Vec<Complex64>, AnalysisEr
     Ok(ev)
 }
 
+/// The largest real part of [`contact_held_eigenvalues`] (None where
+/// there is no slipping rest).
+pub fn contact_held_max_real(p: &Params) -> Option<f64> {
+    contact_held_eigenvalues(p)
+        .ok()
+        .and_then(|e| e.iter().map(|l| l.re).reduce(f64::max))
+}
+
 /// Eigenvalues of a 4x4 real matrix, largest real part first.
 /// (NaN entries, e.g. from a grazing saltation, give NaN eigenvalues:
 /// nalgebra's Schur iteration would not terminate on them.)

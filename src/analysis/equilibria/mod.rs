@@ -5,5 +5,5 @@
 pub(super) mod equilibrium;
 pub(super) mod hopf;
 
-pub use equilibrium::{contact_held_eigenvalues, equilibrium, Equilibrium};
+pub use equilibrium::{contact_held_eigenvalues, contact_held_max_real, equilibrium, Equilibrium};
 pub use hopf::{hopf_mu, hopf_point, Criticality, HopfCurve, HopfPoint};

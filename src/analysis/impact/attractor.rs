@@ -29,9 +29,9 @@ use crate::sim::{
 };
 
 use super::orbit::{find_impact_orbit, ImpactOrbit};
-use super::orbit_search::{converging_orbit, Approach, MAX_ORBIT_IMPACTS};
-use crate::analysis::attractors::{spectrum_from, LyapunovSettings, LyapunovSpectrum};
-use crate::analysis::classify::evidence::{aperiodic_verdict, Aperiodic, AperiodicVerdict};
+use super::orbit_search::{converging_orbit, MAX_ORBIT_IMPACTS};
+use crate::analysis::attractors::{spectrum_from, two_windows, LyapunovSettings, LyapunovSpectrum};
+use crate::analysis::evidence::{aperiodic_verdict, Aperiodic, AperiodicVerdict, Approach};
 use crate::analysis::options::CLASSIFY_STEPS;
 use crate::analysis::stick_watch::StickWatch;
 use crate::analysis::{AnalysisError, AnalysisOptions};
@@ -514,6 +514,6 @@ fn name_aperiodic(
         ..LyapunovSettings::default()
     };
     let spectrum = spectrum_from(Impacting::new(*p, *law), x, &settings, opts)?;
-    let verdict = aperiodic_verdict(&spectrum, section);
+    let verdict = aperiodic_verdict(two_windows(&spectrum), section);
     Ok(Named { spectrum, verdict })
 }

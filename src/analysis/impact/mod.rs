@@ -14,4 +14,4 @@ pub use attractor::{impact_regime, ImpactRegime, MAX_WINDOWS};
 pub use branch::continue_impact_orbit;
 pub use branch_switch::{switch_at_doublings, SwitchedBranch};
 pub use orbit::{find_impact_orbit, ImpactOrbit};
-pub use orbit_search::{Approach, MAX_ORBIT_IMPACTS};
+pub use orbit_search::MAX_ORBIT_IMPACTS;

@@ -15,13 +15,12 @@
 //! however slowly it is approached; the [`Approach`] says how slowly
 //! (|rho|, the measured rate and the time left to settle).
 
-use serde::Serialize;
-
 use crate::model::{Params, State};
 use crate::sim::effects::{ImpactEvent, ImpactLaw, Impacting};
 use crate::sim::{Event, Observer, SimConfig, SimError, Simulator, Tolerance};
 
 use super::orbit::{find_impact_orbit, ImpactOrbit};
+use crate::analysis::evidence::Approach;
 use crate::analysis::{AnalysisError, AnalysisOptions};
 
 /// Most impacts per period an orbit is searched with: the paper's machine
@@ -47,21 +46,6 @@ pub const SETTLED: f64 = 1e-6;
 
 /// A measured approach at least 1/RATE_SLACK of the predicted rate counts.
 const RATE_SLACK: f64 = 4.0;
-
-/// How the trajectory approaches its orbit.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Approach {
-    /// |rho| of the largest multiplier.
-    pub max_multiplier: f64,
-    /// Predicted rate ln|rho|/T (1/s, negative).
-    pub predicted_rate: f64,
-    /// Measured rate: slope of ln(distance) over the window (1/s).
-    pub measured_rate: f64,
-    /// Relative distance of the last state to the orbit.
-    pub distance: f64,
-    /// Seconds until the distance is below [`SETTLED`] at the predicted rate.
-    pub settle_time: f64,
-}
 
 /// Relative max-norm distance of two states.
 fn rel(a: &State, b: &State) -> f64 {

@@ -17,13 +17,12 @@
 //!   search), named with what was seen, never with a confident class.
 //!
 //! The spreads come from the running estimates of one spectrum run, so the
-//! two windows cost one run.
+//! two windows cost one run (`attractors::two_windows`). This part depends
+//! on no other: the classifiers of every folder use it.
 
 use serde::Serialize;
 
 use crate::model::State;
-
-use crate::analysis::attractors::LyapunovSpectrum;
 
 /// Section points below which the curve test cannot tell a curve.
 pub const MIN_CURVE_POINTS: usize = 64;
@@ -38,6 +37,22 @@ pub const CURVE_RATIO: f64 = 0.63;
 /// only "within two spreads" of a noisy estimate.
 pub const MAX_ZERO_SPREAD: f64 = 1e-2;
 
+/// How a trajectory approaches its periodic orbit (the impacting orbit
+/// search measures it).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Approach {
+    /// |rho| of the largest multiplier.
+    pub max_multiplier: f64,
+    /// Predicted rate ln|rho|/T (1/s, negative).
+    pub predicted_rate: f64,
+    /// Measured rate: slope of ln(distance) over the window (1/s).
+    pub measured_rate: f64,
+    /// Relative distance of the last state to the orbit.
+    pub distance: f64,
+    /// Seconds until the distance is below 1e-6 at the predicted rate.
+    pub settle_time: f64,
+}
+
 /// The spectrum's estimate at one window length.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct WindowEstimate {
@@ -51,7 +66,7 @@ pub struct WindowEstimate {
 }
 
 impl WindowEstimate {
-    fn value(&self, i: usize) -> f64 {
+    pub(crate) fn value(&self, i: usize) -> f64 {
         self.exponents[i].unwrap_or(f64::NEG_INFINITY)
     }
 }
@@ -91,42 +106,6 @@ pub struct AperiodicVerdict {
     pub section: Option<SectionFill>,
     /// Why a torus or chaos was not confirmed (None when it was).
     pub unconfirmed: Option<String>,
-}
-
-/// The estimate of `s` when `frac` of its run was counted.
-fn estimate_at(s: &LyapunovSpectrum, frac: f64) -> WindowEstimate {
-    let end = s.time * frac;
-    let upto: Vec<_> = s.running.iter().filter(|r| r.t <= end + 1e-9).collect();
-    let last = upto.last().map_or(s.exponents, |r| r.exponents);
-    let tail = &upto[upto.len() - upto.len() / 4..];
-    let spread = std::array::from_fn(|i| {
-        let vals = tail
-            .iter()
-            .map(|r| r.exponents[i].value())
-            .filter(|v| v.is_finite());
-        let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        });
-        if hi >= lo {
-            hi - lo
-        } else {
-            0.0
-        }
-    });
-    let exponents = last.map(|e| Some(e.value()).filter(|v| v.is_finite()));
-    WindowEstimate {
-        time: upto.last().map_or(s.time, |r| r.t),
-        exponents,
-        spread,
-    }
-}
-
-/// The two windows of one spectrum run.
-pub fn two_windows(s: &LyapunovSpectrum) -> TwoWindows {
-    TwoWindows {
-        short: estimate_at(s, 0.5),
-        long: estimate_at(s, 1.0),
-    }
 }
 
 /// Max-norm distance of two states relative to their size.
@@ -177,8 +156,7 @@ fn at_zero(l: f64, spread: f64) -> bool {
 
 /// The verdict on a spectrum run and the section points seen over it
 /// (see the module docs).
-pub fn aperiodic_verdict(s: &LyapunovSpectrum, section: &[State]) -> AperiodicVerdict {
-    let windows = two_windows(s);
+pub fn aperiodic_verdict(windows: TwoWindows, section: &[State]) -> AperiodicVerdict {
     let (a, b) = (windows.short, windows.long);
     let fill = section_fill(section);
     let positive = |w: &WindowEstimate| w.value(0) > (3.0 * w.spread[0]).max(0.01);
@@ -269,7 +247,7 @@ pub struct Evidence {
     /// The shooting's last relative residual.
     pub residual: Option<f64>,
     /// How the trajectory approaches its orbit.
-    pub approach: Option<crate::analysis::impact::Approach>,
+    pub approach: Option<Approach>,
     /// Largest real part of an equilibrium's eigenvalues (1/s).
     pub max_real_eigenvalue: Option<f64>,
     pub exponents: Option<TwoWindows>,

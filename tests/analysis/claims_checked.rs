@@ -3,9 +3,9 @@
 //! longer, an independent estimate, or a closed form.
 
 use stickslip::analysis::{
-    basins, classify, contact_held_eigenvalues, equilibrium, lyapunov_spectrum, AnalysisOptions,
-    AttractorClass, BasinSpec, Classification, LongRun, LyapunovSettings, Regime, SectionKind,
-    SettleBudget,
+    basins, cell_basin_spec, classify, contact_held_eigenvalues, equilibrium, lyapunov_spectrum,
+    AnalysisOptions, AttractorClass, BasinSpec, Classification, LongRun, LyapunovSettings, Regime,
+    SectionKind, SettleBudget,
 };
 use stickslip::model::{Machine, Params, State};
 use stickslip::sim::effects::{ImpactLaw, Impacting};
@@ -203,6 +203,25 @@ fn a_decaying_spiral_is_the_equilibrium_not_a_cycle() {
     assert!(a.consistent);
     let l = a.lambda1.unwrap().value();
     assert!((l - eq.eigenvalues[0].re).abs() < 1e-12 && l < 0.0);
+}
+
+/// The map's own per-cell study (`map --starts 8`) at cells the named map
+/// used to call coexisting "periodic 0.2141 s 0 impacts | equilibrium":
+/// every start ends at the equilibrium.
+#[test]
+fn the_named_map_finds_no_spiral_cycles_below_the_hopf_curve() {
+    for mu in [0.10714285714285714, 0.07857142857142857] {
+        let p = at(0.2, mu);
+        let m = Machine::new(p, Some(law()));
+        let (r, _) = basins(&m, &cell_basin_spec(8, true), &opts()).unwrap();
+        assert!(
+            r.attractors
+                .iter()
+                .all(|a| a.class == AttractorClass::Equilibrium),
+            "mu {mu}: {:#?}",
+            r.attractors
+        );
+    }
 }
 
 /// With the gap closed (v 1, mu 0.3, gap 0) the striker rests on the body

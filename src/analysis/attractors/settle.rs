@@ -227,7 +227,7 @@ pub fn settle_start(
         if let Some(k) = recurrence(pts) {
             // A spiral decaying into the stable equilibrium repeats to the
             // tolerance once small enough: it is the equilibrium.
-            if let Some(x) = decaying_into(m, &pts[pts.len() - (2 * k).max(8)..]) {
+            if let Some(x) = decaying_into(m, &pts[pts.len() - (2 * k).max(8) - k..], k) {
                 return Ok(outcome(Settled::Rest { x }));
             }
             return Ok(outcome(cycle(kind, pts, k, &w.impacts)));
@@ -245,23 +245,23 @@ pub fn settle_start(
     }
 }
 
-/// Relative size within which section points near a stable equilibrium
-/// are a spiral into it, not a cycle round it.
-const NEAR_EQUILIBRIUM: f64 = 1e-2;
-
-/// The stable slipping equilibrium, where `pts` lie within
-/// [`NEAR_EQUILIBRIUM`] of it and their distance to it shrinks from the
-/// first to the last: the decaying spiral into it (its slowest
-/// eigenvalue's period passes the recurrence test once the spiral is
-/// small), not a cycle.
-fn decaying_into(m: &Machine, pts: &[SectionPoint]) -> Option<State> {
+/// The stable slipping equilibrium, where `pts` (k section points a
+/// period) spiral into it: at every point the distance to the equilibrium
+/// fell over the last period, by at least half of how far the point moved
+/// (the spiral's return error is its fall). A decaying spiral passes the
+/// recurrence test once small enough (its slowest eigenvalue's period);
+/// a cycle's points move by rounding, in no steady direction.
+fn decaying_into(m: &Machine, pts: &[SectionPoint], k: usize) -> Option<State> {
     let eq = crate::analysis::equilibrium(&m.params)
         .ok()
         .filter(|e| e.stable)?;
-    let d: Vec<f64> = pts.iter().map(|p| distance(&p.x, &eq.x)).collect();
-    let near = d.iter().all(|&x| x < NEAR_EQUILIBRIUM * scale(&eq.x));
-    let shrinking = d.first().zip(d.last()).is_some_and(|(a, b)| b < a);
-    (near && shrinking).then_some(eq.x)
+    let d = |x: &State| distance(x, &eq.x);
+    let falling = (k..pts.len()).all(|i| {
+        let (a, b) = (&pts[i - k].x, &pts[i].x);
+        let fall = d(a) - d(b);
+        fall > 0.0 && fall >= 0.5 * distance(a, b)
+    });
+    (pts.len() > k && falling).then_some(eq.x)
 }
 
 /// The cycle of the last k points, with the impacts of its last period.

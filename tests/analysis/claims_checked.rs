@@ -9,21 +9,9 @@ use stickslip::analysis::{
 };
 use stickslip::model::{Machine, Params, State};
 use stickslip::sim::effects::{ImpactLaw, Impacting};
-use stickslip::sim::{default_initial_state, EventLog, SimConfig, Simulator, Tolerance};
+use stickslip::sim::{SimConfig, Simulator, Tolerance};
 
-fn law() -> ImpactLaw {
-    ImpactLaw {
-        gap: 0.03,
-        restitution: 0.5,
-    }
-}
-
-fn opts() -> AnalysisOptions {
-    AnalysisOptions {
-        impact: Some(law()),
-        ..AnalysisOptions::default()
-    }
-}
+use crate::impact_naming::{impacts, law, opts};
 
 fn at(v: f64, mu: f64) -> Params {
     Params {
@@ -31,27 +19,6 @@ fn at(v: f64, mu: f64) -> Params {
         mu,
         ..Params::default()
     }
-}
-
-/// The pre-impact states of a run from the stuck start, after `from` s.
-fn impacts(p: &Params, until: f64, from: f64) -> Vec<(f64, State)> {
-    let cfg = SimConfig {
-        tol: Tolerance::new(1e-10),
-        ..SimConfig::default()
-    };
-    let mut sim =
-        Simulator::new(Impacting::new(*p, law()), default_initial_state(p.v), cfg).unwrap();
-    let mut log = EventLog::default();
-    sim.advance_to(until, &mut log).unwrap();
-    log.events
-        .iter()
-        .filter(|e| e.t > from)
-        .filter_map(|e| {
-            e.kind
-                .impact()
-                .map(|[u1, u2]| (e.t, [e.x[0], u1, e.x[2], u2]))
-        })
-        .collect()
 }
 
 /// Largest relative gap between each of the last `m` states and the one
@@ -65,6 +32,22 @@ fn repeat_error(states: &[(f64, State)], k: usize, m: usize) -> f64 {
             (0..4).map(|j| (a[j] - b[j]).abs()).fold(0.0, f64::max) / scale
         })
         .fold(0.0, f64::max)
+}
+
+/// The `basins` command's default study with `starts` starts.
+fn basin_spec(starts: usize) -> BasinSpec {
+    BasinSpec {
+        starts,
+        seed: 1,
+        half: [0.03, 1.0, 0.03, 1.0],
+        section: SectionKind::Impact,
+        budget: SettleBudget {
+            transient: 100.0,
+            time: 600.0,
+            points: 20_000,
+        },
+        lyapunov_time: 100.0,
+    }
 }
 
 fn evidence(c: &Classification) -> &stickslip::analysis::Evidence {
@@ -141,12 +124,13 @@ fn a_long_locked_orbit_is_periodic_beyond_the_old_search() {
     assert!((t - period).abs() < 1e-6 * period, "{t} vs {period}");
 }
 
-/// A chaotic cell: the two windows of its spectrum agree, and a spectrum
+/// A chaotic cell (v 1.24, mu 0.23, gap 30 mm, r 0.5): the two windows of
+/// its spectrum agree, and a spectrum
 /// from the stuck start over three times the classifier's longer window
 /// (an independent run) is positive by more than three spreads too.
 #[test]
 fn a_chaotic_cell_holds_up_over_a_longer_independent_count() {
-    let p = at(1.2730158730158728, 0.2642857142857143);
+    let p = at(1.24, 0.23);
     let c = classify(&p, &opts()).unwrap();
     let e = evidence(&c);
     assert_eq!(e.class, LongRun::Chaotic, "{}", c.detail);
@@ -181,18 +165,7 @@ fn a_chaotic_cell_holds_up_over_a_longer_independent_count() {
 fn a_decaying_spiral_is_the_equilibrium_not_a_cycle() {
     let p = at(0.2, 0.05);
     let m = Machine::new(p, Some(law()));
-    let spec = BasinSpec {
-        starts: 16,
-        seed: 1,
-        half: [0.03, 1.0, 0.03, 1.0],
-        section: SectionKind::Impact,
-        budget: SettleBudget {
-            transient: 100.0,
-            time: 600.0,
-            points: 20_000,
-        },
-        lyapunov_time: 100.0,
-    };
+    let spec = basin_spec(16);
     let (r, _) = basins(&m, &spec, &opts()).unwrap();
     let eq = equilibrium(&p).unwrap();
     assert!(eq.stable);
@@ -240,18 +213,7 @@ fn a_contact_held_rest_has_the_contact_held_eigenvalue() {
         ..AnalysisOptions::default()
     };
     let m = Machine::new(p, Some(closed));
-    let spec = BasinSpec {
-        starts: 4,
-        seed: 1,
-        half: [0.03, 1.0, 0.03, 1.0],
-        section: SectionKind::Impact,
-        budget: SettleBudget {
-            transient: 100.0,
-            time: 600.0,
-            points: 20_000,
-        },
-        lyapunov_time: 100.0,
-    };
+    let spec = basin_spec(4);
     let (r, _) = basins(&m, &spec, &o).unwrap();
     let held = contact_held_eigenvalues(&p).unwrap();
     assert!(equilibrium(&p).unwrap().eigenvalues[0].re > 0.0);

@@ -7,22 +7,23 @@ use stickslip::model::{Params, State};
 use stickslip::sim::effects::{ImpactLaw, Impacting};
 use stickslip::sim::{default_initial_state, EventLog, SimConfig, Simulator, Tolerance};
 
-fn law() -> ImpactLaw {
+pub(crate) fn law() -> ImpactLaw {
     ImpactLaw {
         gap: 0.03,
         restitution: 0.5,
     }
 }
 
-fn opts() -> AnalysisOptions {
+pub(crate) fn opts() -> AnalysisOptions {
     AnalysisOptions {
         impact: Some(law()),
         ..AnalysisOptions::default()
     }
 }
 
-/// The pre-impact states of a long run from the stuck start, after `from` s.
-fn impacts(p: &Params, until: f64, from: f64) -> Vec<(f64, State)> {
+/// The pre-impact states of a long run from the stuck start, after `from`
+/// s (gap 30 mm, r 0.5; `claims_checked` uses it too).
+pub(crate) fn impacts(p: &Params, until: f64, from: f64) -> Vec<(f64, State)> {
     let cfg = SimConfig {
         tol: Tolerance::new(1e-10),
         ..SimConfig::default()

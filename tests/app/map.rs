@@ -177,12 +177,14 @@ fn export_writes_csv_and_png() {
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), ext.v.2 * ext.mu.2);
+    // The header's columns: the cell, the evidence, `computed` last.
+    let columns = map_header().split(',').count() + 1;
     for r in &rows {
-        assert_eq!(r.len(), 8, "{r:?}");
+        assert_eq!(r.len(), columns, "{r:?}");
         let v: f64 = r[0].parse().unwrap();
         let mu: f64 = r[1].parse().unwrap();
         assert!(v >= ext.v.0 - 1e-9 && v <= ext.v.1 + 1e-9 && mu >= ext.mu.0 - 1e-9);
-        assert!(matches!(r[7], "true" | "false"));
+        assert!(matches!(r[columns - 1], "true" | "false"));
         assert!(!r[2].is_empty());
     }
     assert!(rows.iter().any(|r| r[2] == "I") && rows.iter().any(|r| r[2] == "III"));

@@ -166,7 +166,8 @@ fn classify_after(
 }
 
 /// Motion without impacts that no cycle closes on, from `x`: its section
-/// points over two windows and its exponents over two more (the
+/// points over one more window and its exponents over another, read at
+/// its half and its end (the
 /// [`aperiodic_verdict`] rules), named chaotic, quasi-periodic or transient.
 fn name_aperiodic(
     p: &Params,
@@ -182,10 +183,10 @@ fn name_aperiodic(
     };
     let mut sim = Simulator::new(BodyStriker::new(*p), x, cfg)?;
     let mut att = Attractor::default();
-    sim.advance_to(2.0 * window, &mut att)?;
+    sim.advance_to(window, &mut att)?;
     let settings = LyapunovSettings {
         transient: 0.1 * window,
-        time: 2.0 * window,
+        time: window,
         rtol: opts.sim_rtol.min(1e-8),
         ..LyapunovSettings::default()
     };

@@ -496,7 +496,8 @@ struct Named {
 }
 
 /// No orbit closes on the last two windows' impacts and there are no
-/// contacts: the Lyapunov spectrum over two windows from where they ended,
+/// contacts: the Lyapunov spectrum over one more window (read at its half
+/// and its end) from where they ended,
 /// and the section points, tell chaos from a torus from motion still
 /// settling ([`aperiodic_verdict`]).
 fn name_aperiodic(
@@ -507,9 +508,11 @@ fn name_aperiodic(
     window: f64,
     opts: &AnalysisOptions,
 ) -> Result<Named, AnalysisError> {
+    // One window counted, read at its half and its end: the map's cost of
+    // an aperiodic cell stays that of one spectrum over a window.
     let settings = LyapunovSettings {
         transient: 0.1 * window,
-        time: 2.0 * window,
+        time: window,
         rtol: opts.sim_rtol.min(1e-8),
         ..LyapunovSettings::default()
     };

@@ -120,7 +120,7 @@ fn grazing_gap_and_regimes() {
         below.label()
     );
     let slip = impact_regime(&p, &law(0.03), &opts).unwrap();
-    assert_eq!(slip.label(), "period-1 impacting, 1 impact per period");
+    assert_eq!(slip.label(), "periodic impacting, 1 impact per period");
 }
 
 /// Where the attractor without impacts is the slipping equilibrium (area
@@ -157,8 +157,8 @@ fn gap_sweep_reads_the_regimes() {
     assert_eq!(
         labels,
         [
-            "period-1 impacting, 1 impact per period",
-            "period-1 impacting, 1 impact per period, with stick",
+            "periodic impacting, 1 impact per period",
+            "periodic impacting, 1 impact per period, with stick",
             "no impacts"
         ]
     );
